@@ -1,0 +1,11 @@
+# libFuzzer targets; configure with -DFUZZBALL_FUZZ=ON -DCMAKE_CXX_COMPILER=clang++.
+if(FUZZBALL_FUZZ)
+  file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
+  foreach(src ${fuzz_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${name} PRIVATE fuzzball_core)
+  endforeach()
+endif()

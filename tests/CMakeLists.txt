@@ -1,0 +1,6 @@
+# Tests per layer: tests/<layer>/ mirrors the source tree.
+foreach(layer core server worldmodel skills learning agent goalie)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
