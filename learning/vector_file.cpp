@@ -1,0 +1,237 @@
+// Reading, validating and writing fuzzball-vectors/1 files.
+#include "learning/vector_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+namespace fuzzball::learning {
+
+namespace {
+
+std::string errorText(const std::string& file, const std::string& field, const std::string& p) {
+    return file + ": " + (field.empty() ? "" : "field '" + field + "': ") + p;
+}
+
+// Shortest text that reads back as the same double.
+void appendNumber(std::string& out, double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+    out.append(buf, r.ptr);
+}
+
+std::string yamlString(const std::string& s) {
+    YAML::Emitter e;
+    e << YAML::DoubleQuoted << s;
+    return e.c_str();
+}
+
+void appendVector(std::string& out, const char* key, const std::vector<double>& v, int perLine) {
+    out += "    ";
+    out += key;
+    out += ": [";
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        if (i > 0) out += (perLine > 0 && i % static_cast<std::size_t>(perLine) == 0) ? ",\n      " : ", ";
+        appendNumber(out, v[i]);
+    }
+    out += "]\n";
+}
+
+class Reader {
+public:
+    explicit Reader(std::string file) : file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
+        throw VectorFileError(file_, field, problem);
+    }
+
+    YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& path) const {
+        const YAML::Node n = map[key];
+        if (!n) fail(path, "missing");
+        return n;
+    }
+
+    template <typename T>
+    T scalar(const YAML::Node& map, const std::string& key, const std::string& path,
+             const char* what) const {
+        const YAML::Node n = require(map, key, path);
+        if (!n.IsScalar()) fail(path, std::string("must be ") + what);
+        try {
+            return n.as<T>();
+        } catch (const YAML::Exception&) {
+            fail(path, std::string("must be ") + what + ", got '" + n.Scalar() + "'");
+        }
+    }
+
+    double finite(const YAML::Node& map, const std::string& key, const std::string& path) const {
+        const double v = scalar<double>(map, key, path, "a number");
+        if (!std::isfinite(v)) fail(path, "must be finite, got " + map[key].Scalar());
+        return v;
+    }
+
+    std::vector<double> numbers(const YAML::Node& map, const std::string& key,
+                                const std::string& path) const {
+        const YAML::Node n = require(map, key, path);
+        if (!n.IsSequence()) fail(path, "must be a list of numbers");
+        std::vector<double> out;
+        out.reserve(n.size());
+        for (std::size_t i = 0; i < n.size(); ++i) {
+            const std::string at = path + "[" + std::to_string(i) + "]";
+            if (!n[i].IsScalar()) fail(at, "must be a number");
+            double v = 0.0;
+            try {
+                v = n[i].as<double>();
+            } catch (const YAML::Exception&) {
+                fail(at, "must be a number, got '" + n[i].Scalar() + "'");
+            }
+            if (!std::isfinite(v)) fail(at, "must be finite, got " + n[i].Scalar());
+            out.push_back(v);
+        }
+        return out;
+    }
+
+    void onlyKeys(const YAML::Node& map, const std::set<std::string>& allowed,
+                  const std::string& prefix) const {
+        for (const auto& kv : map) {
+            const auto key = kv.first.as<std::string>();
+            if (!allowed.count(key)) fail(prefix + key, "unexpected field");
+        }
+    }
+
+private:
+    std::string file_;
+};
+
+ActivityVectors readActivity(const Reader& r, const YAML::Node& node, const std::string& path) {
+    if (!node.IsMap()) r.fail(path, "must be a map");
+    ActivityVectors a;
+    a.algorithm = r.scalar<std::string>(node, "algorithm", path + ".algorithm", "a string");
+    if (!isKnownAlgorithm(a.algorithm)) {
+        r.fail(path + ".algorithm", "must be q, phc, wolf or pdwolf, got '" + a.algorithm + "'");
+    }
+    std::set<std::string> allowed{"algorithm", "labels", "variables", "total_reward", "updates", "q"};
+    if (algorithmHasPi(a.algorithm)) allowed.insert("pi");
+    if (algorithmHasPibar(a.algorithm)) allowed.insert("pibar");
+    r.onlyKeys(node, allowed, path + ".");
+    a.labels = r.scalar<int>(node, "labels", path + ".labels", "an integer");
+    a.variables = r.scalar<int>(node, "variables", path + ".variables", "an integer");
+    a.totalReward = r.finite(node, "total_reward", path + ".total_reward");
+    a.updates = r.scalar<std::int64_t>(node, "updates", path + ".updates", "an integer");
+    a.q = r.numbers(node, "q", path + ".q");
+    if (algorithmHasPi(a.algorithm)) a.pi = r.numbers(node, "pi", path + ".pi");
+    if (algorithmHasPibar(a.algorithm)) a.pibar = r.numbers(node, "pibar", path + ".pibar");
+    return a;
+}
+
+}  // namespace
+
+VectorFileError::VectorFileError(std::string file, std::string field, const std::string& problem)
+    : std::runtime_error(errorText(file, field, problem)),
+      file_(std::move(file)),
+      field_(std::move(field)) {}
+
+void validateVectors(const AgentVectors& v, const std::string& source) {
+    const Reader r(source);
+    if (v.unum < 0) r.fail("unum", "must not be negative");
+    if (v.games < 0) r.fail("games", "must not be negative");
+    for (const auto& [name, a] : v.activities) {
+        const std::string path = "activities." + name;
+        if (name.empty()) r.fail("activities", "activity name is empty");
+        if (!isKnownAlgorithm(a.algorithm)) r.fail(path + ".algorithm", "unknown '" + a.algorithm + "'");
+        if (a.labels < 2 || a.labels > 64) r.fail(path + ".labels", "must be in 2..64");
+        if (a.variables < 1) r.fail(path + ".variables", "must be at least 1");
+        const std::size_t k = fuzzyStateCount(a.labels, a.variables);
+        if (k == 0) r.fail(path + ".variables", "labels^variables exceeds 2^24");
+        if (!std::isfinite(a.totalReward)) r.fail(path + ".total_reward", "must be finite");
+        if (a.updates < 0) r.fail(path + ".updates", "must not be negative");
+        const auto check = [&](const std::vector<double>& vec, const char* key, bool wanted) {
+            const std::string field = path + "." + key;
+            const std::size_t expected = wanted ? k : 0;
+            if (vec.size() != expected) {
+                if (!wanted) r.fail(field, "not used by algorithm " + a.algorithm);
+                r.fail(field, "has " + std::to_string(vec.size()) +
+                                  " values, expected labels^variables = " + std::to_string(k));
+            }
+            for (std::size_t i = 0; i < vec.size(); ++i) {
+                if (!std::isfinite(vec[i])) r.fail(field + "[" + std::to_string(i) + "]", "must be finite");
+            }
+        };
+        check(a.q, "q", true);
+        check(a.pi, "pi", algorithmHasPi(a.algorithm));
+        check(a.pibar, "pibar", algorithmHasPibar(a.algorithm));
+    }
+}
+
+std::string formatVectors(const AgentVectors& v) {
+    validateVectors(v, "(vectors to save)");
+    std::string out;
+    out += "# Learned fuzzy-state-aggregation vectors of one agent; see docs/readme/learning.md.\n";
+    out += "format: ";
+    out += kVectorFormat;
+    out += "\nteam: " + yamlString(v.team) + "\n";
+    out += "unum: " + std::to_string(v.unum) + "\n";
+    out += "games: " + std::to_string(v.games) + "\n";
+    out += v.activities.empty() ? "activities: {}\n" : "activities:\n";
+    for (const auto& [name, a] : v.activities) {
+        out += "  " + yamlString(name) + ":\n";
+        out += "    algorithm: " + a.algorithm + "\n";
+        out += "    labels: " + std::to_string(a.labels) + "\n";
+        out += "    variables: " + std::to_string(a.variables) + "\n";
+        out += "    total_reward: ";
+        appendNumber(out, a.totalReward);
+        out += "\n    updates: " + std::to_string(a.updates) + "\n";
+        appendVector(out, "q", a.q, a.labels);
+        if (algorithmHasPi(a.algorithm)) appendVector(out, "pi", a.pi, a.labels);
+        if (algorithmHasPibar(a.algorithm)) appendVector(out, "pibar", a.pibar, a.labels);
+    }
+    return out;
+}
+
+AgentVectors parseVectors(const std::string& text, const std::string& source) {
+    const Reader r(source);
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        r.fail("", std::string("not valid YAML: ") + e.what());
+    }
+    if (!root.IsMap()) r.fail("", "must be a YAML map");
+    r.onlyKeys(root, {"format", "team", "unum", "games", "activities"}, "");
+    const auto format = r.scalar<std::string>(root, "format", "format", "a string");
+    if (format != kVectorFormat) {
+        r.fail("format", std::string("must be ") + kVectorFormat + ", got '" + format + "'");
+    }
+    AgentVectors v;
+    v.team = r.scalar<std::string>(root, "team", "team", "a string");
+    v.unum = r.scalar<int>(root, "unum", "unum", "an integer");
+    v.games = r.scalar<std::int64_t>(root, "games", "games", "an integer");
+    const YAML::Node acts = r.require(root, "activities", "activities");
+    if (!acts.IsMap()) r.fail("activities", "must be a map of activity name to vectors");
+    for (const auto& kv : acts) {
+        const auto name = kv.first.as<std::string>();
+        v.activities[name] = readActivity(r, kv.second, "activities." + name);
+    }
+    validateVectors(v, source);
+    return v;
+}
+
+AgentVectors loadVectors(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw VectorFileError(path, "", "cannot open for reading");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw VectorFileError(path, "", "read failed");
+    return parseVectors(text.str(), path);
+}
+
+void saveVectors(const std::string& path, const AgentVectors& v, const WriteProgress& progress) {
+    validateVectors(v, path);
+    atomicWriteFile(path, formatVectors(v), progress);
+}
+
+}  // namespace fuzzball::learning
