@@ -1,0 +1,2 @@
+# tools/: small client-side utilities that depend on core only.
+add_subdirectory(scripted_team)
