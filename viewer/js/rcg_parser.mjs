@@ -264,6 +264,7 @@ export class RcgParser {
     this.m_lineNo = 0;
     this.m_drained = 0;
     this.m_drainedMsgs = 0;
+    this.m_last = null;
     this.m_fatal = false;
   }
 
@@ -292,10 +293,17 @@ export class RcgParser {
   }
 
   // Frames and messages added since the previous call (for a worker's batches).
-  drain() {
+  // With release, the parser lets go of the frames it hands over, so that a
+  // worker does not hold a second copy of a whole game.
+  drain({ release = false } = {}) {
     const frames = this.frames.slice(this.m_drained);
     const messages = this.messages.slice(this.m_drainedMsgs);
-    this.m_drained = this.frames.length;
+    if (release) {
+      this.frames.length = 0;
+      this.m_drained = 0;
+    } else {
+      this.m_drained = this.frames.length;
+    }
     this.m_drainedMsgs = this.messages.length;
     return { frames, messages };
   }
@@ -395,7 +403,7 @@ export class RcgParser {
         const m = /^\(msg (-?\d+) (-?\d+) "(.*)"\)\s*$/.exec(line);
         if (!m) throw new Error('malformed msg line');
         this.messages.push({
-          frame: this.frames.length, time: Number(m[1]), board: Number(m[2]),
+          frame: this.stats.showLines, time: Number(m[1]), board: Number(m[2]),
           text: m[3].replace(/\\(.)/g, '$1'), line: lineNo,
         });
         break;
@@ -438,12 +446,14 @@ export class RcgParser {
   }
 
   m_addFrame(time, ball, players, lineNo) {
-    const prev = this.frames[this.frames.length - 1];
+    const prev = this.m_last;
     const stopped = prev && prev.time === time ? prev.stopped + 1 : 0;
-    this.frames.push({
-      index: this.frames.length, time, stopped, line: lineNo,
+    const frame = {
+      index: this.stats.showLines, time, stopped, line: lineNo,
       mode: this.mode, teams: this.teams, ball, players,
-    });
+    };
+    this.frames.push(frame);
+    this.m_last = frame;
     this.stats.showLines++;
   }
 
@@ -474,7 +484,7 @@ export class RcgParser {
       case 'team': this.teams = teamsFromJson(v); break;
       case 'msg':
         this.messages.push({
-          frame: this.frames.length, time: v.time, board: v.board,
+          frame: this.stats.showLines, time: v.time, board: v.board,
           text: String(v.message ?? ''), line: lineNo,
         });
         break;
