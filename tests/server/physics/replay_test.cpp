@@ -1,0 +1,144 @@
+// Conformance of the physics with the real rcssserver 19: every noise-off recording replayed
+// one step at a time from its ground truth, and free runs over the longest stretches without
+// trainer intervention (dash_straight, stamina_long, kick_power roll-outs, ...).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "tests/server/physics/replay.hpp"
+#include "tests/server/physics/trace_data.hpp"
+
+namespace fuzzball::server::physics::testing {
+namespace {
+
+const char* const kScenarios[] = {"dash_straight",  "dash_variants", "turn_inertia",
+                                  "turn_neck_view", "kick_power",    "stamina_long",
+                                  "tackle",         "goalie_catch"};
+
+std::optional<Recording> load(const std::string& name, std::string* error) {
+    auto dir = tracesDir();
+    if (!dir) return std::nullopt;
+    return loadRecording(*dir + "/" + name, error);
+}
+
+void printReport(const ReplayReport& r, const char* label) {
+    std::printf("%s\n%s\n", formatTableHeader().c_str(), formatTableRow(r).c_str());
+    std::printf("  [%s] compared %d steps (%d after applying the trainer's moves)\n", label,
+                r.compared, r.with_trainer_moves);
+    for (const auto& [reason, count] : r.skipped)
+        std::printf("  skipped %3d: %s\n", count, reason.c_str());
+    for (const auto& [reason, count] : r.partial)
+        std::printf("  partial %3d: %s\n", count, reason.c_str());
+    int shown = 0;
+    for (const auto& m : r.mismatches) {
+        if (++shown > 25) break;
+        std::printf("  MISMATCH step %d %s: %.6g (allowed %.3g)\n", m.step, m.what.c_str(), m.error,
+                    m.allowed);
+    }
+}
+
+class ServerPhysicsOneStep : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ServerPhysicsOneStep, MatchesTruth) {
+    if (!tracesDir())
+        GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR): skipped";
+    std::string error;
+    auto rec = load(GetParam(), &error);
+    ASSERT_TRUE(rec) << error;
+    ASSERT_EQ(rec->scenario.noise, "off");
+    Replayer replayer(*rec);
+    const ReplayReport r = replayer.replayOneStep();
+    printReport(r, "one-step");
+    EXPECT_TRUE(r.mismatches.empty()) << r.mismatches.size() << " quantities out of tolerance";
+    // Most steps must be comparable, or the test proves nothing.
+    EXPECT_GE(r.compared, rec->scenario.steps / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Recordings, ServerPhysicsOneStep, ::testing::ValuesIn(kScenarios),
+                         [](const auto& info) { return std::string(info.param); });
+
+class ServerPhysicsFreeRun : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ServerPhysicsFreeRun, StaysWithinToleranceWithoutResync) {
+    if (!tracesDir())
+        GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR): skipped";
+    std::string error;
+    auto rec = load(GetParam(), &error);
+    ASSERT_TRUE(rec) << error;
+    Replayer replayer(*rec);
+    const auto segments = freeSegments(replayer.replayOneStep(), *rec, 20);
+    ASSERT_FALSE(segments.empty()) << "no stretch of 20 steps without trainer commands";
+    int total = 0;
+    for (const auto& [first, last] : segments) {
+        const ReplayReport r = replayer.freeRun(first, last);
+        char label[64];
+        std::snprintf(label, sizeof label, "free run %d..%d", first, last);
+        printReport(r, label);
+        total += r.compared;
+        EXPECT_EQ(r.compared, last - first);
+        EXPECT_TRUE(r.mismatches.empty()) << label;
+    }
+    EXPECT_GE(total, 20);
+}
+
+INSTANTIATE_TEST_SUITE_P(Recordings, ServerPhysicsFreeRun, ::testing::ValuesIn(kScenarios),
+                         [](const auto& info) { return std::string(info.param); });
+
+const char* const kNoisyScenarios[] = {"noisy_walk", "noisy_play", "noisy_long"};
+
+class ServerPhysicsNoiseBounds : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ServerPhysicsNoiseBounds, RecordedResultWithinTheNoise) {
+    if (!tracesDir())
+        GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR): skipped";
+    std::string error;
+    auto rec = load(GetParam(), &error);
+    ASSERT_TRUE(rec) << error;
+    ASSERT_EQ(rec->scenario.noise, "default");
+    Replayer replayer(*rec);
+    const ReplayReport r = replayer.replayWithNoiseBounds();
+    printReport(r, "noise bounds");
+    std::printf("  worst error / allowed: %.3f\n", r.worst_budget_use);
+    EXPECT_TRUE(r.mismatches.empty()) << r.mismatches.size() << " quantities out of bounds";
+    EXPECT_GE(r.compared, rec->scenario.steps / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Recordings, ServerPhysicsNoiseBounds, ::testing::ValuesIn(kNoisyScenarios),
+                         [](const auto& info) { return std::string(info.param); });
+
+// The only recorded goal-post contacts (noisy_long, three player bounces): our post
+// handling reproduces each with some noise draw inside the server's bound.
+TEST(ServerPhysicsNoiseBounds, PostBouncesExplainedByNoise) {
+    if (!tracesDir())
+        GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR): skipped";
+    std::string error;
+    auto rec = load("noisy_long", &error);
+    ASSERT_TRUE(rec) << error;
+    Replayer replayer(*rec);
+    const auto bounces = replayer.explainPostBounces();
+    ASSERT_EQ(bounces.size(), 3u);
+    for (const auto& b : bounces) {
+        std::printf("  post bounce step %d %s: residual %.2e with noise %.4f of max %.4f\n", b.step,
+                    b.who.c_str(), b.residual, b.noise, b.max_noise);
+        // rcg values are quantised to 1e-4: input and output rounding plus the grid step.
+        EXPECT_LT(b.residual, 5e-4) << "step " << b.step << " " << b.who;
+    }
+}
+
+// The summary table of the README.
+TEST(ServerPhysicsConformance, PrintTable) {
+    if (!tracesDir())
+        GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR): skipped";
+    std::printf("%s\n", formatTableHeader().c_str());
+    for (const char* name : kScenarios) {
+        std::string error;
+        auto rec = load(name, &error);
+        ASSERT_TRUE(rec) << error;
+        Replayer replayer(*rec);
+        std::printf("%s\n", formatTableRow(replayer.replayOneStep()).c_str());
+    }
+}
+
+}  // namespace
+}  // namespace fuzzball::server::physics::testing
