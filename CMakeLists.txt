@@ -56,7 +56,7 @@ function(fuzzball_add_gtest name)
   target_compile_definitions(${name} PRIVATE
     FUZZBALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FUZZBALL_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 # Layers, bottom-up. A folder joins the build once it has a CMakeLists.txt.

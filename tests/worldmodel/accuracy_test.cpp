@@ -1,0 +1,186 @@
+// World-model accuracy on the real rcssserver 19 recordings with default noise: every
+// recorded player's received messages (and sent commands) are replayed and the estimate at
+// the end of each cycle's sensing phase is compared with truth.jsonl (from the game log).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "tests/worldmodel/trace_truth.hpp"
+#include "worldmodel/trace_replay.hpp"
+#include "worldmodel/world_model.hpp"
+
+namespace fuzzball::wm {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Stat {
+    std::vector<double> v;
+    void add(double x) { v.push_back(x); }
+    double mean() const {
+        if (v.empty()) return NAN;
+        double s = 0;
+        for (double x : v) s += x;
+        return s / static_cast<double>(v.size());
+    }
+    double p95() const {
+        if (v.empty()) return NAN;
+        std::vector<double> s = v;
+        std::sort(s.begin(), s.end());
+        return s[std::min(s.size() - 1, static_cast<size_t>(0.95 * static_cast<double>(s.size())))];
+    }
+    void merge(const Stat& o) { v.insert(v.end(), o.v.begin(), o.v.end()); }
+};
+
+struct Metrics {
+    Stat self_pos, self_body, ball_pos, ball_vel, ball_pos_any, mates, opps;
+    int ball_near_cycles = 0;  // true ball within 20 m
+    int ball_excluded = 0;     // ... but moved by the trainer since the model last saw it
+    void merge(const Metrics& o) {
+        self_pos.merge(o.self_pos);
+        self_body.merge(o.self_body);
+        ball_pos.merge(o.ball_pos);
+        ball_vel.merge(o.ball_vel);
+        ball_pos_any.merge(o.ball_pos_any);
+        mates.merge(o.mates);
+        opps.merge(o.opps);
+        ball_near_cycles += o.ball_near_cycles;
+        ball_excluded += o.ball_excluded;
+    }
+};
+
+constexpr double kBallRange = 20.0;
+constexpr int kFreshBallCycles = 5;   // a ball estimate at most this old counts as fresh
+constexpr int kPlayerMaxAge = 10;
+
+Metrics replayLog(const fs::path& log, const std::map<int, test::TruthCycle>& truth,
+                  const std::vector<int>& ball_moves) {
+    Metrics m;
+    WorldModel wm;
+    TraceReplayer replay(wm);
+    std::ifstream in(log);
+    std::string line;
+    int last_time = -1;
+    while (std::getline(in, line)) {
+        if (!replay.feed(line)) continue;
+        if (wm.time() == last_time || !wm.side()) continue;
+        last_time = wm.time();
+        const auto it = truth.find(wm.time());
+        if (it == truth.end()) continue;
+        const auto& t = it->second;
+        const char my_side = static_cast<char>(*wm.side());
+        const auto me_it = t.players.find({my_side, wm.unum()});
+        if (me_it == t.players.end()) continue;
+        const auto& me = me_it->second;
+        const SelfState& s = wm.self();
+        m.self_pos.add(std::hypot(s.pos.x() - me.x, s.pos.y() - me.y));
+        m.self_body.add(std::abs(core::rad2deg(core::normalizeAngle(s.body_rad - core::deg2rad(me.body_deg)))));
+        // Not seen since the trainer's last placement: excluded (counted in `excluded`).
+        const int last_seen = wm.time() - wm.ball().pos_age_cycles;
+        const auto move = std::upper_bound(ball_moves.begin(), ball_moves.end(), wm.time());
+        const bool stale = move != ball_moves.begin() && last_seen < *std::prev(move);
+        if (stale && std::hypot(t.bx - me.x, t.by - me.y) < kBallRange) ++m.ball_excluded;
+        if (!stale && std::hypot(t.bx - me.x, t.by - me.y) < kBallRange) {
+            ++m.ball_near_cycles;
+            const BallState& b = wm.ball();
+            if (b.known) {
+                const double e = std::hypot(b.pos.x() - t.bx, b.pos.y() - t.by);
+                m.ball_pos_any.add(e);
+                if (b.pos_age_cycles <= kFreshBallCycles) {
+                    m.ball_pos.add(e);
+                    m.ball_vel.add(std::hypot(b.vel.x() - t.bvx, b.vel.y() - t.bvy));
+                }
+            }
+        }
+        for (const auto& p : wm.players()) {
+            if (!p.side || p.unum == 0 || p.age_cycles > kPlayerMaxAge ||
+                p.pos_sigma_m >= PlayerTracker::kMaxSigma)
+                continue;
+            const auto tp = t.players.find({static_cast<char>(*p.side), p.unum});
+            if (tp == t.players.end()) continue;
+            const double e = std::hypot(p.pos.x() - tp->second.x, p.pos.y() - tp->second.y);
+            (*p.side == *wm.side() ? m.mates : m.opps).add(e);
+        }
+    }
+    EXPECT_EQ(replay.rejectedMessages(), 0) << log << ": " << replay.lastError();
+    return m;
+}
+
+void printRow(const std::string& name, const Metrics& m) {
+    auto cell = [](const Stat& s) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%6.3f %6.3f", s.mean(), s.p95());
+        return std::string(buf);
+    };
+    const double coverage = m.ball_near_cycles > 0
+                                ? 100.0 * static_cast<double>(m.ball_pos.v.size()) / m.ball_near_cycles
+                                : NAN;
+    std::printf("%-22s %5zu | %s | %s | %s %5.1f%% %4d | %s | %s | %s | %s\n", name.c_str(),
+                m.self_pos.v.size(), cell(m.self_pos).c_str(), cell(m.self_body).c_str(),
+                cell(m.ball_pos).c_str(), coverage, m.ball_excluded, cell(m.ball_vel).c_str(),
+                cell(m.ball_pos_any).c_str(), cell(m.mates).c_str(), cell(m.opps).c_str());
+}
+
+class worldmodel_accuracy : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(worldmodel_accuracy, MeetsTargets) {
+    const fs::path dir = test::sharedDir() / "rcss-traces" / GetParam();
+    if (!fs::exists(dir / "truth.jsonl")) {
+        GTEST_SKIP() << "recordings not found at " << dir
+                     << " (set FUZZBALL_SHARED_DIR to the folder holding rcss-traces/)";
+    }
+    const auto truth = test::loadTruth(dir / "truth.jsonl");
+    const auto ball_moves = test::trainerBallMoves(dir / "scenario.json");
+    ASSERT_FALSE(truth.empty());
+    std::vector<fs::path> logs;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("player_", 0) == 0 && e.path().extension() == ".log") logs.push_back(e.path());
+    }
+    std::sort(logs.begin(), logs.end());
+    ASSERT_FALSE(logs.empty());
+    std::printf("\n%-22s %5s | %-13s | %-13s | %-13s %11s | %-13s | %-13s | %-13s | %-13s\n", "log",
+                "cyc", "self pos m", "body deg", "ball<20m fresh", "cover excl", "ball vel m/c",
+                "ball<20m any", "teammates m", "opponents m");
+    std::printf("%-22s %5s | %-13s | %-13s | %-13s %11s | %-13s | %-13s | %-13s | %-13s\n", "", "",
+                "mean   p95", "mean   p95", "mean   p95", "", "mean   p95", "mean   p95", "mean   p95",
+                "mean   p95");
+    Metrics all;
+    for (const auto& log : logs) {
+        const Metrics m = replayLog(log, truth, ball_moves);
+        printRow(log.stem().string(), m);
+        EXPECT_GT(m.self_pos.v.size(), truth.size() * 9 / 10) << log;
+        all.merge(m);
+    }
+    printRow(std::string(GetParam()) + " (all)", all);
+
+    // The targets.
+    EXPECT_LT(all.self_pos.mean(), 0.5);
+    if (!all.ball_pos.v.empty()) {
+        EXPECT_LT(all.ball_pos.mean(), 1.0);
+    }
+    // Sane bounds for the rest (several times what was measured; see docs/readme/worldmodel.md).
+    EXPECT_LT(all.self_pos.p95(), 1.0);
+    EXPECT_LT(all.self_body.mean(), 2.0);
+    if (!all.ball_vel.v.empty()) {
+        EXPECT_LT(all.ball_vel.mean(), 0.3);
+    }
+    if (!all.mates.v.empty()) {
+        EXPECT_LT(all.mates.mean(), 3.0);
+    }
+    if (!all.opps.v.empty()) {
+        EXPECT_LT(all.opps.mean(), 3.0);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(NoisyRecordings, worldmodel_accuracy,
+                         ::testing::Values("noisy_walk", "noisy_play", "noisy_long"),
+                         [](const auto& info) { return std::string(info.param); });
+
+}  // namespace
+}  // namespace fuzzball::wm
