@@ -5,16 +5,33 @@
 
 namespace fuzzball::learning::fsa {
 
+// Four partial sums: independent chains the compiler can keep in SIMD registers
+// (a single running sum cannot be reordered without -ffast-math). The summation
+// order is fixed, so results stay deterministic.
 double dot(const double* a, const double* b, std::size_t k) {
-    double s = 0.0;
-    for (std::size_t i = 0; i < k; ++i) s += a[i] * b[i];
-    return s;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    std::size_t i = 0;
+    for (; i + 4 <= k; i += 4) {
+        s0 += a[i] * b[i];
+        s1 += a[i + 1] * b[i + 1];
+        s2 += a[i + 2] * b[i + 2];
+        s3 += a[i + 3] * b[i + 3];
+    }
+    for (; i < k; ++i) s0 += a[i] * b[i];
+    return (s0 + s1) + (s2 + s3);
 }
 
 double dot3(const double* a, const double* b, const double* c, std::size_t k) {
-    double s = 0.0;
-    for (std::size_t i = 0; i < k; ++i) s += a[i] * b[i] * c[i];
-    return s;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    std::size_t i = 0;
+    for (; i + 4 <= k; i += 4) {
+        s0 += a[i] * b[i] * c[i];
+        s1 += a[i + 1] * b[i + 1] * c[i + 1];
+        s2 += a[i + 2] * b[i + 2] * c[i + 2];
+        s3 += a[i + 3] * b[i + 3] * c[i + 3];
+    }
+    for (; i < k; ++i) s0 += a[i] * b[i] * c[i];
+    return (s0 + s1) + (s2 + s3);
 }
 
 void qUpdate(double* q, const double* mu, std::size_t k, double alpha, double tdError) {

@@ -1,6 +1,7 @@
 // Degrees of membership of a crisp state in all K fuzzy states.
 #include "learning/fuzzy_state_space.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -85,6 +86,12 @@ void FuzzyStateSpace::fill(CandidateSet& set, std::size_t action,
                                     std::to_string(crisp.size()));
     }
     fill(set, action, crisp.data());
+}
+
+double maxSquaredMembershipSum(int labels, int variables) {
+    const double l = labels;
+    const double n = variables;
+    return std::pow(l, n - 2.0) * (l + n - 1.0) / n;
 }
 
 }  // namespace fuzzball::learning

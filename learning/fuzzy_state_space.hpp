@@ -42,4 +42,10 @@ private:
     double inv_variables_;
 };
 
+// Largest sum_k mu_k(s,a)^2 over crisp states (every variable at a label centre):
+// L^(N-2) (L + N - 1) / N. The q update (2.6) changes Q(s,a) by alpha delta_t times
+// this sum, so it is stable only while alpha * maxSquaredMembershipSum < 2
+// (13.5 for 3 labels and 4 variables, 50 for 5 labels: alpha = 0.1 then diverges).
+double maxSquaredMembershipSum(int labels, int variables);
+
 }  // namespace fuzzball::learning

@@ -26,8 +26,8 @@ void appendNumber(std::string& out, double v) {
 }
 
 std::string yamlString(const std::string& s) {
-    YAML::Emitter e;
-    e << YAML::DoubleQuoted << s;
+    YAML::Emitter e;  // plain when that reads back the same, quoted otherwise
+    e << s;
     return e.c_str();
 }
 
