@@ -1,0 +1,131 @@
+// fuzzball-server: an rcssserver-19-compatible soccer simulator. Command line as rcssserver
+// (server::NAME=VALUE, player::NAME=VALUE) plus --seed N and --help.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <boost/asio.hpp>
+#include <csignal>
+#include <ctime>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "core/params.hpp"
+#include "server/net/udp_server.hpp"
+#include "server/simulation.hpp"
+#include "server/timer/timer.hpp"
+
+namespace {
+
+using namespace fuzzball;
+
+void printHelp() {
+    std::cout <<
+        "Usage: fuzzball-server [server::NAME=VALUE ...] [player::NAME=VALUE ...] [--seed N]\n"
+        "                       [--bind ADDRESS] [--help]\n\n"
+        "An rcssserver 19 compatible RoboCup Soccer Simulation 2D server.\n\n"
+        "  server::NAME=VALUE  set a server parameter (same names as rcssserver 19)\n"
+        "  player::NAME=VALUE  set a heterogeneous-player parameter\n"
+        "  --seed N            seed of the game's random generator (default: current time);\n"
+        "                      with the same seed and inputs a game is reproducible\n"
+        "  --bind ADDRESS      address to listen on (default 0.0.0.0)\n"
+        "  --help              this text\n\n"
+        "Ports: server::port (players, 6000), server::coach_port (trainer, 6001),\n"
+        "server::olcoach_port (online coaches, 6002). Synchronous mode: server::synch_mode=1.\n\n"
+        "Server parameters:\n";
+    int col = 0;
+    for (const auto& p : core::serverParamInfo()) {
+        std::cout << "  " << p.name;
+        if (++col % 3 == 0) std::cout << '\n';
+    }
+    std::cout << "\n\nPlayer parameters:\n";
+    col = 0;
+    for (const auto& p : core::playerParamInfo()) {
+        std::cout << "  " << p.name;
+        if (++col % 3 == 0) std::cout << '\n';
+    }
+    std::cout << '\n';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    auto server_log = spdlog::stdout_color_mt("server");
+    spdlog::stdout_color_mt("net");
+    server::SimulationOptions opt;
+    bool seed_given = false;
+    std::string bind = "0.0.0.0";
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--help" || a == "-h") {
+            printHelp();
+            return 0;
+        }
+        if (a == "--seed" || a == "--bind") {
+            if (i + 1 >= argc) {
+                std::cerr << "fuzzball-server: " << a << " needs a value\n";
+                return 2;
+            }
+            const std::string v = argv[++i];
+            if (a == "--bind") {
+                bind = v;
+                continue;
+            }
+            try {
+                size_t used = 0;
+                const unsigned long s = std::stoul(v, &used);
+                if (used != v.size()) throw std::invalid_argument(v);
+                opt.seed = static_cast<unsigned>(s);
+                seed_given = true;
+            } catch (const std::exception&) {
+                std::cerr << "fuzzball-server: --seed needs a non-negative integer, got '" << v << "'\n";
+                return 2;
+            }
+            continue;
+        }
+        const size_t eq = a.find('=');
+        const bool is_server = a.rfind("server::", 0) == 0;
+        const bool is_player = a.rfind("player::", 0) == 0;
+        if ((!is_server && !is_player) || eq == std::string::npos) {
+            std::cerr << "fuzzball-server: unknown argument '" << a << "' (see --help)\n";
+            return 2;
+        }
+        const std::string name = a.substr(8, eq - 8), value = a.substr(eq + 1);
+        auto r = is_server ? core::setServerParam(opt.sp, name, value)
+                           : core::setPlayerParam(opt.pp, name, value);
+        if (!r) {
+            std::cerr << "fuzzball-server: " << r.error().message << '\n';
+            return 2;
+        }
+    }
+    if (!seed_given) opt.seed = static_cast<unsigned>(std::time(nullptr));
+    std::cout << "fuzzball-server (rcssserver-19 compatible)\nSimulator Random Seed: " << opt.seed
+              << std::endl;
+
+    boost::asio::io_context io;
+    std::unique_ptr<server::UdpServer> net;
+    try {
+        net = std::make_unique<server::UdpServer>(io, bind, opt.sp.port, opt.sp.coach_port,
+                                                  opt.sp.olcoach_port);
+    } catch (const std::exception& e) {
+        std::cerr << "fuzzball-server: cannot open the UDP ports: " << e.what() << '\n';
+        return 1;
+    }
+    server::Simulation sim(opt, *net);
+    net->attach(&sim);
+    net->start();
+
+    std::unique_ptr<server::Timer> timer;
+    if (opt.sp.synch_mode) timer = std::make_unique<server::SynchTimer>(io, sim);
+    else timer = std::make_unique<server::RealTimeTimer>(io, sim);
+
+    boost::asio::signal_set signals(io, SIGINT, SIGTERM);
+    signals.async_wait([&](const boost::system::error_code& ec, int sig) {
+        if (ec) return;
+        server_log->info("signal {}: closing the logs", sig);
+        timer->stop();
+    });
+    timer->run();
+    sim.finish();
+    return 0;
+}

@@ -1,0 +1,191 @@
+// Trainer (offline coach) commands and their replies (reference section 9), kick-off and
+// player-type changes.
+#include <algorithm>
+#include <cmath>
+
+#include "core/field.hpp"
+#include "server/physics/physics.hpp"
+#include "server/sensors/global_view.hpp"
+#include "server/simulation.hpp"
+
+namespace fuzzball::server {
+
+using core::PlayMode;
+namespace tr = core::trainer;
+
+void Simulation::changePlayerType(Player& p, int type) {
+    world_.setType(p, type);
+    p.substituted = true;
+    physics::recoverAll(p.body, world_.sp);
+    for (const Player& o : world_.players) {
+        if (!o.enabled || o.client == kNoClient) continue;
+        if (o.side == p.side)
+            send(o.client, "(change_player_type " + std::to_string(p.unum) + " " + std::to_string(type) + ")");
+        else
+            send(o.client, "(change_player_type " + std::to_string(p.unum) + ")");
+    }
+}
+
+void Simulation::kickOff() {
+    World& w = world_;
+    if (w.time == 0 && !w.pp.allow_mult_default_type) {
+        // Automatic types at the first kick-off: goalie first, then by uniform number, each
+        // the lowest type the team has not used yet (pt_max = 1).
+        for (int side : {1, -1}) {
+            std::vector<int> order;
+            for (int u = 1; u <= 11; ++u)
+                if (w.player(side, u).enabled && w.player(side, u).goalie) order.push_back(u);
+            for (int u = 1; u <= 11; ++u)
+                if (w.player(side, u).enabled && !w.player(side, u).goalie) order.push_back(u);
+            std::vector<int> used(w.types.size(), 0);
+            for (int u : order)
+                if (w.player(side, u).substituted) ++used[w.player(side, u).type_id];
+            for (int u : order) {
+                Player& p = w.player(side, u);
+                if (p.substituted) continue;
+                for (size_t t = 0; t < used.size(); ++t) {
+                    if (used[t] < w.pp.pt_max) {
+                        ++used[t];
+                        if (static_cast<int>(t) != p.type_id) {
+                            changePlayerType(p, static_cast<int>(t));
+                            p.substituted = false;
+                        }
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    w.ball.pos = core::Vec2::Zero();
+    w.ball.vel = w.ball.accel = core::Vec2::Zero();
+    w.ball_holder = -1;
+    const int halves = w.time / std::max(1, w.sp.halfTimeCycles());
+    if (w.time < w.sp.halfTimeCycles() * w.sp.nr_normal_halfs) recoverAll(true);
+    changePlayMode(halves % 2 == 0 ? PlayMode::KickOff_L : PlayMode::KickOff_R);
+}
+
+void Simulation::resolveTrainerOverlaps(int moved) {
+    World& w = world_;
+    Player& p = w.players[moved];
+    const double pr = p.body.type->player_size;
+    // Against the ball: the player is pushed away from it.
+    {
+        const core::Vec2 rel = p.body.pos - w.ball.pos;
+        const double min = pr + w.sp.ball_size;
+        const double d = rel.norm();
+        if (d < min && w.ball_holder != moved) {
+            const double dir = d < core::kEps ? 0.0 : core::angleOf(rel);
+            p.body.pos = w.ball.pos + core::polar(min + core::kEps, dir);
+            referee_.ballTouched(*this, p);
+        }
+    }
+    for (Player& o : w.players) {
+        if (!o.enabled || &o == &p) continue;
+        const core::Vec2 rel = p.body.pos - o.body.pos;
+        const double min = pr + o.body.type->player_size;
+        const double d = rel.norm();
+        if (d < min) {
+            const double dir = d < core::kEps ? 0.0 : core::angleOf(rel);
+            p.body.pos = o.body.pos + core::polar(min + core::kEps, dir);
+        }
+    }
+}
+
+void Simulation::trainerMovePlayer(ClientId id, const tr::MovePlayer& m) {
+    World& w = world_;
+    const int side = w.sideOfTeam(m.team);
+    if (side == 0 || m.unum < 1 || m.unum > 11 || !w.player(side, m.unum).enabled) {
+        send(id, "(error illegal_object_form)");
+        return;
+    }
+    Player& p = w.player(side, m.unum);
+    p.body.pos = core::Vec2(m.x, m.y);
+    if (m.dir) {
+        p.body.body = core::normalizeAngle(core::deg2rad(*m.dir));
+        p.body.body_pending = p.body.body;
+    }
+    if (m.vx && m.vy) p.body.vel = core::Vec2(*m.vx, *m.vy);
+    else p.body.vel = core::Vec2::Zero();
+    p.body.accel = core::Vec2::Zero();
+    resolveTrainerOverlaps(World::index(side, m.unum));
+    send(id, "(ok move)");
+}
+
+void Simulation::executeTrainer(ClientId id, ClientInfo& info, const core::TrainerCommand& c) {
+    World& w = world_;
+    std::visit(
+        [&](const auto& v) {
+            using T = std::decay_t<decltype(v)>;
+            if constexpr (std::is_same_v<T, tr::Init>) {
+                send(id, "(error illegal_command_form)");
+            } else if constexpr (std::is_same_v<T, tr::Start>) {
+                if (w.mode == PlayMode::BeforeKickOff) kickOff();
+                send(id, "(ok start)");
+            } else if constexpr (std::is_same_v<T, tr::ChangeMode>) {
+                auto m = core::playModeFromName(v.mode);
+                if (!m || *m == PlayMode::Null || *m == PlayMode::MAX) {
+                    send(id, "(error illegal_mode)");
+                    return;
+                }
+                changePlayMode(*m);
+                send(id, "(ok change_mode)");
+            } else if constexpr (std::is_same_v<T, tr::MoveBall>) {
+                w.ball.pos = core::Vec2(v.x, v.y);
+                if (v.vx && v.vy) w.ball.vel = core::Vec2(*v.vx, *v.vy);
+                else w.ball.vel = core::Vec2::Zero();
+                w.ball.accel = core::Vec2::Zero();
+                w.ball_holder = -1;
+                send(id, "(ok move)");
+            } else if constexpr (std::is_same_v<T, tr::MovePlayer>) {
+                trainerMovePlayer(id, v);
+            } else if constexpr (std::is_same_v<T, tr::Look>) {
+                send(id, lookMessage(w));
+            } else if constexpr (std::is_same_v<T, tr::TeamNames>) {
+                std::string s = "(ok team_names";
+                if (!w.teams[0].name.empty()) s += " (team l " + w.teams[0].name + ")";
+                if (!w.teams[1].name.empty()) s += " (team r " + w.teams[1].name + ")";
+                send(id, s + ")");
+            } else if constexpr (std::is_same_v<T, tr::Recover>) {
+                recoverAll(true);
+                send(id, "(ok recover)");
+            } else if constexpr (std::is_same_v<T, tr::CheckBall>) {
+                namespace f = core::field;
+                const core::Vec2 b = w.ball.pos;
+                std::string where = "in_field";
+                if (std::abs(b.x()) > f::kHalfLength + w.sp.ball_size &&
+                    std::abs(b.y()) <= w.sp.goal_width / 2.0)
+                    where = b.x() < 0 ? "goal_l" : "goal_r";
+                else if (std::abs(b.x()) > f::kHalfLength + w.sp.ball_size ||
+                         std::abs(b.y()) > f::kHalfWidth + w.sp.ball_size)
+                    where = "out_of_field";
+                send(id, "(ok check_ball " + std::to_string(w.time) + " " + where + ")");
+            } else if constexpr (std::is_same_v<T, tr::Say>) {
+                audio_.trainerSaid(v.message);
+                send(id, "(ok say)");
+            } else if constexpr (std::is_same_v<T, tr::Ear>) {
+                info.ear = v.on;
+                send(id, v.on ? "(ok ear on)" : "(ok ear off)");
+            } else if constexpr (std::is_same_v<T, tr::Eye>) {
+                info.eye = v.on;
+                send(id, v.on ? "(ok eye on)" : "(ok eye off)");
+            } else if constexpr (std::is_same_v<T, tr::ChangePlayerType>) {
+                const int side = w.sideOfTeam(v.team);
+                if (side == 0 || v.unum < 1 || v.unum > 11 || !w.player(side, v.unum).enabled) {
+                    send(id, "(warning no_such_player)");
+                    return;
+                }
+                if (v.type < 0 || v.type >= static_cast<int>(w.types.size())) {
+                    send(id, "(warning out_of_range_player_type)");
+                    return;
+                }
+                send(id, "(ok change_player_type " + v.team + " " + std::to_string(v.unum) + " " +
+                             std::to_string(v.type) + ")");
+                changePlayerType(w.player(side, v.unum), v.type);
+            } else if constexpr (std::is_same_v<T, tr::Done>) {
+                info.done = true;
+            }
+        },
+        c);
+}
+
+}  // namespace fuzzball::server

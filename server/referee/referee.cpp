@@ -1,0 +1,57 @@
+// Referee: dispatch to the rules in rcssserver's order; see referee.hpp.
+#include "server/referee/referee.hpp"
+
+#include "server/referee/rules.hpp"
+
+namespace fuzzball::server {
+
+Referee::Referee() {
+    // rcssserver order: Time, BallStuck, Offside, FreeKick, Touch, Catch, Foul, ...
+    rules_.push_back(std::make_unique<BallStuckRule>());
+    rules_.push_back(std::make_unique<SetPlayRule>());
+    rules_.push_back(std::make_unique<InfringementRule>());
+    rules_.push_back(std::make_unique<TouchRule>());
+    rules_.push_back(std::make_unique<CatchRule>());
+}
+
+void Referee::analyse(GameControl& g) {
+    if (!g.refereeActive()) return;
+    ++memory_.mode_cycles;
+    for (auto& r : rules_) r->analyse(g, memory_);
+}
+
+void Referee::ballKicked(GameControl& g, const Player& p) {
+    if (memory_.last_kick_side != 0 && memory_.last_kick_side != p.side)
+        memory_.opponent_touched_since_kick = false;
+    memory_.last_kick_side = p.side;
+    memory_.last_kick_unum = p.unum;
+    memory_.opponent_touched_since_kick = false;
+    memory_.last_touch_side = p.side;
+    memory_.last_touch_unum = p.unum;
+    if (!g.refereeActive()) return;
+    for (auto& r : rules_) r->ballKicked(g, memory_, p);
+}
+
+void Referee::ballTouched(GameControl& g, const Player& p) {
+    if (memory_.last_kick_side != 0 && memory_.last_kick_side != p.side)
+        memory_.opponent_touched_since_kick = true;
+    memory_.last_touch_side = p.side;
+    memory_.last_touch_unum = p.unum;
+    if (!g.refereeActive()) return;
+    for (auto& r : rules_) r->ballTouched(g, memory_, p);
+}
+
+void Referee::ballCaught(GameControl& g, const Player& goalie) {
+    if (!g.refereeActive()) return;
+    for (auto& r : rules_) r->ballCaught(g, memory_, goalie);
+    memory_.last_touch_side = goalie.side;
+    memory_.last_touch_unum = goalie.unum;
+}
+
+void Referee::playModeChanged(GameControl& g, core::PlayMode m) {
+    memory_.mode_cycles = 0;
+    if (m == core::PlayMode::DropBall) memory_.last_touch_side = memory_.last_touch_unum = 0;
+    for (auto& r : rules_) r->playModeChanged(g, memory_, m);
+}
+
+}  // namespace fuzzball::server

@@ -1,0 +1,76 @@
+// The referee: an ordered list of rules (one small class per rule, as rcssserver's TimeRef,
+// BallStuckRef, FreeKickRef, TouchRef, CatchRef ...), sharing a memory of who touched the
+// ball. Rules act on the game only through GameControl. Issue 4 adds the remaining rules as
+// further Rule classes.
+#pragma once
+
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "core/play_mode.hpp"
+#include "server/world/world.hpp"
+
+namespace fuzzball::server {
+
+// What the referee may do to the game (implemented by the Simulation).
+class GameControl {
+public:
+    virtual ~GameControl() = default;
+    virtual World& gameWorld() = 0;
+    // Sets the mode, announces it to everyone and tells the rules.
+    virtual void changePlayMode(core::PlayMode mode) = 0;
+    virtual void refereeSay(std::string_view message) = 0;
+    virtual void recoverAll(bool restore_recovery) = 0;
+    virtual bool refereeActive() const = 0;
+};
+
+// Shared referee memory: survives trainer moves and (change_mode ...) (reference 9).
+struct RefereeMemory {
+    int last_touch_side = 0;  // 0: nobody since the last mode change that clears it
+    int last_touch_unum = 0;
+    int last_kick_side = 0;   // last kicker / tackler (back-pass rule)
+    int last_kick_unum = 0;
+    bool opponent_touched_since_kick = false;
+    int mode_cycles = 0;      // steps since the current play mode started
+};
+
+class Rule {
+public:
+    virtual ~Rule() = default;
+    // Once per step after movement and collisions.
+    virtual void analyse(GameControl&, RefereeMemory&) {}
+    // A kick or tackle that reached the ball (during the think phase).
+    virtual void ballKicked(GameControl&, RefereeMemory&, const Player&) {}
+    // A collision between the ball and a player.
+    virtual void ballTouched(GameControl&, RefereeMemory&, const Player&) {}
+    // A goalie's successful catch.
+    virtual void ballCaught(GameControl&, RefereeMemory&, const Player&) {}
+    virtual void playModeChanged(GameControl&, RefereeMemory&, core::PlayMode) {}
+};
+
+class Referee {
+public:
+    Referee();
+    void analyse(GameControl& g);
+    void ballKicked(GameControl& g, const Player& p);
+    void ballTouched(GameControl& g, const Player& p);
+    void ballCaught(GameControl& g, const Player& goalie);
+    void playModeChanged(GameControl& g, core::PlayMode m);
+    const RefereeMemory& memory() const { return memory_; }
+
+private:
+    RefereeMemory memory_;
+    std::vector<std::unique_ptr<Rule>> rules_;
+};
+
+// ---- placement helpers shared by the rules (referee/placement.cpp) ----
+// Moves players of `side` (0: both) closer than `radius` to `center` onto that circle.
+void clearPlayersFromPoint(World& w, int side, const core::Vec2& center, double radius,
+                           bool keep_on_goal_line);
+// The ball where a drop ball puts it: out of both penalty areas.
+core::Vec2 dropBallPosition(const core::Vec2& ball);
+bool inPenaltyArea(int side, const core::Vec2& pos, double margin);
+void placePlayersInField(World& w);
+
+}  // namespace fuzzball::server

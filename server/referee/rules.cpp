@@ -1,0 +1,237 @@
+// The referee rules; see rules.hpp. Numbers follow reference section 5 and the recordings.
+#include "server/referee/rules.hpp"
+
+#include <cmath>
+
+#include "core/field.hpp"
+
+namespace fuzzball::server {
+
+using core::PlayMode;
+namespace f = core::field;
+
+namespace {
+
+bool isSetPlay(PlayMode m) {
+    switch (m) {
+        case PlayMode::KickOff_L: case PlayMode::KickOff_R:
+        case PlayMode::KickIn_L: case PlayMode::KickIn_R:
+        case PlayMode::FreeKick_L: case PlayMode::FreeKick_R:
+        case PlayMode::CornerKick_L: case PlayMode::CornerKick_R:
+        case PlayMode::GoalKick_L: case PlayMode::GoalKick_R:
+        case PlayMode::IndFreeKick_L: case PlayMode::IndFreeKick_R:
+            return true;
+        default:
+            return false;
+    }
+}
+
+// +1 if the mode's suffix is _l, -1 for _r (modes come in l/r pairs from KickOff_L on).
+int modeSide(PlayMode m) {
+    if (m == PlayMode::OffSide_L || m == PlayMode::PK_L) return 1;
+    if (m == PlayMode::OffSide_R || m == PlayMode::PK_R) return -1;
+    const int v = static_cast<int>(m);
+    return (v % 2 == 0) ? 1 : -1;
+}
+
+PlayMode sided(PlayMode left, int side) {
+    return side > 0 ? left : static_cast<PlayMode>(static_cast<int>(left) + 1);
+}
+
+constexpr int kInfringementWait = 30;
+constexpr int kAfterGoalWait = 50;
+
+}  // namespace
+
+void dropBall(GameControl& g) {
+    World& w = g.gameWorld();
+    w.ball_holder = -1;
+    w.ball.pos = dropBallPosition(w.ball.pos);
+    w.ball.vel = core::Vec2::Zero();
+    w.ball.accel = core::Vec2::Zero();
+    g.changePlayMode(PlayMode::DropBall);
+    placePlayersInField(w);
+    g.changePlayMode(PlayMode::PlayOn);
+}
+
+// ---- BallStuckRule -------------------------------------------------------------------
+
+void BallStuckRule::analyse(GameControl& g, RefereeMemory&) {
+    World& w = g.gameWorld();
+    if (w.mode != PlayMode::PlayOn) {
+        count_ = 0;
+        anchor_ = w.ball.pos;
+        return;
+    }
+    if ((w.ball.pos - anchor_).norm() > w.sp.ball_stuck_area) {
+        anchor_ = w.ball.pos;
+        count_ = 0;
+        return;
+    }
+    if (++count_ >= w.sp.drop_ball_time) {
+        count_ = 0;
+        dropBall(g);
+        anchor_ = w.ball.pos;
+    }
+}
+
+void BallStuckRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode) {
+    count_ = 0;
+    anchor_ = g.gameWorld().ball.pos;
+}
+
+// ---- SetPlayRule ---------------------------------------------------------------------
+
+void SetPlayRule::analyse(GameControl& g, RefereeMemory& m) {
+    World& w = g.gameWorld();
+    if (!isSetPlay(w.mode)) return;
+    const int side = modeSide(w.mode);
+    const bool indirect = w.mode == PlayMode::IndFreeKick_L || w.mode == PlayMode::IndFreeKick_R;
+    const bool goal_kick = w.mode == PlayMode::GoalKick_L || w.mode == PlayMode::GoalKick_R;
+    if (goal_kick) {
+        if (!inPenaltyArea(side, w.ball.pos, 0.0)) {
+            g.changePlayMode(PlayMode::PlayOn);
+            return;
+        }
+    } else if (w.ball_holder < 0 && w.ball.vel.squaredNorm() > 0.0) {
+        g.changePlayMode(PlayMode::PlayOn);
+        return;
+    }
+    if (m.mode_cycles >= w.sp.drop_ball_time) {
+        dropBall(g);
+        return;
+    }
+    clearPlayersFromPoint(w, -side, w.ball.pos, w.sp.offside_kick_margin, indirect);
+}
+
+void SetPlayRule::ballKicked(GameControl& g, RefereeMemory&, const Player&) {
+    World& w = g.gameWorld();
+    if (isSetPlay(w.mode) && w.mode != PlayMode::GoalKick_L && w.mode != PlayMode::GoalKick_R)
+        g.changePlayMode(PlayMode::PlayOn);
+}
+
+void SetPlayRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode mode) {
+    World& w = g.gameWorld();
+    if (!isSetPlay(mode)) return;
+    const bool indirect = mode == PlayMode::IndFreeKick_L || mode == PlayMode::IndFreeKick_R;
+    clearPlayersFromPoint(w, -modeSide(mode), w.ball.pos, w.sp.offside_kick_margin, indirect);
+}
+
+// ---- InfringementRule ----------------------------------------------------------------
+
+void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
+    World& w = g.gameWorld();
+    const PlayMode mode = w.mode;
+    if (mode == PlayMode::AfterGoal_L || mode == PlayMode::AfterGoal_R) {
+        if (m.mode_cycles > kAfterGoalWait) {
+            const int conceding = -modeSide(mode);
+            w.ball.pos = core::Vec2::Zero();
+            w.ball.vel = core::Vec2::Zero();
+            for (Player& p : w.players) {
+                if (!p.enabled) continue;
+                if (p.side * p.body.pos.x() > 0.0) p.body.pos.x() = -p.side * p.body.type->player_size;
+            }
+            g.changePlayMode(sided(PlayMode::KickOff_L, conceding));
+        }
+        return;
+    }
+    if (!isStoppedMode(mode)) return;
+    const int offender = modeSide(mode);
+    const bool is_back_pass = mode == PlayMode::BackPass_L || mode == PlayMode::BackPass_R;
+    if (is_back_pass && m.mode_cycles == 1) {
+        // The indirect free kick is taken from outside the goal area.
+        const double gx = f::kHalfLength - f::kGoalAreaLength;
+        if (std::abs(w.ball.pos.y()) <= f::kGoalAreaHalfWidth + w.sp.ball_size) {
+            if (offender > 0 && w.ball.pos.x() < -gx) w.ball.pos.x() = -gx;
+            if (offender < 0 && w.ball.pos.x() > gx) w.ball.pos.x() = gx;
+        }
+    }
+    if (m.mode_cycles > kInfringementWait) {
+        const bool back_pass = mode == PlayMode::BackPass_L || mode == PlayMode::BackPass_R;
+        g.changePlayMode(sided(back_pass ? PlayMode::IndFreeKick_L : PlayMode::FreeKick_L, -offender));
+        return;
+    }
+    if (m.mode_cycles > kInfringementWait - 5) {
+        const bool small = (mode == PlayMode::BackPass_L || mode == PlayMode::BackPass_R) &&
+                           inPenaltyArea(offender, w.ball.pos, 0.0);
+        clearPlayersFromPoint(w, offender, w.ball.pos,
+                              small ? f::kGoalAreaLength : w.sp.offside_kick_margin, true);
+    }
+}
+
+// ---- CatchRule -----------------------------------------------------------------------
+
+void CatchRule::ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) {
+    World& w = g.gameWorld();
+    const int side = goalie.side;
+    g.refereeSay(side > 0 ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
+    if (!inPenaltyArea(side, w.ball.pos, w.sp.ball_size)) {
+        w.ball_holder = -1;
+        g.changePlayMode(sided(PlayMode::CatchFault_L, side));
+        return;
+    }
+    const bool back_pass = w.sp.back_passes && m.last_kick_side == side &&
+                           m.last_kick_unum != goalie.unum && !m.opponent_touched_since_kick;
+    if (back_pass) {
+        // The ball is moved out of the goal area in the next step (InfringementRule).
+        w.ball_holder = -1;
+        g.changePlayMode(sided(PlayMode::BackPass_L, side));
+        return;
+    }
+    g.changePlayMode(sided(PlayMode::FreeKick_L, side));
+}
+
+// ---- TouchRule -----------------------------------------------------------------------
+
+void TouchRule::analyse(GameControl& g, RefereeMemory& m) {
+    World& w = g.gameWorld();
+    const core::Vec2 b = w.ball.pos;
+    const core::Vec2 prev = have_prev_ ? prev_ball_ : b;
+    prev_ball_ = b;
+    have_prev_ = true;
+    if (w.mode != PlayMode::PlayOn || w.ball_holder >= 0) return;
+    const double gx = f::kHalfLength + w.sp.ball_size;
+    const double half_goal = w.sp.goal_width / 2.0 + f::kGoalPostRadius;
+    if (std::abs(b.x()) > gx) {
+        // Where the ball crossed the goal line.
+        const double lx = b.x() > 0 ? gx : -gx;
+        double cy = b.y();
+        if (std::abs(b.x() - prev.x()) > core::kEps)
+            cy = prev.y() + (b.y() - prev.y()) * (lx - prev.x()) / (b.x() - prev.x());
+        const int defending = b.x() > 0 ? -1 : 1;
+        if (std::abs(cy) <= half_goal) {
+            const int scorer = -defending;
+            Team& t = w.teams[scorer > 0 ? 0 : 1];
+            ++t.score;
+            g.refereeSay(std::string(scorer > 0 ? "goal_l_" : "goal_r_") + std::to_string(t.score));
+            g.changePlayMode(sided(PlayMode::AfterGoal_L, scorer));
+            return;
+        }
+        w.ball.vel = core::Vec2::Zero();
+        if (m.last_touch_side == defending) {
+            w.ball.pos = {(f::kHalfLength - w.sp.ckick_margin) * (b.x() > 0 ? 1 : -1),
+                          (f::kHalfWidth - w.sp.ckick_margin) * (b.y() > 0 ? 1 : -1)};
+            g.changePlayMode(sided(PlayMode::CornerKick_L, -defending));
+        } else {
+            w.ball.pos = {(f::kHalfLength - f::kGoalAreaLength) * (b.x() > 0 ? 1 : -1),
+                          f::kGoalAreaHalfWidth * (b.y() > 0 ? 1 : -1)};
+            g.changePlayMode(sided(PlayMode::GoalKick_L, defending));
+        }
+        return;
+    }
+    if (std::abs(b.y()) > f::kHalfWidth + w.sp.ball_size) {
+        const double ly = b.y() > 0 ? f::kHalfWidth : -f::kHalfWidth;
+        double cx = b.x();
+        if (std::abs(b.y() - prev.y()) > core::kEps)
+            cx = prev.x() + (b.x() - prev.x()) * (ly - prev.y()) / (b.y() - prev.y());
+        w.ball.pos = {cx, ly};
+        w.ball.vel = core::Vec2::Zero();
+        if (m.last_touch_side == 0) {
+            dropBall(g);
+            return;
+        }
+        g.changePlayMode(sided(PlayMode::KickIn_L, -m.last_touch_side));
+    }
+}
+
+}  // namespace fuzzball::server

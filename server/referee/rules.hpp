@@ -1,0 +1,48 @@
+// The rules implemented so far (reference section 5): ball stuck, set plays (taken ->
+// play_on, not taken -> drop ball, 9.15 m), infringement waits (back_pass_X, catch_fault_X,
+// ... -> free kick), goalie catch, goals and balls out of the field.
+#pragma once
+
+#include "server/referee/referee.hpp"
+
+namespace fuzzball::server {
+
+void dropBall(GameControl& g);
+
+class BallStuckRule : public Rule {
+public:
+    void analyse(GameControl& g, RefereeMemory& m) override;
+    void playModeChanged(GameControl& g, RefereeMemory& m, core::PlayMode mode) override;
+
+private:
+    core::Vec2 anchor_{0.0, 0.0};
+    int count_ = 0;
+};
+
+class SetPlayRule : public Rule {
+public:
+    void analyse(GameControl& g, RefereeMemory& m) override;
+    void ballKicked(GameControl& g, RefereeMemory& m, const Player& p) override;
+    void playModeChanged(GameControl& g, RefereeMemory& m, core::PlayMode mode) override;
+};
+
+class InfringementRule : public Rule {
+public:
+    void analyse(GameControl& g, RefereeMemory& m) override;
+};
+
+class CatchRule : public Rule {
+public:
+    void ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) override;
+};
+
+class TouchRule : public Rule {
+public:
+    void analyse(GameControl& g, RefereeMemory& m) override;
+
+private:
+    core::Vec2 prev_ball_{0.0, 0.0};
+    bool have_prev_ = false;
+};
+
+}  // namespace fuzzball::server

@@ -1,0 +1,107 @@
+// One embedded rcssserver-19 game: world, referee, sensors, client sessions and logs behind a
+// transport-independent interface. The UDP server and the timers drive it; tests can drive
+// several instances in one process (no globals).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/commands/player_command.hpp"
+#include "core/commands/trainer_command.hpp"
+#include "server/outbox.hpp"
+#include "server/referee/referee.hpp"
+#include "server/sensors/audio.hpp"
+#include "server/world/world.hpp"
+
+namespace fuzzball::server {
+
+class RcgWriter;
+class RclWriter;
+
+enum class ClientKind { Player, Trainer, OnlineCoach };
+
+struct ClientInfo {
+    ClientKind kind = ClientKind::Player;
+    int player = -1;  // World::players index for players
+    double version = 19.0;
+    bool eye = false;  // trainer: see_global each cycle, (think) in synch mode
+    bool ear = false;
+    bool done = false;
+    int side = 0;  // online coach
+};
+
+struct SimulationOptions {
+    core::ServerParams sp;
+    core::PlayerParams pp;
+    unsigned seed = 0;
+    bool write_logs = true;  // game_logging / text_logging as in sp, else none
+};
+
+class Simulation : private GameControl {
+public:
+    Simulation(const SimulationOptions& options, Outbox& outbox);
+    ~Simulation() override;
+    Simulation(const Simulation&) = delete;
+    Simulation& operator=(const Simulation&) = delete;
+
+    // ---- connections (the first datagram of a client on the player / trainer / coach port);
+    // true: the client is registered under `id` (its replies went to `id`).
+    bool connectPlayer(ClientId id, std::string_view text);
+    bool connectTrainer(ClientId id, std::string_view text);
+    bool connectOnlineCoach(ClientId id, std::string_view text);
+    // A datagram on a registered client's own socket.
+    void receive(ClientId id, std::string_view text);
+    bool isClient(ClientId id) const { return clients_.count(id) != 0; }
+
+    // ---- one cycle
+    void step();         // Stadium::step (reference 4.1)
+    void sendSensors();  // sense_body, fullstate, hear, synch see, see_global
+    void sendThink();    // synch mode: (think) to everyone who must answer
+    bool allDone() const;
+    void finish();       // final log lines, close files
+
+    const World& world() const { return world_; }
+    World& mutableWorld() { return world_; }
+    int connectedPlayers() const;
+
+private:
+    // GameControl (used by the referee)
+    World& gameWorld() override { return world_; }
+    void changePlayMode(core::PlayMode mode) override;
+    void refereeSay(std::string_view message) override;
+    void recoverAll(bool restore_recovery) override;
+    bool refereeActive() const override;
+
+    // handshake (protocol/handshake.cpp)
+    void sendInitBurst(ClientId id, double version, bool player);
+    bool reconnectPlayer(ClientId id, const core::Sexp& e);
+    // player commands (protocol/player_commands.cpp)
+    void executePlayer(ClientId id, Player& p, const ClientInfo& info,
+                       const core::PlayerCommand& c);
+    // trainer commands (protocol/trainer_commands.cpp)
+    void executeTrainer(ClientId id, ClientInfo& info, const core::TrainerCommand& c);
+    void trainerMovePlayer(ClientId id, const core::trainer::MovePlayer& m);
+    void changePlayerType(Player& p, int type);
+    void kickOff();
+
+    void send(ClientId id, std::string_view msg) { outbox_.send(id, msg); }
+    void sendToPlayers(std::string_view msg);
+    void logRecv(const std::string& who, std::string_view text);
+    std::string clientName(const ClientInfo& info) const;
+    void resolveTrainerOverlaps(int moved_player);
+
+    World world_;
+    Outbox& outbox_;
+    Referee referee_;
+    Audio audio_;
+    std::map<ClientId, ClientInfo> clients_;
+    std::unique_ptr<RcgWriter> rcg_;
+    std::unique_ptr<RclWriter> rcl_;
+    bool finished_ = false;
+};
+
+}  // namespace fuzzball::server

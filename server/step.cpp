@@ -1,0 +1,113 @@
+// Simulation::step: one simulation cycle in rcssserver's order (reference 4.1).
+#include <algorithm>
+
+#include "core/field.hpp"
+#include "core/geometry.hpp"
+#include "server/log/rcg_writer.hpp"
+#include "server/physics/physics.hpp"
+#include "server/simulation.hpp"
+
+namespace fuzzball::server {
+
+using core::PlayMode;
+
+namespace {
+
+// Players never leave the pitch plus its 5 m margin (stamina_long: y stops at -39).
+void keepInPitchArea(core::Vec2& pos) {
+    namespace f = core::field;
+    const double mx = f::kHalfLength + f::kMargin, my = f::kHalfWidth + f::kMargin;
+    pos.x() = std::clamp(pos.x(), -mx, mx);
+    pos.y() = std::clamp(pos.y(), -my, my);
+}
+
+}  // namespace
+
+void Simulation::step() {
+    World& w = world_;
+    const core::ServerParams& sp = w.sp;
+
+    // 1. dash effects, per-cycle command slots, arm ageing
+    for (Player& p : w.players) {
+        if (!p.enabled) continue;
+        p.dashed = p.body.left_leg.active || p.body.right_leg.active;
+        physics::applyLegs(p.body, sp, w.rng);
+        p.body_slot_used = p.legs_used = p.neck_slot_used = false;
+        if (p.tackle_cycles > 0) --p.tackle_cycles;
+        if (p.foul_cycles > 0) --p.foul_cycles;
+        if (p.arm_movable > 0) --p.arm_movable;
+        if (p.arm_expires > 0 && --p.arm_expires == 0) p.arm_pointing = false;
+    }
+
+    // 3. movement by play mode
+    auto moveAll = [&]() {
+        physics::moveBall(w.ball, sp, w.rng);
+        std::vector<PlayerBody*> bodies;
+        std::vector<int> indices;
+        for (size_t i = 0; i < w.players.size(); ++i) {
+            Player& p = w.players[i];
+            if (!p.enabled) continue;
+            bool post = false;
+            physics::movePlayer(p.body, sp, w.rng, &post);
+            if (post) p.collided_post = true;
+            keepInPitchArea(p.body.pos);
+            bodies.push_back(&p.body);
+            indices.push_back(static_cast<int>(i));
+        }
+        std::vector<physics::CollisionFlags> flags(bodies.size());
+        std::vector<int> touched;
+        const PlayerBody* holder =
+            w.ball_holder >= 0 && !w.ball_just_caught ? &w.players[w.ball_holder].body : nullptr;
+        w.ball_just_caught = false;
+        physics::resolveCollisions(bodies, w.ball, sp, w.mode == PlayMode::PlayOn, holder, w.rng,
+                                   &flags, &touched);
+        for (size_t k = 0; k < flags.size(); ++k) {
+            Player& p = w.players[indices[k]];
+            if (flags[k].ball) p.collided_ball = true;
+            if (flags[k].player) p.collided_player = true;
+        }
+        for (int k : touched)
+            if (k >= 0 && k < static_cast<int>(indices.size()))
+                referee_.ballTouched(*this, w.players[indices[k]]);
+        if (w.ball_holder >= 0) {
+            PlayerBody& g = w.players[w.ball_holder].body;
+            w.ball.pos = g.pos + core::polar(g.type->player_size + sp.ball_size, g.body);
+            w.ball.vel = core::Vec2::Zero();
+            g.vel = core::Vec2::Zero();
+        }
+    };
+
+    if (w.mode == PlayMode::BeforeKickOff) {
+        for (Player& p : w.players)
+            if (p.enabled) physics::freezePlayer(p.body);
+        referee_.analyse(*this);
+        ++w.stoppage;
+    } else if (w.mode == PlayMode::TimeOver) {
+        ++w.stoppage;
+    } else if (isStoppedMode(w.mode)) {
+        moveAll();
+        ++w.stoppage;
+        referee_.analyse(*this);
+        if (!isStoppedMode(w.mode)) {
+            ++w.time;
+            w.stoppage = 0;
+        }
+    } else {
+        moveAll();
+        ++w.time;
+        w.stoppage = 0;
+        referee_.analyse(*this);
+    }
+
+    // 4. stamina and bans
+    for (Player& p : w.players) {
+        if (!p.enabled) continue;
+        physics::updateStamina(p.body, sp);
+        if (p.catch_ban > 0) --p.catch_ban;
+    }
+
+    // 5. game log
+    if (rcg_) rcg_->writeCycle(w);
+}
+
+}  // namespace fuzzball::server

@@ -1,0 +1,63 @@
+// Timers; see timer.hpp.
+#include "server/timer/timer.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "server/simulation.hpp"
+
+namespace fuzzball::server {
+
+using Clock = std::chrono::steady_clock;
+
+void RealTimeTimer::run() {
+    const auto period = std::chrono::milliseconds(
+        std::max(1, static_cast<int>(sim_.world().sp.simulator_step * sim_.world().sp.slow_down_factor)));
+    auto next = Clock::now() + period;
+    while (!stop_) {
+        io_.restart();
+        while (!stop_ && Clock::now() < next) io_.run_one_until(next);
+        if (stop_) break;
+        sim_.step();
+        sim_.sendSensors();
+        next += period;
+        if (next < Clock::now()) next = Clock::now() + period;  // never try to catch up in bursts
+    }
+}
+
+void SynchTimer::run() {
+    int missed = 0;
+    auto logger = spdlog::get("server");
+    while (!stop_) {
+        sim_.step();
+        sim_.sendSensors();
+        sim_.sendThink();
+        ++cycles_;
+        const auto start = Clock::now();
+        const auto deadline = start + kMissTimeout;
+        // At time 0 rcssserver sleeps 50 ms per cycle, so connecting clients get time.
+        const auto min_end = sim_.world().time == 0 ? start + std::chrono::milliseconds(50) : start;
+        io_.restart();
+        io_.poll();
+        while (!stop_ && (!sim_.allDone() || Clock::now() < min_end) && Clock::now() < deadline) {
+            io_.run_one_until(sim_.allDone() ? min_end : deadline);
+        }
+        if (stop_) break;
+        if (!sim_.allDone()) {
+            if (logger) logger->warn("Someone missed a cycle at time {}", sim_.world().time);
+            if (++missed >= kMaxMissed) {
+                if (logger) logger->warn("{} incomplete cycles in a row: shutting down", missed);
+                break;
+            }
+        } else {
+            missed = 0;
+        }
+    }
+}
+
+void SteppedTimer::cycle() {
+    sim_.step();
+    sim_.sendSensors();
+    sim_.sendThink();
+}
+
+}  // namespace fuzzball::server

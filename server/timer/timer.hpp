@@ -1,0 +1,65 @@
+// Timers that drive a Simulation (reference section 6): real time (100 ms cycles polled
+// every 10 ms), synchronous (think/done with rcssserver's time-outs) and a stepped form for
+// in-process tests. All run on the caller's thread; none sleeps while messages are waiting.
+#pragma once
+
+#include <atomic>
+#include <boost/asio.hpp>
+#include <chrono>
+
+namespace fuzzball::server {
+
+class Simulation;
+
+class Timer {
+public:
+    virtual ~Timer() = default;
+    // Runs until stop() or the timer's own end condition.
+    virtual void run() = 0;
+    void stop() { stop_ = true; }
+    bool stopped() const { return stop_; }
+
+protected:
+    std::atomic<bool> stop_{false};
+};
+
+// Real-time mode: a step every simulator_step ms, sensors right after it.
+class RealTimeTimer : public Timer {
+public:
+    RealTimeTimer(boost::asio::io_context& io, Simulation& sim) : io_(io), sim_(sim) {}
+    void run() override;
+
+private:
+    boost::asio::io_context& io_;
+    Simulation& sim_;
+};
+
+// Synch mode: step, sensors, (think), then wait for every (done) or 1250 ms; after 20
+// incomplete cycles in a row the server shuts down.
+class SynchTimer : public Timer {
+public:
+    static constexpr std::chrono::milliseconds kMissTimeout{1250};
+    static constexpr int kMaxMissed = 20;
+
+    SynchTimer(boost::asio::io_context& io, Simulation& sim) : io_(io), sim_(sim) {}
+    void run() override;
+    long cycles() const { return cycles_; }
+
+private:
+    boost::asio::io_context& io_;
+    Simulation& sim_;
+    long cycles_ = 0;
+};
+
+// In-process: the test calls cycle() and delivers messages itself in between.
+class SteppedTimer {
+public:
+    explicit SteppedTimer(Simulation& sim) : sim_(sim) {}
+    // step, sensors, think: the test then answers for its clients.
+    void cycle();
+
+private:
+    Simulation& sim_;
+};
+
+}  // namespace fuzzball::server

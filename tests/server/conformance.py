@@ -1,0 +1,360 @@
+#!/usr/bin/env python3
+"""Conformance of fuzzball-server with recordings of the real rcssserver 19.
+
+Replays scenarios of ../shared/rcss-traces through a server binary with rcsstrace (over UDP,
+exactly the recorded round sequence) and compares, cycle by cycle,
+  * truth.jsonl (noise-off scenarios): ball / player positions and velocities (1e-3),
+    body / neck (0.1 deg), stamina (1), effort / recovery / capacity (1e-4), play mode;
+  * the messages every recorded client received after the view-sync line: the same sequence
+    of messages; sense_body / fullstate / hear / see / see_global field by field (integers
+    and names exact, reals to print precision; in see messages the probabilistic fields of
+    the v18+ model between 20 and 40 m are compared only where both runs contain them).
+Prints a table and exits 1 if a scenario fails, 77 if the recordings are absent.
+
+  conformance.py --server BIN [--shared DIR] [--port BASE] [--out DIR] [SCENARIO ...]
+"""
+import argparse
+import importlib.util
+import json
+import math
+import os
+import re
+import sys
+import tempfile
+
+SKIP = 77
+
+
+def load_rcsstrace(shared):
+    path = os.path.join(shared, 'tools', 'rcsstrace', 'rcsstrace.py')
+    spec = importlib.util.spec_from_file_location('rcsstrace', path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def angle_diff(a, b):
+    d = (a - b) % 360.0
+    return min(d, 360.0 - d)
+
+
+class Worst:
+    def __init__(self):
+        self.v = {}
+        self.where = {}
+
+    def add(self, key, err, where):
+        if err > self.v.get(key, -1.0):
+            self.v[key] = err
+            self.where[key] = where
+
+
+TOL = {'pos': 1e-3, 'vel': 1e-3, 'angle': 0.1, 'stamina': 1.0, 'effort': 1e-4,
+       'recovery': 1e-4, 'capacity': 1e-4}
+
+
+def compare_truth(rec_path, our_path, worst, problems):
+    rec = [json.loads(l) for l in open(rec_path)]
+    our = [json.loads(l) for l in open(our_path)]
+    if len(rec) != len(our):
+        problems.append('truth: %d recorded steps, %d ours' % (len(rec), len(our)))
+    pm_bad = 0
+    for r, o in zip(rec, our):
+        k = r['step']
+        if r.get('time') != o.get('time'):
+            problems.append('step %d: time %s vs %s' % (k, r.get('time'), o.get('time')))
+        if r.get('playmode') != o.get('playmode'):
+            pm_bad += 1
+            if pm_bad <= 3:
+                problems.append('step %d: playmode %s vs %s' % (k, r.get('playmode'), o.get('playmode')))
+        rb, ob = r['ball'], o['ball']
+        worst.add('pos', max(abs(rb['x'] - ob['x']), abs(rb['y'] - ob['y'])), 'step %d ball' % k)
+        worst.add('vel', max(abs(rb['vx'] - ob['vx']), abs(rb['vy'] - ob['vy'])), 'step %d ball' % k)
+        ours = {(p['side'], p['unum']): p for p in o['players']}
+        for p in r['players']:
+            q = ours.get((p['side'], p['unum']))
+            who = 'step %d %s%d' % (k, p['side'], p['unum'])
+            if q is None:
+                problems.append(who + ': missing')
+                continue
+            worst.add('pos', max(abs(p['x'] - q['x']), abs(p['y'] - q['y'])), who)
+            worst.add('vel', max(abs(p['vx'] - q['vx']), abs(p['vy'] - q['vy'])), who)
+            worst.add('angle', max(angle_diff(p['body'], q['body']), angle_diff(p['neck'], q['neck'])), who)
+            for key in ('stamina', 'effort', 'recovery', 'capacity'):
+                worst.add(key, abs(p[key] - q[key]), who)
+            if p.get('type') != q.get('type'):
+                problems.append(who + ': type %s vs %s' % (p.get('type'), q.get('type')))
+            if p.get('flags') != q.get('flags'):
+                worst.add('flags', 1, who)
+    if pm_bad:
+        worst.add('playmode', pm_bad, '')
+    return len(rec)
+
+
+# ---- message comparison ---------------------------------------------------------------
+
+_TOK = re.compile(r'\(|\)|"[^"]*"|[^\s()"]+')
+
+
+def parse(text):
+    stack = [[]]
+    for m in _TOK.finditer(text):
+        t = m.group(0)
+        if t == '(':
+            stack.append([])
+        elif t == ')':
+            if len(stack) < 2:
+                return None
+            n = stack.pop()
+            stack[-1].append(n)
+        else:
+            stack[-1].append(t)
+    if len(stack) != 1 or not stack[0]:
+        return None
+    return stack[0][0]
+
+
+def is_num(t):
+    try:
+        float(t)
+        return True
+    except (TypeError, ValueError):
+        return False
+
+
+def same_tree(a, b, rel):
+    """Structural equality; numbers equal within rel (relative) or exactly for integers."""
+    if isinstance(a, list) or isinstance(b, list):
+        if not (isinstance(a, list) and isinstance(b, list)) or len(a) != len(b):
+            return False
+        return all(same_tree(x, y, rel) for x, y in zip(a, b))
+    if a == b:
+        return True
+    if is_num(a) and is_num(b):
+        x, y = float(a), float(b)
+        if re.match(r'^-?\d+$', a) and re.match(r'^-?\d+$', b) and rel == 0:
+            return x == y
+        return abs(x - y) <= rel * max(1.0, abs(x), abs(y))
+    return False
+
+
+def see_objects(tree):
+    out = []
+    for item in tree[2:]:
+        if isinstance(item, list) and item and isinstance(item[0], list):
+            out.append(item)
+    return out
+
+
+def obj_key(o):
+    name = o[0]
+    if name and name[0] == 'p' and len(name) >= 2:
+        return ('p', name[1])  # team (unum may be hidden between 20 and 40 m)
+    return tuple(name)
+
+
+def compare_see(a, b):
+    """Returns a problem string or None."""
+    oa, ob = see_objects(a), see_objects(b)
+    if [obj_key(o) for o in oa] != [obj_key(o) for o in ob]:
+        return 'objects %s vs %s' % ([' '.join(map(str, o[0])) for o in oa][:60],
+                                     [' '.join(map(str, o[0])) for o in ob][:60])
+    for x, y in zip(oa, ob):
+        nx, ny = [v for v in x[1:] if is_num(v)], [v for v in y[1:] if is_num(v)]
+        fx, fy = [v for v in x[1:] if not is_num(v)], [v for v in y[1:] if not is_num(v)]
+        if nx[:2] != ny[:2] and not same_tree(nx[:2], ny[:2], 1e-9):
+            return '%s: dist/dir %s vs %s' % (x[0], nx[:2], ny[:2])
+        player = x[0][0] == 'p'
+        if player:
+            unum_x, unum_y = len(x[0]) >= 3, len(y[0]) >= 3
+            if unum_x and unum_y:
+                if x[0] != y[0]:
+                    return 'name %s vs %s' % (x[0], y[0])
+                # dchg dirchg body head are deterministic once the unum is shown
+                if not same_tree(nx[2:6], ny[2:6], 1e-9):
+                    return '%s: %s vs %s' % (x[0], nx, ny)
+            if fx != fy:
+                return '%s: flags %s vs %s' % (x[0], fx, fy)
+            # pointing direction (after body/head or dist/dir) carries Gaussian noise: skip
+        else:
+            if len(nx) == 4 and len(ny) == 4 and not same_tree(nx[2:], ny[2:], 1e-9):
+                return '%s: chg %s vs %s' % (x[0], nx[2:], ny[2:])
+            if len(nx) != len(ny):
+                d = float(nx[0])
+                if not (20.0 <= d <= 40.0):
+                    return '%s: fields %s vs %s (deterministic at %.1f m)' % (x[0], nx, ny, d)
+    return None
+
+
+def read_log(path):
+    lines = []
+    with open(path, encoding='latin-1') as f:
+        for line in f:
+            t, d, m = line.rstrip('\n').split('\t', 2)
+            lines.append((int(t), d, m))
+    return lines
+
+
+KINDS = ('sense_body', 'fullstate', 'see', 'hear', 'see_global')
+
+
+def kind(msg):
+    m = re.match(r'^\((\w+)', msg)
+    return m.group(1) if m else '?'
+
+
+def compare_log(rec_lines, our_lines, name, stats, problems, fullstate_tol):
+    ra = [m for (_, d, m) in rec_lines if d == 'RECV']
+    oa = [m for (_, d, m) in our_lines if d == 'RECV']
+    n = min(len(ra), len(oa))
+    bad = 0
+    for i in range(n):
+        a, b = ra[i], oa[i]
+        k = kind(a)
+        stats[k] = stats.get(k, 0) + 1
+        if a == b:
+            continue
+        problem = None
+        if kind(b) != k:
+            problem = 'message %d: %s vs %s' % (i, a[:80], b[:80])
+        elif k == 'see':
+            ta, tb = parse(a), parse(b)
+            problem = compare_see(ta, tb) if ta and tb else 'unparsable'
+        elif k in ('fullstate', 'see_global'):
+            if not same_tree(parse(a), parse(b), fullstate_tol):
+                problem = '%s differs: %s | %s' % (k, a[:200], b[:200])
+        else:
+            if not same_tree(parse(a), parse(b), 0):
+                problem = '%s differs: %s | %s' % (k, a[:200], b[:200])
+        if problem:
+            bad += 1
+            stats['bad_' + k] = stats.get('bad_' + k, 0) + 1
+            if bad <= 4:
+                problems.append('%s %s' % (name, problem))
+    if len(ra) != len(oa):
+        problems.append('%s: %d recorded messages, %d ours' % (name, len(ra), len(oa)))
+        bad += 1
+    return bad
+
+
+def mask_hear(m):
+    # the direction of a heard player depends on the noisy positions
+    return re.sub(r'^\(hear (\d+) -?\d+ (our|opp)', r'(hear \1 DIR \2', m)
+
+
+def compare_noisy_log(rec_lines, our_lines, name, problems, notes):
+    """Noisy scenarios: the same message kinds in the same order (see periods, think, hear
+    delivery, replies) and the same hear / reply texts (directions masked), up to the first
+    referee decision that the noise made differently (e.g. the ball leaving the field)."""
+    ra = [m for (_, d, m) in rec_lines if d == 'RECV']
+    oa = [m for (_, d, m) in our_lines if d == 'RECV']
+    n = min(len(ra), len(oa))
+    for i in range(n):
+        a, b = ra[i], oa[i]
+        if 'referee' in a.split(' ')[:3] or 'referee' in b.split(' ')[:3]:
+            if a != b:
+                notes.append('%s: noise-driven referee divergence at message %d: %s vs %s' % (name, i, a, b))
+                return 0
+        if kind(a) != kind(b):
+            problems.append('%s: message kinds differ at #%d: %s vs %s' % (name, i, a[:60], b[:60]))
+            return 1
+        if kind(a) in ('hear', 'ok', 'error', 'warning', 'think', 'change_player_type') and \
+                mask_hear(a) != mask_hear(b):
+            problems.append('%s: %s vs %s' % (name, a[:80], b[:80]))
+            return 1
+    if len(ra) != len(oa):
+        problems.append('%s: %d recorded messages, %d ours' % (name, len(ra), len(oa)))
+        return 1
+    return 0
+
+
+def run(args, scn_name, rcsstrace, base_port):
+    scn_dir = os.path.join(args.shared, 'rcss-traces', scn_name)
+    scn = json.load(open(os.path.join(scn_dir, 'scenario.json')))
+    rmeta = json.load(open(os.path.join(scn_dir, 'meta.json')))
+    out = os.path.join(args.out, scn_name)
+    meta = rcsstrace.run_scenario(scn, out, args.server, base_port)
+    problems = list(meta.get('warnings', []))
+    notes = []
+    worst = Worst()
+    cycles = 0
+    noisy = scn.get('noise', 'off') != 'off'
+    if not noisy:
+        cycles = compare_truth(os.path.join(scn_dir, 'truth.jsonl'), os.path.join(out, 'truth.jsonl'),
+                               worst, problems)
+    else:
+        cycles = len(open(os.path.join(out, 'truth.jsonl')).readlines())
+        rec_pm = [json.loads(l)['playmode'] for l in open(os.path.join(scn_dir, 'truth.jsonl'))]
+        our_pm = [json.loads(l)['playmode'] for l in open(os.path.join(out, 'truth.jsonl'))]
+        if len(rec_pm) != len(our_pm):
+            problems.append('%d recorded steps, %d ours' % (len(rec_pm), len(our_pm)))
+        elif rec_pm != our_pm:
+            i = next(i for i, (x, y) in enumerate(zip(rec_pm, our_pm)) if x != y)
+            notes.append('play modes diverge from step %d (%s vs %s): noise-driven' % (i + 1, rec_pm[i], our_pm[i]))
+    msg_bad = 0
+    stats = {}
+    if noisy:
+        for logname, sync in rmeta['log_sync_line'].items():
+            ours_sync = meta['sync_line'].get(logname)
+            rec = read_log(os.path.join(scn_dir, logname))[sync - 1:]
+            mine = read_log(os.path.join(out, logname))[ours_sync - 1:]
+            msg_bad += compare_noisy_log(rec, mine, logname, problems, notes)
+    else:
+        for logname, sync in rmeta['log_sync_line'].items():
+            ours_sync = meta['sync_line'].get(logname)
+            rec = read_log(os.path.join(scn_dir, logname))[sync - 1:]
+            mine = read_log(os.path.join(out, logname))[ours_sync - 1:]
+            msg_bad += compare_log(rec, mine, logname, stats, problems, 1e-5)
+    failed = bool(problems) or any(worst.v.get(k, 0) > TOL[k] for k in TOL) or worst.v.get('playmode', 0) or \
+        worst.v.get('flags', 0)
+    return {'name': scn_name, 'cycles': cycles, 'worst': worst, 'msg_bad': msg_bad, 'stats': stats,
+            'problems': problems, 'failed': failed, 'noisy': noisy, 'notes': notes}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--server', required=True)
+    ap.add_argument('--shared', default=os.environ.get('FUZZBALL_SHARED_DIR'))
+    ap.add_argument('--port', type=int, default=17000)
+    ap.add_argument('--out', default=None)
+    ap.add_argument('scenarios', nargs='*')
+    a = ap.parse_args()
+    if not a.shared:
+        a.shared = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'shared')
+    traces = os.path.join(a.shared, 'rcss-traces')
+    if not os.path.isdir(traces):
+        print('SKIP: recordings not found at %s (set FUZZBALL_SHARED_DIR)' % traces)
+        return SKIP
+    if a.out is None:
+        a.out = tempfile.mkdtemp(prefix='fuzzball-conformance-')
+    names = a.scenarios or sorted(d for d in os.listdir(traces)
+                                  if os.path.isfile(os.path.join(traces, d, 'scenario.json')))
+    rcsstrace = load_rcsstrace(a.shared)
+    results = []
+    for i, n in enumerate(names):
+        results.append(run(a, n, rcsstrace, a.port + 10 * i))
+    hdr = '%-15s %6s %9s %9s %7s %8s %8s %8s %8s %5s %6s  %s' % (
+        'scenario', 'cycles', 'pos', 'vel', 'angle', 'stamina', 'effort', 'recov', 'capacity', 'pm', 'msgbad', 'result')
+    print(hdr)
+    for r in results:
+        w = r['worst'].v
+        def f(k, fmt='%.2g'):
+            return (fmt % w[k]) if k in w else '-'
+        print('%-15s %6d %9s %9s %7s %8s %8s %8s %8s %5s %6d  %s' % (
+            r['name'], r['cycles'], f('pos'), f('vel'), f('angle'), f('stamina'), f('effort'),
+            f('recovery'), f('capacity'), f('playmode', '%d'), r['msg_bad'],
+            ('FAIL' if r['failed'] else 'pass') + (' (noisy: message structure)' if r['noisy'] else '')))
+    for r in results:
+        for k, v in r['worst'].v.items():
+            if k in TOL and v > TOL[k]:
+                print('  %s: worst %s %.3g at %s' % (r['name'], k, v, r['worst'].where[k]))
+        for p in r['problems'][:12]:
+            print('  %s: %s' % (r['name'], p))
+        for p in r['notes'][:3]:
+            print('  %s: note: %s' % (r['name'], p[:200]))
+    print('outputs in', a.out)
+    return 1 if any(r['failed'] for r in results) else 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

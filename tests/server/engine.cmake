@@ -1,0 +1,29 @@
+# Server tests (all named server_*): in-process and UDP tests of the engine, the command
+# parser, and the conformance replay of ../shared/rcss-traces through rcsstrace.
+# Same as fuzzball_add_gtest, but the discovered names get the prefix server_ so that
+# `ctest -R server_` selects the whole server suite.
+add_executable(fuzzball_server_tests
+  ${CMAKE_CURRENT_LIST_DIR}/command_parser_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/simulation_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/reliability_test.cpp)
+target_link_libraries(fuzzball_server_tests PRIVATE fuzzball_server GTest::gtest GTest::gtest_main
+  Threads::Threads)
+set_target_properties(fuzzball_server_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+target_compile_definitions(fuzzball_server_tests PRIVATE
+  FUZZBALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FUZZBALL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+gtest_discover_tests(fuzzball_server_tests TEST_PREFIX server_ DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600)
+
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  set(_scenarios dash_straight dash_variants goalie_catch kick_power noisy_long noisy_play
+      noisy_walk stamina_long tackle turn_inertia turn_neck_view)
+  set(_port 17100)
+  foreach(scn ${_scenarios})
+    add_test(NAME server_conformance_${scn}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/conformance.py
+              --server $<TARGET_FILE:fuzzball-server> --port ${_port} ${scn})
+    set_tests_properties(server_conformance_${scn} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+    math(EXPR _port "${_port} + 40")
+  endforeach()
+endif()
