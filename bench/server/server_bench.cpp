@@ -124,8 +124,10 @@ Result runOnce(const std::string& binary, int cycles) {
     const pid_t pid = fork();
     if (pid == 0) {
         if (chdir(dir.c_str()) != 0) _exit(127);
-        freopen("/dev/null", "w", stdout);
-        freopen("/dev/null", "w", stderr);
+        // rcssserver reads/writes ~/.rcssserver/*.conf (expanded from $USER); a stale config
+        // from another version makes it exit, so point it at the scratch folder.
+        setenv("RCSS_CONF_DIR", dir.c_str(), 1);
+        if (!freopen("server.out", "w", stdout) || !freopen("server.out", "a", stderr)) _exit(127);
         std::vector<char*> argv;
         for (auto& a : args) argv.push_back(a.data());
         argv.push_back(nullptr);
@@ -150,9 +152,11 @@ Result runOnce(const std::string& binary, int cycles) {
             if (!got) usleep(1000);
         }
         if (!got) {
-            std::cerr << "no init reply from " << binary << "\n";
+            std::cerr << "no init reply from " << binary << "; its output:\n";
+            std::string cat = "cat " + dir + "/server.out >&2; rm -rf " + dir;
             kill(pid, SIGKILL);
             waitpid(pid, nullptr, 0);
+            if (std::system(cat.c_str()) != 0) std::cerr << "(no output)\n";
             return r;
         }
         players.push_back(c);

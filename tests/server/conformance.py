@@ -319,6 +319,7 @@ def main():
     ap.add_argument('--out', default=None)
     ap.add_argument('scenarios', nargs='*')
     a = ap.parse_args()
+    a.server = os.path.abspath(a.server)  # rcsstrace starts it in a temporary folder
     if not a.shared:
         a.shared = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'shared')
     traces = os.path.join(a.shared, 'rcss-traces')
