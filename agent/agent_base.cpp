@@ -1,0 +1,153 @@
+// See agent_base.hpp.
+#include "agent/agent_base.hpp"
+
+#include <filesystem>
+
+#include "agent/log.hpp"
+
+namespace fuzzball::agent {
+
+namespace msg = core::msg;
+
+AgentBase::AgentBase(const AgentSetup& setup, const msg::InitReply& init)
+    : setup_(setup), side_(init.side.value_or(msg::Side::Left)), unum_(init.unum),
+      goalie_(false) {
+    wm_.setTeamName(setup.team);
+    wm_.onInit(init);
+    events_.mode = last_mode_ = init.play_mode;
+    if (!setup.log_dir.empty()) {
+        std::error_code ec;
+        std::filesystem::create_directories(setup.log_dir, ec);
+        const std::string path = setup.log_dir + "/" + setup.team + "_" +
+                                 (unum_ < 10 ? "0" : "") + std::to_string(unum_) + ".trace";
+        trace_.open(path);
+        if (!trace_) logger("agent")->warn("cannot write the trace file {}", path);
+        else trace_ << "# time mode activity ball_owner self_x self_y ball_x ball_y\n";
+    }
+}
+
+AgentBase::~AgentBase() = default;
+
+void AgentBase::onMessage(const core::ServerMessage& m) {
+    if (const auto* h = std::get_if<msg::HearMessage>(&m)) {
+        if (h->referee) pending_referee_.push_back(*h->referee);
+    }
+    if (const auto* init = std::get_if<msg::InitReply>(&m)) {
+        (void)init;  // already applied in the constructor
+        return;
+    }
+    wm_.onServerMessage(m);
+}
+
+void AgentBase::commandsSent(const std::vector<core::PlayerCommand>& sent) {
+    for (const auto& c : sent) {
+        if (std::holds_alternative<core::cmd::Kick>(c)) events_.last_kick_time = wm_.time();
+        if (std::holds_alternative<core::cmd::Catch>(c))
+            catch_ban_until_ = wm_.time() + wm_.serverParams().catch_ban_cycle;
+    }
+    wm_.noteCommandsSent(sent);
+}
+
+std::optional<double> AgentBase::offsideLine() const {
+    if (!wm_.ball().known) return std::nullopt;
+    return wm_.toOurFrame(Vec2(wm_.offsideLineX(), 0.0)).x();
+}
+
+void AgentBase::buildView() {
+    skills::WorldView& v = view_;
+    v.sp = &wm_.serverParams();
+    v.self_type = &wm_.selfType();
+    v.time = wm_.time();
+    v.mode = wm_.playMode();
+    v.side = side_;
+    v.unum = unum_;
+    v.goalie = wm_.self().goalie;
+    v.self = wm_.self();
+    v.self.pos = wm_.toOurFrame(v.self.pos);
+    v.self.vel = wm_.toOurFrame(v.self.vel);
+    v.self.body_rad = wm_.toOurFrameAngle(v.self.body_rad);
+    v.ball = wm_.ball();
+    v.ball.pos = wm_.toOurFrame(v.ball.pos);
+    v.ball.vel = wm_.toOurFrame(v.ball.vel);
+    v.teammates.clear();
+    v.opponents.clear();
+    for (const wm::PlayerState& p : wm_.players()) {
+        if (!p.side || p.age_cycles > 60) continue;
+        wm::PlayerState q = p;
+        q.pos = wm_.toOurFrame(p.pos);
+        q.vel = wm_.toOurFrame(p.vel);
+        if (p.body_rad) q.body_rad = wm_.toOurFrameAngle(*p.body_rad);
+        if (p.face_rad) q.face_rad = wm_.toOurFrameAngle(*p.face_rad);
+        (*p.side == side_ ? v.teammates : v.opponents).push_back(q);
+    }
+    v.catch_ban_cycles = std::max(0, catch_ban_until_ - wm_.time());
+}
+
+void AgentBase::updateEvents() {
+    GameEvents& e = events_;
+    e.time = wm_.time();
+    e.previous_mode = last_mode_;
+    e.mode = wm_.playMode();
+    e.mode_changed = e.mode != last_mode_;
+    if (e.mode_changed) mode_since_ = e.time;
+    last_mode_ = e.mode;
+    e.cycles_in_mode = e.time - mode_since_;
+    e.referee = std::move(pending_referee_);
+    pending_referee_.clear();
+    e.our_score = wm_.ourScore();
+    e.their_score = wm_.theirScore();
+    e.goal_for = e.our_score > last_our_score_;
+    e.goal_against = e.their_score > last_their_score_;
+    last_our_score_ = e.our_score;
+    last_their_score_ = e.their_score;
+    const wm::BallControl bc = wm_.ballControl();
+    BallOwner owner = BallOwner::Unknown;
+    int owner_unum = 0;
+    if (bc.kickable) {
+        switch (bc.who) {
+            case wm::BallControl::Who::Self: owner = BallOwner::Self; break;
+            case wm::BallControl::Who::Teammate: owner = BallOwner::Teammate; break;
+            case wm::BallControl::Who::Opponent: owner = BallOwner::Opponent; break;
+            default: break;
+        }
+        if (bc.player) owner_unum = bc.player->unum;
+    }
+    if (owner != BallOwner::Unknown && (owner != e.owner || owner_unum != e.owner_unum)) {
+        e.owner = owner;
+        e.owner_unum = owner_unum;
+        e.owner_since = e.time;
+    }
+}
+
+void AgentBase::decide(ActionEffector& out) {
+    buildView();
+    updateEvents();
+    activity_ = "idle";
+    act(out);
+    writeTrace(out);
+}
+
+void AgentBase::writeTrace(const ActionEffector& out) {
+    (void)out;
+    if (!trace_) return;
+    const char* owner = "-";
+    switch (events_.owner) {
+        case BallOwner::Self: owner = "self"; break;
+        case BallOwner::Teammate: owner = "mate"; break;
+        case BallOwner::Opponent: owner = "opp"; break;
+        default: break;
+    }
+    trace_ << view_.time << ' ' << core::playModeName(events_.mode) << ' ' << activity_ << ' '
+           << owner << ' ' << view_.self.pos.x() << ' ' << view_.self.pos.y() << ' '
+           << view_.ball.pos.x() << ' ' << view_.ball.pos.y() << '\n';
+}
+
+void AgentBase::shutdown(ShutdownReason reason) {
+    if (shut_down_) return;
+    shut_down_ = true;
+    onShutdown(reason);
+    if (trace_) trace_.flush();
+    logger("agent")->debug("{} {}: shutdown ({})", setup_.team, unum_, shutdownReasonName(reason));
+}
+
+}  // namespace fuzzball::agent

@@ -1,0 +1,62 @@
+// See ball_roles.hpp.
+#include "agent/ball_roles.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "skills/body_intercept.hpp"
+
+namespace fuzzball::agent {
+
+double positionValue(const core::Vec2& pos, std::optional<double> body_rad, const core::Vec2& ball) {
+    const core::Vec2 rel = ball - pos;
+    const double d = rel.norm();
+    // Distance labels: near 1 at 0 m falling to 0 at 20 m; far the complement.
+    const double near = std::clamp(1.0 - d / 20.0, 0.0, 1.0);
+    const double far = 1.0 - near;
+    // Orientation labels: facing 1 at 0 rad falling to 0 at pi; unknown: half and half.
+    double facing = 0.5;
+    if (body_rad) facing = 1.0 - std::abs(core::normalizeAngle(core::angleOf(rel) - *body_rad)) / core::kPi;
+    const double away = 1.0 - facing;
+    // Rules (Sugeno): near&facing -> 1, near&away -> 0.6, far&facing -> 0.3, far&away -> 0.
+    const double v = (near * facing * 1.0 + near * away * 0.6 + far * facing * 0.3) /
+                     std::max(1e-9, near * facing + near * away + far * facing + far * away);
+    // Goal-side: closer to our goal than the ball is (can defend while attacking it).
+    const core::Vec2 goal = skills::WorldView::ourGoal();
+    const double goal_side = (pos - goal).norm() < (ball - goal).norm() ? 0.1 : 0.0;
+    return std::clamp(v + goal_side, 0.0, 1.0);
+}
+
+ChaseJudgement judgeChase(const skills::WorldView& w, const RoleParams& p, bool chasing_now) {
+    ChaseJudgement j;
+    if (!w.ball.known) return j;
+    // The same simple reach model for self and teammates: with the full model for self only,
+    // two players could each rate the other better and nobody would go.
+    const skills::InterceptPlan self_plan = skills::playerIntercept(w, w.self.pos);
+    j.self_cycles = self_plan.reachable ? self_plan.cycles : 200;
+    j.self_score = j.self_cycles -
+                   p.position_value_weight_cycles *
+                       positionValue(w.self.pos, w.self.body_rad, w.ball.pos);
+    if (chasing_now) j.self_score -= p.keep_bonus_cycles;
+    bool beaten = false;
+    for (const auto& t : w.teammates) {
+        if (t.goalie || t.age_cycles > p.max_teammate_age_cycles) continue;
+        // Older estimates: the teammate may have moved toward the ball meanwhile; no bonus.
+        const skills::InterceptPlan plan = skills::playerIntercept(w, t.pos);
+        const double cycles = plan.reachable ? plan.cycles : 200;
+        const double score =
+            cycles - p.position_value_weight_cycles * positionValue(t.pos, t.body_rad, w.ball.pos);
+        if (score < j.best_other_score) {
+            j.best_other_score = score;
+            j.best_other_unum = t.unum;
+        }
+        if (score < j.self_score - p.tie_margin_cycles) beaten = true;
+        else if (std::abs(score - j.self_score) <= p.tie_margin_cycles && t.unum > 0 &&
+                 t.unum < w.unum && !chasing_now)
+            beaten = true;
+    }
+    j.chase = !beaten;
+    return j;
+}
+
+}  // namespace fuzzball::agent

@@ -1,0 +1,284 @@
+// See client.hpp.
+#include "agent/client.hpp"
+
+#include <spdlog/spdlog.h>
+#include <sys/resource.h>
+
+#include <array>
+#include <boost/asio.hpp>
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <optional>
+
+#include "agent/log.hpp"
+
+namespace fuzzball::agent {
+
+namespace {
+
+using boost::asio::ip::udp;
+using Clock = std::chrono::steady_clock;
+namespace msg = core::msg;
+
+uint64_t cpuNs(clockid_t clock) {
+    timespec ts{};
+    clock_gettime(clock, &ts);
+    return static_cast<uint64_t>(ts.tv_sec) * 1000000000ull + static_cast<uint64_t>(ts.tv_nsec);
+}
+uint64_t processCpuNs() { return cpuNs(CLOCK_PROCESS_CPUTIME_ID); }
+// CPU time of decide, not wall time: on a loaded machine (22 players and the server on two
+// cores) wall time mostly measures the scheduler.
+uint64_t threadCpuNs() { return cpuNs(CLOCK_THREAD_CPUTIME_ID); }
+
+class Session {
+public:
+    Session(const ClientOptions& opt, const BrainFactory& factory, ClientStats* stats)
+        : opt_(opt), factory_(factory), stats_(stats), socket_(io_), silence_(io_),
+          deadline_(io_), signals_(io_, SIGINT, SIGTERM), log_(logger("net")) {}
+
+    ClientExit run() {
+        if (!connect()) return ClientExit::NoServer;
+        signals_.async_wait([this](boost::system::error_code ec, int sig) {
+            if (ec) return;
+            log_->info("signal {}: leaving the game", sig);
+            finish(ShutdownReason::Signal);
+        });
+        armSilence();
+        receive();
+        io_.run();
+        if (stats_) fillTotals();
+        return exit_;
+    }
+
+private:
+    // ---- handshake ---------------------------------------------------------------------
+    bool connect() {
+        boost::system::error_code ec;
+        udp::resolver resolver(io_);
+        auto results = resolver.resolve(udp::v4(), opt_.host, std::to_string(opt_.port), ec);
+        if (ec || results.empty()) {
+            log_->error("cannot resolve server host '{}': {}", opt_.host, ec.message());
+            return false;
+        }
+        server_ = *results.begin();
+        socket_.open(udp::v4(), ec);
+        if (!ec) socket_.bind(udp::endpoint(udp::v4(), 0), ec);
+        if (ec) {
+            log_->error("cannot open a UDP socket: {}", ec.message());
+            return false;
+        }
+        socket_.non_blocking(true, ec);
+        const std::string init = initCommand(opt_);
+        for (int attempt = 0; attempt < std::max(1, opt_.init_attempts); ++attempt) {
+            sendTo(init, server_);
+            const auto until = Clock::now() + std::chrono::milliseconds(
+                                                   static_cast<int>(opt_.init_timeout_s * 1000));
+            while (Clock::now() < until) {
+                udp::endpoint from;
+                const size_t n = socket_.receive_from(boost::asio::buffer(buf_), from, 0, ec);
+                if (ec == boost::asio::error::would_block || ec == boost::asio::error::try_again) {
+                    struct timespec ts{0, 2000000};
+                    nanosleep(&ts, nullptr);
+                    continue;
+                }
+                if (ec) continue;  // e.g. ICMP port unreachable: keep waiting until the timeout
+                const std::string_view text(buf_.data(), n);
+                auto parsed = core::parseServerMessage(text);
+                if (!parsed) continue;
+                if (const auto* reply = std::get_if<msg::InitReply>(&*parsed)) {
+                    peer_ = from;  // the server answers from this client's own port
+                    brain_ = factory_(*reply);
+                    brain_->onMessage(*parsed);
+                    log_->info("{} connected to {}:{} as {} {}{}", opt_.team, opt_.host, opt_.port,
+                               reply->side ? msg::sideText(*reply->side) : "?", reply->unum,
+                               opt_.goalie ? " (goalie)" : "");
+                    if (reply->play_mode == core::PlayMode::TimeOver) time_over_ = true;
+                    writeReadyFile(*reply);
+                    socket_.non_blocking(false, ec);
+                    if (opt_.version < 18) sendToPeer("(synch_see)");
+                    return true;
+                }
+                if (const auto* err = std::get_if<msg::ErrorReply>(&*parsed)) {
+                    log_->error("the server at {}:{} refused (init): {}", opt_.host, opt_.port,
+                                err->reason);
+                    return false;
+                }
+            }
+        }
+        log_->error("no answer from a server at {}:{} (UDP) after {} attempts; is the server "
+                    "running on that host and port?",
+                    opt_.host, opt_.port, opt_.init_attempts);
+        return false;
+    }
+
+    void writeReadyFile(const msg::InitReply& reply) {
+        if (opt_.ready_file.empty()) return;
+        std::ofstream f(opt_.ready_file);
+        f << (reply.side ? msg::sideText(*reply.side) : "?") << ' ' << reply.unum << '\n';
+    }
+
+    // ---- io ----------------------------------------------------------------------------
+    void sendTo(const std::string& text, const udp::endpoint& to) {
+        boost::system::error_code ec;
+        socket_.send_to(boost::asio::buffer(text.c_str(), text.size() + 1), to, 0, ec);
+        if (ec) log_->warn("send failed: {}", ec.message());
+    }
+    void sendToPeer(const std::string& text) { sendTo(text, peer_); }
+
+    void receive() {
+        socket_.async_receive_from(
+            boost::asio::buffer(buf_), from_, [this](boost::system::error_code ec, size_t n) {
+                if (done_) return;
+                if (ec == boost::asio::error::operation_aborted) return;
+                if (!ec) handle(std::string_view(buf_.data(), n));
+                if (!done_) receive();
+            });
+    }
+
+    void armSilence() {
+        silence_.expires_after(
+            std::chrono::milliseconds(static_cast<int>(opt_.silence_timeout_s * 1000)));
+        silence_.async_wait([this](boost::system::error_code ec) {
+            if (ec || done_) return;
+            log_->error("the server at {}:{} has sent nothing for {} s: it has gone away; "
+                        "leaving", opt_.host, opt_.port, opt_.silence_timeout_s);
+            exit_ = ClientExit::ServerSilent;
+            finish(ShutdownReason::ServerSilent);
+        });
+    }
+
+    // ---- the cycle loop ----------------------------------------------------------------
+    void handle(std::string_view datagram) {
+        armSilence();
+        const size_t nul = datagram.find('\0');
+        if (nul != std::string_view::npos) datagram = datagram.substr(0, nul);
+        auto parsed = core::parseServerMessage(datagram);
+        if (!parsed) {
+            if (stats_) ++stats_->unparsable;
+            log_->warn("unparsable message ({}): {:.80}", parsed.error().describe(), datagram);
+            return;
+        }
+        const core::ServerMessage& m = *parsed;
+        if (const auto* e = std::get_if<msg::ErrorReply>(&m)) {
+            if (stats_) ++stats_->errors;
+            log_->warn("server error: {}", e->reason);
+        } else if (const auto* w = std::get_if<msg::WarningReply>(&m)) {
+            if (stats_) ++stats_->warnings;
+            log_->warn("server warning: {}", w->reason);
+        } else if (const auto* sp = std::get_if<msg::ServerParamMessage>(&m)) {
+            synch_ = sp->params.synch_mode;
+        } else if (const auto* h = std::get_if<msg::HearMessage>(&m)) {
+            if (h->referee && h->referee->play_mode == core::PlayMode::TimeOver) time_over_ = true;
+        }
+        brain_->onMessage(m);
+
+        if (std::holds_alternative<msg::ThinkMessage>(m)) {
+            synch_ = true;
+            deadline_.cancel();
+            decideAndSend(true);
+        } else if (!synch_) {
+            if (const auto* sb = std::get_if<msg::SenseBodyMessage>(&m)) {
+                pending_time_ = sb->time;
+                deadline_.expires_after(std::chrono::milliseconds(opt_.see_wait_ms));
+                deadline_.async_wait([this](boost::system::error_code ec) {
+                    if (ec || done_ || !pending_time_) return;
+                    decideAndSend(false);
+                });
+            } else if (const auto* see = std::get_if<msg::SeeMessage>(&m)) {
+                if (pending_time_ && *pending_time_ == see->time) {
+                    deadline_.cancel();
+                    decideAndSend(false);
+                }
+            }
+        }
+        if (time_over_ && !done_) {
+            log_->info("time over: leaving the game");
+            finish(ShutdownReason::TimeOver);
+        }
+    }
+
+    void decideAndSend(bool with_done) {
+        pending_time_.reset();
+        effector_.clear();
+        const uint64_t t0 = threadCpuNs();
+        if (!time_over_) brain_->decide(effector_);
+        const uint64_t t1 = threadCpuNs();
+        std::string out = effector_.datagram();
+        if (with_done) out += "(done)";
+        if (!out.empty()) sendToPeer(out);
+        brain_->commandsSent(effector_.commands());
+        if (stats_) {
+            const uint64_t cpu = processCpuNs();
+            ++stats_->cycles;
+            stats_->decide_ns.push_back(static_cast<uint32_t>(t1 - t0));
+            if (last_cpu_ns_) stats_->cycle_cpu_ns.push_back(static_cast<uint32_t>(cpu - last_cpu_ns_));
+            last_cpu_ns_ = cpu;
+        }
+    }
+
+    void finish(ShutdownReason reason) {
+        if (done_) return;
+        done_ = true;
+        if (brain_) brain_->shutdown(reason);
+        if (reason != ShutdownReason::ServerSilent) sendToPeer("(bye)");
+        boost::system::error_code ec;
+        silence_.cancel();
+        deadline_.cancel();
+        signals_.cancel(ec);
+        socket_.close(ec);
+        io_.stop();
+    }
+
+    void fillTotals() {
+        rusage ru{};
+        getrusage(RUSAGE_SELF, &ru);
+        stats_->peak_rss_kb = ru.ru_maxrss;
+        stats_->total_cpu_s = ru.ru_utime.tv_sec + ru.ru_utime.tv_usec * 1e-6 + ru.ru_stime.tv_sec +
+                              ru.ru_stime.tv_usec * 1e-6;
+    }
+
+    const ClientOptions& opt_;
+    const BrainFactory& factory_;
+    ClientStats* stats_;
+    boost::asio::io_context io_;
+    udp::socket socket_;
+    boost::asio::steady_timer silence_;
+    boost::asio::steady_timer deadline_;
+    boost::asio::signal_set signals_;
+    std::shared_ptr<spdlog::logger> log_;
+    udp::endpoint server_, peer_, from_;
+    std::array<char, 8192> buf_{};
+    std::unique_ptr<Brain> brain_;
+    ActionEffector effector_;
+    bool synch_ = false;
+    bool time_over_ = false;
+    bool done_ = false;
+    std::optional<int> pending_time_;
+    uint64_t last_cpu_ns_ = 0;
+    ClientExit exit_ = ClientExit::Finished;
+};
+
+}  // namespace
+
+std::string initCommand(const ClientOptions& o) {
+    std::string s = "(init " + o.team + " (version " + std::to_string(o.version) + ")";
+    if (o.goalie) s += " (goalie)";
+    return s + ")";
+}
+
+std::string_view shutdownReasonName(ShutdownReason r) {
+    switch (r) {
+        case ShutdownReason::TimeOver: return "time_over";
+        case ShutdownReason::Signal: return "signal";
+        case ShutdownReason::ServerSilent: return "server_silent";
+    }
+    return "?";
+}
+
+ClientExit runClient(const ClientOptions& options, const BrainFactory& factory, ClientStats* stats) {
+    Session s(options, factory, stats);
+    return s.run();
+}
+
+}  // namespace fuzzball::agent

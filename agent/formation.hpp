@@ -1,0 +1,71 @@
+// The formation (config/formation.yaml): each field player's zone of responsibility and
+// kick-off spot, the positioning FLC's label breakpoints and posture offsets, and the
+// positioning rule that combines them (FLC offset from the zone centre, pulled toward the
+// ball's y, kept inside the zone and onside, covering an opponent who enters the zone).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "agent/positioning_flc.hpp"
+#include "core/geometry.hpp"
+#include "core/result.hpp"
+#include "skills/world_view.hpp"
+
+namespace fuzzball::agent {
+
+using core::Vec2;
+
+struct Zone {
+    Vec2 centre{0.0, 0.0};
+    double half_length = 10.0;  // along x
+    double half_width = 10.0;   // along y
+    bool contains(const Vec2& p) const {
+        return std::abs(p.x() - centre.x()) <= half_length &&
+               std::abs(p.y() - centre.y()) <= half_width;
+    }
+};
+
+enum class Role { Goalie, Defender, Midfielder, Forward };
+
+struct FormationSlot {
+    int unum = 0;
+    Role role = Role::Midfielder;
+    Zone zone;
+    Vec2 kickoff{0.0, 0.0};  // team frame, own half, for before_kick_off / after a goal
+};
+
+struct Formation {
+    enum class AgentInput { Current, Home };
+    FieldLabels ball_labels;
+    FieldLabels agent_labels;
+    PostureOffsets offsets;
+    AgentInput agent_input = AgentInput::Current;
+    double ball_y_attraction = 0.25;
+    double cover_distance_m = 1.5;
+    double cover_max_age_cycles = 10;
+    double onside_margin_m = 1.0;
+    std::array<FormationSlot, 12> slots{};  // by unum (index 0 unused)
+
+    const FormationSlot& slot(int unum) const { return slots[std::clamp(unum, 1, 11)]; }
+    PositioningFlc flc() const { return PositioningFlc(ball_labels, agent_labels, offsets); }
+};
+
+// Reads and validates the file: every error names the file and the key.
+core::Result<Formation> loadFormation(const std::string& path);
+
+std::string_view roleName(Role r);
+
+// Where a field player stands in open play. `offside_x` is the team-frame offside line
+// (nothing: ignore offside); `ball_ours` turns off covering (we attack).
+struct PositionTarget {
+    Vec2 point{0.0, 0.0};
+    bool covering = false;
+    double flc_offset_m = 0.0;
+};
+PositionTarget positionTarget(const Formation& f, const PositioningFlc& flc,
+                              const skills::WorldView& w, std::optional<double> offside_x,
+                              bool ball_ours);
+
+}  // namespace fuzzball::agent

@@ -1,0 +1,111 @@
+// See ball_features.hpp.
+#include "agent/learned/ball_features.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/field.hpp"
+
+namespace fuzzball::agent::learned {
+
+using core::Vec2;
+
+double dribbleDirection(int i) { return core::deg2rad(-90.0 + 45.0 * i); }
+
+double shootPointY(int i, double spacing_m) {
+    const int step = (i + 1) / 2;
+    return (i % 2 == 1 ? 1.0 : -1.0) * step * spacing_m;
+}
+
+int coneCount(const skills::WorldView& w, const Vec2& from, const Vec2& to, double cone_rad,
+              double beyond_m) {
+    const Vec2 axis = to - from;
+    const double len = axis.norm();
+    if (len < 1e-6) return 0;
+    const double axis_dir = core::angleOf(axis);
+    const double half = cone_rad / 2.0;
+    int n = 0;
+    for (const auto& o : w.opponents) {
+        const Vec2 rel = o.pos - from;
+        const double d = rel.norm();
+        if (d < 1e-6 || d > len + beyond_m) continue;
+        if (std::abs(core::normalizeAngle(core::angleOf(rel) - axis_dir)) <= half) ++n;
+    }
+    return n;
+}
+
+bool clearLine(const skills::WorldView& w, const Vec2& from, const Vec2& to, double clearance_m) {
+    const Vec2 axis = to - from;
+    const double len = axis.norm();
+    if (len < 1e-6) return true;
+    const Vec2 u = axis / len;
+    for (const auto& o : w.opponents) {
+        const Vec2 rel = o.pos - from;
+        const double along = std::clamp(rel.dot(u), 0.0, len);
+        if ((rel - along * u).norm() < clearance_m) return false;
+    }
+    return true;
+}
+
+void passCandidates(const skills::WorldView& w, const PassConfig& c, std::vector<Candidate>& out) {
+    out.clear();
+    const Vec2 ball = w.ball.pos;
+    for (const auto& t : w.teammates) {
+        // The goalie starts first (scripts/start.sh), so unum 1 is ours even when the see
+        // did not carry the goalie marker.
+        if (t.goalie || t.unum <= 1 || t.age_cycles > c.max_teammate_age_cycles) continue;
+        const double dist = (t.pos - ball).norm();
+        if (dist < c.min_distance_m || dist > c.max_distance_m) continue;
+        if (!clearLine(w, ball, t.pos, c.clear_line_m)) continue;
+        Candidate k;
+        k.id = t.unum;
+        k.target = t.pos;
+        k.dir_rad = core::angleOf(t.pos - ball);
+        k.crisp = {static_cast<double>(coneCount(w, ball, t.pos, core::deg2rad(c.cone_deg),
+                                                 c.cone_beyond_m)),
+                   dist, t.pos.x() - w.self.pos.x()};
+        out.push_back(k);
+    }
+}
+
+void dribbleCandidates(const skills::WorldView& w, const DribbleConfig& c,
+                       std::vector<Candidate>& out) {
+    out.clear();
+    const Vec2 me = w.self.pos;
+    const double to_goal = core::angleOf(skills::WorldView::theirGoal() - me);
+    const double hx = core::field::kHalfLength, hy = core::field::kHalfWidth;
+    for (int i = 0; i < kDribbleDirections; ++i) {
+        const double dir = dribbleDirection(i);
+        if (c.off_pitch_check_m > 0.0) {
+            const Vec2 p = me + core::polar(c.off_pitch_check_m, dir);
+            if (std::abs(p.x()) > hx || std::abs(p.y()) > hy) continue;
+        }
+        Candidate k;
+        k.id = i;
+        k.target = me + core::polar(c.look_ahead_m, dir);
+        k.dir_rad = dir;
+        k.crisp = {static_cast<double>(coneCount(w, me, k.target, core::deg2rad(c.cone_deg), 0.0)),
+                   std::abs(core::rad2deg(core::normalizeAngle(dir - to_goal))), 0.0};
+        out.push_back(k);
+    }
+}
+
+void shootCandidates(const skills::WorldView& w, const ShootConfig& c, std::vector<Candidate>& out) {
+    out.clear();
+    const Vec2 ball = w.ball.pos;
+    if ((Vec2(c.goal_x_m, 0.0) - ball).norm() > c.max_distance_m) return;
+    // An unseen goalie is assumed in the middle of his goal, where he usually is.
+    const wm::PlayerState* g = w.opponentGoalie();
+    const double goalie_y = g ? g->pos.y() : 0.0;
+    for (int i = 0; i < kShootPoints; ++i) {
+        Candidate k;
+        k.id = static_cast<int>(std::lround(shootPointY(i, c.point_spacing_m)));
+        k.target = Vec2(c.goal_x_m, shootPointY(i, c.point_spacing_m));
+        k.dir_rad = core::angleOf(k.target - ball);
+        k.crisp = {static_cast<double>(coneCount(w, ball, k.target, core::deg2rad(c.cone_deg), 0.0)),
+                   std::abs(k.target.y() - goalie_y), (k.target - ball).norm()};
+        out.push_back(k);
+    }
+}
+
+}  // namespace fuzzball::agent::learned

@@ -1,0 +1,300 @@
+// See learned_decision.hpp.
+#include "agent/learned/learned_decision.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+#include "agent/log.hpp"
+#include "core/field.hpp"
+#include "learning/learner_factory.hpp"
+
+namespace fuzzball::agent::learned {
+
+namespace fs = std::filesystem;
+using learning::FuzzyStateSpace;
+using learning::FuzzyVariable;
+
+namespace {
+
+FuzzyStateSpace spaceOf(Activity a, const LearningConfig& c) {
+    const int l = c.labels;
+    switch (a) {
+        case Activity::Pass:
+            return FuzzyStateSpace({FuzzyVariable("opponents", c.pass.opponents.min, c.pass.opponents.max, l),
+                                    FuzzyVariable("distance_m", c.pass.distance_m.min, c.pass.distance_m.max, l),
+                                    FuzzyVariable("forward_m", c.pass.forward_m.min, c.pass.forward_m.max, l)});
+        case Activity::Dribble:
+            return FuzzyStateSpace(
+                {FuzzyVariable("opponents", c.dribble.opponents.min, c.dribble.opponents.max, l),
+                 FuzzyVariable("goal_angle_deg", c.dribble.goal_angle_deg.min, c.dribble.goal_angle_deg.max, l)});
+        default:
+            return FuzzyStateSpace(
+                {FuzzyVariable("opponents", c.shoot.opponents.min, c.shoot.opponents.max, l),
+                 FuzzyVariable("goalie_dy_m", c.shoot.goalie_dy_m.min, c.shoot.goalie_dy_m.max, l),
+                 FuzzyVariable("distance_m", c.shoot.distance_m.min, c.shoot.distance_m.max, l)});
+    }
+}
+
+std::size_t actionsOf(Activity a) {
+    return a == Activity::Pass ? kPassActions : a == Activity::Dribble ? kDribbleDirections : kShootPoints;
+}
+
+std::string twoDigits(int n) {
+    char b[16];
+    std::snprintf(b, sizeof b, "%02d", n);
+    return b;
+}
+
+}  // namespace
+
+LearnedDecision::LearnedDecision(const LearningConfig& config, int unum)
+    : config_(config), unum_(unum), learning_(config.learning),
+      models_{Model{Activity::Pass, spaceOf(Activity::Pass, config), nullptr, learning::CandidateSet(), {}, {}},
+              Model{Activity::Dribble, spaceOf(Activity::Dribble, config), nullptr, learning::CandidateSet(), {}, {}},
+              Model{Activity::Shoot, spaceOf(Activity::Shoot, config), nullptr, learning::CandidateSet(), {}, {}}},
+      rng_(static_cast<std::uint64_t>(config.seed) * 1000003u + static_cast<std::uint64_t>(unum)) {
+    for (Model& m : models_) {
+        m.learner = learning::makeLearner(config.algorithm, m.space.labels(), m.space.variables(),
+                                          actionsOf(m.activity), config.learner);
+        m.set = learning::CandidateSet(m.space.size(), 0);
+        m.candidates.reserve(16);
+        m.values.reserve(16);
+    }
+    if (!config.vectors_dir.empty())
+        vector_path_ = (fs::path(config.vectors_dir) / ("player_" + twoDigits(unum) + ".yaml")).string();
+}
+
+core::Result<std::unique_ptr<LearnedDecision>> LearnedDecision::create(const LearningConfig& config,
+                                                                       int unum) {
+    std::unique_ptr<LearnedDecision> d;
+    try {
+        d.reset(new LearnedDecision(config, unum));
+    } catch (const std::exception& e) {
+        return core::makeError(config.file + ": " + e.what());
+    }
+    if (!d->vector_path_.empty() && fs::exists(d->vector_path_)) {
+        try {
+            const learning::AgentVectors v = learning::loadVectors(d->vector_path_);
+            for (Model& m : d->models_) {
+                const std::string name(activityName(m.activity));
+                const auto it = v.activities.find(name);
+                if (it == v.activities.end())
+                    return core::makeError(d->vector_path_ + ": no activity '" + name + "'");
+                try {
+                    m.learner->setVectors(it->second);
+                } catch (const std::exception& e) {
+                    return core::makeError(d->vector_path_ + ": activities." + name + ": " + e.what() +
+                                           " (config " + config.file + " wants " + config.algorithm +
+                                           " with " + std::to_string(config.labels) + " labels)");
+                }
+                // total_reward is this game's sum (the WSS expertness): it starts at 0.
+                m.learner->resetTotalReward();
+            }
+            d->games_ = v.games;
+        } catch (const std::exception& e) {
+            return core::makeError(e.what());
+        }
+    }
+    if (!config.decisions_dir.empty()) {
+        std::error_code ec;
+        fs::create_directories(config.decisions_dir, ec);
+        const std::string path = (fs::path(config.decisions_dir) / ("player_" + twoDigits(unum) + ".csv")).string();
+        const bool fresh = !fs::exists(path) || fs::file_size(path, ec) == 0;
+        d->records_.open(path, std::ios::app);
+        if (!d->records_) return core::makeError(path + ": cannot open for writing");
+        if (fresh) d->records_ << kDecisionsHeader << '\n';
+    }
+    return d;
+}
+
+learning::AgentVectors LearnedDecision::vectors() const {
+    learning::AgentVectors v;
+    v.team = "Fuzzball";
+    v.unum = unum_;
+    v.games = games_;
+    for (const Model& m : models_) v.activities[std::string(activityName(m.activity))] = m.learner->vectors();
+    return v;
+}
+
+bool LearnedDecision::save(bool game_over) {
+    if (!learning_ || vector_path_.empty()) return false;
+    if (game_over) ++games_;
+    try {
+        std::error_code ec;
+        fs::create_directories(fs::path(vector_path_).parent_path(), ec);
+        learning::saveVectors(vector_path_, vectors());
+        return true;
+    } catch (const std::exception& e) {
+        logger("agent")->error("learned {}: saving vectors failed: {}", unum_, e.what());
+        return false;
+    }
+}
+
+void LearnedDecision::buildCandidates(const skills::WorldView& w) {
+    passCandidates(w, config_.pass, models_[0].candidates);
+    dribbleCandidates(w, config_.dribble, models_[1].candidates);
+    shootCandidates(w, config_.shoot, models_[2].candidates);
+    for (Model& m : models_) {
+        m.set.resize(m.candidates.size());
+        for (std::size_t i = 0; i < m.candidates.size(); ++i)
+            m.space.fill(m.set, i, m.candidates[i].crisp.data());
+    }
+}
+
+void LearnedDecision::observe(const DecisionContext& ctx) {
+    const GameEvents& e = ctx.events;
+    if (ctx.view.goalie) learning_ = false;  // the goalie does not learn (thesis 4.2)
+    if (e.mode == core::PlayMode::PlayOn) {
+        if (e.owner == BallOwner::Self || e.owner == BallOwner::Teammate) ++possession_ours_;
+        else if (e.owner == BallOwner::Opponent) ++possession_theirs_;
+    }
+    if (pending_.active) {
+        if (auto o = detectOutcome(pending_.mark, e, ctx.view.side, config_.outcome_timeout_cycles)) {
+            const double x = *o == Outcome::GoalFor ? core::field::kHalfLength : ctx.view.ball.pos.x();
+            resolve(*o, 0.0, x);
+        }
+    }
+    if (learning_ && config_.checkpoint_cycles > 0 && e.time - last_checkpoint_ >= config_.checkpoint_cycles) {
+        last_checkpoint_ = e.time;
+        save(false);
+        if (records_) records_.flush();
+    }
+}
+
+BallDecision LearnedDecision::decide(const DecisionContext& ctx) {
+    const skills::WorldView& w = ctx.view;
+    buildCandidates(w);
+
+    if (pending_.active) {
+        const Model& pm = models_[static_cast<std::size_t>(pending_.model)];
+        // The previous choice has not kicked yet (a dribble turning with the ball): the same
+        // choice again continues it rather than counting as a new possession.
+        const bool not_kicked = ctx.events.last_kick_time < pending_.mark.kick_time;
+        if (not_kicked) {
+            for (std::size_t i = 0; i < pm.candidates.size(); ++i) {
+                if (pm.candidates[i].id != pending_.candidate.id) continue;
+                BallDecision d;
+                d.activity = pm.activity;
+                d.candidate = pending_.candidate.id;
+                d.target = pm.candidates[i].target;
+                d.value = pending_.value;
+                staged_.active = false;
+                return d;
+            }
+        }
+        double max_next = -std::numeric_limits<double>::infinity();
+        for (const Model& m : models_)
+            if (!m.set.empty()) max_next = std::max(max_next, m.learner->maxQ(m.set));
+        if (!std::isfinite(max_next)) max_next = 0.0;
+        resolve(Outcome::Self, max_next, w.ball.pos.x());
+    }
+
+    int best = -1;
+    std::size_t best_index = 0;
+    double best_value = -std::numeric_limits<double>::infinity();
+    for (std::size_t mi = 0; mi < models_.size(); ++mi) {
+        Model& m = models_[mi];
+        if (m.set.empty()) continue;
+        m.values.resize(m.set.size());
+        m.learner->values(m.set, m.values.data());
+        const std::size_t i = m.learner->choose(m.set, rng_);
+        if (m.values[i] > best_value) {
+            best_value = m.values[i];
+            best = static_cast<int>(mi);
+            best_index = i;
+        }
+    }
+    BallDecision d;
+    if (best < 0) {  // nothing to choose from (cannot happen on the pitch): keep the ball
+        d.activity = Activity::Hold;
+        d.target = skills::WorldView::theirGoal();
+        staged_.active = false;
+        return d;
+    }
+    Model& m = models_[static_cast<std::size_t>(best)];
+    const Candidate& c = m.candidates[best_index];
+    d.activity = m.activity;
+    d.candidate = c.id;
+    d.target = c.target;
+    d.value = best_value;
+
+    staged_.active = true;
+    staged_.model = best;
+    staged_.index = best_index;
+    staged_.candidate = c;
+    staged_.value = best_value;
+    staged_.facts.activity = m.activity;
+    staged_.facts.kick_x = w.ball.pos.x();
+    const double to_goal = core::angleOf(skills::WorldView::theirGoal() - w.self.pos);
+    staged_.facts.goal_cos = std::cos(core::normalizeAngle(c.dir_rad - to_goal));
+    staged_.set = m.set;  // the decision's candidates, kept for the update (reuses capacity)
+    return d;
+}
+
+void LearnedDecision::executed(const BallDecision& choice, const DecisionContext& ctx) {
+    if (!staged_.active) return;
+    const Model& m = models_[static_cast<std::size_t>(staged_.model)];
+    if (choice.activity != m.activity || choice.candidate != staged_.candidate.id) {
+        staged_.active = false;  // the brain carried out something else
+        return;
+    }
+    staged_.mark.kick_time = ctx.view.time;
+    staged_.mark.our_score = ctx.events.our_score;
+    staged_.mark.their_score = ctx.events.their_score;
+    std::swap(pending_.active, staged_.active);
+    pending_.model = staged_.model;
+    pending_.index = staged_.index;
+    pending_.candidate = staged_.candidate;
+    pending_.value = staged_.value;
+    pending_.facts = staged_.facts;
+    pending_.mark = staged_.mark;
+    std::swap(pending_.set, staged_.set);
+    staged_.active = false;
+}
+
+void LearnedDecision::resolve(Outcome o, double max_next_q, double receive_x) {
+    if (!pending_.active) return;
+    pending_.active = false;
+    Model& m = models_[static_cast<std::size_t>(pending_.model)];
+    PossessionRecord r;
+    r.cycle = pending_.mark.kick_time;
+    r.unum = unum_;
+    r.activity = m.activity;
+    r.candidate = pending_.candidate.id;
+    r.value = pending_.value;
+    r.outcome = o;
+    r.reward = rewardFor(pending_.facts, o, receive_x, config_.rewards);
+    if (r.reward && learning_)
+        m.learner->update(pending_.set, pending_.index, *r.reward, isTerminal(o) ? 0.0 : max_next_q);
+    record(r);
+}
+
+void LearnedDecision::record(const PossessionRecord& r) {
+    last_record_ = r;
+    if (!records_) return;
+    records_ << r.cycle << ',' << r.unum << ',' << activityName(r.activity) << ',' << r.candidate << ','
+             << r.value << ',' << outcomeName(r.outcome) << ',';
+    if (r.reward) records_ << *r.reward;
+    records_ << '\n';
+}
+
+void LearnedDecision::writeSummary() {
+    if (config_.decisions_dir.empty()) return;
+    const std::string path =
+        (fs::path(config_.decisions_dir) / ("player_" + twoDigits(unum_) + ".possession")).string();
+    std::ofstream f(path, std::ios::trunc);
+    f << possession_ours_ << ' ' << possession_theirs_ << '\n';
+}
+
+void LearnedDecision::shutdown(ShutdownReason reason) {
+    if (shut_down_) return;
+    shut_down_ = true;
+    resolve(Outcome::Unresolved, 0.0, 0.0);
+    save(reason == ShutdownReason::TimeOver);
+    if (records_) records_.flush();
+    writeSummary();
+}
+
+}  // namespace fuzzball::agent::learned

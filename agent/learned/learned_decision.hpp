@@ -1,0 +1,113 @@
+// The learned ball decision (issue 5; thesis 3.5.2, 3.6): for each activity (pass,
+// dribble, shoot) the best candidate by its decision value — Pi(s,a) = sum_k pi q mu for the
+// PHC family (eq. 3.1), Q(s,a) for Q-learning — then the activity whose best value is
+// highest. Each possession's outcome (outcome.hpp) updates that activity's learner and adds
+// to its total_reward. Vectors are loaded from DIR/player_NN.yaml at the start and saved
+// atomically at time over, on a signal, when the server goes silent and every
+// checkpoint_cycles; with learning off they are frozen and never written.
+#pragma once
+
+#include <array>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "agent/decision.hpp"
+#include "agent/learned/ball_features.hpp"
+#include "agent/learned/learning_config.hpp"
+#include "agent/learned/outcome.hpp"
+#include "core/result.hpp"
+#include "learning/fuzzy_state_space.hpp"
+#include "learning/learner.hpp"
+#include "learning/vector_file.hpp"
+
+namespace fuzzball::agent::learned {
+
+// One resolved possession decision, as written to the decisions CSV.
+struct PossessionRecord {
+    int cycle = 0;
+    int unum = 0;
+    Activity activity = Activity::Dribble;
+    int candidate = 0;
+    double value = 0.0;
+    Outcome outcome = Outcome::Unresolved;
+    std::optional<double> reward;  // none for unresolved
+};
+
+inline constexpr const char* kDecisionsHeader = "cycle,unum,activity,candidate,value,outcome,reward";
+
+class LearnedDecision : public Decision {
+public:
+    // Loads DIR/player_NN.yaml when it exists; an error if it is invalid or was learned
+    // with another algorithm or label count (it is never overwritten then).
+    static core::Result<std::unique_ptr<LearnedDecision>> create(const LearningConfig& config,
+                                                                 int unum);
+
+    std::string_view name() const override { return "learned"; }
+    void observe(const DecisionContext& ctx) override;
+    BallDecision decide(const DecisionContext& ctx) override;
+    void executed(const BallDecision& choice, const DecisionContext& ctx) override;
+    void shutdown(ShutdownReason reason) override;
+
+    // The three activities' learners, vectors and fuzzy spaces, for tests and tools.
+    static constexpr std::array<Activity, 3> kActivities{Activity::Pass, Activity::Dribble,
+                                                         Activity::Shoot};
+    const learning::Learner& learner(Activity a) const { return *model(a).learner; }
+    const learning::FuzzyStateSpace& space(Activity a) const { return model(a).space; }
+    learning::AgentVectors vectors() const;
+    const std::optional<PossessionRecord>& lastRecord() const { return last_record_; }
+    bool pending() const { return pending_.active; }
+    bool learning() const { return learning_; }
+    const std::string& vectorPath() const { return vector_path_; }
+    // Saves now (games + 1 when a game ended); false (and an error logged) on failure.
+    bool save(bool game_over);
+
+private:
+    struct Model {
+        Activity activity;
+        learning::FuzzyStateSpace space;
+        std::unique_ptr<learning::Learner> learner;
+        learning::CandidateSet set;
+        std::vector<Candidate> candidates;
+        std::vector<double> values;
+    };
+    struct Possession {
+        bool active = false;
+        int model = 0;
+        std::size_t index = 0;
+        Candidate candidate;
+        double value = 0.0;
+        PossessionFacts facts;
+        PendingMark mark;
+        learning::CandidateSet set;
+    };
+
+    LearnedDecision(const LearningConfig& config, int unum);
+    Model& model(Activity a) { return models_[index(a)]; }
+    const Model& model(Activity a) const { return models_[index(a)]; }
+    static std::size_t index(Activity a) { return a == Activity::Pass ? 0 : a == Activity::Dribble ? 1 : 2; }
+    void buildCandidates(const skills::WorldView& w);
+    void resolve(Outcome o, double max_next_q, double receive_x);
+    void record(const PossessionRecord& r);
+    void writeSummary();
+
+    LearningConfig config_;
+    int unum_;
+    bool learning_;
+    std::string vector_path_;
+    std::int64_t games_ = 0;
+    std::array<Model, 3> models_;
+    Possession staged_;   // chosen by decide(), becomes pending_ in executed()
+    Possession pending_;  // waiting for its outcome
+    std::mt19937_64 rng_;
+    std::optional<PossessionRecord> last_record_;
+    std::ofstream records_;
+    int last_checkpoint_ = 0;
+    long possession_ours_ = 0, possession_theirs_ = 0;
+    bool shut_down_ = false;
+};
+
+}  // namespace fuzzball::agent::learned

@@ -1,0 +1,131 @@
+// See player_app.hpp.
+#include "agent/player_app.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <numeric>
+#include <sstream>
+
+#include "agent/log.hpp"
+
+namespace fuzzball::agent {
+
+namespace {
+
+double percentile(std::vector<uint32_t> v, double q) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t i = std::min(v.size() - 1, static_cast<size_t>(q * (v.size() - 1) + 0.5));
+    return v[i];
+}
+double mean(const std::vector<uint32_t>& v) {
+    if (v.empty()) return 0.0;
+    return std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+}
+
+}  // namespace
+
+std::string statsJson(const ClientStats& s, const std::string& team, int unum, bool goalie) {
+    std::ostringstream o;
+    o << "{\"team\":\"" << team << "\",\"unum\":" << unum << ",\"goalie\":" << (goalie ? "true" : "false")
+      << ",\"cycles\":" << s.cycles << ",\"cycle_cpu_us_mean\":" << mean(s.cycle_cpu_ns) / 1000.0
+      << ",\"cycle_cpu_us_p99\":" << percentile(s.cycle_cpu_ns, 0.99) / 1000.0
+      << ",\"decide_us_mean\":" << mean(s.decide_ns) / 1000.0
+      << ",\"decide_us_p99\":" << percentile(s.decide_ns, 0.99) / 1000.0
+      << ",\"decide_us_max\":" << percentile(s.decide_ns, 1.0) / 1000.0
+      << ",\"total_cpu_s\":" << s.total_cpu_s << ",\"peak_rss_kb\":" << s.peak_rss_kb
+      << ",\"errors\":" << s.errors << ",\"warnings\":" << s.warnings
+      << ",\"unparsable\":" << s.unparsable << "}";
+    return o.str();
+}
+
+int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory) {
+    ClientOptions opt;
+    opt.goalie = goalie;
+    std::string config_path;
+    std::string log_dir;
+    std::string stats_file;
+    bool debug = false;
+    CLI::App app{goalie ? "Fuzzball goalie (RoboCup Soccer Simulation 2D)"
+                        : "Fuzzball field player (RoboCup Soccer Simulation 2D)"};
+    app.set_help_flag("--help", "print this help and exit");
+    app.add_option("-h,--host", opt.host, "server host")->capture_default_str();
+    app.add_option("-p,--port", opt.port, "server player port")->capture_default_str();
+    app.add_option("-t,--team", opt.team, "team name (1..15 of A-Z a-z 0-9 _ + -)")->capture_default_str();
+    app.add_option("--config", config_path, "team configuration (default: config/team.yaml)");
+    app.add_option("--log-dir", log_dir, "write a per-cycle trace TEAM_NN.trace here");
+    app.add_flag("--debug", debug, "log at debug level");
+    app.add_option("--version", opt.version, "protocol version (15..19)")
+        ->check(CLI::Range(15, 19))
+        ->capture_default_str();
+    app.add_option("--stats-file", stats_file, "write per-cycle cost figures (JSON) here at exit");
+    app.add_option("--ready-file", opt.ready_file, "write 'SIDE UNUM' here once connected");
+    // The learned decision (agent/learned) reads these through the environment.
+    std::string learning_mode, vectors_dir;
+    app.add_option("--learning", learning_mode, "learned decision: on (learn) or off (frozen vectors)")
+        ->check(CLI::IsMember({"on", "off"}));
+    app.add_option("--vectors", vectors_dir, "learned decision: folder of the player_NN.yaml vectors");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e) == 0 ? 0 : 1;
+    }
+    if (!learning_mode.empty()) setenv("FUZZBALL_LEARNING", learning_mode.c_str(), 1);
+    if (!vectors_dir.empty()) setenv("FUZZBALL_VECTORS_DIR", vectors_dir.c_str(), 1);
+    const auto valid_name = [](const std::string& n) {
+        if (n.empty() || n.size() > 15) return false;
+        return std::all_of(n.begin(), n.end(), [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '+' || c == '-';
+        });
+    };
+    if (!valid_name(opt.team)) {
+        std::cerr << "invalid team name '" << opt.team << "': 1..15 characters of A-Z a-z 0-9 _ + -\n";
+        return 1;
+    }
+    if (config_path.empty()) config_path = defaultTeamConfigPath(argc > 0 ? argv[0] : nullptr);
+    if (config_path.empty()) {
+        std::cerr << "cannot find config/team.yaml; pass --config FILE\n";
+        return 1;
+    }
+    auto config = loadTeamConfig(config_path);
+    if (!config) {
+        std::cerr << "bad team configuration:\n" << config.error().message << "\n";
+        return 1;
+    }
+    setLogLevel(debug ? spdlog::level::debug : spdlog::level::from_str(config->log_level));
+    // Connection messages (connected / game over) are worth seeing at the default level.
+    if (!debug && spdlog::get_level() > spdlog::level::info) logger("net")->set_level(spdlog::level::info);
+    opt.silence_timeout_s = config->silence_timeout_s;
+    opt.see_wait_ms = config->see_wait_ms;
+
+    AgentSetup setup;
+    setup.config = *config;
+    setup.team = opt.team;
+    setup.version = opt.version;
+    setup.log_dir = log_dir;
+    int unum = 0;
+    ClientStats stats;
+    const ClientExit exit = runClient(
+        opt,
+        [&](const core::msg::InitReply& init) {
+            unum = init.unum;
+            return factory(setup, init);
+        },
+        stats_file.empty() ? nullptr : &stats);
+    if (!stats_file.empty() && unum > 0) {
+        std::ofstream f(stats_file);
+        f << statsJson(stats, opt.team, unum, goalie) << "\n";
+    }
+    switch (exit) {
+        case ClientExit::Finished: return 0;
+        case ClientExit::NoServer: return 1;
+        case ClientExit::ServerSilent: return 2;
+    }
+    return 1;
+}
+
+}  // namespace fuzzball::agent

@@ -1,0 +1,193 @@
+// See player_brain.hpp.
+#include "agent/player_brain.hpp"
+
+#include "agent/ball_roles.hpp"
+#include "agent/formation.hpp"
+#include "skills/body_ball.hpp"
+#include "skills/body_intercept.hpp"
+#include "skills/body_move.hpp"
+#include "skills/neck_view.hpp"
+
+namespace fuzzball::agent {
+
+using core::Vec2;
+
+PlayerBrain::PlayerBrain(const AgentSetup& setup, const core::msg::InitReply& init,
+                         std::unique_ptr<Decision> decision)
+    : AgentBase(setup, init), decision_(std::move(decision)),
+      flc_(setup.config.formation.flc()), set_plays_(config()) {}
+
+void PlayerBrain::onShutdown(ShutdownReason reason) { decision_->shutdown(reason); }
+
+void PlayerBrain::act(ActionEffector& out) {
+    const skills::WorldView& w = view();
+    DecisionContext ctx{w, events()};
+    decision_->observe(ctx);
+    const PlaySituation s = situation();
+    std::optional<skills::BodyCommand> body;
+    switch (s.kind) {
+        case Situation::BeforeKickOff:
+            setActivity("kickoff_position");
+            chasing_ = false;
+            body = set_plays_.beforeKickOff(w);
+            break;
+        case Situation::PlayOn:
+            body = openPlay(ctx);
+            break;
+        case Situation::KickOff:
+        case Situation::KickIn:
+        case Situation::FreeKick:
+        case Situation::CornerKick:
+        case Situation::GoalKick: {
+            chasing_ = false;
+            // Our goal kick and the free kick after our goalie's catch are the goalie's.
+            const bool goalie_ball =
+                s.ours && (s.kind == Situation::GoalKick ||
+                           (s.kind == Situation::FreeKick && w.ball.known && w.ball.pos.x() < -36.0 &&
+                            std::abs(w.ball.pos.y()) < 20.5));
+            if (s.ours && !goalie_ball && set_plays_.isTaker(w, events())) {
+                setActivity("setplay_take");
+                body = set_plays_.take(w, events(), flc_);
+            } else {
+                setActivity("setplay_support");
+                body = set_plays_.support(w, s, flc_, offsideLine());
+            }
+            break;
+        }
+        case Situation::Infringement:
+            chasing_ = false;
+            setActivity("setplay_support");
+            body = set_plays_.support(w, s, flc_, offsideLine());
+            break;
+        default:
+            setActivity("idle");
+            break;
+    }
+    if (body) out.setBody(*body);
+    if (!say_.empty()) out.say(say_);
+    say_.clear();
+    out.setNeck(skills::neckScan(w, skills::bodyAfter(w, body)));
+    // Synch see: the normal view (a see every second cycle) unless something else is set.
+    if (std::abs(worldModel().viewHalfAngleRad() - core::deg2rad(60.0)) > 0.01)
+        out.setView(skills::viewFor(w));
+}
+
+PlayerBrain::Claim PlayerBrain::heardClaim() const {
+    Claim best;
+    for (const auto& h : worldModel().heardThisCycle()) {
+        if (h.sender != core::msg::HearSender::Teammate || h.text.size() < 2 || h.text[0] != 'c')
+            continue;
+        int cycles = 0;
+        bool ok = true;
+        for (size_t i = 1; i < h.text.size(); ++i) {
+            if (h.text[i] < '0' || h.text[i] > '9') ok = false;
+            else cycles = cycles * 10 + (h.text[i] - '0');
+        }
+        if (!ok || cycles > 99) continue;
+        cycles = std::max(0, cycles - 1);  // said last cycle
+        if (cycles < best.cycles) best = {h.unum, cycles};
+    }
+    return best;
+}
+
+std::optional<skills::BodyCommand> PlayerBrain::searchBall() {
+    setActivity("search");
+    return skills::turnCommand(core::deg2rad(60.0));
+}
+
+std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
+    const skills::WorldView& w = ctx.view;
+    if (!w.ball.known || w.ball.pos_age_cycles > 30) {
+        chasing_ = false;
+        return searchBall();
+    }
+    if (w.ballKickable(0.05)) {
+        chasing_ = true;
+        say_ = "c0";  // the ball is mine: nobody else needs to come
+        return ballAction(ctx);
+    }
+    committed_.reset();
+    // Just took a set play: no second touch before someone else plays the ball.
+    const bool just_took = w.time - set_plays_.lastTakeTime() < 20 &&
+                           ctx.events.owner_since <= set_plays_.lastTakeTime();
+    const ChaseJudgement j = judgeChase(w, config().roles, chasing_);
+    bool chase = j.chase && !just_took;
+    // Views differ (noise, teammates out of sight): the chasers announce their intercept
+    // cycles, and the one that hears a better claim gives way (ties to the lower number).
+    const Claim claim = heardClaim();
+    if (chase && claim.unum > 0) {
+        const double tie = config().roles.tie_margin_cycles;
+        if (claim.cycles + tie < j.self_cycles ||
+            (std::abs(claim.cycles - j.self_cycles) <= tie && claim.unum < w.unum))
+            chase = false;
+    }
+    chasing_ = chase;
+    if (chasing_) {
+        setActivity("chase");
+        say_ = "c" + std::to_string(std::min(j.self_cycles, 99));
+        return skills::interceptCommand(w);
+    }
+    const bool ball_ours = ctx.events.owner == BallOwner::Self ||
+                           ctx.events.owner == BallOwner::Teammate;
+    return position(ball_ours);
+}
+
+std::optional<skills::BodyCommand> PlayerBrain::ballAction(DecisionContext& ctx) {
+    const skills::WorldView& w = ctx.view;
+    setActivity("kick");
+    if (committed_ && w.time - committed_time_ <= 3) {
+        if (auto c = execute(*committed_)) return c;
+    }
+    const BallDecision d = decision_->decide(ctx);
+    setActivity(std::string("kick_") + std::string(activityName(d.activity)));
+    auto cmd = execute(d);
+    if (!cmd) cmd = skills::holdBall(w, skills::WorldView::theirGoal());
+    if (d.activity == Activity::Pass || d.activity == Activity::Shoot ||
+        d.activity == Activity::Clear) {
+        committed_ = d;
+        committed_time_ = w.time;
+    } else {
+        committed_.reset();
+    }
+    decision_->executed(d, ctx);
+    return cmd;
+}
+
+std::optional<skills::BodyCommand> PlayerBrain::execute(const BallDecision& d) {
+    const skills::WorldView& w = view();
+    switch (d.activity) {
+        case Activity::Pass: {
+            auto p = d.end_speed >= 0 ? skills::pass(w, d.target, d.end_speed) : skills::pass(w, d.target);
+            if (p) return p->command;
+            return std::nullopt;
+        }
+        case Activity::Shoot: {
+            auto p = skills::shoot(w, d.target);
+            if (p) return p->command;
+            return std::nullopt;
+        }
+        case Activity::Clear: {
+            auto p = skills::clearBall(w);
+            if (p) return p->command;
+            return std::nullopt;
+        }
+        case Activity::Dribble:
+            return skills::dribble(w, core::angleOf(d.target - w.self.pos));
+        case Activity::Hold:
+            return skills::holdBall(w, d.target);
+    }
+    return std::nullopt;
+}
+
+std::optional<skills::BodyCommand> PlayerBrain::position(bool ball_ours) {
+    const skills::WorldView& w = view();
+    const PositionTarget t = positionTarget(config().formation, flc_, w, offsideLine(), ball_ours);
+    setActivity(t.covering ? "cover" : "position");
+    skills::GoToOptions opt;
+    opt.dist_tolerance_m = 1.0;
+    opt.stamina_reserve = 4000.0;
+    if (auto go = skills::goToPoint(w, t.point, opt)) return go;
+    return skills::turnToPoint(w, w.ball.pos, 0.3);
+}
+
+}  // namespace fuzzball::agent

@@ -1,0 +1,51 @@
+// The field player (thesis figure 3.5): a deliberator that picks one behaviour per cycle —
+// the set play, the ball action (the Decision, carried out with the skills), the chase, or
+// the FLC positioning — plus the neck and view control.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "agent/agent_base.hpp"
+#include "agent/positioning_flc.hpp"
+#include "agent/set_plays.hpp"
+
+namespace fuzzball::agent {
+
+class PlayerBrain : public AgentBase {
+public:
+    PlayerBrain(const AgentSetup& setup, const core::msg::InitReply& init,
+                std::unique_ptr<Decision> decision);
+
+    const Decision& decision() const { return *decision_; }
+
+protected:
+    void act(ActionEffector& out) override;
+    void onShutdown(ShutdownReason reason) override;
+
+private:
+    std::optional<skills::BodyCommand> openPlay(DecisionContext& ctx);
+    std::optional<skills::BodyCommand> ballAction(DecisionContext& ctx);
+    std::optional<skills::BodyCommand> execute(const BallDecision& d);
+    std::optional<skills::BodyCommand> position(bool ball_ours);
+    std::optional<skills::BodyCommand> searchBall();
+
+    std::unique_ptr<Decision> decision_;
+    PositioningFlc flc_;
+    SetPlays set_plays_;
+    // A teammate's claim on the ball heard this cycle ("c<cycles>"): the best one.
+    struct Claim {
+        int unum = 0;
+        int cycles = 1000;
+    };
+    Claim heardClaim() const;
+
+    bool chasing_ = false;
+    std::string say_;  // said at the end of act() (one message per cycle)
+    // A decision being carried out over several kicks.
+    std::optional<BallDecision> committed_;
+    int committed_time_ = -100;
+};
+
+}  // namespace fuzzball::agent

@@ -1,0 +1,91 @@
+// See team_config.hpp.
+#include "agent/team_config.hpp"
+
+#include <filesystem>
+
+#include "agent/decision.hpp"
+#include "agent/yaml_reader.hpp"
+
+namespace fuzzball::agent {
+
+namespace fs = std::filesystem;
+
+core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
+    YamlReader r(path);
+    YAML::Node root;
+    if (!r.load(root)) return r.error();
+    TeamConfig c;
+    c.file = path;
+    r.onlyKeys(root, "", {"decision", "formation", "log_level", "client", "roles", "set_plays",
+                          "baseline", "goalie"});
+    r.text(root, "", "decision", c.decision, decisionNames(), true);
+    std::string formation = "formation.yaml";
+    r.text(root, "", "formation", formation, {}, true);
+    r.text(root, "", "log_level", c.log_level, {"trace", "debug", "info", "warn", "error", "off"});
+
+    const YAML::Node client = r.child(root, "", "client", false);
+    r.onlyKeys(client, "client", {"silence_timeout_s", "see_wait_ms"});
+    r.number(client, "client", "silence_timeout_s", c.silence_timeout_s, 0.5, 3600.0);
+    r.integer(client, "client", "see_wait_ms", c.see_wait_ms, 0, 90);
+
+    const YAML::Node roles = r.child(root, "", "roles", false);
+    r.onlyKeys(roles, "roles", {"position_value_weight_cycles", "tie_margin_cycles",
+                                "keep_bonus_cycles", "max_teammate_age_cycles"});
+    r.number(roles, "roles", "position_value_weight_cycles", c.roles.position_value_weight_cycles, 0, 50);
+    r.number(roles, "roles", "tie_margin_cycles", c.roles.tie_margin_cycles, 0, 20);
+    r.number(roles, "roles", "keep_bonus_cycles", c.roles.keep_bonus_cycles, 0, 20);
+    r.integer(roles, "roles", "max_teammate_age_cycles", c.roles.max_teammate_age_cycles, 0, 200);
+
+    const YAML::Node sp = r.child(root, "", "set_plays", false);
+    r.onlyKeys(sp, "set_plays", {"taker_wait_cycles", "taker_timeout_cycles", "clearance_m"});
+    r.integer(sp, "set_plays", "taker_wait_cycles", c.set_plays.taker_wait_cycles, 0, 90);
+    r.integer(sp, "set_plays", "taker_timeout_cycles", c.set_plays.taker_timeout_cycles, 1, 95);
+    r.number(sp, "set_plays", "clearance_m", c.set_plays.clearance_m, 9.15, 30.0);
+    if (c.set_plays.taker_wait_cycles >= c.set_plays.taker_timeout_cycles)
+        r.fail("set_plays.taker_wait_cycles", "must be below set_plays.taker_timeout_cycles");
+
+    const YAML::Node b = r.child(root, "", "baseline", false);
+    r.onlyKeys(b, "baseline", {"shoot_distance_m", "pass_min_m", "pass_max_m", "pass_back_m",
+                               "max_teammate_age", "pressed_m", "own_area_clear_x"});
+    r.number(b, "baseline", "shoot_distance_m", c.baseline.shoot_distance_m, 0, 60);
+    r.number(b, "baseline", "pass_min_m", c.baseline.pass_min_m, 0, 60);
+    r.number(b, "baseline", "pass_max_m", c.baseline.pass_max_m, 1, 80);
+    r.number(b, "baseline", "pass_back_m", c.baseline.pass_back_m, 0, 60);
+    r.number(b, "baseline", "max_teammate_age", c.baseline.max_teammate_age, 0, 100);
+    r.number(b, "baseline", "pressed_m", c.baseline.pressed_m, 0, 20);
+    r.number(b, "baseline", "own_area_clear_x", c.baseline.own_area_clear_x, -52.5, 52.5);
+    if (c.baseline.pass_min_m >= c.baseline.pass_max_m)
+        r.fail("baseline.pass_min_m", "must be below baseline.pass_max_m");
+
+    const YAML::Node g = r.child(root, "", "goalie", false);
+    r.onlyKeys(g, "goalie", {"line_depth_m", "max_advance_m", "leave_goal_margin_cycles",
+                             "kick_out_wait_cycles"});
+    r.number(g, "goalie", "line_depth_m", c.goalie.line_depth_m, 0, 5.5);
+    r.number(g, "goalie", "max_advance_m", c.goalie.max_advance_m, 0, 16.5);
+    r.number(g, "goalie", "leave_goal_margin_cycles", c.goalie.leave_goal_margin_cycles, 0, 20);
+    r.integer(g, "goalie", "kick_out_wait_cycles", c.goalie.kick_out_wait_cycles, 0, 90);
+
+    if (!r.ok()) return r.error();
+    fs::path fp(formation);
+    if (fp.is_relative()) fp = fs::path(path).parent_path() / fp;
+    c.formation_file = fp.lexically_normal().string();
+    auto f = loadFormation(c.formation_file);
+    if (!f) return f.error();
+    c.formation = *f;
+    return c;
+}
+
+std::string defaultTeamConfigPath(const char* argv0) {
+    std::error_code ec;
+    std::vector<fs::path> candidates;
+    const fs::path exe = fs::canonical("/proc/self/exe", ec);
+    if (!ec) candidates.push_back(exe.parent_path() / "../../config/team.yaml");
+    if (argv0) candidates.push_back(fs::absolute(argv0, ec).parent_path() / "../../config/team.yaml");
+    candidates.push_back("config/team.yaml");
+    for (const auto& c : candidates) {
+        if (fs::exists(c, ec)) return fs::weakly_canonical(c, ec).string();
+    }
+    return {};
+}
+
+}  // namespace fuzzball::agent

@@ -1,0 +1,55 @@
+// config/team.yaml: which decision the players use, the formation file, client timing, the
+// role logic, set plays, the baseline decision and the goalie. Every value has a default
+// here equal to the shipped file's; loadTeamConfig validates and names file and key in errors.
+#pragma once
+
+#include <string>
+
+#include "agent/baseline_decision.hpp"
+#include "agent/formation.hpp"
+#include "core/result.hpp"
+
+namespace fuzzball::agent {
+
+struct RoleParams {
+    double position_value_weight_cycles = 3.0;  // a perfect fuzzy position value is worth this
+    double tie_margin_cycles = 1.0;             // within this, the lower unum goes
+    double keep_bonus_cycles = 1.5;             // the current chaser keeps going unless beaten by this
+    int max_teammate_age_cycles = 15;           // older teammate estimates do not compete
+};
+
+struct SetPlayParams {
+    int taker_wait_cycles = 8;       // the taker waits this long at the ball (teammates get ready)
+    int taker_timeout_cycles = 40;   // then anyone near the ball takes it: never a stall
+    double clearance_m = 9.65;       // distance kept from the ball in their set plays
+};
+
+struct GoalieParams {
+    double line_depth_m = 1.5;        // stand this far in front of the goal line on the ball line
+    double max_advance_m = 12.0;      // never further out than this along the ball-goal line
+    double leave_goal_margin_cycles = 2.0;  // go for a ball it reaches this much before anyone
+    int kick_out_wait_cycles = 20;    // after a catch: wait (teammates spread) before kicking
+};
+
+struct TeamConfig {
+    std::string file;  // where it was loaded from
+    std::string decision = "baseline";
+    std::string formation_file;  // absolute after loading
+    std::string log_level = "warn";
+    double silence_timeout_s = 10.0;
+    int see_wait_ms = 30;
+    RoleParams roles;
+    SetPlayParams set_plays;
+    BaselineParams baseline;
+    GoalieParams goalie;
+    Formation formation;
+};
+
+// Reads team.yaml and the formation it names (relative to team.yaml's folder).
+core::Result<TeamConfig> loadTeamConfig(const std::string& path);
+
+// The shipped config/team.yaml, found from the executable's location (build/bin/../../config)
+// or the source tree; empty if not found.
+std::string defaultTeamConfigPath(const char* argv0);
+
+}  // namespace fuzzball::agent

@@ -1,0 +1,87 @@
+# Fuzzball formation: zones of responsibility, kick-off spots and the positioning fuzzy logic
+# controller (thesis section 3.5.2, figure 3.6). Team frame: x from our goal line (-52.5) to
+# theirs (+52.5), y from the top touch line (-34) to the bottom (+34). Loaded and validated
+# by agent/formation.cpp; every error names this file and the key.
+
+flc:
+  # Labels of the ball's x {near our goal, mid-field, near their goal}:
+  #   near_our_goal   [a, b]    membership 1 up to a, falling to 0 at b
+  #   mid_field       [a, b, c] 0 at a, 1 at b, 0 at c
+  #   near_their_goal [a, b]    0 up to a, rising to 1 at b
+  # Interlocking breakpoints make the three memberships of any x sum to 1.
+  ball_labels:
+    near_our_goal: [-30.0, 0.0]
+    mid_field: [-30.0, 0.0, 30.0]
+    near_their_goal: [0.0, 30.0]
+  # The same labels for the agent's x.
+  agent_labels:
+    near_our_goal: [-30.0, 0.0]
+    mid_field: [-30.0, 0.0, 30.0]
+    near_their_goal: [0.0, 30.0]
+  # Which x feeds the agent input: "current" (where the agent stands, as in the thesis) or
+  # "home" (the centre of its zone: a fixed posture per player, no feedback).
+  agent_input: current
+  # Defuzzified output: offset along x (m) from the zone centre for each posture. The rule
+  # table is the thesis's: more defensive .. more offensive. Must not decrease.
+  posture_offsets_m:
+    more_defensive: -12.0
+    less_defensive: -6.0
+    neutral: 0.0
+    less_offensive: 8.0
+    more_offensive: 16.0
+
+positioning:
+  # Share of the ball's y offset from the zone centre the target follows (0: never, 1: fully).
+  ball_y_attraction: 0.3
+  # When an opponent is inside the zone and the ball is not ours, stand this far goal-side
+  # of him (between him and our goal).
+  cover_distance_m: 1.5
+  # Only opponents seen within this many cycles are covered.
+  cover_max_age_cycles: 10
+  # Stay this far behind the offside line.
+  onside_margin_m: 1.0
+
+# Field players 2..11 (1 is the goalie, positioned by goalie/). role: defender | midfielder |
+# forward. zone: centre (x, y) and half sizes; the FLC target is clamped to the zone.
+# kickoff: where the player moves before kick-off and after goals (our half: x <= -0.3).
+players:
+  2:
+    role: defender
+    zone: {x: -33.0, y: -20.0, half_length: 16.0, half_width: 12.0}
+    kickoff: {x: -35.0, y: -20.0}
+  3:
+    role: defender
+    zone: {x: -36.0, y: -7.0, half_length: 14.0, half_width: 10.0}
+    kickoff: {x: -37.0, y: -7.0}
+  4:
+    role: defender
+    zone: {x: -36.0, y: 7.0, half_length: 14.0, half_width: 10.0}
+    kickoff: {x: -37.0, y: 7.0}
+  5:
+    role: defender
+    zone: {x: -33.0, y: 20.0, half_length: 16.0, half_width: 12.0}
+    kickoff: {x: -35.0, y: 20.0}
+  6:
+    role: midfielder
+    zone: {x: -8.0, y: -20.0, half_length: 18.0, half_width: 12.0}
+    kickoff: {x: -15.0, y: -20.0}
+  7:
+    role: midfielder
+    zone: {x: -12.0, y: -6.0, half_length: 18.0, half_width: 10.0}
+    kickoff: {x: -16.0, y: -6.0}
+  8:
+    role: midfielder
+    zone: {x: -12.0, y: 6.0, half_length: 18.0, half_width: 10.0}
+    kickoff: {x: -16.0, y: 6.0}
+  9:
+    role: midfielder
+    zone: {x: -8.0, y: 20.0, half_length: 18.0, half_width: 12.0}
+    kickoff: {x: -15.0, y: 20.0}
+  10:
+    role: forward
+    zone: {x: 18.0, y: -8.0, half_length: 20.0, half_width: 14.0}
+    kickoff: {x: -6.0, y: -10.0}
+  11:
+    role: forward
+    zone: {x: 18.0, y: 8.0, half_length: 20.0, half_width: 14.0}
+    kickoff: {x: -0.6, y: 0.0}

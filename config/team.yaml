@@ -1,0 +1,67 @@
+# Fuzzball team configuration, read by fuzzball-player and fuzzball-goalie (--config FILE;
+# by default this file, found next to the build). Validated on load: an unknown key, a value
+# of the wrong kind or out of range stops the player with an error naming this file and key.
+
+# Decision with the ball: "baseline" = the thesis's if-else "Dummy team" (shoot when close
+# with a clear line, else pass to the most forward open teammate, else dribble toward the
+# goal). The learned FSA+PHC decision (issue 5) adds its own name.
+decision: baseline
+
+# The formation file (zones, kick-off spots, positioning FLC), relative to this file.
+formation: formation.yaml
+
+# Log level of the players' spdlog loggers (trace, debug, info, warn, error, off);
+# --debug sets debug.
+log_level: warn
+
+client:
+  # Leave the game when the server has said nothing for this long (seconds).
+  silence_timeout_s: 10
+  # Real-time mode: after a sense_body, wait at most this long (ms) for the cycle's see
+  # before deciding without it. The server steps every 100 ms.
+  see_wait_ms: 30
+
+roles:
+  # Who goes for the ball (thesis 3.5.1): score = intercept cycles - weight * position value,
+  # where the fuzzy position value (0..1) rates distance and orientation to ball and goal.
+  position_value_weight_cycles: 3.0
+  # Scores closer than this count as a tie, which the lower uniform number wins.
+  tie_margin_cycles: 1.0
+  # The player already chasing keeps the ball unless a teammate is better by this much.
+  keep_bonus_cycles: 1.5
+  # Teammates not seen for this many cycles do not compete for the ball.
+  max_teammate_age_cycles: 15
+
+set_plays:
+  # Cycles the taker waits at the ball before playing it, so teammates reach their spots.
+  taker_wait_cycles: 8
+  # After this many cycles of one of our set plays, every player near the ball goes for it,
+  # well before the referee's drop_ball_time (100): a set play never stalls.
+  taker_timeout_cycles: 40
+  # Distance kept from the ball during the opponents' set plays (rule: 9.15 m).
+  clearance_m: 9.65
+
+baseline:
+  # Shoot from closer than this (m) to the centre of their goal, if the line is clear.
+  shoot_distance_m: 22.0
+  # Pass receivers between these distances (m).
+  pass_min_m: 5.0
+  pass_max_m: 30.0
+  # A receiver counts as "forward" up to this far (m) behind the passer.
+  pass_back_m: 5.0
+  # Teammates seen within this many cycles are pass candidates.
+  max_teammate_age: 10
+  # An opponent within this distance (m) of the ball presses the player.
+  pressed_m: 4.0
+  # Pressed behind this x (our penalty area edge is -36), clear the ball.
+  own_area_clear_x: -36.0
+
+goalie:
+  # Stand on the ball-goal line this far (m) in front of the goal line ...
+  line_depth_m: 1.5
+  # ... advancing toward the ball at most this far (m) from the goal centre.
+  max_advance_m: 12.0
+  # Leave the goal for a loose ball the goalie reaches this many cycles before any opponent.
+  leave_goal_margin_cycles: 2.0
+  # After a catch, wait this many cycles (teammates spread out) before the kick out.
+  kick_out_wait_cycles: 20

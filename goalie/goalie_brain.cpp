@@ -1,0 +1,242 @@
+// See goalie_brain.hpp.
+#include "goalie/goalie_brain.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "agent/set_plays.hpp"
+#include "skills/body_ball.hpp"
+#include "skills/body_intercept.hpp"
+#include "skills/body_kick.hpp"
+#include "skills/body_model.hpp"
+#include "skills/body_move.hpp"
+#include "skills/neck_view.hpp"
+
+namespace fuzzball::goalie {
+
+using agent::Situation;
+using core::Vec2;
+namespace field = core::field;
+
+bool GoalieGeometry::inOurPenaltyArea(const Vec2& p, double margin) {
+    return p.x() <= -field::kHalfLength + field::kPenaltyAreaLength - margin &&
+           p.x() >= -field::kHalfLength - 1.0 &&
+           std::abs(p.y()) <= field::kPenaltyAreaHalfWidth - margin;
+}
+
+std::optional<double> GoalieGeometry::goalLineCrossingY(const Vec2& pos, const Vec2& vel,
+                                                        double decay) {
+    if (vel.x() >= -1e-3) return std::nullopt;
+    const double dist_x = pos.x() + field::kHalfLength;  // to our goal line
+    if (dist_x < 0) return std::nullopt;
+    // The ball covers at most |vx| / (1 - decay) along x.
+    if (-vel.x() / (1.0 - decay) < dist_x) return std::nullopt;
+    return pos.y() + vel.y() * (dist_x / -vel.x());
+}
+
+GoalieBrain::GoalieBrain(const AgentSetup& setup, const core::msg::InitReply& init)
+    : agent::AgentBase(setup, init) {}
+
+Vec2 GoalieBrain::guardPoint(const Vec2& ball, double line_depth_m) {
+    const Vec2 goal(-field::kHalfLength, 0.0);
+    const Vec2 to_ball = ball - goal;
+    const double d = to_ball.norm();
+    // Further out as the ball comes nearer the side: cut the angle, but stay in the goal area.
+    const double r = std::clamp(line_depth_m + 0.05 * std::min(d, 40.0), line_depth_m, 4.5);
+    Vec2 p = d < 1e-6 ? Vec2(goal.x() + line_depth_m, 0.0) : Vec2(goal + to_ball * (r / d));
+    p.x() = std::clamp(p.x(), -field::kHalfLength + 0.5,
+                       -field::kHalfLength + field::kGoalAreaLength - 0.3);
+    p.y() = std::clamp(p.y(), -(field::kGoalAreaHalfWidth - 2.5), field::kGoalAreaHalfWidth - 2.5);
+    return p;
+}
+
+double GoalieBrain::catchReach() const {
+    // catchable_area_l: sure inside l (2 - stretch), likely up to l stretch; l is the middle.
+    return view().params().catchable_area_l;
+}
+
+void GoalieBrain::act(agent::ActionEffector& out) {
+    const skills::WorldView& w = view();
+    const agent::PlaySituation s = situation();
+    if (w.mode != last_mode_) {
+        if (s.kind == Situation::FreeKick && s.ours) {
+            // A free kick for us right after our catch: the ball is in our hands.
+            for (const auto& r : events().referee)
+                if (r.event == core::msg::RefereeEvent::GoalieCatchBall) catch_time_ = w.time;
+        }
+        moves_done_ = 0;
+        last_mode_ = w.mode;
+    }
+    // Back-pass rule: a ball a teammate played last must not be caught.
+    if (events().owner == agent::BallOwner::Teammate) teammate_touched_last_ = true;
+    if (events().owner == agent::BallOwner::Opponent) teammate_touched_last_ = false;
+
+    std::optional<skills::BodyCommand> body;
+    switch (s.kind) {
+        case Situation::BeforeKickOff:
+            setActivity("kickoff_position");
+            if ((w.self.pos - Vec2(-50.0, 0.0)).norm() > 1.0) body = skills::moveCommand(Vec2(-50.0, 0.0));
+            else body = skills::turnToPoint(w, Vec2(0.0, 0.0), 0.2);
+            break;
+        case Situation::PlayOn:
+            body = playOn();
+            break;
+        case Situation::GoalKick:
+            if (s.ours) {
+                setActivity("goal_kick");
+                body = kickOut(false);
+            } else {
+                setActivity("guard");
+                body = guard();
+            }
+            break;
+        case Situation::FreeKick:
+            if (s.ours && w.ball.known && GoalieGeometry::inOurPenaltyArea(w.ball.pos) &&
+                w.ballKickable()) {
+                setActivity("kick_out");
+                body = kickOut(true);
+                break;
+            }
+            [[fallthrough]];
+        default:
+            setActivity("guard");
+            body = guard();
+            break;
+    }
+    if (body) out.setBody(*body);
+    out.setNeck(skills::neckScan(w, skills::bodyAfter(w, body), 1));
+}
+
+std::optional<skills::BodyCommand> GoalieBrain::tryCatch() {
+    const skills::WorldView& w = view();
+    if (!w.ball.known || w.catch_ban_cycles > 0 || teammate_touched_last_) return std::nullopt;
+    if (!GoalieGeometry::inOurPenaltyArea(w.ball.pos, 0.3)) return std::nullopt;
+    const Vec2 rel = w.ball.pos - w.self.pos;
+    const double d = rel.norm();
+    const auto& sp = w.params();
+    const double l_max = sp.catchable_area_l * w.type().catchable_area_l_stretch;
+    if (d > l_max - 0.05) return std::nullopt;
+    const double dir = core::normalizeAngle(core::angleOf(rel) - w.self.body_rad);
+    if (std::abs(dir) > core::deg2rad(sp.max_catch_angle)) return std::nullopt;
+    return skills::catchCommand(dir);
+}
+
+std::optional<skills::BodyCommand> GoalieBrain::playOn() {
+    const skills::WorldView& w = view();
+    if (!w.ball.known || w.ball.pos_age_cycles > 20) {
+        setActivity("search");
+        return skills::turnCommand(core::deg2rad(60.0));
+    }
+    if (auto c = tryCatch()) {
+        setActivity("catch");
+        return c;
+    }
+    // A kickable ball we may not (or cannot) catch: clear it.
+    if (w.ballKickable()) {
+        setActivity("clear");
+        if (auto p = skills::clearBall(w)) return p->command;
+    }
+    const auto& sp = w.params();
+    const double decay = sp.ball_decay;
+    // A shot: the ball's path crosses our goal line between the posts (with a margin).
+    const auto cross_y = GoalieGeometry::goalLineCrossingY(w.ball.pos, w.ball.vel, decay);
+    const bool shot = cross_y && std::abs(*cross_y) < field::kGoalAreaHalfWidth - 1.0;
+    const double reach = std::min(catchReach(), w.kickableArea() + 0.2) - 0.15;
+    if (shot) {
+        // The earliest point of the path we reach before the ball passes the goal line.
+        for (int c = 0; c <= 40; ++c) {
+            const Vec2 b = skills::ballPositionAfter(w.ball.pos, w.ball.vel, decay, c);
+            if (b.x() < -field::kHalfLength) break;
+            const auto r = skills::cyclesToReach(w.type(), sp, w.self.pos, w.self.vel,
+                                                 w.self.body_rad, w.self.effort, b, reach, c);
+            if (r.cycles <= c) {
+                setActivity("save");
+                skills::GoToOptions opt;
+                opt.dist_tolerance_m = 0.3;
+                opt.stamina_reserve = 0.0;
+                opt.stop_at_target = c > 1;
+                opt.angle_tolerance_rad = 0.2;
+                if (auto go = skills::goToPoint(w, b, opt)) return go;
+                return skills::turnToPoint(w, b + w.ball.vel, 0.3);
+            }
+        }
+        // Not reachable in time on the path: step toward the crossing point on the line.
+        setActivity("save");
+        const Vec2 line_pt(-field::kHalfLength + 0.5, std::clamp(*cross_y, -7.0, 7.0));
+        skills::GoToOptions opt;
+        opt.dist_tolerance_m = 0.2;
+        opt.stamina_reserve = 0.0;
+        opt.stop_at_target = false;
+        opt.angle_tolerance_rad = 0.6;  // a side dash beats a turn when time is short
+        if (auto go = skills::goToPoint(w, line_pt, opt)) return go;
+    }
+    // A loose ball near our goal that we reach clearly first: go out and get it.
+    const skills::InterceptPlan mine = skills::selfIntercept(w);
+    int opp_best = 1000;
+    for (const auto& o : w.opponents) {
+        if (o.age_cycles > 10) continue;
+        opp_best = std::min(opp_best, skills::playerIntercept(w, o.pos).cycles);
+    }
+    if (mine.reachable && GoalieGeometry::inOurPenaltyArea(mine.point, 0.5) &&
+        (mine.point - Vec2(-field::kHalfLength, 0.0)).norm() <= config().goalie.max_advance_m + 4.0 &&
+        mine.cycles + config().goalie.leave_goal_margin_cycles < opp_best) {
+        setActivity("leave_goal");
+        return skills::interceptCommand(w);
+    }
+    return guard();
+}
+
+std::optional<skills::BodyCommand> GoalieBrain::guard() {
+    const skills::WorldView& w = view();
+    if (!w.ball.known) return skills::turnCommand(core::deg2rad(60.0));
+    // Aim at where the ball will be shortly, so the goalie is ready when it arrives.
+    const Vec2 ball_soon = skills::ballPositionAfter(w.ball.pos, w.ball.vel, w.params().ball_decay, 3);
+    const Vec2 p = guardPoint(ball_soon, config().goalie.line_depth_m);
+    skills::GoToOptions opt;
+    opt.dist_tolerance_m = 0.4;
+    opt.stamina_reserve = 2000.0;
+    opt.angle_tolerance_rad = 0.35;
+    if (auto go = skills::goToPoint(w, p, opt)) return go;
+    return skills::turnToPoint(w, w.ball.pos, 0.25);
+}
+
+std::optional<skills::BodyCommand> GoalieBrain::kickOut(bool after_catch) {
+    const skills::WorldView& w = view();
+    if (!w.ball.known) return std::nullopt;
+    if (!w.ballKickable(0.05)) {
+        skills::GoToOptions opt;
+        opt.dist_tolerance_m = std::max(0.3, w.kickableArea() - 0.4);
+        opt.stamina_reserve = 0.0;
+        return skills::goToPoint(w, w.ball.pos, opt);
+    }
+    const int waited = events().cycles_in_mode;
+    const int wait = config().goalie.kick_out_wait_cycles;
+    if (after_catch && moves_done_ == 0 && waited >= 2) {
+        // Move to the side of the penalty area with fewer opponents (one of the two moves).
+        int up = 0, down = 0;
+        for (const auto& o : w.opponents) (o.pos.y() < 0 ? up : down)++;
+        moves_done_ = 1;
+        return skills::moveCommand(Vec2(-field::kHalfLength + 12.0, up <= down ? -10.0 : 10.0));
+    }
+    if (waited < wait && waited < 80) return skills::turnToPoint(w, Vec2(0.0, w.self.pos.y()), 0.3);
+    // A pass to the most forward open teammate that is far enough to leave the area.
+    const wm::PlayerState* best = nullptr;
+    for (const auto& t : w.teammates) {
+        if (t.age_cycles > 15) continue;
+        const double dist = (t.pos - w.ball.pos).norm();
+        if (dist < 12.0 || dist > 35.0 || t.pos.x() < -36.0) continue;
+        const double v0 = std::min(w.params().ball_speed_max,
+                                   skills::firstSpeedFor(dist, 1.2, w.params().ball_decay));
+        if (!skills::lineIsClear(w, w.ball.pos, t.pos, v0)) continue;
+        if (!best || t.pos.x() > best->pos.x()) best = &t;
+    }
+    if (best) {
+        if (auto p = skills::pass(w, best->pos, 1.2)) return p->command;
+    }
+    if (auto p = skills::clearBall(w)) return p->command;
+    return skills::planKick(w, Vec2(0.0, w.ball.pos.y() < 0 ? -25.0 : 25.0), w.params().ball_speed_max)
+        .value_or(skills::KickPlan{skills::kickCommand(100.0, 0.0)})
+        .command;
+}
+
+}  // namespace fuzzball::goalie

@@ -1,0 +1,49 @@
+// The goalie (fuzzball-goalie): stands on the line between the ball and the goal centre
+// inside the goal area; intercepts shots on the ball's path and catches them (catchable
+// area, catch ban, only in our penalty area and never a teammate's back pass); leaves the
+// goal for a loose ball it reaches clearly first; after a catch waits for the field players
+// to spread, moves to a free spot and kicks the ball out to a teammate (a long clear when
+// nobody is open); takes our goal kicks the same way.
+#pragma once
+
+#include <optional>
+
+#include "agent/agent_base.hpp"
+#include "skills/commands.hpp"
+
+namespace fuzzball::goalie {
+
+using agent::AgentSetup;
+
+// Geometry the goalie needs, in the team frame.
+struct GoalieGeometry {
+    static bool inOurPenaltyArea(const core::Vec2& p, double margin = 0.0);
+    // Where the ball crosses our goal line (x = -52.5) on its current path, if it does.
+    static std::optional<double> goalLineCrossingY(const core::Vec2& pos, const core::Vec2& vel,
+                                                   double decay);
+};
+
+class GoalieBrain : public agent::AgentBase {
+public:
+    GoalieBrain(const AgentSetup& setup, const core::msg::InitReply& init);
+
+    // The guard position for a ball at `ball` (team frame).
+    static core::Vec2 guardPoint(const core::Vec2& ball, double line_depth_m);
+
+protected:
+    void act(agent::ActionEffector& out) override;
+
+private:
+    std::optional<skills::BodyCommand> playOn();
+    std::optional<skills::BodyCommand> kickOut(bool after_catch);
+    std::optional<skills::BodyCommand> tryCatch();
+    std::optional<skills::BodyCommand> guard();
+    double catchReach() const;
+
+    int catch_time_ = -1000;   // last successful catch (free kick for us began)
+    int moves_done_ = 0;
+    core::PlayMode last_mode_ = core::PlayMode::Null;
+    bool teammate_touched_last_ = false;
+};
+
+}  // namespace fuzzball::goalie

@@ -1,0 +1,160 @@
+// See body_ball.hpp.
+#include "skills/body_ball.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "skills/body_intercept.hpp"
+#include "skills/body_model.hpp"
+#include "skills/body_move.hpp"
+
+namespace fuzzball::skills {
+
+using core::kPi;
+
+std::optional<BodyCommand> holdBall(const WorldView& w, const Vec2& face) {
+    if (!w.ballKickable()) return interceptCommand(w);
+    const core::PlayerType& t = w.type();
+    const core::ServerParams& sp = w.params();
+    const Vec2 self_next = w.self.pos + w.self.vel;
+    const wm::PlayerState* opp = w.nearestOpponent(w.ball.pos);
+    // Best spot: on the far side of us from the opponent (or in front when none is close).
+    double away = w.self.body_rad;
+    if (opp && (opp->pos - w.self.pos).norm() < 8.0)
+        away = core::angleOf(w.self.pos - opp->pos);
+    const double r = t.player_size + sp.ball_size + 0.45 * t.kickable_margin;
+    const Vec2 spot = self_next + core::polar(r, away);
+    const Vec2 ball_next = w.ball.pos + w.ball.vel;
+    const bool safe = (ball_next - spot).norm() < 0.3 && w.ball.vel.norm() < 0.3;
+    if (safe) {
+        if (auto turn = turnToPoint(w, face, 0.2)) return turn;
+        return std::nullopt;
+    }
+    // Kick the ball so that it sits still on the spot next cycle.
+    const Vec2 vel1 = spot - w.ball.pos;
+    const Vec2 acc = vel1 - w.ball.vel;
+    const Vec2 rel = w.ball.pos - w.self.pos;
+    const double rate = kickRate(t, sp, rel.norm(), core::angleOf(rel) - w.self.body_rad);
+    if (rate <= 0.0) return std::nullopt;
+    const double power = std::min(sp.maxpower, acc.norm() / rate);
+    return kickCommand(power, core::angleOf(acc) - w.self.body_rad);
+}
+
+std::optional<BodyCommand> dribble(const WorldView& w, double dir_rad, const DribbleOptions& opt) {
+    if (!w.ballKickable()) return interceptCommand(w);
+    const double diff = core::normalizeAngle(dir_rad - w.self.body_rad);
+    const wm::PlayerState* opp = w.nearestOpponent(w.ball.pos);
+    const bool pressed = opp && (opp->pos - w.ball.pos).norm() < 2.5;
+    if (std::abs(diff) > opt.max_turn_rad && !pressed && w.ball.vel.norm() < 0.5) {
+        // Turning keeps the ball only if it stays kickable after its own drift.
+        const Vec2 ball_next = w.ball.pos + w.ball.vel;
+        const Vec2 self_next = w.self.pos + w.self.vel;
+        if ((ball_next - self_next).norm() < w.kickableArea() - 0.2)
+            return turnToAngle(w, dir_rad, 0.1);
+        return holdBall(w, w.self.pos + core::polar(5.0, dir_rad));
+    }
+    const Vec2 target = w.self.pos + core::polar(opt.kick_dist_m, dir_rad);
+    // End speed: what a running player matches (about its top speed's share after the kick).
+    auto plan = kickToPoint(w, target, 0.6);
+    if (!plan) return std::nullopt;
+    return plan->command;
+}
+
+std::optional<KickPlan> pass(const WorldView& w, const Vec2& receiver, double end_speed) {
+    const double decay = w.params().ball_decay;
+    const double dist = (receiver - w.ball.pos).norm();
+    double v0 = firstSpeedFor(dist, end_speed, decay);
+    // A long pass cannot start faster than ball_speed_max: it arrives slower, which is fine.
+    v0 = std::min(v0, w.params().ball_speed_max);
+    KickOptions opt;
+    opt.min_speed_fraction = 0.0;
+    return planKick(w, receiver, v0, opt);
+}
+
+std::optional<KickPlan> shoot(const WorldView& w, const Vec2& goal_point) {
+    return planKick(w, goal_point, w.params().ball_speed_max);
+}
+
+int opponentsInCone(const WorldView& w, const Vec2& from, const Vec2& to, double half_angle_rad,
+                    double extra_m) {
+    const Vec2 axis = to - from;
+    const double len = axis.norm();
+    if (len < 1e-6) return 0;
+    int n = 0;
+    for (const auto& o : w.opponents) {
+        const Vec2 rel = o.pos - from;
+        const double d = rel.norm();
+        if (d > len + extra_m || d < 1e-6) continue;
+        const double ang = std::abs(core::normalizeAngle(core::angleOf(rel) - core::angleOf(axis)));
+        if (ang <= half_angle_rad) ++n;
+    }
+    return n;
+}
+
+bool lineIsClear(const WorldView& w, const Vec2& from, const Vec2& to, double first_speed) {
+    const Vec2 axis = to - from;
+    const double len = axis.norm();
+    if (len < 1e-6) return true;
+    const Vec2 u = axis / len;
+    const double decay = w.params().ball_decay;
+    for (const auto& o : w.opponents) {
+        const Vec2 rel = o.pos - from;
+        const double along = rel.dot(u);
+        if (along < 0.0 || along > len + 1.0) continue;
+        const double side = std::abs(u.x() * rel.y() - u.y() * rel.x());
+        // Cycles of the ball to the closest point vs the opponent's run there (+ kickable reach).
+        const int ball_c = std::max(0, ballCyclesToTravel(along, first_speed, decay));
+        const double reach = w.kickableArea() + (o.goalie ? 1.0 : 0.0);
+        const double run = std::max(0.0, side - reach);
+        // From rest a player covers about 0.6, 1.4, 2.4, 3.4 ... m: (n - 1.6) m after n cycles
+        // at top speed 1 m/cycle, one cycle more when it has to turn first.
+        if (run <= std::max(0.0, ball_c + 1 - 1.6)) return false;
+    }
+    return true;
+}
+
+Vec2 bestShootPoint(const WorldView& w) {
+    const double x = core::field::kHalfLength;
+    Vec2 best(x, 0.0);
+    double best_gap = -1.0;
+    for (int i = -6; i <= 6; ++i) {
+        const Vec2 p(x, static_cast<double>(i));
+        const double to_p = core::angleOf(p - w.ball.pos);
+        double gap = kPi;
+        for (const auto& o : w.opponents) {
+            const Vec2 rel = o.pos - w.ball.pos;
+            if (rel.norm() > (p - w.ball.pos).norm() + 1.0) continue;
+            gap = std::min(gap, std::abs(core::normalizeAngle(core::angleOf(rel) - to_p)));
+        }
+        if (gap > best_gap + 1e-9) {
+            best_gap = gap;
+            best = p;
+        }
+    }
+    return best;
+}
+
+std::optional<KickPlan> clearBall(const WorldView& w) {
+    double best_dir = 0.0, best_room = -1.0;
+    for (int k = -6; k <= 6; ++k) {
+        const double dir = k * kPi / 12.0;  // -90..90 degrees, forward
+        const Vec2 end = w.ball.pos + core::polar(30.0, dir);
+        // Room: distance of the nearest opponent to the clearing line, penalise leaving the pitch.
+        double room = 30.0;
+        for (const auto& o : w.opponents) {
+            const Vec2 rel = o.pos - w.ball.pos;
+            const Vec2 u = core::polar(1.0, dir);
+            const double along = std::clamp(rel.dot(u), 0.0, 30.0);
+            room = std::min(room, (o.pos - (w.ball.pos + u * along)).norm());
+        }
+        if (std::abs(end.y()) > core::field::kHalfWidth) room *= 0.5;
+        room -= 0.05 * std::abs(k);  // prefer straight ahead on ties
+        if (room > best_room) {
+            best_room = room;
+            best_dir = dir;
+        }
+    }
+    return planKick(w, w.ball.pos + core::polar(40.0, best_dir), w.params().ball_speed_max);
+}
+
+}  // namespace fuzzball::skills

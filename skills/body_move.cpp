@@ -1,0 +1,73 @@
+// See body_move.hpp.
+#include "skills/body_move.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "skills/body_model.hpp"
+
+namespace fuzzball::skills {
+
+std::optional<BodyCommand> turnToAngle(const WorldView& w, double dir_rad, double tolerance_rad) {
+    const double diff = core::normalizeAngle(dir_rad - w.self.body_rad);
+    if (std::abs(diff) <= tolerance_rad) return std::nullopt;
+    return turnCommand(momentFor(w.type(), diff, w.self.vel.norm()));
+}
+
+std::optional<BodyCommand> turnToPoint(const WorldView& w, const Vec2& point, double tolerance_rad) {
+    const Vec2 rel = point - w.self.pos;
+    if (rel.norm() < 1e-6) return std::nullopt;
+    return turnToAngle(w, core::angleOf(rel), tolerance_rad);
+}
+
+double staminaAwarePower(const WorldView& w, double wanted, double reserve) {
+    const double stamina = w.self.stamina;
+    if (stamina >= reserve + wanted) return wanted;
+    // At the reserve spend no more than the recovery per cycle (a forward dash costs its power:
+    // two legs of P/2 each in the bipedal model).
+    const double recovery = w.type().stamina_inc_max * w.self.recovery;
+    // With no reserve, the type's extra_stamina may be borrowed too (the server lets a dash
+    // spend stamina + extra_stamina), so even an exhausted player still moves.
+    const double borrow = reserve <= 0.0 ? w.type().extra_stamina : 0.0;
+    const double affordable = std::max(0.0, stamina - reserve) + recovery + borrow;
+    return std::clamp(std::min(wanted, affordable), 0.0, wanted);
+}
+
+std::optional<BodyCommand> goToPoint(const WorldView& w, const Vec2& target, const GoToOptions& opt) {
+    const core::PlayerType& t = w.type();
+    const core::ServerParams& sp = w.params();
+    // Where inertia alone takes us: aim from there, so a running player does not overshoot.
+    const Vec2 drift = w.self.pos + w.self.vel * (1.0 / (1.0 - t.player_decay)) * t.player_decay;
+    const Vec2 rel = target - w.self.pos;
+    const double dist = rel.norm();
+    if (dist <= opt.dist_tolerance_m) return std::nullopt;
+    const Vec2 rel_drift = target - drift;
+    if (opt.stop_at_target && rel_drift.norm() <= opt.dist_tolerance_m * 0.5 &&
+        rel_drift.dot(rel) <= 0.0)
+        return std::nullopt;  // the current speed carries us there
+
+    const double diff = core::normalizeAngle(core::angleOf(rel) - w.self.body_rad);
+    // Short distance behind: back dash instead of a turn (a turn plus dashes costs more).
+    const bool back = opt.allow_back_dash && dist < 3.0 && std::abs(diff) > core::kPi * 0.75;
+    const double tol = std::max(opt.angle_tolerance_rad,
+                                std::asin(std::min(1.0, opt.dist_tolerance_m / dist)));
+    if (!back && std::abs(diff) > tol) return turnToAngle(w, core::angleOf(rel), 0.0);
+
+    // Power: full, braked so that the speed after this dash does not carry us past the target.
+    double power = opt.max_power;
+    if (opt.stop_at_target) {
+        const Vec2 dir = back ? Vec2(-std::cos(w.self.body_rad), -std::sin(w.self.body_rad))
+                              : Vec2(std::cos(w.self.body_rad), std::sin(w.self.body_rad));
+        const double along_v = w.self.vel.dot(dir);
+        // After the dash the player covers about (v + a) / (1 - decay) if it then stops dashing.
+        const double wanted_v = (dist - opt.dist_tolerance_m * 0.5) * (1.0 - t.player_decay);
+        const double accel_needed = std::max(0.0, wanted_v - along_v);
+        const double rate = t.dash_power_rate * w.self.effort * (back ? sp.back_dash_rate : 1.0);
+        power = std::min(power, accel_needed / std::max(1e-6, rate));
+    }
+    power = staminaAwarePower(w, power, opt.stamina_reserve);
+    if (power < 1.0) return std::nullopt;
+    return back ? dashCommand(power, core::kPi) : dashCommand(power);
+}
+
+}  // namespace fuzzball::skills

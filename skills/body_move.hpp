@@ -1,0 +1,41 @@
+// Body_TurnToAngle / Body_TurnToPoint / Body_GoToPoint: the movement skills. Each returns the
+// one body command for this cycle (or nothing when already there).
+#pragma once
+
+#include <optional>
+
+#include "skills/commands.hpp"
+#include "skills/world_view.hpp"
+
+namespace fuzzball::skills {
+
+// A turn toward a global (team-frame) direction, compensating the inertia at the current
+// speed. Returns nothing if already within tolerance.
+std::optional<BodyCommand> turnToAngle(const WorldView& w, double dir_rad,
+                                       double tolerance_rad = 0.02);
+std::optional<BodyCommand> turnToPoint(const WorldView& w, const Vec2& point,
+                                       double tolerance_rad = 0.02);
+
+struct GoToOptions {
+    double dist_tolerance_m = 0.5;
+    double max_power = 100.0;
+    // Stamina kept in reserve: below this the dash power falls so the player never runs dry
+    // (effort would drop for the rest of the half).
+    double stamina_reserve = 3500.0;
+    // Turn first when the target is off by more than this; dash straight otherwise.
+    double angle_tolerance_rad = 0.25;
+    // Allow dashing backwards (dir 180) for short distances behind the player.
+    bool allow_back_dash = true;
+    // Slow down near the target so the player stops on it instead of overshooting.
+    bool stop_at_target = true;
+};
+
+// Go to a point: turn when the target is off to the side, else dash with a power that
+// respects stamina and brakes before the target. Nothing when within tolerance.
+std::optional<BodyCommand> goToPoint(const WorldView& w, const Vec2& target,
+                                     const GoToOptions& opt = {});
+
+// Dash power that keeps the stamina above the reserve (recovering stamina_inc_max per cycle).
+double staminaAwarePower(const WorldView& w, double wanted_power, double reserve);
+
+}  // namespace fuzzball::skills

@@ -1,0 +1,54 @@
+// See neck_view.hpp.
+#include "skills/neck_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "skills/body_model.hpp"
+
+namespace fuzzball::skills {
+
+double bodyAfter(const WorldView& w, const std::optional<BodyCommand>& body) {
+    if (body) {
+        if (const auto* t = std::get_if<core::cmd::Turn>(&*body)) {
+            return core::normalizeAngle(
+                w.self.body_rad +
+                turnEffect(w.type(), core::deg2rad(t->moment), w.self.vel.norm()));
+        }
+    }
+    return w.self.body_rad;
+}
+
+core::cmd::TurnNeck neckToPoint(const WorldView& w, double body_after, const Vec2& point) {
+    const core::ServerParams& sp = w.params();
+    const double want_face = core::angleOf(point - w.self.pos);
+    double neck = core::normalizeAngle(want_face - body_after);
+    neck = std::clamp(neck, core::deg2rad(sp.minneckang), core::deg2rad(sp.maxneckang));
+    return neckCommand(neck - w.self.neck_rad);
+}
+
+core::cmd::TurnNeck neckScan(const WorldView& w, double body_after, int ball_max_age) {
+    const core::ServerParams& sp = w.params();
+    const bool near = w.ball.known && w.ballDist() < 15.0;
+    if (!w.ball.known || w.ball.pos_age_cycles > ball_max_age || near) {
+        if (w.ball.known) {
+            const Vec2 next_ball = w.ball.pos + w.ball.vel;
+            return neckToPoint(w, body_after, next_ball);
+        }
+    }
+    // Sweep: with the 120 degree view, neck -90, 0, +90, 0 covers the whole half-plane ahead
+    // and beside in four sees.
+    const double lo = core::deg2rad(sp.minneckang), hi = core::deg2rad(sp.maxneckang);
+    const int phase = (w.time / 2) % 4;  // a see every second cycle
+    const double targets[4] = {lo, 0.0, hi, 0.0};
+    const double neck = std::clamp(targets[phase], lo, hi);
+    return neckCommand(neck - w.self.neck_rad);
+}
+
+core::cmd::ChangeView viewFor(const WorldView&) {
+    core::cmd::ChangeView v;
+    v.width = core::cmd::ViewWidth::Normal;
+    return v;
+}
+
+}  // namespace fuzzball::skills

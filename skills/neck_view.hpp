@@ -1,0 +1,25 @@
+// Neck_* and View_* skills: keep the ball fresh and sweep the field. The neck is relative to
+// the body, so the skill takes the body angle the cycle's body command will produce.
+#pragma once
+
+#include "skills/commands.hpp"
+#include "skills/world_view.hpp"
+
+namespace fuzzball::skills {
+
+// Body direction after this cycle's body command (a turn changes it; others keep it).
+double bodyAfter(const WorldView& w, const std::optional<BodyCommand>& body);
+
+// Neck_TurnToPoint: face `point` if the neck range allows it (else the nearest reachable).
+core::cmd::TurnNeck neckToPoint(const WorldView& w, double body_after_rad, const Vec2& point);
+
+// Neck_ScanField / Neck_TurnToBallOrScan: look at the ball when its estimate is older than
+// `ball_max_age` cycles or it is near (within 15 m), otherwise sweep the neck between its
+// limits, one view width per see.
+core::cmd::TurnNeck neckScan(const WorldView& w, double body_after_rad, int ball_max_age = 2);
+
+// View_Normal: the 120 degree view in synch-see mode (see every second cycle); wide (180,
+// every third) when the ball is far and the field matters more than the ball's freshness.
+core::cmd::ChangeView viewFor(const WorldView& w);
+
+}  // namespace fuzzball::skills

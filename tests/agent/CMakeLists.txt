@@ -1,0 +1,13 @@
+# Agent tests: runtime pieces, configuration, FLC and formation, decisions and roles; set
+# plays and whole games on fuzzball-server.
+fuzzball_add_gtest(agent_runtime_test SOURCES runtime_test.cpp LIBS fuzzball_agent)
+fuzzball_add_gtest(agent_flc_test SOURCES flc_test.cpp LIBS fuzzball_agent)
+fuzzball_add_gtest(agent_config_test SOURCES config_test.cpp LIBS fuzzball_agent)
+# Whole games from the built binaries (skipped when fuzzball-server is not built).
+fuzzball_add_gtest(agent_game_test SOURCES whole_game_test.cpp LIBS fuzzball_core)
+if(TARGET fuzzball-server)
+  add_dependencies(agent_game_test fuzzball-player fuzzball-goalie fuzzball-server)
+endif()
+if(TARGET fuzzball-scripted-team)
+  add_dependencies(agent_game_test fuzzball-scripted-team)
+endif()

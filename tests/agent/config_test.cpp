@@ -1,0 +1,104 @@
+// config/team.yaml and config/formation.yaml: the shipped files load; mistakes are reported
+// with the file and the key; every decision name resolves.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "agent/decision.hpp"
+#include "agent/team_config.hpp"
+
+namespace fuzzball::agent {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TempDir {
+public:
+    TempDir() {
+        path_ = fs::temp_directory_path() / ("fuzzball_cfg_" + std::to_string(::getpid()) + "_" +
+                                             std::to_string(counter_++));
+        fs::create_directories(path_);
+    }
+    ~TempDir() { fs::remove_all(path_); }
+    std::string write(const std::string& name, const std::string& text) const {
+        std::ofstream(path_ / name) << text;
+        return (path_ / name).string();
+    }
+    const fs::path& path() const { return path_; }
+
+private:
+    static inline int counter_ = 0;
+    fs::path path_;
+};
+
+std::string shipped(const std::string& name) {
+    std::ifstream in(std::string(FUZZBALL_SOURCE_DIR) + "/config/" + name);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(AgentConfig, ShippedFilesLoad) {
+    auto c = loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
+    ASSERT_TRUE(c) << c.error().message;
+    EXPECT_EQ(c->decision, "baseline");
+    for (int u = 2; u <= 11; ++u) {
+        EXPECT_EQ(c->formation.slot(u).unum, u);
+        EXPECT_LE(c->formation.slot(u).kickoff.x(), -0.3);
+    }
+}
+
+TEST(AgentConfig, ErrorsNameFileAndKey) {
+    TempDir d;
+    d.write("formation.yaml", shipped("formation.yaml"));
+    std::string team = shipped("team.yaml");
+    team.replace(team.find("decision: baseline"), 18, "decision: magic");
+    team.replace(team.find("see_wait_ms: 30"), 15, "see_wait_ms: 300");
+    team += "typo_key: 1\n";
+    const std::string path = d.write("team.yaml", team);
+    auto c = loadTeamConfig(path);
+    ASSERT_FALSE(c);
+    const std::string& m = c.error().message;
+    EXPECT_NE(m.find(path + ": decision: 'magic' is not one of: baseline"), std::string::npos) << m;
+    EXPECT_NE(m.find(path + ": client.see_wait_ms: value 300 outside [0, 90]"), std::string::npos) << m;
+    EXPECT_NE(m.find(path + ": typo_key: unknown key"), std::string::npos) << m;
+}
+
+TEST(AgentConfig, FormationErrorsNameTheKey) {
+    TempDir d;
+    d.write("team.yaml", shipped("team.yaml"));
+    std::string f = shipped("formation.yaml");
+    f.replace(f.find("kickoff: {x: -35.0, y: -20.0}"), 29, "kickoff: {x: 5.0, y: -20.0}");
+    f.replace(f.find("cover_distance_m: 1.5"), 21, "cover_distance_m: far");
+    const std::string fpath = d.write("formation.yaml", f);
+    auto c = loadTeamConfig((d.path() / "team.yaml").string());
+    ASSERT_FALSE(c);
+    const std::string& m = c.error().message;
+    EXPECT_NE(m.find(fpath + ": players.2.kickoff.x: must be in our half"), std::string::npos) << m;
+    EXPECT_NE(m.find(fpath + ": positioning.cover_distance_m: expected a number"), std::string::npos) << m;
+}
+
+TEST(AgentConfig, MissingAndMalformedFiles) {
+    auto c = loadTeamConfig("/nonexistent/team.yaml");
+    ASSERT_FALSE(c);
+    EXPECT_NE(c.error().message.find("/nonexistent/team.yaml: cannot open"), std::string::npos);
+    TempDir d;
+    const std::string p = d.write("team.yaml", "decision: [unclosed\n");
+    auto c2 = loadTeamConfig(p);
+    ASSERT_FALSE(c2);
+    EXPECT_NE(c2.error().message.find(p + ": line"), std::string::npos) << c2.error().message;
+}
+
+TEST(AgentConfig, EveryDecisionNameResolves) {
+    auto c = loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
+    ASSERT_TRUE(c);
+    for (const auto& name : decisionNames()) {
+        auto d = makeDecision(name, *c, 7);
+        ASSERT_TRUE(d) << name;
+        EXPECT_EQ((*d)->name(), name);
+    }
+    EXPECT_FALSE(makeDecision("nope", *c, 7));
+}
+
+}  // namespace
+}  // namespace fuzzball::agent

@@ -1,0 +1,110 @@
+// The positioning FLC (thesis figure 3.6): the rule table's corners, monotone surface in the
+// ball's x (and the agent's), memberships, and the formation's positioning rule.
+#include <gtest/gtest.h>
+
+#include "agent/formation.hpp"
+#include "agent/positioning_flc.hpp"
+#include "agent/team_config.hpp"
+
+namespace fuzzball::agent {
+namespace {
+
+PositioningFlc defaultFlc() { return PositioningFlc(FieldLabels{}, FieldLabels{}, PostureOffsets{}); }
+
+TEST(AgentFlc, RuleTableIsTheThesis) {
+    // Rows: agent near our goal, mid-field, near their goal; columns: ball likewise.
+    const Posture table[3][3] = {
+        {Posture::MoreDefensive, Posture::LessDefensive, Posture::Neutral},
+        {Posture::LessDefensive, Posture::Neutral, Posture::LessOffensive},
+        {Posture::Neutral, Posture::LessOffensive, Posture::MoreOffensive}};
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) EXPECT_EQ(PositioningFlc::rule(a, b), table[a][b]) << a << b;
+}
+
+TEST(AgentFlc, CornersGiveThePostureOffsets) {
+    const PositioningFlc flc = defaultFlc();
+    const PostureOffsets o;
+    // At the field ends only one label of each input is active: the corner rule alone fires.
+    EXPECT_DOUBLE_EQ(flc.offset(-52.5, -52.5), o.x_m[0]);  // more defensive
+    EXPECT_DOUBLE_EQ(flc.offset(52.5, -52.5), o.x_m[2]);   // neutral
+    EXPECT_DOUBLE_EQ(flc.offset(-52.5, 52.5), o.x_m[2]);   // neutral
+    EXPECT_DOUBLE_EQ(flc.offset(52.5, 52.5), o.x_m[4]);    // more offensive
+    EXPECT_DOUBLE_EQ(flc.offset(0.0, 0.0), o.x_m[2]);      // mid/mid: neutral
+    EXPECT_DOUBLE_EQ(flc.offset(0.0, -52.5), o.x_m[1]);    // less defensive
+    EXPECT_DOUBLE_EQ(flc.offset(52.5, 0.0), o.x_m[3]);     // less offensive
+}
+
+TEST(AgentFlc, SurfaceIsMonotoneInBallAndAgentX) {
+    const PositioningFlc flc = defaultFlc();
+    for (double agent = -52.5; agent <= 52.5; agent += 2.5) {
+        double prev = -1e9;
+        for (double ball = -52.5; ball <= 52.5; ball += 0.5) {
+            const double v = flc.offset(ball, agent);
+            EXPECT_GE(v, prev - 1e-9) << "ball " << ball << " agent " << agent;
+            prev = v;
+        }
+    }
+    for (double ball = -52.5; ball <= 52.5; ball += 2.5) {
+        double prev = -1e9;
+        for (double agent = -52.5; agent <= 52.5; agent += 0.5) {
+            const double v = flc.offset(ball, agent);
+            EXPECT_GE(v, prev - 1e-9) << "ball " << ball << " agent " << agent;
+            prev = v;
+        }
+    }
+}
+
+TEST(AgentFlc, MembershipsSumToOneWithInterlockedLabels) {
+    for (double x = -60.0; x <= 60.0; x += 0.7) {
+        const auto m = PositioningFlc::memberships(FieldLabels{}, x);
+        EXPECT_NEAR(m[0] + m[1] + m[2], 1.0, 1e-12) << x;
+    }
+    const auto m = PositioningFlc::memberships(FieldLabels{}, -17.5);
+    EXPECT_NEAR(m[0], 0.5, 1e-12);
+    EXPECT_NEAR(m[1], 0.5, 1e-12);
+}
+
+TEST(AgentFormation, TargetFollowsTheBallAndCoversAnOpponentInTheZone) {
+    auto cfg = loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
+    ASSERT_TRUE(cfg) << cfg.error().message;
+    const Formation& f = cfg->formation;
+    const PositioningFlc flc = f.flc();
+    core::ServerParams sp;
+    core::PlayerType t = core::defaultPlayerType(sp);
+    skills::WorldView w;
+    w.sp = &sp;
+    w.self_type = &t;
+    w.unum = 7;
+    w.self.pos = f.slot(7).zone.centre;
+    w.ball.known = true;
+    double prev = -1e9;
+    for (double bx = -50.0; bx <= 50.0; bx += 5.0) {
+        w.ball.pos = core::Vec2(bx, 0.0);
+        const PositionTarget p = positionTarget(f, flc, w, std::nullopt, true);
+        EXPECT_GE(p.point.x(), prev - 1e-9);  // forward as the ball goes upfield
+        EXPECT_TRUE(f.slot(7).zone.contains(p.point));
+        prev = p.point.x();
+    }
+    // An opponent enters the zone while the ball is theirs: stand goal-side of him.
+    wm::PlayerState opp;
+    opp.side = core::msg::Side::Right;
+    opp.pos = f.slot(7).zone.centre + core::Vec2(3.0, 2.0);
+    opp.age_cycles = 0;
+    w.opponents.push_back(opp);
+    w.ball.pos = core::Vec2(-20.0, 0.0);
+    const PositionTarget cover = positionTarget(f, flc, w, std::nullopt, false);
+    EXPECT_TRUE(cover.covering);
+    EXPECT_NEAR((cover.point - opp.pos).norm(), f.cover_distance_m, 1e-9);
+    EXPECT_LT((cover.point - skills::WorldView::ourGoal()).norm(),
+              (opp.pos - skills::WorldView::ourGoal()).norm());
+    // Offside line: never beyond it.
+    w.opponents.clear();
+    w.unum = 10;
+    w.self.pos = f.slot(10).zone.centre;
+    w.ball.pos = core::Vec2(40.0, 0.0);
+    const PositionTarget fwd = positionTarget(f, flc, w, 20.0, true);
+    EXPECT_LE(fwd.point.x(), 20.0 - f.onside_margin_m + 1e-9);
+}
+
+}  // namespace
+}  // namespace fuzzball::agent
