@@ -2,6 +2,7 @@
 #include "core/params.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <variant>
 
 #include "core/number_format.hpp"
@@ -82,7 +83,8 @@ Result<bool> setField(S& s, const Field<S>& f, std::string_view value) {
     const auto num = parseNumber(value);
     if (!num) return bad("expected a finite number");
     if (auto p = std::get_if<int S::*>(&f.ptr)) {
-        if (*num != static_cast<double>(static_cast<long long>(*num)) || std::abs(*num) > 2.0e9) {
+        // Range first: casting 3e36 to an integer is undefined behaviour (found by fuzzing).
+        if (std::abs(*num) > 2.0e9 || *num != std::trunc(*num)) {
             return bad("expected an integer");
         }
         s.*(*p) = static_cast<int>(*num);

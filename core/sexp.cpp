@@ -24,7 +24,10 @@ std::string byteName(unsigned char c) {
 }  // namespace
 
 std::optional<double> parseNumber(std::string_view t) {
-    if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+    if (!t.empty() && t.front() == '+') {
+        t.remove_prefix(1);
+        if (!t.empty() && t.front() == '-') return std::nullopt;  // "+-3" is not a number
+    }
     if (t.empty()) return std::nullopt;
     const char c0 = t.front() == '-' && t.size() > 1 ? t[1] : t.front();
     // Only digits or '.' may start a number: rejects "inf", "nan", "-", "e5".

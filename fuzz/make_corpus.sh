@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer seed corpora from the recorded rcssserver traffic:
+#   OUT/messages/  every distinct message the server sent (RECV lines of the client logs)
+#   OUT/sexp/      the same plus every distinct command the clients sent (SEND lines)
+#   OUT/rcg/       a sample of game-log lines (show / playmode / team / msg)
+#   OUT/messages.dict  a libFuzzer dictionary of protocol words
+# Usage: fuzz/make_corpus.sh [SHARED_DIR] [OUT_DIR]
+#   SHARED_DIR defaults to $FUZZBALL_SHARED_DIR or <repo>/../shared, OUT_DIR to build-fuzz/corpus.
+set -euo pipefail
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+shared="${1:-${FUZZBALL_SHARED_DIR:-$repo/../shared}}"
+out="${2:-$repo/build-fuzz/corpus}"
+traces="$shared/rcss-traces"
+if [[ ! -d "$traces" ]]; then
+  echo "make_corpus.sh: $traces not found" >&2
+  exit 1
+fi
+mkdir -p "$out/messages" "$out/sexp" "$out/rcg"
+
+# One file per distinct line (input sorted and unique, so re-running writes the same files).
+write_lines() {  # $1 = directory, $2 = name prefix; lines on stdin
+  awk -v dir="$1" -v prefix="$2" '{ f = sprintf("%s/%s%06d", dir, prefix, NR); printf "%s", $0 > f; close(f) }'
+}
+
+cat "$traces"/*/*.log | awk -F'\t' '$2 == "RECV" { print $3 }' | sort -u | write_lines "$out/messages" msg
+cat "$traces"/*/*.log | awk -F'\t' '{ print $3 }' | sort -u | write_lines "$out/sexp" sexp
+for rcg in "$traces"/*/game.rcg; do
+  grep -E '^\((playmode|team|msg) ' "$rcg" || true
+  grep -E '^\(show ' "$rcg" | awk 'NR % 50 == 1' || true
+done | sort -u | write_lines "$out/rcg" rcg
+
+cat > "$out/messages.dict" <<'DICT'
+"(see "
+"(sense_body "
+"(hear "
+"(fullstate "
+"(see_global "
+"(ok "
+"(ok look "
+"(ok team_names "
+"(error "
+"(warning "
+"(init "
+"(reconnect "
+"(change_player_type "
+"(score "
+"(think)"
+"(server_param "
+"(player_param "
+"(player_type "
+"(show "
+"(playmode "
+"(team "
+"(msg "
+"((f "
+"((g "
+"((b)"
+"((p "
+"((l "
+"(F)"
+"(G)"
+"(B)"
+"(P)"
+"\"TeamL\""
+" goalie"
+" referee "
+" self "
+" our "
+" opp "
+" online_coach_left "
+" coach "
+"(pmode "
+"(vmode "
+"(count "
+"(arm "
+"(focus_point "
+"(stamina "
+"(collision "
+"(foul "
+" -0"
+" 1e-16"
+" nan"
+" 0x9"
+DICT
+echo "corpus: $(ls "$out/messages" | wc -l) messages, $(ls "$out/sexp" | wc -l) sexp seeds," \
+     "$(ls "$out/rcg" | wc -l) rcg lines in $out"
