@@ -142,7 +142,7 @@ Result<SexpDocument> SexpDocument::parse(std::string_view input) {
     doc.text_ = std::make_unique<std::string>(input);
     const std::string& s = *doc.text_;
     auto& nodes = doc.nodes_;
-    nodes.reserve(s.size() / 4 + 4);
+    nodes.reserve(s.size() / 2 + 8);  // see messages hold about one node per 2.4 bytes
 
     std::vector<uint32_t> open;        // indices of open lists
     std::vector<uint32_t> last_child;  // last child appended to each open list
