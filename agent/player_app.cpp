@@ -64,7 +64,7 @@ int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory
         ->capture_default_str();
     app.add_option("--stats-file", stats_file, "write per-cycle cost figures (JSON) here at exit");
     app.add_option("--ready-file", opt.ready_file, "write 'SIDE UNUM' here once connected");
-    // The learned decision (agent/learned) reads these through the environment.
+    // Settings of the learned decision (agent/learned), handed over in the TeamConfig.
     std::string learning_mode, vectors_dir;
     app.add_option("--learning", learning_mode, "learned decision: on (learn) or off (frozen vectors)")
         ->check(CLI::IsMember({"on", "off"}));
@@ -74,8 +74,6 @@ int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 1;
     }
-    if (!learning_mode.empty()) setenv("FUZZBALL_LEARNING", learning_mode.c_str(), 1);
-    if (!vectors_dir.empty()) setenv("FUZZBALL_VECTORS_DIR", vectors_dir.c_str(), 1);
     const auto valid_name = [](const std::string& n) {
         if (n.empty() || n.size() > 15) return false;
         return std::all_of(n.begin(), n.end(), [](char c) {
@@ -96,6 +94,8 @@ int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory
         std::cerr << "bad team configuration:\n" << config.error().message << "\n";
         return 1;
     }
+    config->learning_mode = learning_mode;
+    config->vectors_dir = vectors_dir;
     setLogLevel(debug ? spdlog::level::debug : spdlog::level::from_str(config->log_level));
     // Connection messages (connected / game over) are worth seeing at the default level.
     if (!debug && spdlog::get_level() > spdlog::level::info) logger("net")->set_level(spdlog::level::info);

@@ -43,6 +43,10 @@ struct TeamConfig {
     BaselineParams baseline;
     GoalieParams goalie;
     Formation formation;
+    // Command-line settings of the learned decision (--learning on|off, --vectors DIR); they
+    // win over config/learning.yaml and the FUZZBALL_* environment variables.
+    std::string learning_mode;  // "", "on" or "off"
+    std::string vectors_dir;    // "" or a folder
 };
 
 // Reads team.yaml and the formation it names (relative to team.yaml's folder).

@@ -5,6 +5,8 @@ add_library(fuzzball_server STATIC
   ${CMAKE_CURRENT_LIST_DIR}/referee/referee.cpp
   ${CMAKE_CURRENT_LIST_DIR}/referee/rules.cpp
   ${CMAKE_CURRENT_LIST_DIR}/referee/placement.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/referee/time_rule.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/referee/penalty_rule.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sensors/body_sensor.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sensors/visual_sensor.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sensors/audio.cpp
@@ -13,15 +15,18 @@ add_library(fuzzball_server STATIC
   ${CMAKE_CURRENT_LIST_DIR}/protocol/player_commands.cpp
   ${CMAKE_CURRENT_LIST_DIR}/protocol/trainer_commands.cpp
   ${CMAKE_CURRENT_LIST_DIR}/log/log_files.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/log/log_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/log/rcg_writer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/log/rcl_writer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/monitor/monitor.cpp
   ${CMAKE_CURRENT_LIST_DIR}/net/udp_server.cpp
   ${CMAKE_CURRENT_LIST_DIR}/timer/timer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simulation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/step.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/game_flow.cpp
 )
 target_link_libraries(fuzzball_server PUBLIC fuzzball_core fuzzball_physics Boost::boost
-  spdlog::spdlog Threads::Threads)
+  spdlog::spdlog Threads::Threads ZLIB::ZLIB)
 
 add_executable(fuzzball-server ${CMAKE_CURRENT_LIST_DIR}/main.cpp)
 target_link_libraries(fuzzball-server PRIVATE fuzzball_server)

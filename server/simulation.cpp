@@ -3,9 +3,12 @@
 #include "server/simulation.hpp"
 
 #include <algorithm>
+#include <ctime>
 
+#include "core/sexp.hpp"
 #include "server/log/rcg_writer.hpp"
 #include "server/log/rcl_writer.hpp"
+#include "server/monitor/monitor.hpp"
 #include "server/physics/physics.hpp"
 #include "server/sensors/body_sensor.hpp"
 #include "server/sensors/global_view.hpp"
@@ -17,9 +20,13 @@ using core::PlayMode;
 
 Simulation::Simulation(const SimulationOptions& options, Outbox& outbox)
     : world_(options.sp, options.pp, options.seed), outbox_(outbox) {
+    kick_off_wait_ = std::max(0, world_.sp.kick_off_wait);
+    connect_wait_ = std::max(0, world_.sp.connect_wait);
+    game_over_wait_ = world_.sp.game_over_wait;
     if (options.write_logs) {
-        rcg_ = std::make_unique<RcgWriter>(world_);
-        rcl_ = std::make_unique<RclWriter>(world_);
+        const std::time_t start = options.start_time ? options.start_time : std::time(nullptr);
+        rcg_ = std::make_unique<RcgWriter>(world_, start);
+        rcl_ = std::make_unique<RclWriter>(world_, start);
     }
 }
 
@@ -46,16 +53,19 @@ std::string Simulation::clientName(const ClientInfo& info) const {
         case ClientKind::Trainer: return "Coach";
         case ClientKind::OnlineCoach:
             return world_.teams[info.side > 0 ? 0 : 1].name + "_Coach";
+        case ClientKind::Monitor: return "Monitor";
     }
     return "?";
 }
 
 void Simulation::logRecv(const std::string& who, std::string_view text) {
-    if (!rcl_) return;
+    if (!rcl_ && !rcg_) return;
     const size_t nul = text.find('\0');
     std::string line = "Recv " + who + ": ";
     line += text.substr(0, nul);
-    rcl_->line(world_, line);
+    if (rcl_) rcl_->line(world_, line);
+    // record_messages: player traffic on the log board (not after time_over).
+    if (rcg_ && world_.mode != PlayMode::TimeOver) rcg_->message(world_, 2, line);
 }
 
 void Simulation::sendToPlayers(std::string_view msg) {
@@ -73,6 +83,20 @@ void Simulation::changePlayMode(PlayMode mode) {
         if (mode != own_fk) w.ball_holder = -1;
     }
     w.mode = mode;
+    switch (mode) {
+        case PlayMode::KickOff_L: case PlayMode::KickIn_L: case PlayMode::FreeKick_L:
+        case PlayMode::IndFreeKick_L: case PlayMode::CornerKick_L: case PlayMode::GoalKick_L:
+        case PlayMode::IllegalDefense_R:
+            w.kick_off_side = 1;
+            break;
+        case PlayMode::KickOff_R: case PlayMode::KickIn_R: case PlayMode::FreeKick_R:
+        case PlayMode::IndFreeKick_R: case PlayMode::CornerKick_R: case PlayMode::GoalKick_R:
+        case PlayMode::IllegalDefense_L:
+            w.kick_off_side = -1;
+            break;
+        case PlayMode::DropBall: w.kick_off_side = 0; break;
+        default: break;
+    }
     if (mode != PlayMode::AfterGoal_L && mode != PlayMode::AfterGoal_R)
         refereeSay(core::playModeName(mode));
     referee_.playModeChanged(*this, mode);
@@ -83,7 +107,10 @@ void Simulation::refereeSay(std::string_view message) {
     sendToPlayers(to_player);
     for (const auto& [id, c] : clients_)
         if (c.kind == ClientKind::Trainer && c.ear) send(id, Audio::refereeToTrainer(world_.time, message));
-    if (rcl_) rcl_->line(world_, "(referee " + std::string(message) + ")");
+    const std::string logged = "(referee " + std::string(message) + ")";
+    if (rcl_) rcl_->line(world_, logged);
+    if (rcg_ && world_.mode != PlayMode::BeforeKickOff && world_.mode != PlayMode::TimeOver)
+        rcg_->message(world_, 1, logged);
 }
 
 void Simulation::recoverAll(bool restore_recovery) {
@@ -125,6 +152,10 @@ void Simulation::receive(ClientId id, std::string_view text) {
             send(id, "(warning message_not_null_terminated)");
         return;
     }
+    if (info.kind == ClientKind::Monitor) {
+        receiveMonitor(id, text);
+        return;
+    }
     if (info.kind == ClientKind::Trainer) {
         const core::ParsedTrainerCommands parsed = core::parseTrainerCommands(text);
         for (const core::TrainerCommand& c : parsed.commands) executeTrainer(id, info, c);
@@ -132,14 +163,53 @@ void Simulation::receive(ClientId id, std::string_view text) {
             send(id, parsed.error->unknown_command ? "(error unknown_command)" : "(error illegal_command_form)");
         return;
     }
-    // Online coach: only (done) and (say ...) for now; CLANG is refused politely.
-    const core::ParsedTrainerCommands parsed = core::parseTrainerCommands(text);
-    for (const core::TrainerCommand& c : parsed.commands) {
-        if (std::holds_alternative<core::trainer::Done>(c)) info.done = true;
-        else if (const auto* s = std::get_if<core::trainer::Say>(&c)) audio_.trainerSaid(s->message);
-        else send(id, "(error unknown_command)");
+    receiveOnlineCoach(id, info, text);
+}
+
+// Online coach: (done), (say ...) freeform (heard by the players as
+// (hear T online_coach_left|right "MSG")), (change_player_type UNUM TYPE) for its own team,
+// (eye on|off); CLANG messages are refused politely.
+void Simulation::receiveOnlineCoach(ClientId id, ClientInfo& info, std::string_view text) {
+    auto doc = core::SexpDocument::parse(text.substr(0, text.find('\0')));
+    if (!doc) {
+        send(id, "(error illegal_command_form)");
+        return;
     }
-    if (parsed.error) send(id, "(error illegal_command_form)");
+    World& w = world_;
+    for (const core::Sexp& e : doc->roots()) {
+        if (!e.isList()) continue;
+        const std::string_view h = e.head();
+        if (h == "done") {
+            info.done = true;
+        } else if (h == "eye" && e.size() == 2) {
+            info.eye = e[1].is("on");
+            send(id, info.eye ? "(ok eye on)" : "(ok eye off)");
+        } else if (h == "say" && e.size() == 2 && (e[1].isAtom() || e[1].isString())) {
+            std::string msg(e[1].text());
+            if (msg.empty() || msg.front() != '"') msg = "\"" + msg + "\"";
+            const std::string heard = "(hear " + std::to_string(w.time) + " " +
+                                      (info.side > 0 ? "online_coach_left " : "online_coach_right ") + msg + ")";
+            sendToPlayers(heard);
+            send(id, "(ok say)");
+        } else if (h == "say") {
+            send(id, "(warning clang_not_supported)");  // CLANG advice / info / define ...
+        } else if (h == "change_player_type" && e.size() == 3) {
+            auto unum = e[1].toInt();
+            auto type = e[2].toInt();
+            if (!unum || !type || *unum < 1 || *unum > 11 || !w.player(info.side, static_cast<int>(*unum)).enabled) {
+                send(id, "(warning no_such_player)");
+            } else if (*type < 0 || *type >= static_cast<int>(w.types.size())) {
+                send(id, "(warning out_of_range_player_type)");
+            } else if (w.mode == PlayMode::PlayOn) {
+                send(id, "(warning cannot_sub_while_playon)");
+            } else {
+                changePlayerType(w.player(info.side, static_cast<int>(*unum)), static_cast<int>(*type));
+                send(id, "(ok change_player_type " + std::to_string(*unum) + " " + std::to_string(*type) + ")");
+            }
+        } else {
+            send(id, "(error unknown_command)");
+        }
+    }
 }
 
 // ---- sensor phase -----------------------------------------------------------------------
@@ -191,6 +261,42 @@ bool Simulation::allDone() const {
         if (!c.done) return false;
     }
     return true;
+}
+
+}  // namespace fuzzball::server
+
+namespace fuzzball::server {
+
+std::string Simulation::gameLogPath() const { return rcg_ && !rcg_->path().empty() ? rcg_->path() : std::string(); }
+std::string Simulation::textLogPath() const { return rcl_ && !rcl_->path().empty() ? rcl_->path() : std::string(); }
+
+}  // namespace fuzzball::server
+
+namespace fuzzball::server {
+
+void Simulation::sendMonitors() {
+    std::string v5, v4;
+    for (const auto& [id, c] : clients_) {
+        if (c.kind != ClientKind::Monitor) continue;
+        std::string& show = c.version >= 5 ? v5 : v4;
+        if (show.empty()) show = monitorShow(world_, static_cast<int>(c.version));
+        send(id, show);
+    }
+}
+
+void Simulation::receiveMonitor(ClientId id, std::string_view text) {
+    auto doc = core::SexpDocument::parse(text.substr(0, text.find('\0')));
+    if (!doc) return;
+    for (const core::Sexp& e : doc->roots()) {
+        if (!e.isList()) continue;
+        if (e.head() == "dispstart") {
+            if (world_.mode == PlayMode::BeforeKickOff) kickOff();
+        } else if (e.head() == "dispbye") {
+            clients_.erase(id);
+            return;
+        }
+        // dispfoul / dispplayer / dispdiscard / dispcard and trainer commands: not offered.
+    }
 }
 
 }  // namespace fuzzball::server

@@ -3,6 +3,7 @@
 // several instances in one process (no globals).
 #pragma once
 
+#include <ctime>
 #include <map>
 #include <memory>
 #include <optional>
@@ -22,7 +23,7 @@ namespace fuzzball::server {
 class RcgWriter;
 class RclWriter;
 
-enum class ClientKind { Player, Trainer, OnlineCoach };
+enum class ClientKind { Player, Trainer, OnlineCoach, Monitor };
 
 struct ClientInfo {
     ClientKind kind = ClientKind::Player;
@@ -39,6 +40,7 @@ struct SimulationOptions {
     core::PlayerParams pp;
     unsigned seed = 0;
     bool write_logs = true;  // game_logging / text_logging as in sp, else none
+    std::time_t start_time = 0;  // names the logs; 0: now
 };
 
 class Simulation : private GameControl {
@@ -63,10 +65,19 @@ public:
     void sendThink();    // synch mode: (think) to everyone who must answer
     bool allDone() const;
     void finish();       // final log lines, close files
+    // auto_mode: game_over_wait cycles after time_over the game is over and the server
+    // should exit (reference 5.2); the timers stop then.
+    bool gameOver() const { return game_over_; }
+    // The trainer's (start) / monitor's (dispstart) / auto mode: kick-off if the clock is at
+    // the start of a half (reference 5.3).
+    void kickOff();
 
     const World& world() const { return world_; }
     World& mutableWorld() { return world_; }
     int connectedPlayers() const;
+    // Current paths of the logs (after finish(): the final names); empty without logs.
+    std::string gameLogPath() const;
+    std::string textLogPath() const;
 
 private:
     // GameControl (used by the referee)
@@ -75,10 +86,16 @@ private:
     void refereeSay(std::string_view message) override;
     void recoverAll(bool restore_recovery) override;
     bool refereeActive() const override;
+    void callHalfTime(int kick_off_side, int half_count) override;
+    void checkAutoMode();  // after each step (rcssserver's Stadium::checkAutoMode)
 
     // handshake (protocol/handshake.cpp)
     void sendInitBurst(ClientId id, double version, bool player);
     bool reconnectPlayer(ClientId id, const core::Sexp& e);
+    bool connectMonitor(ClientId id, const core::Sexp& e);
+    void receiveMonitor(ClientId id, std::string_view text);
+    void receiveOnlineCoach(ClientId id, ClientInfo& info, std::string_view text);
+    void sendMonitors();  // after each step (reference 4.1 step 5)
     // player commands (protocol/player_commands.cpp)
     void executePlayer(ClientId id, Player& p, const ClientInfo& info,
                        const core::PlayerCommand& c);
@@ -86,7 +103,7 @@ private:
     void executeTrainer(ClientId id, ClientInfo& info, const core::TrainerCommand& c);
     void trainerMovePlayer(ClientId id, const core::trainer::MovePlayer& m);
     void changePlayerType(Player& p, int type);
-    void kickOff();
+    void assignPlayerTypes();
 
     void send(ClientId id, std::string_view msg) { outbox_.send(id, msg); }
     void sendToPlayers(std::string_view msg);
@@ -102,6 +119,10 @@ private:
     std::unique_ptr<RcgWriter> rcg_;
     std::unique_ptr<RclWriter> rcl_;
     bool finished_ = false;
+    bool game_over_ = false;
+    int kick_off_wait_ = 0;
+    int connect_wait_ = 0;
+    int game_over_wait_ = 0;
 };
 
 }  // namespace fuzzball::server

@@ -108,6 +108,9 @@ void Simulation::step() {
 
     // 5. game log
     if (rcg_) rcg_->writeCycle(w);
+    sendMonitors();
+
+    checkAutoMode();
 }
 
 }  // namespace fuzzball::server

@@ -1,6 +1,8 @@
 // See learned_factory.hpp.
 #include "agent/learned/learned_factory.hpp"
 
+#include <filesystem>
+
 #include "agent/learned/learned_decision.hpp"
 #include "agent/learned/learning_config.hpp"
 #include "agent/log.hpp"
@@ -14,6 +16,10 @@ core::Result<std::unique_ptr<Decision>> makeLearnedDecision(const TeamConfig& co
     if (!c) return c.error();
     auto e = learned::applyEnvironment(*c);
     if (!e) return e.error();
+    if (!config.learning_mode.empty()) e->learning = config.learning_mode == "on";
+    if (!config.vectors_dir.empty()) {
+        e->vectors_dir = std::filesystem::absolute(config.vectors_dir).lexically_normal().string();
+    }
     auto d = learned::LearnedDecision::create(*e, unum);
     if (!d) return d.error();
     logger("agent")->debug("learned decision for {}: {} ({}), vectors {}", unum, e->algorithm,

@@ -1,26 +1,29 @@
 // Log file naming; see log_files.hpp.
 #include "server/log/log_files.hpp"
 
-#include <ctime>
-
 namespace fuzzball::server {
 
-std::string dateStamp(const std::string& format) {
-    const std::time_t now = std::time(nullptr);
+std::string dateStamp(const std::string& format, std::time_t when) {
     std::tm tm{};
-    localtime_r(&now, &tm);
+    localtime_r(&when, &tm);
     char buf[128];
     const size_t n = std::strftime(buf, sizeof buf, format.c_str(), &tm);
     return std::string(buf, n);
 }
 
 std::string matchName(const World& w) {
-    auto side = [&](int i) {
-        const Team& t = w.teams[i];
-        return (t.name.empty() ? std::string("null") : t.name) + "_" + std::to_string(t.score);
+    const Team& l = w.teams[0];
+    const Team& r = w.teams[1];
+    const bool penalties = l.score == r.score && l.pen_score + l.pen_miss > 0 && r.pen_score + r.pen_miss > 0;
+    auto side = [&](const Team& t) {
+        if (t.name.empty()) return std::string("null");
+        std::string s = t.name + "_";
+        if (!t.coach_name.empty()) s += t.coach_name + "_";
+        s += std::to_string(t.score);
+        if (penalties) s += "_" + std::to_string(t.pen_score) + (t.pen_won ? "w" : "");
+        return s;
     };
-    if (w.teams[1].name.empty()) return side(0) + "-vs-null";
-    return side(0) + "-vs-" + side(1);
+    return side(l) + "-vs-" + side(r);
 }
 
 std::string joinDir(const std::string& dir, const std::string& file) {

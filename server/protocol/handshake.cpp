@@ -43,7 +43,7 @@ bool Simulation::connectPlayer(ClientId id, std::string_view text) {
     }
     const core::Sexp e = doc->roots()[0];
     if (e.head() == "reconnect") return reconnectPlayer(id, e);
-    if (e.head() == "dispinit") return false;  // monitors: issue 4
+    if (e.head() == "dispinit") return connectMonitor(id, e);
     if (e.head() != "init") {
         send(id, "(error unknown_command)");
         return false;
@@ -171,6 +171,19 @@ bool Simulation::reconnectPlayer(ClientId id, const core::Sexp& e) {
     return true;
 }
 
+bool Simulation::connectMonitor(ClientId id, const core::Sexp& e) {
+    // (dispinit version N): only the text protocols 3..5.
+    if (e.size() != 3 || !e[1].is("version")) return false;
+    auto v = e[2].toInt();
+    if (!v || *v < 3 || *v > 5) return false;
+    ClientInfo info;
+    info.kind = ClientKind::Monitor;
+    info.version = static_cast<double>(*v);
+    clients_[id] = info;
+    sendInitBurst(id, 999, false);
+    return true;
+}
+
 bool Simulation::connectTrainer(ClientId id, std::string_view text) {
     const core::ParsedTrainerCommands parsed = core::parseTrainerCommands(text);
     if (parsed.error || parsed.commands.size() != 1 ||
@@ -209,10 +222,13 @@ bool Simulation::connectOnlineCoach(ClientId id, std::string_view text) {
     }
     const core::Sexp e = doc->roots()[0];
     double version = 3.0;
+    std::string coach_name;
     for (size_t i = 2; i < e.size(); ++i) {
         if (e[i].isList() && e[i].head() == "version" && e[i].size() == 2) {
             auto v = core::parseNumber(e[i][1].text());
             if (v) version = *v;
+        } else if (e[i].isAtom() && i == 2) {
+            coach_name = std::string(e[i].text());  // (init TEAM COACHNAME (version V))
         }
     }
     if (version < 5.0 || version >= 20.0) {
@@ -236,6 +252,8 @@ bool Simulation::connectOnlineCoach(ClientId id, std::string_view text) {
     info.version = version;
     info.side = side;
     clients_[id] = info;
+    world_.teams[side > 0 ? 0 : 1].coach_name = coach_name;
+    logRecv(clientName(info), text);
     send(id, std::string("(init ") + (side > 0 ? "l" : "r") + " ok)");
     sendInitBurst(id, version, false);
     return true;

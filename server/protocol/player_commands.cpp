@@ -5,6 +5,8 @@
 
 #include "core/field.hpp"
 #include "server/physics/physics.hpp"
+#include "server/log/rcg_writer.hpp"
+#include "server/referee/penalty_rule.hpp"
 #include "server/sensors/body_sensor.hpp"
 #include "server/sensors/visual_sensor.hpp"
 #include "server/simulation.hpp"
@@ -87,7 +89,8 @@ void Simulation::executePlayer(ClientId id, Player& p, const ClientInfo& info,
                 }
                 if (bodyBlocked(p)) return;
                 p.body_slot_used = true;
-                if (w.mode != PlayMode::PlayOn || p.catch_ban > 0 || w.ball_holder >= 0) {
+                const bool may_catch = w.mode == PlayMode::PlayOn || isPenaltyMode(w.mode);
+                if (!may_catch || p.catch_ban > 0 || w.ball_holder >= 0) {
                     p.state |= kCatchFault;
                     return;
                 }
@@ -159,6 +162,9 @@ void Simulation::executePlayer(ClientId id, Player& p, const ClientInfo& info,
                 if (static_cast<int>(v.message.size()) > sp.say_msg_size) return;
                 ++p.count.say;
                 audio_.playerSaid(index, v.message);
+                if (rcg_ && w.mode != PlayMode::BeforeKickOff && w.mode != PlayMode::TimeOver)
+                    rcg_->message(w, 1, "((player " + w.teams[p.sideIndex()].name + " " + std::to_string(p.unum) +
+                                            ") " + v.message + ")");
                 for (const auto& [cid, ci] : clients_)
                     if (ci.kind == ClientKind::Trainer && ci.ear)
                         send(cid, Audio::playerToTrainer(w.time, w, p, v.message));

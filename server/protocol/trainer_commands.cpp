@@ -26,44 +26,6 @@ void Simulation::changePlayerType(Player& p, int type) {
     }
 }
 
-void Simulation::kickOff() {
-    World& w = world_;
-    if (w.time == 0 && !w.pp.allow_mult_default_type) {
-        // Automatic types at the first kick-off: goalie first, then by uniform number, each
-        // the lowest type the team has not used yet (pt_max = 1).
-        for (int side : {1, -1}) {
-            std::vector<int> order;
-            for (int u = 1; u <= 11; ++u)
-                if (w.player(side, u).enabled && w.player(side, u).goalie) order.push_back(u);
-            for (int u = 1; u <= 11; ++u)
-                if (w.player(side, u).enabled && !w.player(side, u).goalie) order.push_back(u);
-            std::vector<int> used(w.types.size(), 0);
-            for (int u : order)
-                if (w.player(side, u).substituted) ++used[w.player(side, u).type_id];
-            for (int u : order) {
-                Player& p = w.player(side, u);
-                if (p.substituted) continue;
-                for (size_t t = 0; t < used.size(); ++t) {
-                    if (used[t] < w.pp.pt_max) {
-                        ++used[t];
-                        if (static_cast<int>(t) != p.type_id) {
-                            changePlayerType(p, static_cast<int>(t));
-                            p.substituted = false;
-                        }
-                        break;
-                    }
-                }
-            }
-        }
-    }
-    w.ball.pos = core::Vec2::Zero();
-    w.ball.vel = w.ball.accel = core::Vec2::Zero();
-    w.ball_holder = -1;
-    const int halves = w.time / std::max(1, w.sp.halfTimeCycles());
-    if (w.time < w.sp.halfTimeCycles() * w.sp.nr_normal_halfs) recoverAll(true);
-    changePlayMode(halves % 2 == 0 ? PlayMode::KickOff_L : PlayMode::KickOff_R);
-}
-
 void Simulation::resolveTrainerOverlaps(int moved) {
     World& w = world_;
     Player& p = w.players[moved];

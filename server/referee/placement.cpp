@@ -1,13 +1,32 @@
-// Referee placement helpers: clearing players from the ball, drop-ball spot, field limits.
+// Referee placement helpers: clearing players from the ball, drop-ball and free-kick spots,
+// players back into their own half, field limits.
 #include <algorithm>
 #include <cmath>
 
 #include "core/field.hpp"
+#include "core/play_mode.hpp"
 #include "server/referee/referee.hpp"
 
 namespace fuzzball::server {
 
 namespace f = core::field;
+using core::PlayMode;
+
+namespace {
+
+constexpr double kEdgeEps = 1.0e-5;  // players end just outside the cleared circle
+
+// The point of the circle (center, r) nearest to `p`; a random point when p is the center.
+core::Vec2 nearestOnCircle(World& w, const core::Vec2& center, double r, const core::Vec2& p) {
+    const core::Vec2 rel = p - center;
+    const double d = rel.norm();
+    const double dir = d < core::kEps
+                           ? std::uniform_real_distribution<double>(-core::kPi, core::kPi)(w.rng)
+                           : core::angleOf(rel);
+    return center + core::polar(r, dir);
+}
+
+}  // namespace
 
 void clearPlayersFromPoint(World& w, int side, const core::Vec2& center, double radius,
                            bool keep_on_goal_line) {
@@ -19,10 +38,7 @@ void clearPlayersFromPoint(World& w, int side, const core::Vec2& center, double 
         const double d = rel.norm();
         if (d >= r) continue;
         if (keep_on_goal_line && std::abs(p.body.pos.x()) >= f::kHalfLength) continue;
-        const double dir = d < core::kEps ? std::uniform_real_distribution<double>(
-                                                -core::kPi, core::kPi)(w.rng)
-                                          : core::angleOf(rel);
-        core::Vec2 np = center + core::polar(r, dir);
+        core::Vec2 np = nearestOnCircle(w, center, r, p.body.pos);
         if (keep_on_goal_line) {
             np.x() = std::clamp(np.x(), -f::kHalfLength, f::kHalfLength);
         }
@@ -30,24 +46,118 @@ void clearPlayersFromPoint(World& w, int side, const core::Vec2& center, double 
     }
 }
 
+void clearPlayersFromBall(World& w, int side) {
+    const PlayMode pm = w.mode;
+    const core::Vec2 ball = w.ball.pos;
+    const bool back_pass = pm == PlayMode::BackPass_L || pm == PlayMode::BackPass_R;
+    const bool illegal = pm == PlayMode::IllegalDefense_L || pm == PlayMode::IllegalDefense_R;
+    const bool foul_l = pm == PlayMode::FoulCharge_L || pm == PlayMode::FoulPush_L;
+    const bool foul_r = pm == PlayMode::FoulCharge_R || pm == PlayMode::FoulPush_R;
+    const bool small = back_pass || illegal || (foul_l && inPenaltyArea(1, ball, w.sp.ball_size)) ||
+                       (foul_r && inPenaltyArea(-1, ball, w.sp.ball_size));
+    const double clear = small ? f::kGoalAreaLength : f::kCenterCircleRadius;
+    const bool indirect = back_pass || foul_l || foul_r || pm == PlayMode::IndFreeKick_L ||
+                          pm == PlayMode::IndFreeKick_R;
+    const double max_x = f::kHalfLength + f::kMargin, max_y = f::kHalfWidth + f::kMargin;
+    const bool ball_at_corner =
+        std::abs(ball.x()) > max_x - clear && std::abs(ball.y()) > max_y - clear;
+    auto mirror = [&](const core::Vec2& p) { return core::Vec2(2.0 * ball - p); };
+
+    for (int loop = 0; loop < 10; ++loop) {
+        bool moved = false;
+        for (Player& p : w.players) {
+            if (!p.enabled || (side != 0 && p.side != side)) continue;
+            if (indirect && std::abs(p.body.pos.x()) >= f::kHalfLength) continue;
+            const double r = clear + p.body.type->player_size;
+            if ((p.body.pos - ball).norm() >= r) continue;
+            core::Vec2 np = nearestOnCircle(w, ball, r + kEdgeEps, p.body.pos);
+            if (ball_at_corner && std::abs(np.x()) > f::kHalfLength && std::abs(np.y()) > f::kHalfWidth)
+                np = mirror(np);
+            if (indirect && std::abs(np.x()) > f::kHalfLength) {
+                const double tangent = (np.y() - ball.y()) / (np.x() - ball.x());
+                np.x() = np.x() > 0.0 ? f::kHalfLength : -f::kHalfLength;
+                np.y() = ball.y() + tangent * (np.x() - ball.x());
+            }
+            if (std::abs(np.x()) > max_x) {
+                const double theta = std::acos(std::clamp((max_x - std::abs(ball.x())) / r, -1.0, 1.0));
+                const double dy = std::abs(r * std::sin(theta));
+                np.x() = np.x() < 0.0 ? -max_x : max_x;
+                np.y() = ball.y() + (np.y() < ball.y() ? -dy - kEdgeEps : dy + kEdgeEps);
+            }
+            if (std::abs(np.y()) > max_y) {
+                const double theta = std::acos(std::clamp((max_y - std::abs(ball.y())) / r, -1.0, 1.0));
+                const double dx = std::abs(r * std::sin(theta));
+                np.x() = ball.x() + (np.x() < ball.x() ? -dx - kEdgeEps : dx + kEdgeEps);
+                np.y() = np.y() < 0.0 ? -max_y : max_y;
+            }
+            if (std::abs(np.x()) > max_x || std::abs(np.y()) > max_y) np = mirror(np);
+            p.body.pos = np;
+            moved = true;
+        }
+        if (!moved) break;
+    }
+}
+
+void placePlayersInTheirField(World& w) {
+    const bool kick_off = w.mode == PlayMode::KickOff_L || w.mode == PlayMode::KickOff_R;
+    const bool kick_off_offside = w.sp.forbid_kick_off_offside && kick_off;
+    std::uniform_real_distribution<double> half_x(0.0, f::kHalfLength);
+    std::uniform_real_distribution<double> any_y(-f::kHalfWidth, f::kHalfWidth);
+    for (Player& p : w.players) {
+        if (!p.enabled) continue;
+        const double size = p.body.type->player_size;
+        if (p.side * p.body.pos.x() > 0.0) {
+            if (kick_off_offside) {
+                p.body.pos.x() = -p.side * size;
+            } else {
+                const double x = half_x(w.rng);
+                const double y = any_y(w.rng);
+                p.body.pos = core::Vec2(-p.side * x, y);
+            }
+        }
+        if (p.side != w.kick_off_side) {
+            const double r = f::kCenterCircleRadius + size;
+            if (p.body.pos.norm() < r) p.body.pos = nearestOnCircle(w, core::Vec2::Zero(), r, p.body.pos);
+        }
+    }
+}
+
+void placeBall(World& w, int kick_off_side, const core::Vec2& pos) {
+    w.ball.pos = pos;
+    w.ball.vel = core::Vec2::Zero();
+    w.ball.accel = core::Vec2::Zero();
+    w.kick_off_side = kick_off_side;
+}
+
 bool inPenaltyArea(int side, const core::Vec2& pos, double margin) {
     const double x_edge = f::kHalfLength - f::kPenaltyAreaLength;
     const double hw = f::kPenaltyAreaHalfWidth + margin;
     if (std::abs(pos.y()) > hw) return false;
     if (side > 0) return pos.x() < -x_edge + margin && pos.x() > -f::kHalfLength - margin;
-    return pos.x() > x_edge - margin && pos.x() < f::kHalfLength + margin;
+    if (side < 0) return pos.x() > x_edge - margin && pos.x() < f::kHalfLength + margin;
+    return inPenaltyArea(1, pos, margin) || inPenaltyArea(-1, pos, margin);
+}
+
+core::Vec2 truncateToPitch(const core::Vec2& pos) {
+    return {std::clamp(pos.x(), -f::kHalfLength, f::kHalfLength),
+            std::clamp(pos.y(), -f::kHalfWidth, f::kHalfWidth)};
+}
+
+core::Vec2 moveOutOfPenaltyArea(int side, const core::Vec2& pos) {
+    core::Vec2 b = pos;
+    const double x_edge = f::kHalfLength - f::kPenaltyAreaLength;
+    const double hw = f::kPenaltyAreaHalfWidth;
+    auto out = [&](double sign) {
+        b.x() = sign * (x_edge - core::kEps);
+        b.y() = b.y() > 0 ? hw + core::kEps : -hw - core::kEps;
+    };
+    if (side >= 0 && b.x() <= -x_edge && std::abs(b.y()) <= hw) out(-1.0);
+    if (side <= 0 && b.x() >= x_edge && std::abs(b.y()) <= hw) out(1.0);
+    return b;
 }
 
 core::Vec2 dropBallPosition(const core::Vec2& ball) {
-    core::Vec2 b = ball;
-    const double x_edge = f::kHalfLength - f::kPenaltyAreaLength;
-    if (std::abs(b.y()) <= f::kPenaltyAreaHalfWidth) {
-        if (b.x() < -x_edge) b.x() = -x_edge;
-        if (b.x() > x_edge) b.x() = x_edge;
-    }
-    b.x() = std::clamp(b.x(), -f::kHalfLength, f::kHalfLength);
-    b.y() = std::clamp(b.y(), -f::kHalfWidth, f::kHalfWidth);
-    return b;
+    return moveOutOfPenaltyArea(0, truncateToPitch(ball));
 }
 
 void placePlayersInField(World& w) {

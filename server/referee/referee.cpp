@@ -1,17 +1,22 @@
 // Referee: dispatch to the rules in rcssserver's order; see referee.hpp.
 #include "server/referee/referee.hpp"
 
+#include "server/referee/penalty_rule.hpp"
 #include "server/referee/rules.hpp"
+#include "server/referee/time_rule.hpp"
 
 namespace fuzzball::server {
 
 Referee::Referee() {
     // rcssserver order: Time, BallStuck, Offside, FreeKick, Touch, Catch, Foul, ...
+    rules_.push_back(std::make_unique<TimeRule>());
     rules_.push_back(std::make_unique<BallStuckRule>());
+    rules_.push_back(std::make_unique<KickOffRule>());
     rules_.push_back(std::make_unique<SetPlayRule>());
     rules_.push_back(std::make_unique<InfringementRule>());
     rules_.push_back(std::make_unique<TouchRule>());
     rules_.push_back(std::make_unique<CatchRule>());
+    rules_.push_back(std::make_unique<PenaltyRule>());
 }
 
 void Referee::analyse(GameControl& g) {
@@ -50,7 +55,9 @@ void Referee::ballCaught(GameControl& g, const Player& goalie) {
 
 void Referee::playModeChanged(GameControl& g, core::PlayMode m) {
     memory_.mode_cycles = 0;
-    if (m == core::PlayMode::DropBall) memory_.last_touch_side = memory_.last_touch_unum = 0;
+    // Nobody has touched the ball in a new set play (TouchRef forgets on every mode but
+    // play_on).
+    if (m != core::PlayMode::PlayOn) memory_.last_touch_side = memory_.last_touch_unum = 0;
     for (auto& r : rules_) r->playModeChanged(g, memory_, m);
 }
 

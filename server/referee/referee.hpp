@@ -23,6 +23,9 @@ public:
     virtual void refereeSay(std::string_view message) = 0;
     virtual void recoverAll(bool restore_recovery) = 0;
     virtual bool refereeActive() const = 0;
+    // Half time / extra time: ball to the centre, before_kick_off, clock set to the start
+    // of half `half_count` (reference 5.2).
+    virtual void callHalfTime(int kick_off_side, int half_count) = 0;
 };
 
 // Shared referee memory: survives trainer moves and (change_mode ...) (reference 9).
@@ -72,5 +75,19 @@ void clearPlayersFromPoint(World& w, int side, const core::Vec2& center, double 
 core::Vec2 dropBallPosition(const core::Vec2& ball);
 bool inPenaltyArea(int side, const core::Vec2& pos, double margin);
 void placePlayersInField(World& w);
+// After half time, a goal and during kick-offs: players back into their own half (to a
+// random point, or to x = -size with forbid_kick_off_offside during a kick-off), the side
+// not kicking off out of the centre circle.
+void placePlayersInTheirField(World& w);
+// rcssserver's clearPlayersFromBall: players of `side` (0: both) closer than the mode's
+// clear distance (9.15 m, 5.5 m for back passes / fouls in the penalty area) to the ball are
+// moved onto that circle, kept inside the pitch margin, defenders may stay on the goal line
+// for indirect kicks.
+void clearPlayersFromBall(World& w, int side);
+// Sets the ball still at `pos` and remembers the side that takes the next kick.
+void placeBall(World& w, int kick_off_side, const core::Vec2& pos);
+core::Vec2 truncateToPitch(const core::Vec2& pos);
+// Out of the penalty area of `side` (0: both) to its corner, as rcssserver moves free kicks.
+core::Vec2 moveOutOfPenaltyArea(int side, const core::Vec2& pos);
 
 }  // namespace fuzzball::server

@@ -1,9 +1,11 @@
 // The referee rules; see rules.hpp. Numbers follow reference section 5 and the recordings.
 #include "server/referee/rules.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/field.hpp"
+#include "server/referee/penalty_rule.hpp"
 
 namespace fuzzball::server {
 
@@ -80,16 +82,31 @@ void BallStuckRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode) {
     anchor_ = g.gameWorld().ball.pos;
 }
 
+// ---- KickOffRule --------------------------------------------------------------------
+
+void KickOffRule::analyse(GameControl& g, RefereeMemory&) {
+    World& w = g.gameWorld();
+    if (!w.sp.use_offside || !w.sp.forbid_kick_off_offside) return;
+    if (w.mode == PlayMode::BeforeKickOff || w.mode == PlayMode::KickOff_L || w.mode == PlayMode::KickOff_R)
+        placePlayersInTheirField(w);
+}
+
 // ---- SetPlayRule ---------------------------------------------------------------------
 
 void SetPlayRule::analyse(GameControl& g, RefereeMemory& m) {
     World& w = g.gameWorld();
+    if (w.mode == PlayMode::BeforeKickOff || w.mode == PlayMode::AfterGoal_L ||
+        w.mode == PlayMode::AfterGoal_R) {
+        // Kick-off (or the kick-off after a goal) still to come: the other side stays away.
+        clearPlayersFromBall(w, -w.kick_off_side);
+        return;
+    }
     if (!isSetPlay(w.mode)) return;
     const int side = modeSide(w.mode);
-    const bool indirect = w.mode == PlayMode::IndFreeKick_L || w.mode == PlayMode::IndFreeKick_R;
     const bool goal_kick = w.mode == PlayMode::GoalKick_L || w.mode == PlayMode::GoalKick_R;
     if (goal_kick) {
-        if (!inPenaltyArea(side, w.ball.pos, 0.0)) {
+        placePlayersForGoalKick(w, side);
+        if (!inPenaltyArea(0, w.ball.pos, w.sp.ball_size)) {
             g.changePlayMode(PlayMode::PlayOn);
             return;
         }
@@ -101,7 +118,7 @@ void SetPlayRule::analyse(GameControl& g, RefereeMemory& m) {
         dropBall(g);
         return;
     }
-    clearPlayersFromPoint(w, -side, w.ball.pos, w.sp.offside_kick_margin, indirect);
+    if (!goal_kick) clearPlayersFromBall(w, -side);
 }
 
 void SetPlayRule::ballKicked(GameControl& g, RefereeMemory&, const Player&) {
@@ -112,9 +129,39 @@ void SetPlayRule::ballKicked(GameControl& g, RefereeMemory&, const Player&) {
 
 void SetPlayRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode mode) {
     World& w = g.gameWorld();
+    if (mode == PlayMode::DropBall) {
+        clearPlayersFromBall(w, 0);
+        return;
+    }
     if (!isSetPlay(mode)) return;
-    const bool indirect = mode == PlayMode::IndFreeKick_L || mode == PlayMode::IndFreeKick_R;
-    clearPlayersFromPoint(w, -modeSide(mode), w.ball.pos, w.sp.offside_kick_margin, indirect);
+    clearPlayersFromBall(w, -modeSide(mode));
+}
+
+// Opponents of the side taking a goal kick leave its penalty area (reference 5.4).
+void placePlayersForGoalKick(World& w, int side) {
+    const double x_in = f::kHalfLength - f::kPenaltyAreaLength;
+    const double hw = f::kPenaltyAreaHalfWidth;
+    for (Player& p : w.players) {
+        if (!p.enabled || p.side == side) continue;
+        const double size = p.body.type->player_size;
+        // The area in the defending side's half, expanded by the player's size.
+        const double x_lo = side > 0 ? -f::kHalfLength - size : x_in - size;
+        const double x_hi = side > 0 ? -x_in + size : f::kHalfLength + size;
+        const double y_lo = -hw - size, y_hi = hw + size;
+        core::Vec2& pos = p.body.pos;
+        if (pos.x() <= x_lo || pos.x() >= x_hi || pos.y() <= y_lo || pos.y() >= y_hi) continue;
+        // Nearest edge of the rectangle.
+        const double dl = pos.x() - x_lo, dr = x_hi - pos.x(), dt = pos.y() - y_lo, db = y_hi - pos.y();
+        core::Vec2 np = pos;
+        const double mn = std::min({dl, dr, dt, db});
+        if (mn == dl) np.x() = x_lo;
+        else if (mn == dr) np.x() = x_hi;
+        else if (mn == dt) np.y() = y_lo;
+        else np.y() = y_hi;
+        // Pushed behind the goal line: out through the front of the area instead.
+        if (np.x() * -side >= f::kHalfLength) np.x() = (f::kHalfLength - f::kPenaltyAreaLength - size) * -side;
+        pos = np;
+    }
 }
 
 // ---- InfringementRule ----------------------------------------------------------------
@@ -122,20 +169,8 @@ void SetPlayRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode mode)
 void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
     World& w = g.gameWorld();
     const PlayMode mode = w.mode;
-    if (mode == PlayMode::AfterGoal_L || mode == PlayMode::AfterGoal_R) {
-        if (m.mode_cycles > kAfterGoalWait) {
-            const int conceding = -modeSide(mode);
-            w.ball.pos = core::Vec2::Zero();
-            w.ball.vel = core::Vec2::Zero();
-            for (Player& p : w.players) {
-                if (!p.enabled) continue;
-                if (p.side * p.body.pos.x() > 0.0) p.body.pos.x() = -p.side * p.body.type->player_size;
-            }
-            g.changePlayMode(sided(PlayMode::KickOff_L, conceding));
-        }
-        return;
-    }
-    if (!isStoppedMode(mode)) return;
+    // After a goal the TouchRule restarts the game.
+    if (!isStoppedMode(mode) || mode == PlayMode::AfterGoal_L || mode == PlayMode::AfterGoal_R) return;
     const int offender = modeSide(mode);
     const bool is_back_pass = mode == PlayMode::BackPass_L || mode == PlayMode::BackPass_R;
     if (is_back_pass && m.mode_cycles == 1) {
@@ -163,6 +198,7 @@ void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
 
 void CatchRule::ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) {
     World& w = g.gameWorld();
+    if (isPenaltyMode(w.mode)) return;  // PenaltyRule judges catches in the shoot-out
     const int side = goalie.side;
     g.refereeSay(side > 0 ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
     if (!inPenaltyArea(side, w.ball.pos, w.sp.ball_size)) {
@@ -186,9 +222,17 @@ void CatchRule::ballCaught(GameControl& g, RefereeMemory& m, const Player& goali
 void TouchRule::analyse(GameControl& g, RefereeMemory& m) {
     World& w = g.gameWorld();
     const core::Vec2 b = w.ball.pos;
-    const core::Vec2 prev = have_prev_ ? prev_ball_ : b;
+    const core::Vec2 prev = prev_ball_;
     prev_ball_ = b;
-    have_prev_ = true;
+    if (w.mode == PlayMode::AfterGoal_L || w.mode == PlayMode::AfterGoal_R) {
+        if (m.mode_cycles > kAfterGoalWait) {
+            const int conceding = -modeSide(w.mode);
+            placeBall(w, conceding, core::Vec2::Zero());
+            g.changePlayMode(sided(PlayMode::KickOff_L, conceding));
+            placePlayersInTheirField(w);
+        }
+        return;
+    }
     if (w.mode != PlayMode::PlayOn || w.ball_holder >= 0) return;
     const double gx = f::kHalfLength + w.sp.ball_size;
     const double half_goal = w.sp.goal_width / 2.0 + f::kGoalPostRadius;
@@ -199,38 +243,64 @@ void TouchRule::analyse(GameControl& g, RefereeMemory& m) {
         if (std::abs(b.x() - prev.x()) > core::kEps)
             cy = prev.y() + (b.y() - prev.y()) * (lx - prev.x()) / (b.x() - prev.x());
         const int defending = b.x() > 0 ? -1 : 1;
-        if (std::abs(cy) <= half_goal) {
+        if (std::abs(cy) <= half_goal && std::abs(prev.x()) <= gx && !indirect_) {
             const int scorer = -defending;
             Team& t = w.teams[scorer > 0 ? 0 : 1];
             ++t.score;
             g.refereeSay(std::string(scorer > 0 ? "goal_l_" : "goal_r_") + std::to_string(t.score));
-            g.changePlayMode(sided(PlayMode::AfterGoal_L, scorer));
+            placeBall(w, defending, b);
+            const bool golden = w.sp.half_time >= 0 && w.sp.golden_goal &&
+                                w.time >= w.sp.halfTimeCycles() * w.sp.nr_normal_halfs;
+            g.changePlayMode(golden ? PlayMode::TimeOver : sided(PlayMode::AfterGoal_L, scorer));
             return;
         }
         w.ball.vel = core::Vec2::Zero();
         if (m.last_touch_side == defending) {
-            w.ball.pos = {(f::kHalfLength - w.sp.ckick_margin) * (b.x() > 0 ? 1 : -1),
-                          (f::kHalfWidth - w.sp.ckick_margin) * (b.y() > 0 ? 1 : -1)};
+            placeBall(w, -defending,
+                      {(f::kHalfLength - w.sp.ckick_margin) * (b.x() > 0 ? 1 : -1),
+                       (f::kHalfWidth - w.sp.ckick_margin) * (b.y() > 0 ? 1 : -1)});
             g.changePlayMode(sided(PlayMode::CornerKick_L, -defending));
         } else {
-            w.ball.pos = {(f::kHalfLength - f::kGoalAreaLength) * (b.x() > 0 ? 1 : -1),
-                          f::kGoalAreaHalfWidth * (b.y() > 0 ? 1 : -1)};
+            placeBall(w, defending,
+                      {(f::kHalfLength - f::kGoalAreaLength) * (b.x() > 0 ? 1 : -1),
+                       f::kGoalAreaHalfWidth * (b.y() > 0 ? 1 : -1)});
             g.changePlayMode(sided(PlayMode::GoalKick_L, defending));
         }
         return;
     }
     if (std::abs(b.y()) > f::kHalfWidth + w.sp.ball_size) {
-        const double ly = b.y() > 0 ? f::kHalfWidth : -f::kHalfWidth;
-        double cx = b.x();
-        if (std::abs(b.y() - prev.y()) > core::kEps)
-            cx = prev.x() + (b.x() - prev.x()) * (ly - prev.y()) / (b.y() - prev.y());
-        w.ball.pos = {cx, ly};
+        // rcssserver puts the ball where it is, truncated to the pitch (on the touch line).
+        w.ball.pos = truncateToPitch(b);
         w.ball.vel = core::Vec2::Zero();
         if (m.last_touch_side == 0) {
             dropBall(g);
             return;
         }
+        placeBall(w, -m.last_touch_side, w.ball.pos);
         g.changePlayMode(sided(PlayMode::KickIn_L, -m.last_touch_side));
+    }
+}
+
+void TouchRule::touched(const World& w, const Player& p) {
+    if (std::abs(w.ball.pos.x()) > f::kHalfLength + w.sp.ball_size) return;
+    // A touch by anyone but the indirect kick's taker makes a goal possible again.
+    if (w.mode == PlayMode::PlayOn && last_indirect_ >= 0 && last_indirect_ != World::index(p.side, p.unum)) {
+        last_indirect_ = -1;
+        indirect_ = false;
+    }
+    if (indirect_) last_indirect_ = World::index(p.side, p.unum);
+}
+
+void TouchRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) { touched(g.gameWorld(), p); }
+void TouchRule::ballTouched(GameControl& g, RefereeMemory&, const Player& p) { touched(g.gameWorld(), p); }
+
+void TouchRule::playModeChanged(GameControl&, RefereeMemory&, PlayMode mode) {
+    if (mode == PlayMode::IndFreeKick_L || mode == PlayMode::IndFreeKick_R) {
+        last_indirect_ = -1;
+        indirect_ = true;
+    } else if (mode != PlayMode::PlayOn && mode != PlayMode::DropBall) {
+        last_indirect_ = -1;
+        indirect_ = false;
     }
 }
 

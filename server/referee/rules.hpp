@@ -8,6 +8,7 @@
 namespace fuzzball::server {
 
 void dropBall(GameControl& g);
+void placePlayersForGoalKick(World& w, int side);
 
 class BallStuckRule : public Rule {
 public:
@@ -17,6 +18,13 @@ public:
 private:
     core::Vec2 anchor_{0.0, 0.0};
     int count_ = 0;
+};
+
+// The kick-off part of rcssserver's OffsideRef: with use_offside and forbid_kick_off_offside
+// nobody may wait in the opponent half before or during a kick-off (reference 5.3).
+class KickOffRule : public Rule {
+public:
+    void analyse(GameControl& g, RefereeMemory& m) override;
 };
 
 class SetPlayRule : public Rule {
@@ -39,10 +47,15 @@ public:
 class TouchRule : public Rule {
 public:
     void analyse(GameControl& g, RefereeMemory& m) override;
+    void ballKicked(GameControl& g, RefereeMemory& m, const Player& p) override;
+    void ballTouched(GameControl& g, RefereeMemory& m, const Player& p) override;
+    void playModeChanged(GameControl& g, RefereeMemory& m, core::PlayMode mode) override;
 
 private:
-    core::Vec2 prev_ball_{0.0, 0.0};
-    bool have_prev_ = false;
+    void touched(const World& w, const Player& p);
+    bool indirect_ = false;    // an indirect free kick not yet touched by a second player
+    int last_indirect_ = -1;   // its taker (World::players index)
+    core::Vec2 prev_ball_{0.0, 0.0};  // the ball at the previous analysis (centre at first)
 };
 
 }  // namespace fuzzball::server

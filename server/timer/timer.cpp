@@ -18,6 +18,7 @@ void RealTimeTimer::run() {
         while (!stop_ && Clock::now() < next) io_.run_one_until(next);
         if (stop_) break;
         sim_.step();
+        if (sim_.gameOver()) break;
         sim_.sendSensors();
         next += period;
         if (next < Clock::now()) next = Clock::now() + period;  // never try to catch up in bursts
@@ -29,6 +30,7 @@ void SynchTimer::run() {
     auto logger = spdlog::get("server");
     while (!stop_) {
         sim_.step();
+        if (sim_.gameOver()) break;
         sim_.sendSensors();
         sim_.sendThink();
         ++cycles_;

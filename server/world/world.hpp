@@ -18,8 +18,10 @@ namespace fuzzball::server {
 
 struct Team {
     std::string name;  // empty: no team on this side yet
+    std::string coach_name;  // the online coach's name from its init, if any
     int score = 0;
     int pen_score = 0, pen_miss = 0;
+    bool pen_won = false;  // won the coin toss after a drawn shoot-out (pen_random_winner)
     int subs = 0;
 };
 
@@ -35,6 +37,9 @@ struct World {
     std::array<Team, 2> teams;
     std::mt19937 rng;
     int ball_holder = -1;  // index of the goalie holding the ball, or -1
+    // The side taking the current or next kick-off / set play (+1, -1; 0 after a drop ball):
+    // the other side is kept 9.15 m away (rcssserver's kick-off side, left at start).
+    int kick_off_side = 1;
     // The catch happened in this think phase: in the next step the goalie still collides with
     // the ball like any player (rcssserver reports (collision (ball)) then, goalie_catch).
     bool ball_just_caught = false;

@@ -14,6 +14,24 @@ target_compile_definitions(fuzzball_server_tests PRIVATE
 gtest_discover_tests(fuzzball_server_tests TEST_PREFIX server_ DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600)
 
+# Referee, game flow, logs, monitor (issue 4): suites named game_*, referee_*, log_*,
+# monitor_* so that the discovered tests read server_game_..., server_referee_... .
+add_executable(fuzzball_referee_tests
+  ${CMAKE_CURRENT_LIST_DIR}/scripted_match.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/game_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/log_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/referee_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/monitor_test.cpp)
+target_include_directories(fuzzball_referee_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(fuzzball_referee_tests PRIVATE fuzzball_server fuzzball_scripted
+  nlohmann_json::nlohmann_json ZLIB::ZLIB GTest::gtest
+  GTest::gtest_main Threads::Threads)
+set_target_properties(fuzzball_referee_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+target_compile_definitions(fuzzball_referee_tests PRIVATE
+  FUZZBALL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FUZZBALL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+gtest_discover_tests(fuzzball_referee_tests TEST_PREFIX server_ DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 900)
+
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
   set(_scenarios dash_straight dash_variants goalie_catch kick_power noisy_long noisy_play

@@ -1,0 +1,311 @@
+// Referee scenarios driven in-process through the Simulation with a trainer setting up the
+// situation (reference 5): each checks the play modes, the referee messages the players
+// hear, the score and the placement of ball and players.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "server/simulation.hpp"
+#include "server/timer/timer.hpp"
+
+namespace fuzzball::server {
+namespace {
+
+using core::PlayMode;
+
+struct Recorder : Outbox {
+    std::map<ClientId, std::vector<std::string>> got;
+    void send(ClientId c, std::string_view m) override { got[c].emplace_back(m); }
+};
+
+constexpr ClientId kTrainer = 100;
+// Client ids: left players 1..n, right players 11+1..
+ClientId leftId(int unum) { return unum; }
+ClientId rightId(int unum) { return 20 + unum; }
+
+class Scenario {
+public:
+    explicit Scenario(SimulationOptions o = options()) : sim_(o, out_), timer_(sim_) {
+        for (int u = 1; u <= 3; ++u)
+            sim_.connectPlayer(leftId(u), std::string("(init TeamA (version 19)") + (u == 1 ? " (goalie))" : ")"));
+        for (int u = 1; u <= 3; ++u)
+            sim_.connectPlayer(rightId(u), std::string("(init TeamB (version 19)") + (u == 1 ? " (goalie))" : ")"));
+        sim_.connectTrainer(kTrainer, "(init (version 19))");
+        out_.got.clear();
+    }
+    static SimulationOptions options() {
+        SimulationOptions o;
+        o.write_logs = false;
+        o.seed = 9;
+        o.sp.synch_mode = true;
+        o.sp.coach = true;
+        o.sp.coach_w_referee = true;
+        o.sp.player_rand = 0;
+        o.sp.ball_rand = 0;
+        o.sp.kick_rand = 0;
+        o.pp.random_seed = 1;
+        return o;
+    }
+    void trainer(const std::string& cmd) { sim_.receive(kTrainer, cmd + std::string(1, '\0')); }
+    void player(ClientId id, const std::string& cmd) { sim_.receive(id, cmd + std::string(1, '\0')); }
+    void cycle(int n = 1) {
+        for (int i = 0; i < n; ++i) timer_.cycle();
+    }
+    // Referee messages heard by client `id` so far ("(hear T referee X)" -> "T X").
+    std::vector<std::string> heard(ClientId id) {
+        std::vector<std::string> r;
+        for (const auto& m : out_.got[id]) {
+            const size_t k = m.find(" referee ");
+            if (m.rfind("(hear ", 0) == 0 && k != std::string::npos)
+                r.push_back(m.substr(6, k - 6) + " " + m.substr(k + 9, m.size() - k - 10));
+        }
+        return r;
+    }
+    bool heardMessage(ClientId id, const std::string& msg) {
+        for (const auto& h : heard(id))
+            if (h.substr(h.find(' ') + 1) == msg) return true;
+        return false;
+    }
+    const World& world() const { return sim_.world(); }
+    const Player& left(int u) const { return sim_.world().players[u - 1]; }
+    const Player& right(int u) const { return sim_.world().players[11 + u - 1]; }
+    Simulation& sim() { return sim_; }
+
+private:
+    Recorder out_;
+    Simulation sim_;
+    SteppedTimer timer_;
+};
+
+// The ball kicked over a touch line by TeamA: kick_in_r on the line where the ball is, TeamA
+// kept 9.15 m away.
+TEST(referee_KickIn, AfterTheBallCrossesATouchLine) {
+    Scenario s;
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (player TeamA 2) 10 32 90 0 0)");
+    s.trainer("(move (player TeamA 3) 12 30 0 0 0)");
+    s.trainer("(move (ball) 10 32.7)");
+    s.player(leftId(2), "(kick 100 0)");  // body 90: straight toward +y
+    for (int i = 0; i < 5 && s.world().mode == PlayMode::PlayOn; ++i) s.cycle();
+    ASSERT_EQ(s.world().mode, PlayMode::KickIn_R);
+    EXPECT_TRUE(s.heardMessage(leftId(2), "kick_in_r"));
+    EXPECT_TRUE(s.heardMessage(rightId(2), "kick_in_r"));
+    EXPECT_DOUBLE_EQ(s.world().ball.pos.y(), 34.0);
+    EXPECT_NEAR(s.world().ball.pos.x(), 10.0, 1e-6);
+    EXPECT_EQ(s.world().ball.vel.norm(), 0.0);
+    for (int u : {2, 3}) EXPECT_GE((s.left(u).body.pos - s.world().ball.pos).norm(), 9.15 + 0.3) << u;
+    EXPECT_EQ(s.world().kick_off_side, -1);
+}
+
+// Nobody touched the ball since the mode changed: over the touch line -> drop ball on the line.
+TEST(referee_KickIn, UntouchedBallOverTheTouchLineIsDropped) {
+    Scenario s;
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (ball) -20 -33 0 0 -2)");
+    s.cycle(3);
+    EXPECT_TRUE(s.heardMessage(leftId(2), "drop_ball"));
+    EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+    EXPECT_DOUBLE_EQ(s.world().ball.pos.y(), -34.0);
+}
+
+// Over the right goal line outside the posts: last touched by the attackers (TeamA) -> goal
+// kick for TeamB at (47, +-9.16); then play_on once the ball has left the penalty area.
+TEST(referee_GoalKick, AttackersLastAndPlayOnWhenTheBallLeavesThePenaltyArea) {
+    Scenario s;
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (player TeamA 2) 51 20 0 0 0)");
+    s.trainer("(move (player TeamA 3) 45 5 0 0 0)");
+    s.trainer("(move (ball) 51.6 20)");
+    s.player(leftId(2), "(kick 100 0)");
+    for (int i = 0; i < 5 && s.world().mode == PlayMode::PlayOn; ++i) s.cycle();
+    ASSERT_EQ(s.world().mode, PlayMode::GoalKick_R);
+    EXPECT_TRUE(s.heardMessage(rightId(1), "goal_kick_r"));
+    EXPECT_DOUBLE_EQ(s.world().ball.pos.x(), 52.5 - 5.5);
+    EXPECT_DOUBLE_EQ(s.world().ball.pos.y(), 9.16);
+    s.cycle();
+    // TeamA (the opponents) out of TeamB's penalty area (36..52.5 x +-20.16, plus size).
+    const auto& p3 = s.left(3).body.pos;
+    EXPECT_FALSE(p3.x() > 36.0 - 0.3 && std::abs(p3.y()) < 20.16 + 0.3) << p3.transpose();
+    // The goal kick is taken: out of the area -> play_on.
+    s.trainer("(move (ball) 40 0 0 -3 0)");
+    for (int i = 0; i < 5 && s.world().mode == PlayMode::GoalKick_R; ++i) s.cycle();
+    EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+    EXPECT_TRUE(s.heardMessage(rightId(1), "play_on"));
+}
+
+// Over TeamB's goal line last touched by TeamB -> corner kick for TeamA at (51.5, 33).
+TEST(referee_CornerKick, DefendersLast) {
+    Scenario s;
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (player TeamB 2) 51 25 0 0 0)");
+    s.trainer("(move (ball) 51.6 25)");
+    s.player(rightId(2), "(kick 100 0)");  // body 0 (global +x after the trainer move)
+    for (int i = 0; i < 5 && s.world().mode == PlayMode::PlayOn; ++i) s.cycle();
+    ASSERT_EQ(s.world().mode, PlayMode::CornerKick_L);
+    EXPECT_TRUE(s.heardMessage(leftId(2), "corner_kick_l"));
+    EXPECT_DOUBLE_EQ(s.world().ball.pos.x(), 52.5 - 1.0);
+    EXPECT_DOUBLE_EQ(s.world().ball.pos.y(), 34.0 - 1.0);
+    EXPECT_GE((s.right(2).body.pos - s.world().ball.pos).norm(), 9.15 + 0.3);
+}
+
+// A goal: goal_l_1 (no goal_l announcement), score 1:0, the clock stopped for 50 cycles, then
+// kick_off_r with the ball at the centre and every player in his own half.
+TEST(referee_Goal, ThenTheConcedingTeamKicksOff) {
+    Scenario s;
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (player TeamA 2) 30 0 0 0 0)");   // in the opponent half
+    s.trainer("(move (player TeamB 2) -20 5 0 0 0)");  // in the opponent half
+    s.trainer("(move (ball) 51 0 0 2 0)");
+    s.cycle();
+    ASSERT_EQ(s.world().mode, PlayMode::AfterGoal_L);
+    const int goal_time = s.world().time;
+    EXPECT_TRUE(s.heardMessage(leftId(2), "goal_l_1"));
+    EXPECT_FALSE(s.heardMessage(leftId(2), "goal_l"));
+    EXPECT_EQ(s.world().teams[0].score, 1);
+    EXPECT_EQ(s.world().teams[1].score, 0);
+    s.cycle(50);
+    EXPECT_EQ(s.world().mode, PlayMode::AfterGoal_L);
+    EXPECT_EQ(s.world().time, goal_time);
+    s.cycle();
+    ASSERT_EQ(s.world().mode, PlayMode::KickOff_R);
+    EXPECT_TRUE(s.heardMessage(rightId(3), "kick_off_r"));
+    EXPECT_EQ(s.world().ball.pos, core::Vec2::Zero());
+    for (int u = 1; u <= 3; ++u) {
+        EXPECT_LE(s.left(u).body.pos.x(), 0.0) << u;
+        EXPECT_GE(s.right(u).body.pos.x(), 0.0) << u;
+        // TeamA does not kick off: out of the centre circle.
+        EXPECT_GE(s.left(u).body.pos.norm(), 9.15 + 0.3 - 1e-9) << u;
+    }
+    // The kick-off is taken: play_on.
+    s.trainer("(move (player TeamB 2) 0.5 0 180 0 0)");
+    s.player(rightId(2), "(kick 50 0)");
+    EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+}
+
+// Half time and the end (reference 5.2) with 10-cycle halves: half_time, before_kick_off
+// at 10; the second half is kick_off_r; with different scores time_up and time_over at 20.
+TEST(referee_Time, HalfTimeSecondHalfAndTimeOver) {
+    SimulationOptions o = Scenario::options();
+    o.sp.half_time = 1;
+    Scenario s(o);
+    s.trainer("(start)");
+    EXPECT_EQ(s.world().mode, PlayMode::KickOff_L);
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (ball) 51 0 0 2 0)");  // 1:0
+    s.cycle(51);
+    ASSERT_EQ(s.world().teams[0].score, 1);
+    while (s.world().mode != PlayMode::BeforeKickOff && s.world().time < 20) s.cycle();
+    EXPECT_EQ(s.world().time, 10);
+    EXPECT_TRUE(s.heardMessage(leftId(1), "half_time"));
+    EXPECT_TRUE(s.heardMessage(leftId(1), "before_kick_off"));
+    EXPECT_EQ(s.world().ball.pos, core::Vec2::Zero());
+    s.cycle(3);
+    EXPECT_EQ(s.world().mode, PlayMode::BeforeKickOff);  // the trainer starts the half
+    s.trainer("(start)");
+    EXPECT_EQ(s.world().mode, PlayMode::KickOff_R);
+    s.trainer("(change_mode play_on)");
+    while (s.world().mode != PlayMode::TimeOver && s.world().time < 30) s.cycle();
+    EXPECT_EQ(s.world().mode, PlayMode::TimeOver);
+    EXPECT_EQ(s.world().time, 20);
+    EXPECT_TRUE(s.heardMessage(leftId(1), "time_up"));
+    EXPECT_TRUE(s.heardMessage(leftId(1), "time_over"));
+    s.cycle(5);
+    EXPECT_EQ(s.world().time, 20);  // nothing moves after time_over
+}
+
+// A drawn game goes to extra time (time_extended) and with a team missing ends with
+// time_up_without_a_team.
+TEST(referee_Time, DrawGoesToExtraTime) {
+    SimulationOptions o = Scenario::options();
+    o.sp.half_time = 1;
+    o.sp.extra_half_time = 1;
+    Scenario s(o);
+    s.trainer("(start)");
+    s.trainer("(change_mode play_on)");
+    s.cycle(10);
+    s.trainer("(start)");
+    s.trainer("(change_mode play_on)");
+    s.cycle(10);
+    EXPECT_EQ(s.world().time, 20);
+    EXPECT_TRUE(s.heardMessage(leftId(1), "time_extended"));
+    EXPECT_EQ(s.world().mode, PlayMode::BeforeKickOff);
+    s.trainer("(start)");
+    EXPECT_EQ(s.world().mode, PlayMode::KickOff_L);  // extra halves alternate, starting left
+}
+
+// auto_mode: with fewer than 22 players the kick-off comes after connect_wait cycles.
+TEST(referee_AutoMode, KickOffAfterConnectWait) {
+    SimulationOptions o = Scenario::options();
+    o.sp.auto_mode = true;
+    o.sp.connect_wait = 7;
+    o.sp.kick_off_wait = 3;
+    Scenario s(o);
+    s.cycle(6);
+    EXPECT_EQ(s.world().mode, PlayMode::BeforeKickOff);
+    s.cycle();
+    EXPECT_EQ(s.world().mode, PlayMode::KickOff_L);
+    EXPECT_TRUE(s.heardMessage(leftId(2), "kick_off_l"));
+}
+
+// forbid_kick_off_offside: a player waiting in the opponent half before the kick-off is sent
+// back into his own half.
+TEST(referee_KickOff, NobodyWaitsInTheOpponentHalf) {
+    Scenario s;
+    s.trainer("(move (player TeamA 2) 10 3 0 0 0)");
+    s.trainer("(move (player TeamB 3) -20 -3 0 0 0)");
+    s.cycle();
+    EXPECT_LE(s.left(2).body.pos.x(), 0.0);
+    EXPECT_GE(s.right(3).body.pos.x(), 0.0);
+    s.trainer("(start)");
+    s.trainer("(move (player TeamA 3) 5 -2 0 0 0)");
+    s.cycle();
+    EXPECT_DOUBLE_EQ(s.left(3).body.pos.x(), -0.3);  // during the kick-off: to x = -size
+}
+
+// A ball stuck in a penalty area is dropped at the corner of the area.
+TEST(referee_DropBall, OutOfThePenaltyArea) {
+    SimulationOptions o = Scenario::options();
+    o.sp.drop_ball_time = 5;
+    Scenario s(o);
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (ball) 45 -3)");
+    s.cycle(6);  // the first cycle sets the stuck rule's reference point
+    EXPECT_TRUE(s.heardMessage(leftId(1), "drop_ball"));
+    EXPECT_NEAR(s.world().ball.pos.x(), 36.0, 1e-6);
+    EXPECT_NEAR(s.world().ball.pos.y(), -20.16, 1e-6);
+    EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+}
+
+// The goalie catches a shot in his area: goalie_catch_ball_l, free_kick_l, the ball follows
+// him; a catch outside the area is a catch fault -> free_kick_r after 30 cycles.
+TEST(referee_Catch, FreeKickThenCatchFault) {
+    Scenario s;
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (player TeamA 1) -48 0 0 0 0)");
+    s.trainer("(move (player TeamB 2) -40 0 180 0 0)");
+    s.trainer("(move (ball) -47.2 0)");
+    s.player(rightId(2), "(dash 0)");
+    s.player(leftId(1), "(catch 0)");
+    EXPECT_EQ(s.world().mode, PlayMode::FreeKick_L);
+    EXPECT_TRUE(s.heardMessage(rightId(2), "goalie_catch_ball_l"));
+    EXPECT_TRUE(s.heardMessage(rightId(2), "free_kick_l"));
+    s.cycle(3);
+    EXPECT_NEAR((s.world().ball.pos - s.left(1).body.pos).norm(), 0.3 + 0.085, 1e-6);
+    // Outside the area.
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (player TeamA 1) -30 0 0 0 0)");
+    s.trainer("(move (ball) -29.2 0)");
+    s.cycle(6);  // the catch ban is over
+    s.player(leftId(1), "(catch 0)");
+    EXPECT_EQ(s.world().mode, PlayMode::CatchFault_L);
+    EXPECT_TRUE(s.heardMessage(rightId(2), "catch_fault_l"));
+    const int t = s.world().time;
+    for (int i = 0; i < 40 && s.world().mode == PlayMode::CatchFault_L; ++i) s.cycle();
+    EXPECT_EQ(s.world().mode, PlayMode::FreeKick_R);
+    EXPECT_EQ(s.world().time, t + 1);  // the clock stood still during the fault
+}
+
+}  // namespace
+}  // namespace fuzzball::server

@@ -1,0 +1,49 @@
+// A whole game in one process: a Simulation plus two teams of the scripted players of
+// tools/scripted_team, connected through an in-memory outbox instead of UDP, in synch mode.
+// Every message a client gets is parsed and fed to its player; each (think) is answered with
+// the player's commands and (done) in a fixed client order, so a game is a pure function of
+// the options and the seed (the determinism tests rely on that).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "server/simulation.hpp"
+#include "tools/scripted_team/scripted_player.hpp"
+
+namespace fuzzball::server::testing {
+
+class ScriptedMatch : public Outbox {
+public:
+    ScriptedMatch(const SimulationOptions& options, const std::string& left, const std::string& right,
+                  int players_per_side = 11);
+    ~ScriptedMatch() override;
+
+    // One cycle: step, sensors, think, the players' answers. false once the game is over
+    // (auto_mode) or `max_steps` steps were made.
+    bool cycle();
+    // Plays until the game is over or after max_steps; returns the steps made.
+    int play(int max_steps);
+
+    Simulation& sim() { return *sim_; }
+    // Everything player `id` (1..22: left 1-11, right 12-22) received, if kept.
+    const std::vector<std::string>& received(int id) const;
+    void keepMessages(bool on) { keep_ = on; }
+    int steps() const { return steps_; }
+
+    void send(ClientId client, std::string_view message) override;
+
+private:
+    void deliver(ClientId id, const std::string& text);
+
+    std::unique_ptr<Simulation> sim_;
+    std::map<ClientId, std::unique_ptr<tools::ScriptedPlayer>> players_;
+    std::map<ClientId, std::vector<std::string>> inbox_;
+    std::map<ClientId, std::vector<std::string>> kept_;
+    bool keep_ = false;
+    int steps_ = 0;
+};
+
+}  // namespace fuzzball::server::testing
