@@ -268,6 +268,26 @@ def compare_noisy_log(rec_lines, our_lines, name, problems, notes):
     return 0
 
 
+def free_port_triple(start):
+    """First base port >= start whose base, base+1 and base+2 are free on loopback: other
+    tests (and other servers) may run at the same time."""
+    import socket
+    for base in range(start, start + 2000, 3):
+        socks = []
+        try:
+            for p in (base, base + 1, base + 2):
+                s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+                socks.append(s)
+                s.bind(('127.0.0.1', p))
+            return base
+        except OSError:
+            continue
+        finally:
+            for s in socks:
+                s.close()
+    return start
+
+
 def run(args, scn_name, rcsstrace, base_port):
     scn_dir = os.path.join(args.shared, 'rcss-traces', scn_name)
     scn = json.load(open(os.path.join(scn_dir, 'scenario.json')))
@@ -333,7 +353,7 @@ def main():
     rcsstrace = load_rcsstrace(a.shared)
     results = []
     for i, n in enumerate(names):
-        results.append(run(a, n, rcsstrace, a.port + 10 * i))
+        results.append(run(a, n, rcsstrace, free_port_triple(a.port + 10 * i)))
     hdr = '%-15s %6s %9s %9s %7s %8s %8s %8s %8s %5s %6s  %s' % (
         'scenario', 'cycles', 'pos', 'vel', 'angle', 'stamina', 'effort', 'recov', 'capacity', 'pm', 'msgbad', 'result')
     print(hdr)

@@ -164,7 +164,7 @@ TEST_P(worldmodel_accuracy, MeetsTargets) {
     if (!all.ball_pos.v.empty()) {
         EXPECT_LT(all.ball_pos.mean(), 1.0);
     }
-    // Sane bounds for the rest (several times what was measured; see docs/readme/worldmodel.md).
+    // Sane bounds for the rest (several times what was measured; see README.md, "World model").
     EXPECT_LT(all.self_pos.p95(), 1.0);
     EXPECT_LT(all.self_body.mean(), 2.0);
     if (!all.ball_vel.v.empty()) {
