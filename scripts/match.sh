@@ -63,10 +63,20 @@ cleanup() {
 trap cleanup EXIT
 trap 'echo "match.sh: interrupted" >&2; exit 130' INT TERM
 
-# Starts a command in its own process group so that cleanup stops all of its children.
-start() {
-  setsid "$@" &
+# Starts a command in its own process group (so that cleanup stops all of its children),
+# its output in $run_dir/LOGNAME.log (shown when something fails).
+start() { # LOGNAME COMMAND...
+  local log="$run_dir/$1.log"
+  shift
+  setsid "$@" >"$log" 2>&1 &
   pids+=("$!")
+}
+show_logs() {
+  for f in "$run_dir"/*.log "$run_dir/server.out"; do
+    [ -s "$f" ] || continue
+    echo "--- $(basename "$f") (last lines)" >&2
+    tail -n 15 "$f" >&2
+  done
 }
 
 port_busy() { # UDP port in use on this machine?
@@ -106,30 +116,44 @@ fi
 # Our team: the Fuzzball players once they exist, the scripted team until then.
 start_team() { # NAME
   if [ -x "$ROOT/scripts/start.sh" ] && [ -x "$BIN/fuzzball-player" ]; then
-    start "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$port" -t "$1"
+    start "$1" "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$port" -t "$1"
   else
-    start "$BIN/fuzzball-scripted-team" -h 127.0.0.1 -p "$port" -t "$1"
+    start "$1" "$BIN/fuzzball-scripted-team" -h 127.0.0.1 -p "$port" -t "$1"
   fi
 }
 start_team Fuzzball
 sleep 0.3
 case "$opponent" in
-  baseline) start "$BIN/fuzzball-scripted-team" -h 127.0.0.1 -p "$port" -t Baseline ;;
+  baseline) start Baseline "$BIN/fuzzball-scripted-team" -h 127.0.0.1 -p "$port" -t Baseline ;;
   self) start_team Fuzzball2 ;;
-  *) start bash -c "$opponent -h 127.0.0.1 -p $port" ;;
+  *) start opponent bash -c "$opponent -h 127.0.0.1 -p $port" ;;
 esac
 
 echo "match.sh: playing (server log: $log_dir)..."
+team_pids=("${pids[@]:1}")
 elapsed=0
 while kill -0 "$server_pid" 2>/dev/null; do
   sleep 1
   elapsed=$((elapsed + 1))
+  # A team that gave up (no connection, refused init, crash) ends the match with its reason.
+  for pid in "${team_pids[@]}"; do
+    if ! kill -0 "$pid" 2>/dev/null; then
+      code=0
+      wait "$pid" || code=$?
+      if ((code != 0)) && kill -0 "$server_pid" 2>/dev/null; then
+        show_logs
+        echo "match.sh: a team exited with status $code before the game ended" >&2
+        exit 1
+      fi
+    fi
+  done
   if ((elapsed >= timeout_s)); then
+    show_logs
     echo "match.sh: the game did not end within $timeout_s s" >&2
     exit 1
   fi
 done
-wait "$server_pid" || { cat "$run_dir/server.out" >&2; echo "match.sh: server failed" >&2; exit 1; }
+wait "$server_pid" || { show_logs; echo "match.sh: server failed" >&2; exit 1; }
 
 rcg=$(ls -t "$log_dir"/*.rcg "$log_dir"/*.rcg.gz 2>/dev/null | head -n 1 || true)
 if [ -z "$rcg" ]; then
