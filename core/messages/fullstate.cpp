@@ -107,19 +107,7 @@ Result<bool> readPlayer(const Sexp& obj, FullStatePlayer& p) {
     FUZZBALL_TRY_ASSIGN(p.recovery, st.number("recovery"));
     if (!st.atEnd()) FUZZBALL_TRY_ASSIGN(p.capacity, st.number("capacity"));
     FUZZBALL_CHECK(st.finish());
-    // State flags: at most one of t/k/f, then at most one of r/y (serializer order).
-    if (r.accept("t")) {
-        p.tackling = true;
-    } else if (r.accept("k")) {
-        p.kicking = true;
-    } else if (r.accept("f")) {
-        p.foul_charged = true;
-    }
-    if (r.accept("r")) {
-        p.red_card = true;
-    } else if (r.accept("y")) {
-        p.yellow_card = true;
-    }
+    readPlayerStateFlags(r, p);
     return r.finish();
 }
 

@@ -25,18 +25,7 @@ Result<bool> readPlayer(const Sexp& obj, GlobalPlayer& p) {
     FUZZBALL_TRY_ASSIGN(p.body_deg, r.number("body"));
     FUZZBALL_TRY_ASSIGN(p.neck_deg, r.number("neck"));
     if (r.nextIsNumber()) FUZZBALL_TRY_ASSIGN(p.point_dir_deg, r.number("pointing direction"));
-    if (r.accept("t")) {
-        p.tackling = true;
-    } else if (r.accept("k")) {
-        p.kicking = true;
-    } else if (r.accept("f")) {
-        p.foul_charged = true;
-    }
-    if (r.accept("r")) {
-        p.red_card = true;
-    } else if (r.accept("y")) {
-        p.yellow_card = true;
-    }
+    readPlayerStateFlags(r, p);
     return r.finish();
 }
 

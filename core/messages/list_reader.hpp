@@ -92,4 +92,23 @@ std::optional<double> fastNumber(std::string_view t);
 // Integer in an atom that fits an int.
 Result<int> toInt32(const Sexp& s, std::string_view context, std::string_view what);
 
+// The state flags that end a player entry of fullstate and see_global, in the server's
+// serializer order: at most one of t (tackling) / k (kicking) / f (foul charged), then at most
+// one of r (red card) / y (yellow card).
+template <class Player>
+void readPlayerStateFlags(ListReader& r, Player& p) {
+    if (r.accept("t")) {
+        p.tackling = true;
+    } else if (r.accept("k")) {
+        p.kicking = true;
+    } else if (r.accept("f")) {
+        p.foul_charged = true;
+    }
+    if (r.accept("r")) {
+        p.red_card = true;
+    } else if (r.accept("y")) {
+        p.yellow_card = true;
+    }
+}
+
 }  // namespace fuzzball::core::msg
