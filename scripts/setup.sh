@@ -30,7 +30,7 @@ fi
 
 # The browser viewer brings its own (Chromium from Debian, playwright-core from npm).
 if [ -x "$ROOT/scripts/setup_viewer.sh" ] && [ "${FUZZBALL_NO_VIEWER:-0}" != 1 ]; then
-  "$ROOT/scripts/setup_viewer.sh"
+  "$ROOT/scripts/setup_viewer.sh" || echo "setup: the viewer's setup is incomplete; its browser tests will say why" >&2
 fi
 
 if [ "${1:-}" = "--no-build" ]; then exit 0; fi

@@ -33,6 +33,14 @@ if [ ! -x /usr/bin/chromium ]; then
   rm -f "$log"
 fi
 
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  # Only when missing: a machine may carry another Node.js build that apt must not replace.
+  echo "setup_viewer: installing Debian's nodejs and npm" >&2
+  export DEBIAN_FRONTEND=noninteractive
+  as_root apt-get install -y -q nodejs npm >/dev/null 2>&1 ||
+    { as_root apt-get update -q >/dev/null 2>&1 || true; as_root apt-get install -y -q nodejs npm >/dev/null 2>&1 || true; }
+fi
+
 if ! command -v npm >/dev/null 2>&1; then
   echo "setup_viewer: WARNING: npm not found; cannot install viewer/node_modules" >&2
   exit "$status"
