@@ -79,6 +79,7 @@ void Simulation::executePlayer(ClientId id, Player& p, const ClientInfo& info,
                 } else {
                     p.state |= kKickFault;
                     if (held_by_me) w.ball_holder = index;
+                    referee_.kickAttempted(*this, p);
                 }
             } else if constexpr (std::is_same_v<T, cmd::LongKick>) {
                 // parsed, no effect (rcssserver 19)
@@ -106,6 +107,7 @@ void Simulation::executePlayer(ClientId id, Player& p, const ClientInfo& info,
                     referee_.ballCaught(*this, p);
                 } else {
                     p.state |= kCatchFault;
+                    if (outcome == physics::CatchOutcome::Missed) referee_.ballPunched(*this, p);
                 }
             } else if constexpr (std::is_same_v<T, cmd::Move>) {
                 const bool holding = w.ball_holder == index &&
@@ -157,6 +159,7 @@ void Simulation::executePlayer(ClientId id, Player& p, const ClientInfo& info,
                     }
                 } else {
                     p.state |= kTackleFault;
+                    if (playable) referee_.kickAttempted(*this, p);
                 }
             } else if constexpr (std::is_same_v<T, cmd::Say>) {
                 if (static_cast<int>(v.message.size()) > sp.say_msg_size) return;

@@ -12,6 +12,9 @@ Referee::Referee() {
     rules_.push_back(std::make_unique<TimeRule>());
     rules_.push_back(std::make_unique<BallStuckRule>());
     rules_.push_back(std::make_unique<KickOffRule>());
+    rules_.push_back(std::make_unique<OffsideRule>());
+    // Before SetPlayRule, which turns a taken set piece into play_on.
+    rules_.push_back(std::make_unique<FreeKickFaultRule>());
     rules_.push_back(std::make_unique<SetPlayRule>());
     rules_.push_back(std::make_unique<InfringementRule>());
     rules_.push_back(std::make_unique<TouchRule>());
@@ -37,6 +40,11 @@ void Referee::ballKicked(GameControl& g, const Player& p) {
     for (auto& r : rules_) r->ballKicked(g, memory_, p);
 }
 
+void Referee::kickAttempted(GameControl& g, const Player& p) {
+    if (!g.refereeActive()) return;
+    for (auto& r : rules_) r->kickAttempted(g, memory_, p);
+}
+
 void Referee::ballTouched(GameControl& g, const Player& p) {
     if (memory_.last_kick_side != 0 && memory_.last_kick_side != p.side)
         memory_.opponent_touched_since_kick = true;
@@ -51,6 +59,11 @@ void Referee::ballCaught(GameControl& g, const Player& goalie) {
     for (auto& r : rules_) r->ballCaught(g, memory_, goalie);
     memory_.last_touch_side = goalie.side;
     memory_.last_touch_unum = goalie.unum;
+}
+
+void Referee::ballPunched(GameControl& g, const Player& goalie) {
+    if (!g.refereeActive()) return;
+    for (auto& r : rules_) r->ballPunched(g, memory_, goalie);
 }
 
 void Referee::playModeChanged(GameControl& g, core::PlayMode m) {

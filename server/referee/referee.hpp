@@ -45,10 +45,14 @@ public:
     virtual void analyse(GameControl&, RefereeMemory&) {}
     // A kick or tackle that reached the ball (during the think phase).
     virtual void ballKicked(GameControl&, RefereeMemory&, const Player&) {}
+    // A kick or tackle that missed the ball (offside: an attempt near the ball counts).
+    virtual void kickAttempted(GameControl&, RefereeMemory&, const Player&) {}
     // A collision between the ball and a player.
     virtual void ballTouched(GameControl&, RefereeMemory&, const Player&) {}
     // A goalie's successful catch.
     virtual void ballCaught(GameControl&, RefereeMemory&, const Player&) {}
+    // A catch that reached the ball but failed (punched): still judged for a back pass.
+    virtual void ballPunched(GameControl&, RefereeMemory&, const Player&) {}
     virtual void playModeChanged(GameControl&, RefereeMemory&, core::PlayMode) {}
 };
 
@@ -57,8 +61,10 @@ public:
     Referee();
     void analyse(GameControl& g);
     void ballKicked(GameControl& g, const Player& p);
+    void kickAttempted(GameControl& g, const Player& p);
     void ballTouched(GameControl& g, const Player& p);
     void ballCaught(GameControl& g, const Player& goalie);
+    void ballPunched(GameControl& g, const Player& goalie);
     void playModeChanged(GameControl& g, core::PlayMode m);
     const RefereeMemory& memory() const { return memory_; }
 

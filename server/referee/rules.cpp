@@ -91,6 +91,105 @@ void KickOffRule::analyse(GameControl& g, RefereeMemory&) {
         placePlayersInTheirField(w);
 }
 
+// ---- OffsideRule ---------------------------------------------------------------------
+
+void OffsideRule::markCandidates(const World& w, const Player& kicker) {
+    candidates_.clear();
+    const int s = kicker.side;  // attacks towards x = s * 52.5
+    // Second-furthest opponent towards his goal, the ball, at least the halfway line.
+    double first = 0.0, second = 0.0;
+    for (const Player& o : w.players) {
+        if (!o.enabled || o.side == s) continue;
+        const double x = o.body.pos.x() * s;
+        if (x > first) {
+            second = first;
+            first = x;
+        } else if (x > second) {
+            second = x;
+        }
+    }
+    const double line = std::max({second, w.ball.pos.x() * s, 0.0});
+    for (const Player& p : w.players) {
+        if (!p.enabled || p.side != s || p.unum == kicker.unum) continue;
+        if (p.body.pos.x() * s > line)
+            candidates_.push_back({World::index(p.side, p.unum), core::Vec2(line * s, p.body.pos.y())});
+    }
+}
+
+void OffsideRule::callOffside(GameControl& g, const Candidate& c) {
+    World& w = g.gameWorld();
+    const int offender = w.players[c.index].side;
+    // The free kick spot: to the goal-area corner inside a goal area, else 1 m into the field.
+    core::Vec2 spot = c.spot;
+    const double gx = f::kHalfLength - f::kGoalAreaLength;
+    if (std::abs(spot.x()) > gx && std::abs(spot.y()) < f::kGoalAreaHalfWidth) {
+        spot = core::Vec2(gx * (spot.x() > 0 ? 1 : -1), f::kGoalAreaHalfWidth * (spot.y() > 0 ? 1 : -1));
+    } else {
+        spot.x() = std::clamp(spot.x(), -f::kHalfLength + 1.0, f::kHalfLength - 1.0);
+        spot.y() = std::clamp(spot.y(), -f::kHalfWidth + 1.0, f::kHalfWidth - 1.0);
+    }
+    const std::vector<Candidate> offenders = candidates_;
+    candidates_.clear();
+    w.ball_holder = -1;
+    placeBall(w, -offender, spot);
+    g.changePlayMode(sided(PlayMode::OffSide_L, offender));
+    for (const Candidate& o : offenders) {
+        Player& p = w.players[o.index];
+        if (!p.enabled) continue;
+        core::Vec2& pos = p.body.pos;
+        if (pos.x() * offender > spot.x() * offender) pos.x() = spot.x() - offender * w.sp.offside_kick_margin;
+        const double r = w.sp.offside_active_area_size + p.body.type->player_size;
+        const core::Vec2 rel = pos - spot;
+        if (rel.norm() < r) pos = spot + core::polar(r, rel.norm() < core::kEps ? (offender > 0 ? core::kPi : 0.0) : core::angleOf(rel));
+        p.body.vel = core::Vec2::Zero();
+    }
+}
+
+bool OffsideRule::judge(GameControl& g, const Player& p) {
+    const World& w = g.gameWorld();
+    if (!w.sp.use_offside || w.mode != PlayMode::PlayOn) return false;
+    const int index = World::index(p.side, p.unum);
+    for (const Candidate& c : candidates_) {
+        if (c.index != index) continue;
+        callOffside(g, c);
+        return true;
+    }
+    return false;
+}
+
+void OffsideRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) {
+    if (judge(g, p)) return;
+    const World& w = g.gameWorld();
+    const int index = World::index(p.side, p.unum);
+    // Two kicks in one cycle: nobody knows who played it, no candidates.
+    const bool second_kick = last_kick_time_ == w.time && last_kicker_ != index;
+    last_kick_time_ = w.time;
+    last_kicker_ = index;
+    const bool no_offside_restart = w.mode == PlayMode::GoalKick_L || w.mode == PlayMode::GoalKick_R ||
+                                    w.mode == PlayMode::KickIn_L || w.mode == PlayMode::KickIn_R ||
+                                    w.mode == PlayMode::CornerKick_L || w.mode == PlayMode::CornerKick_R;
+    if (second_kick || no_offside_restart) {
+        candidates_.clear();
+        return;
+    }
+    markCandidates(w, p);
+}
+
+void OffsideRule::kickAttempted(GameControl& g, RefereeMemory&, const Player& p) {
+    const World& w = g.gameWorld();
+    if ((w.ball.pos - p.body.pos).norm() <= w.sp.offside_active_area_size) judge(g, p);
+}
+
+void OffsideRule::ballTouched(GameControl& g, RefereeMemory&, const Player& p) {
+    if (judge(g, p)) return;
+    const World& w = g.gameWorld();
+    if (w.mode == PlayMode::PlayOn) markCandidates(w, p);
+}
+
+void OffsideRule::playModeChanged(GameControl&, RefereeMemory&, PlayMode mode) {
+    if (mode != PlayMode::PlayOn) candidates_.clear();
+}
+
 // ---- SetPlayRule ---------------------------------------------------------------------
 
 void SetPlayRule::analyse(GameControl& g, RefereeMemory& m) {
@@ -164,6 +263,46 @@ void placePlayersForGoalKick(World& w, int side) {
     }
 }
 
+// ---- FreeKickFaultRule ------------------------------------------------------------------
+
+bool FreeKickFaultRule::playedAgain(GameControl& g, const Player& p) {
+    if (taker_ < 0) return false;
+    World& w = g.gameWorld();
+    const int index = World::index(p.side, p.unum);
+    if (index != taker_) {
+        taker_ = -1;  // someone else played the ball: the set piece is over
+        return false;
+    }
+    if (p.count.dash == taker_dashes_) return false;  // compound kick
+    taker_ = -1;
+    if (!w.sp.free_kick_faults || w.mode != PlayMode::PlayOn) return false;
+    w.ball_holder = -1;
+    placeBall(w, -p.side, w.ball.pos);
+    g.changePlayMode(sided(PlayMode::FreeKickFault_L, p.side));
+    return true;
+}
+
+void FreeKickFaultRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) {
+    const World& w = g.gameWorld();
+    // Runs before SetPlayRule: the mode is still the set piece when it is taken.
+    if (isSetPlay(w.mode) && p.side == modeSide(w.mode)) {
+        taker_ = World::index(p.side, p.unum);
+        taker_dashes_ = p.count.dash;
+        return;
+    }
+    playedAgain(g, p);
+}
+
+void FreeKickFaultRule::ballTouched(GameControl& g, RefereeMemory&, const Player& p) { playedAgain(g, p); }
+
+void FreeKickFaultRule::ballCaught(GameControl& g, RefereeMemory&, const Player& goalie) {
+    playedAgain(g, goalie);
+}
+
+void FreeKickFaultRule::playModeChanged(GameControl&, RefereeMemory&, PlayMode mode) {
+    if (mode != PlayMode::PlayOn) taker_ = -1;
+}
+
 // ---- InfringementRule ----------------------------------------------------------------
 
 void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
@@ -206,15 +345,28 @@ void CatchRule::ballCaught(GameControl& g, RefereeMemory& m, const Player& goali
         g.changePlayMode(sided(PlayMode::CatchFault_L, side));
         return;
     }
+    if (backPass(g, m, goalie)) return;
+    g.changePlayMode(sided(PlayMode::FreeKick_L, side));
+}
+
+bool CatchRule::backPass(GameControl& g, const RefereeMemory& m, const Player& goalie) {
+    World& w = g.gameWorld();
+    const int side = goalie.side;
     const bool back_pass = w.sp.back_passes && m.last_kick_side == side &&
                            m.last_kick_unum != goalie.unum && !m.opponent_touched_since_kick;
-    if (back_pass) {
-        // The ball is moved out of the goal area in the next step (InfringementRule).
-        w.ball_holder = -1;
-        g.changePlayMode(sided(PlayMode::BackPass_L, side));
-        return;
-    }
-    g.changePlayMode(sided(PlayMode::FreeKick_L, side));
+    if (!back_pass) return false;
+    // The ball is moved out of the goal area in the next step (InfringementRule).
+    w.ball_holder = -1;
+    w.ball.vel = core::Vec2::Zero();
+    g.changePlayMode(sided(PlayMode::BackPass_L, side));
+    return true;
+}
+
+void CatchRule::ballPunched(GameControl& g, RefereeMemory& m, const Player& goalie) {
+    World& w = g.gameWorld();
+    if (isPenaltyMode(w.mode) || w.mode != PlayMode::PlayOn) return;
+    if (!inPenaltyArea(goalie.side, w.ball.pos, w.sp.ball_size)) return;
+    backPass(g, m, goalie);
 }
 
 // ---- TouchRule -----------------------------------------------------------------------

@@ -3,6 +3,8 @@
 // ... -> free kick), goalie catch, goals and balls out of the field.
 #pragma once
 
+#include <vector>
+
 #include "server/referee/referee.hpp"
 
 namespace fuzzball::server {
@@ -27,11 +29,52 @@ public:
     void analyse(GameControl& g, RefereeMemory& m) override;
 };
 
+// rcssserver's OffsideRef (reference 5.8, use_offside): every kick, tackle or touch marks
+// the kicker's teammates beyond the offside line; a marked player who then plays the ball,
+// or tries to within offside_active_area_size of it, is offside.
+class OffsideRule : public Rule {
+public:
+    void ballKicked(GameControl& g, RefereeMemory& m, const Player& p) override;
+    void kickAttempted(GameControl& g, RefereeMemory& m, const Player& p) override;
+    void ballTouched(GameControl& g, RefereeMemory& m, const Player& p) override;
+    void playModeChanged(GameControl& g, RefereeMemory& m, core::PlayMode mode) override;
+
+private:
+    struct Candidate {
+        int index;        // World::players index
+        core::Vec2 spot;  // (offside line x, his y) when the ball was played
+    };
+    // Calls offside if `p` is a candidate; true when called.
+    bool judge(GameControl& g, const Player& p);
+    void markCandidates(const World& w, const Player& kicker);
+    void callOffside(GameControl& g, const Candidate& c);
+    std::vector<Candidate> candidates_;
+    int last_kick_time_ = -1;
+    int last_kicker_ = -1;
+};
+
 class SetPlayRule : public Rule {
 public:
     void analyse(GameControl& g, RefereeMemory& m) override;
     void ballKicked(GameControl& g, RefereeMemory& m, const Player& p) override;
     void playModeChanged(GameControl& g, RefereeMemory& m, core::PlayMode mode) override;
+};
+
+// rcssserver's free-kick-fault part of FreeKickRef (reference 5.4, free_kick_faults): the
+// taker of a set piece may not play the ball again after a dash before someone else has
+// touched it; a re-kick without a dash in between (compound kick) is allowed.
+class FreeKickFaultRule : public Rule {
+public:
+    void ballKicked(GameControl& g, RefereeMemory& m, const Player& p) override;
+    void ballTouched(GameControl& g, RefereeMemory& m, const Player& p) override;
+    void ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) override;
+    void playModeChanged(GameControl& g, RefereeMemory& m, core::PlayMode mode) override;
+
+private:
+    // True when the touch by `p` is the taker's fault (and calls it).
+    bool playedAgain(GameControl& g, const Player& p);
+    int taker_ = -1;         // World::players index of the set piece's taker, or -1
+    int taker_dashes_ = 0;   // his dash count when he took it
 };
 
 class InfringementRule : public Rule {
@@ -42,6 +85,11 @@ public:
 class CatchRule : public Rule {
 public:
     void ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) override;
+    void ballPunched(GameControl& g, RefereeMemory& m, const Player& goalie) override;
+
+private:
+    // back_pass_X when `goalie` plays a teammate's pass in his area; true when called.
+    bool backPass(GameControl& g, const RefereeMemory& m, const Player& goalie);
 };
 
 class TouchRule : public Rule {

@@ -307,5 +307,188 @@ TEST(referee_Catch, FreeKickThenCatchFault) {
     EXPECT_EQ(s.world().time, t + 1);  // the clock stood still during the fault
 }
 
+// Free-kick fault (reference 5.4; verified on rcssserver 19): the kick-off taker kicks, dashes
+// and kicks again before anyone else touched the ball -> free_kick_fault_l, the clock stands
+// for 30 cycles, then free_kick_r with the ball where the fault happened.
+TEST(referee_FreeKickFault, TakerKicksAgainAfterADash) {
+    Scenario s;
+    s.trainer("(start)");
+    ASSERT_EQ(s.world().mode, PlayMode::KickOff_L);
+    s.trainer("(move (player TeamA 2) -0.5 0 0 0 0)");
+    s.player(leftId(2), "(kick 10 0)");
+    ASSERT_EQ(s.world().mode, PlayMode::PlayOn);
+    s.cycle();
+    s.player(leftId(2), "(dash 50)");
+    s.cycle();
+    ASSERT_LE((s.world().ball.pos - s.left(2).body.pos).norm(), 0.7 + 0.3 + 0.085);
+    s.player(leftId(2), "(kick 10 0)");
+    ASSERT_EQ(s.world().mode, PlayMode::FreeKickFault_L);
+    EXPECT_TRUE(s.heardMessage(rightId(2), "free_kick_fault_l"));
+    EXPECT_EQ(s.world().ball.vel.norm(), 0.0);
+    const core::Vec2 spot = s.world().ball.pos;
+    const int t = s.world().time;
+    s.cycle(30);
+    EXPECT_EQ(s.world().mode, PlayMode::FreeKickFault_L);
+    EXPECT_EQ(s.world().time, t);
+    // In the last 5 cycles of the wait TeamA was cleared from the ball.
+    for (int u = 1; u <= 3; ++u) EXPECT_GE((s.left(u).body.pos - spot).norm(), 9.15 + 0.3 - 1e-6) << u;
+    s.cycle();
+    ASSERT_EQ(s.world().mode, PlayMode::FreeKick_R);
+    EXPECT_TRUE(s.heardMessage(leftId(2), "free_kick_r"));
+    EXPECT_LT((s.world().ball.pos - spot).norm(), 1e-9);
+    EXPECT_EQ(s.world().kick_off_side, -1);
+}
+
+// A re-kick without a dash in between is a compound kick; once another player touched the
+// ball the taker may dash and kick again. With free_kick_faults=0 nothing is called.
+TEST(referee_FreeKickFault, CompoundKickAndOtherTouchAreAllowed) {
+    Scenario s;
+    s.trainer("(start)");
+    s.trainer("(move (player TeamA 2) -0.5 0 0 0 0)");
+    s.player(leftId(2), "(kick 10 0)");
+    s.cycle();
+    s.player(leftId(2), "(kick 10 0)");  // no dash since the kick-off: allowed
+    EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+    s.cycle();
+    // A teammate plays the ball, then the taker dashes and kicks: allowed.
+    const core::Vec2 b = s.world().ball.pos;
+    s.trainer("(move (player TeamA 3) " + std::to_string(b.x() - 0.5) + " 0.6 0 0 0)");
+    s.player(leftId(3), "(kick 10 0)");
+    s.cycle();
+    s.player(leftId(2), "(dash 50)");
+    s.cycle();
+    s.trainer("(move (player TeamA 2) " + std::to_string(s.world().ball.pos.x() - 0.5) + " 0 0 0 0)");
+    s.player(leftId(2), "(kick 10 0)");
+    EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+    EXPECT_FALSE(s.heardMessage(rightId(2), "free_kick_fault_l"));
+
+    SimulationOptions o = Scenario::options();
+    o.sp.free_kick_faults = false;
+    Scenario off(o);
+    off.trainer("(start)");
+    off.trainer("(move (player TeamA 2) -0.5 0 0 0 0)");
+    off.player(leftId(2), "(kick 10 0)");
+    off.cycle();
+    off.player(leftId(2), "(dash 50)");
+    off.cycle();
+    off.player(leftId(2), "(kick 10 0)");
+    EXPECT_EQ(off.world().mode, PlayMode::PlayOn);
+}
+
+// Offside (reference 5.8): TeamA 2 plays the ball at the centre while TeamA 3 stands beyond
+// TeamB's second-last player (x = 20): TeamA 3 becomes a candidate at (20, 2). When he plays
+// the ball -> offside_l for 30 cycles, TeamA 3 moved behind the spot, then free_kick_r at it.
+TEST(referee_Offside, CandidatePlaysTheBall) {
+    Scenario s;
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (player TeamB 1) 50 0 180 0 0)");
+    s.trainer("(move (player TeamB 2) 20 5 180 0 0)");
+    s.trainer("(move (player TeamB 3) 10 -5 180 0 0)");
+    s.trainer("(move (player TeamA 2) -0.5 0 0 0 0)");
+    s.trainer("(move (player TeamA 3) 30 2 0 0 0)");
+    s.trainer("(move (ball) 0 0)");
+    s.player(leftId(2), "(kick 20 0)");
+    s.cycle();
+    s.trainer("(move (ball) 30.5 2)");
+    s.player(leftId(3), "(kick 20 0)");
+    ASSERT_EQ(s.world().mode, PlayMode::OffSide_L);
+    EXPECT_TRUE(s.heardMessage(rightId(2), "offside_l"));
+    EXPECT_NEAR(s.world().ball.pos.x(), 20.0, 1e-9);
+    EXPECT_NEAR(s.world().ball.pos.y(), 2.0, 1e-9);
+    EXPECT_EQ(s.world().ball.vel.norm(), 0.0);
+    // In front of the spot: moved back by offside_kick_margin.
+    EXPECT_NEAR(s.left(3).body.pos.x(), 20.0 - 9.15, 1e-9);
+    s.cycle(30);
+    EXPECT_EQ(s.world().mode, PlayMode::OffSide_L);
+    for (int u = 1; u <= 3; ++u)
+        EXPECT_GE((s.left(u).body.pos - s.world().ball.pos).norm(), 9.15 + 0.3 - 1e-6) << u;
+    s.cycle();
+    ASSERT_EQ(s.world().mode, PlayMode::FreeKick_R);
+    EXPECT_TRUE(s.heardMessage(leftId(2), "free_kick_r"));
+    EXPECT_NEAR(s.world().ball.pos.x(), 20.0, 1e-9);
+}
+
+// Not offside: a player level with the ball's line when played, a candidate after an
+// opponent played the ball, a kick-in, and use_offside=0. A missed kick within
+// offside_active_area_size of the ball by a candidate is offside.
+TEST(referee_Offside, ResetsExceptionsAndAttempts) {
+    auto setUp = [](Scenario& s) {
+        s.trainer("(change_mode play_on)");
+        s.trainer("(move (player TeamB 1) 50 0 180 0 0)");
+        s.trainer("(move (player TeamB 2) 20 5 180 0 0)");
+        s.trainer("(move (player TeamB 3) 10 -5 180 0 0)");
+        s.trainer("(move (player TeamA 2) -0.5 0 0 0 0)");
+        s.trainer("(move (player TeamA 3) 30 2 0 0 0)");
+        s.trainer("(move (ball) 0 0)");
+    };
+    {   // An opponent plays the ball in between: TeamA 3 is no candidate any more.
+        Scenario s;
+        setUp(s);
+        s.player(leftId(2), "(kick 20 0)");
+        s.cycle();
+        s.trainer("(move (ball) 9.5 -5)");
+        s.player(rightId(3), "(kick 20 180)");
+        s.cycle();
+        s.trainer("(move (ball) 30.5 2)");
+        s.player(leftId(3), "(kick 20 0)");
+        EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+    }
+    {   // From a kick-in there is no offside.
+        Scenario s;
+        setUp(s);
+        s.trainer("(change_mode kick_in_l)");
+        s.player(leftId(2), "(kick 20 0)");
+        EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+        s.cycle();
+        s.trainer("(move (ball) 30.5 2)");
+        s.player(leftId(3), "(kick 20 0)");
+        EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+    }
+    {   // A missed kick 2 m from the ball.
+        Scenario s;
+        setUp(s);
+        s.player(leftId(2), "(kick 20 0)");
+        s.cycle();
+        s.trainer("(move (ball) 32 2)");
+        s.player(leftId(3), "(kick 20 0)");
+        EXPECT_EQ(s.world().mode, PlayMode::OffSide_L);
+    }
+    {   // use_offside=0.
+        SimulationOptions o = Scenario::options();
+        o.sp.use_offside = false;
+        Scenario s(o);
+        setUp(s);
+        s.player(leftId(2), "(kick 20 0)");
+        s.cycle();
+        s.trainer("(move (ball) 30.5 2)");
+        s.player(leftId(3), "(kick 20 0)");
+        EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+    }
+}
+
+// A punched (failed) catch of a teammate's pass is a back pass too (reference 5.6):
+// back_pass_l, 30 cycles, then indirect_free_kick_r with the ball out of the goal area.
+TEST(referee_BackPass, PunchedCatch) {
+    SimulationOptions o = Scenario::options();
+    o.sp.catch_probability = 0.0;  // every catch in reach fails
+    Scenario s(o);
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (player TeamA 1) -51 0 0 0 0)");
+    s.trainer("(move (player TeamA 2) -40 0 180 0 0)");
+    s.trainer("(move (ball) -40.6 0)");
+    s.player(leftId(2), "(kick 10 0)");
+    s.cycle();
+    s.trainer("(move (ball) -50.2 0)");
+    s.player(leftId(1), "(catch 0)");
+    ASSERT_EQ(s.world().mode, PlayMode::BackPass_L);
+    EXPECT_FALSE(s.heardMessage(rightId(2), "goalie_catch_ball_l"));
+    EXPECT_TRUE(s.heardMessage(rightId(2), "back_pass_l"));
+    EXPECT_EQ(s.world().ball_holder, -1);
+    for (int i = 0; i < 40 && s.world().mode == PlayMode::BackPass_L; ++i) s.cycle();
+    ASSERT_EQ(s.world().mode, PlayMode::IndFreeKick_R);
+    EXPECT_TRUE(s.heardMessage(rightId(2), "indirect_free_kick_r"));
+    EXPECT_NEAR(s.world().ball.pos.x(), -(52.5 - 5.5), 1e-9);
+}
+
 }  // namespace
 }  // namespace fuzzball::server
