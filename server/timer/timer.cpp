@@ -44,9 +44,11 @@ void SynchTimer::run() {
             io_.run_one_until(sim_.allDone() ? min_end : deadline);
         }
         if (stop_) break;
-        if (!sim_.allDone()) {
+        // As rcssserver: misses count only once the game runs (time > 0; before kick-off a
+        // client may still be connecting), and only MORE than kMaxMissed in a row end it.
+        if (!sim_.allDone() && sim_.world().time > 0) {
             if (logger) logger->warn("Someone missed a cycle at time {}", sim_.world().time);
-            if (++missed >= kMaxMissed) {
+            if (++missed > kMaxMissed) {
                 if (logger) logger->warn("{} incomplete cycles in a row: shutting down", missed);
                 break;
             }
