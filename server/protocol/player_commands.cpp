@@ -161,6 +161,9 @@ void Simulation::executePlayer(ClientId id, Player& p, const ClientInfo& info,
                     p.state |= kTackleFault;
                     if (playable) referee_.kickAttempted(*this, p);
                 }
+                // A successful intentional foul does not freeze the tackler (reference 3.3).
+                if (r.success && foul) p.tackle_cycles = 0;
+                referee_.tackleTaken(*this, p, foul);
             } else if constexpr (std::is_same_v<T, cmd::Say>) {
                 if (static_cast<int>(v.message.size()) > sp.say_msg_size) return;
                 ++p.count.say;

@@ -1,6 +1,7 @@
 // Referee: dispatch to the rules in rcssserver's order; see referee.hpp.
 #include "server/referee/referee.hpp"
 
+#include "server/referee/foul_rule.hpp"
 #include "server/referee/penalty_rule.hpp"
 #include "server/referee/rules.hpp"
 #include "server/referee/time_rule.hpp"
@@ -19,6 +20,7 @@ Referee::Referee() {
     rules_.push_back(std::make_unique<InfringementRule>());
     rules_.push_back(std::make_unique<TouchRule>());
     rules_.push_back(std::make_unique<CatchRule>());
+    rules_.push_back(std::make_unique<FoulRule>());
     rules_.push_back(std::make_unique<PenaltyRule>());
 }
 
@@ -64,6 +66,11 @@ void Referee::ballCaught(GameControl& g, const Player& goalie) {
 void Referee::ballPunched(GameControl& g, const Player& goalie) {
     if (!g.refereeActive()) return;
     for (auto& r : rules_) r->ballPunched(g, memory_, goalie);
+}
+
+void Referee::tackleTaken(GameControl& g, const Player& tackler, bool intentional) {
+    if (!g.refereeActive()) return;
+    for (auto& r : rules_) r->tackleTaken(g, memory_, tackler, intentional);
 }
 
 void Referee::playModeChanged(GameControl& g, core::PlayMode m) {

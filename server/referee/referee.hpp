@@ -53,6 +53,9 @@ public:
     virtual void ballCaught(GameControl&, RefereeMemory&, const Player&) {}
     // A catch that reached the ball but failed (punched): still judged for a back pass.
     virtual void ballPunched(GameControl&, RefereeMemory&, const Player&) {}
+    // Every tackle, successful or not, after its effect; `intentional`: (tackle A on) with an
+    // opponent having the ball kickable (foul judgement, reference 5.7).
+    virtual void tackleTaken(GameControl&, RefereeMemory&, const Player&, bool) {}
     virtual void playModeChanged(GameControl&, RefereeMemory&, core::PlayMode) {}
 };
 
@@ -65,6 +68,7 @@ public:
     void ballTouched(GameControl& g, const Player& p);
     void ballCaught(GameControl& g, const Player& goalie);
     void ballPunched(GameControl& g, const Player& goalie);
+    void tackleTaken(GameControl& g, const Player& tackler, bool intentional);
     void playModeChanged(GameControl& g, core::PlayMode m);
     const RefereeMemory& memory() const { return memory_; }
 

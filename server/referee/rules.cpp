@@ -320,14 +320,16 @@ void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
             if (offender < 0 && w.ball.pos.x() > gx) w.ball.pos.x() = gx;
         }
     }
+    const bool back_pass = mode == PlayMode::BackPass_L || mode == PlayMode::BackPass_R;
+    // A foul in the offender's own penalty area gives an indirect free kick (FoulRef).
+    const bool foul_in_area = (mode == PlayMode::FoulCharge_L || mode == PlayMode::FoulCharge_R) &&
+                              inPenaltyArea(offender, w.ball.pos, w.sp.ball_size);
     if (m.mode_cycles > kInfringementWait) {
-        const bool back_pass = mode == PlayMode::BackPass_L || mode == PlayMode::BackPass_R;
-        g.changePlayMode(sided(back_pass ? PlayMode::IndFreeKick_L : PlayMode::FreeKick_L, -offender));
+        g.changePlayMode(sided(back_pass || foul_in_area ? PlayMode::IndFreeKick_L : PlayMode::FreeKick_L, -offender));
         return;
     }
     if (m.mode_cycles > kInfringementWait - 5) {
-        const bool small = (mode == PlayMode::BackPass_L || mode == PlayMode::BackPass_R) &&
-                           inPenaltyArea(offender, w.ball.pos, 0.0);
+        const bool small = (back_pass && inPenaltyArea(offender, w.ball.pos, 0.0)) || foul_in_area;
         clearPlayersFromPoint(w, offender, w.ball.pos,
                               small ? f::kGoalAreaLength : w.sp.offside_kick_margin, true);
     }

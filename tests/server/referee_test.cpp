@@ -490,5 +490,105 @@ TEST(referee_BackPass, PunchedCatch) {
     EXPECT_NEAR(s.world().ball.pos.x(), -(52.5 - 5.5), 1e-9);
 }
 
+// ---- fouls and cards (reference 5.7) ----
+
+// Play on with TeamB 2 at (10, 0) holding the ball at (10.5, 0) and TeamA 3 behind the ball
+// at (11.2, 0) facing it (body 180: p2b.x = 0.7, the foul's fail probability (0.35)^10).
+void setUpFoul(Scenario& s) {
+    s.trainer("(start)");
+    s.trainer("(move (player TeamA 2) -0.5 0 0 0 0)");
+    s.player(leftId(2), "(kick 10 0)");
+    ASSERT_EQ(s.world().mode, PlayMode::PlayOn);
+    s.cycle();
+    s.trainer("(move (player TeamB 2) 10 0 0 0 0)");
+    s.trainer("(move (player TeamA 3) 11.2 0 180 0 0)");
+    s.trainer("(move (ball) 10.5 0)");
+}
+
+SimulationOptions foulOptions(double detect) {
+    SimulationOptions o = Scenario::options();
+    o.sp.foul_detect_probability = detect;
+    return o;
+}
+
+TEST(referee_Foul, IntentionalFoulDetectedGivesAYellowCard) {
+    Scenario s(foulOptions(1.0));
+    setUpFoul(s);
+    s.player(leftId(3), "(tackle 0 on)");
+    EXPECT_EQ(s.right(2).foul_cycles, 5);
+    EXPECT_TRUE(s.heardMessage(rightId(3), "yellow_card_l_3"));
+    EXPECT_TRUE(s.left(3).state & kYellowCard);
+    EXPECT_FALSE(s.left(3).state & kRedCard);
+    EXPECT_TRUE(s.left(3).enabled);
+    EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+    // The charged victim is frozen: his dash is ignored.
+    const int dashes = s.right(2).count.dash;
+    s.player(rightId(2), "(dash 100)");
+    EXPECT_EQ(s.right(2).count.dash, dashes);
+}
+
+TEST(referee_Foul, SecondYellowIsRedAndRemovesThePlayer) {
+    Scenario s(foulOptions(1.0));
+    setUpFoul(s);
+    s.player(leftId(3), "(tackle 0 on)");
+    ASSERT_TRUE(s.heardMessage(rightId(3), "yellow_card_l_3"));
+    // A successful intentional foul does not freeze the tackler.
+    EXPECT_EQ(s.left(3).tackle_cycles, 0);
+    s.cycle();
+    s.trainer("(move (player TeamB 2) 10 0 0 0 0)");
+    s.trainer("(move (player TeamA 3) 11.2 0 180 0 0)");
+    s.trainer("(move (ball) 10.5 0)");
+    s.player(leftId(3), "(tackle 0 on)");
+    EXPECT_TRUE(s.heardMessage(rightId(3), "red_card_l_3"));
+    EXPECT_TRUE(s.left(3).state & kRedCard);
+    EXPECT_FALSE(s.left(3).enabled);
+    EXPECT_LT((s.left(3).body.pos - parkingSpot(1, 3)).norm(), 1e-9);
+}
+
+TEST(referee_Foul, UndetectedFoulStillChargesTheVictim) {
+    Scenario s(foulOptions(0.0));
+    setUpFoul(s);
+    s.player(leftId(3), "(tackle 0 on)");
+    EXPECT_EQ(s.right(2).foul_cycles, 5);
+    EXPECT_FALSE(s.left(3).state & (kYellowCard | kRedCard));
+    for (const auto& h : s.heard(rightId(3))) EXPECT_EQ(h.find("card"), std::string::npos) << h;
+    s.cycle();
+    EXPECT_EQ(s.right(2).foul_cycles, 4);
+}
+
+// Without "on" nobody is charged; with an opponent dashing into the tackle from in front the
+// referee sees an unintentional foul half the time: foul_charge_l, then a free kick for TeamB.
+TEST(referee_Foul, UnintentionalFoulGivesFoulChargeThenFreeKick) {
+    int called = 0;
+    for (unsigned seed = 1; seed <= 16; ++seed) {
+        SimulationOptions o = Scenario::options();
+        o.seed = seed;
+        Scenario s(o);
+        s.trainer("(start)");
+        s.trainer("(move (player TeamA 2) -0.5 0 0 0 0)");
+        s.player(leftId(2), "(kick 10 0)");
+        ASSERT_EQ(s.world().mode, PlayMode::PlayOn);
+        s.cycle();
+        // TeamA 3 at (9, 0) facing +x, TeamB 2 between him and the ball, facing it, dashing.
+        s.trainer("(move (player TeamA 3) 9 0 0 0 0)");
+        s.trainer("(move (player TeamB 2) 9.7 0 0 0 0)");
+        s.trainer("(move (ball) 10.3 0)");
+        s.player(rightId(2), "(dash 50)");
+        s.player(leftId(3), "(tackle 0)");
+        EXPECT_EQ(s.right(2).foul_cycles, 0);
+        if (s.world().mode == PlayMode::PlayOn) continue;
+        ++called;
+        ASSERT_EQ(s.world().mode, PlayMode::FoulCharge_L);
+        EXPECT_TRUE(s.heardMessage(rightId(3), "foul_charge_l"));
+        s.cycle(30);
+        EXPECT_EQ(s.world().mode, PlayMode::FoulCharge_L);
+        s.cycle();
+        EXPECT_EQ(s.world().mode, PlayMode::FreeKick_R);
+        EXPECT_TRUE(s.heardMessage(leftId(2), "free_kick_r"));
+    }
+    EXPECT_GT(called, 0);
+    EXPECT_LT(called, 16);
+}
+
 }  // namespace
 }  // namespace fuzzball::server
