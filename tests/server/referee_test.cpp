@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "server/simulation.hpp"
+#include "tests/server/recording_outbox.hpp"
 #include "server/timer/timer.hpp"
 
 namespace fuzzball::server {
@@ -15,10 +16,7 @@ namespace {
 
 using core::PlayMode;
 
-struct Recorder : Outbox {
-    std::map<ClientId, std::vector<std::string>> got;
-    void send(ClientId c, std::string_view m) override { got[c].emplace_back(m); }
-};
+using testing::Recorder;
 
 constexpr ClientId kTrainer = 100;
 // Client ids: left players 1..n, right players 11+1..

@@ -8,20 +8,13 @@
 #include <vector>
 
 #include "server/simulation.hpp"
+#include "tests/server/recording_outbox.hpp"
 #include "server/timer/timer.hpp"
 
 namespace fuzzball::server {
 namespace {
 
-struct Recorder : Outbox {
-    std::map<ClientId, std::vector<std::string>> got;
-    void send(ClientId c, std::string_view m) override { got[c].emplace_back(m); }
-    std::vector<std::string> take(ClientId c) {
-        auto v = std::move(got[c]);
-        got[c].clear();
-        return v;
-    }
-};
+using testing::Recorder;
 
 SimulationOptions noiseOff() {
     SimulationOptions o;
