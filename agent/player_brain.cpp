@@ -1,6 +1,8 @@
 // See player_brain.hpp.
 #include "agent/player_brain.hpp"
 
+#include <variant>
+
 #include "agent/ball_roles.hpp"
 #include "agent/formation.hpp"
 #include "skills/body_ball.hpp"
@@ -141,6 +143,9 @@ std::optional<skills::BodyCommand> PlayerBrain::ballAction(DecisionContext& ctx)
     const BallDecision d = decision_->decide(ctx);
     setActivity(std::string("kick_") + std::string(activityName(d.activity)));
     auto cmd = execute(d);
+    // Only a kick that is really sent starts a possession; a turn or a dash towards the
+    // ball, or the hold fallback, leaves the choice open for the next decision.
+    const bool kicks = cmd && std::holds_alternative<core::cmd::Kick>(*cmd);
     if (!cmd) cmd = skills::holdBall(w, skills::WorldView::theirGoal());
     if (d.activity == Activity::Pass || d.activity == Activity::Shoot ||
         d.activity == Activity::Clear) {
@@ -149,7 +154,7 @@ std::optional<skills::BodyCommand> PlayerBrain::ballAction(DecisionContext& ctx)
     } else {
         committed_.reset();
     }
-    decision_->executed(d, ctx);
+    if (kicks) decision_->executed(d, ctx);
     return cmd;
 }
 
