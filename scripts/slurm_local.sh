@@ -20,19 +20,6 @@ CONF="$DIR/slurm.conf"
 usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "slurm_local.sh: $*" >&2; exit 1; }
 
-install_missing() {
-  local missing=() p
-  for p in munge slurm-wlm; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
-  ((${#missing[@]})) || return 0
-  echo "slurm_local.sh: installing Debian packages: ${missing[*]}"
-  local sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo=sudo
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
-}
-
 pid_alive() { [ -s "$1" ] && kill -0 "$(cat "$1")" 2>/dev/null; }
 
 show_logs() {
@@ -82,7 +69,7 @@ EOF
 }
 
 start() {
-  install_missing
+  "$(dirname "$0")/ensure_packages.sh" munge slurm-wlm
   mkdir -p "$DIR/ctld" "$DIR/d"
   chmod 700 "$DIR"
   if pid_alive "$DIR/slurmctld.pid" && pid_alive "$DIR/slurmd.pid"; then

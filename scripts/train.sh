@@ -1,39 +1,59 @@
 #!/usr/bin/env bash
-# Training matches for the learned decision (issue 5; thesis 4.2): R runs of G games of the
-# learned Fuzzball team against an opponent, the players' vectors kept between the games of
-# a run (and merged with weighted strategy sharing with --wss on), reset between runs.
+# Training matches for the learned decision (thesis 4.2): one series of R runs of G games of
+# the learned Fuzzball team, the players' vectors kept between the games of a run (merged
+# with weighted strategy sharing with --wss on), reset between runs. Runs are independent
+# and can play at once (--jobs N, or one Slurm array task each with --engine slurm); the
+# games of a run are played in order. Re-running the same command continues every run
+# after its last finished game (docs/training.md: layout, resume, figures).
 #
-#   scripts/train.sh --runs R --games G --opponent baseline|self|'COMMAND'
+#   scripts/train.sh --runs R --games G [--opponent O | --opponents O1,O2,...]
 #                    [--algorithm q|phc|wolf|pdwolf] [--wss on|off] [--server PATH]
 #                    [--out DIR] [--seed N] [--port N] [--kickoff-wait S] [--timeout S]
+#                    [--jobs N] [--engine local|slurm] [--partition P] [--time T]
+#                    [--sbatch OPTION]... [--wait] [--name NAME] [--collect]
 #                    [server::NAME=VALUE ...]
 #
-#   --opponent  baseline: Fuzzball with the if-else baseline decision (the thesis's "Dummy
-#               team"); self: Fuzzball with a frozen copy of the learners' current vectors;
-#               'COMMAND': any team's start script, run with "-h HOST -p PORT" appended.
-#   --server    an rcssserver-compatible binary (default build/bin/fuzzball-server, synch mode).
-#   --out DIR   (default out/train) gets vectors/ (the players' current vector files),
-#               decisions.csv, games.csv, reward.png, goal_diff.png and games/ (logs).
+#   --opponent  baseline (default): Fuzzball with the if-else baseline decision (the
+#               thesis's "Dummy team"); self: Fuzzball with a frozen copy of the learners'
+#               current vectors; 'COMMAND': any team's start script, run with
+#               "-h HOST -p PORT" appended.
+#   --opponents one opponent per game, comma-separated, the last repeats; an item in single
+#               quotes may hold commas: baseline,baseline,'../helios/start.sh -t H'
+#   --server    an rcssserver-compatible binary (default FUZZBALL_BIN_DIR/fuzzball-server).
+#   --out DIR   (default out/train): runs/rR/ (each run's games, results, vectors),
+#               decisions.csv, games.csv, curve.csv, reward.png, goal_diff.png.
 #   --seed N    seed of game g of run r is N + 1000 r + g (fuzzball-server only).
+#   --port N    first UDP port block tried (3 ports); by default a free block is found at
+#               run time (locks in FUZZBALL_PORT_LOCK_DIR, default /tmp/fuzzball-ports).
+#   --jobs N    runs played at once on this machine (GNU parallel); default cores /
+#               FUZZBALL_CORES_PER_GAME (default 2, measured in docs/training.md).
+#   --engine slurm  one `sbatch --array` job, one task per unfinished run; --partition,
+#               --time and every --sbatch OPTION go to sbatch; --wait waits for the tasks
+#               and then collects. OUT must be on a filesystem the nodes share.
+#   --collect   (re)builds the CSVs and plots from the finished games and says which runs
+#               are incomplete (and, for Slurm, which tasks still run).
 #   server::NAME=VALUE go to the server, e.g. server::half_time=60 for short games. Games
-#               have no extra time and no penalty shoot-out (server::nr_extra_halfs=0,
-#               server::penalty_shoot_outs=false) unless given here.
-# Exit status 0 when all games were played, 77 when whole games cannot run on this server
-# yet (no kick-off within --kickoff-wait seconds, or the game never ends), 1 on errors.
+#               have no extra time and no penalty shoot-out unless given here.
+# Exits 0 when every game was played (or submitted), 1 on errors (a game that does not kick
+# off within --kickoff-wait or end within --timeout, a team that fails), 2 on bad arguments.
 # FUZZBALL_BIN_DIR overrides the binaries' folder (then nothing is built).
 set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+SELF="$ROOT/scripts/train.sh"
+usage() { sed -n '2,39p' "$0" | sed 's/^# \{0,1\}//'; }
+die() { echo "train.sh: $*" >&2; exit 1; }
+bad() { echo "train.sh: $*" >&2; exit 2; }
 
-usage() { sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; }
-
-runs=1 games=1 opponent=baseline algorithm=phc wss=off server_bin="" out="$ROOT/out/train"
-seed=1 port=6000 kickoff_wait=30 timeout_s=3600
-server_args=()
+runs=1 games=1 opponent_list=baseline algorithm=phc wss=off server_bin="" out="$ROOT/out/train"
+seed=1 port="" kickoff_wait=30 timeout_s=3600 jobs="" engine=local partition="" time_limit=""
+mode=all only_run="" wait_slurm=0 name=""
+server_args=() sbatch_args=()
+cores_per_game=${FUZZBALL_CORES_PER_GAME:-2}
 while (($#)); do
   case "$1" in
     --runs) runs=${2:?--runs needs a number}; shift 2 ;;
     --games) games=${2:?--games needs a number}; shift 2 ;;
-    --opponent) opponent=${2:?--opponent needs a value}; shift 2 ;;
+    --opponent|--opponents) opponent_list=${2:?$1 needs a value}; shift 2 ;;
     --algorithm) algorithm=${2:?--algorithm needs a name}; shift 2 ;;
     --wss) wss=${2:?--wss needs on or off}; shift 2 ;;
     --server) server_bin=${2:?--server needs a path}; shift 2 ;;
@@ -42,130 +62,293 @@ while (($#)); do
     --port) port=${2:?--port needs a number}; shift 2 ;;
     --kickoff-wait) kickoff_wait=${2:?--kickoff-wait needs seconds}; shift 2 ;;
     --timeout) timeout_s=${2:?--timeout needs seconds}; shift 2 ;;
+    --jobs) jobs=${2:?--jobs needs a number}; shift 2 ;;
+    --engine) engine=${2:?--engine needs local or slurm}; shift 2 ;;
+    --partition) partition=${2:?--partition needs a name}; shift 2 ;;
+    --time) time_limit=${2:?--time needs a Slurm time limit}; shift 2 ;;
+    --sbatch) sbatch_args+=("${2:?--sbatch needs an option}"); shift 2 ;;
+    --wait) wait_slurm=1; shift ;;
+    --name) name=${2:?--name needs a name}; shift 2 ;;
+    --collect) mode=collect; shift ;;
+    --prepare) mode=prepare; shift ;;          # experiment.sh: set up OUT only
+    --print-jobs) mode=print-jobs; shift ;;    # experiment.sh: one command line per unfinished run
+    --run) mode=run; only_run=${2:?--run needs a run number}; shift 2 ;;  # play one run
     server::*|player::*) server_args+=("$1"); shift ;;
     -h|--help) usage; exit 0 ;;
-    *) echo "train.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+    *) bad "unknown argument '$1' (see --help)" ;;
   esac
 done
-for v in runs games seed port kickoff_wait timeout_s; do
-  [[ "${!v}" =~ ^[0-9]+$ ]] || { echo "train.sh: --${v//_/-} must be a number" >&2; exit 2; }
+for v in runs games seed kickoff_wait timeout_s cores_per_game; do
+  [[ "${!v}" =~ ^[0-9]+$ ]] || bad "--${v//_/-} must be a number, not '${!v}'"
 done
-((runs >= 1 && games >= 1)) || { echo "train.sh: --runs and --games must be at least 1" >&2; exit 2; }
-case "$algorithm" in q|phc|wolf|pdwolf) ;; *) echo "train.sh: --algorithm must be q, phc, wolf or pdwolf" >&2; exit 2 ;; esac
-case "$wss" in on|off) ;; *) echo "train.sh: --wss must be on or off" >&2; exit 2 ;; esac
-
-if [ -n "${FUZZBALL_BIN_DIR:-}" ]; then BIN=$FUZZBALL_BIN_DIR; else "$ROOT/scripts/setup.sh" || exit 1; BIN="$ROOT/build/bin"; fi
-BIN=$(cd "$BIN" && pwd)
-export FUZZBALL_BIN_DIR=$BIN
-own_server=0
-[ -n "$server_bin" ] || { server_bin="$BIN/fuzzball-server"; own_server=1; }
-for b in "$server_bin" "$BIN/fuzzball-player" "$BIN/fuzzball-goalie" "$BIN/fuzzball-wss"; do
-  [ -x "$b" ] || { echo "train.sh: '$b' not found or not executable" >&2; exit 1; }
+for v in port jobs only_run; do
+  [ -z "${!v}" ] || [[ "${!v}" =~ ^[0-9]+$ ]] || bad "--${v//_/-} must be a number, not '${!v}'"
 done
+((runs >= 1 && games >= 1)) || bad "--runs and --games must be at least 1"
+case "$algorithm" in q|phc|wolf|pdwolf) ;; *) bad "--algorithm must be q, phc, wolf or pdwolf" ;; esac
+case "$wss" in on|off) ;; *) bad "--wss must be on or off" ;; esac
+case "$engine" in local|slurm) ;; *) bad "--engine must be local or slurm" ;; esac
+[ -z "$only_run" ] || ((only_run >= 1 && only_run <= runs)) || bad "--run must be 1..$runs"
+((cores_per_game >= 1)) || bad "FUZZBALL_CORES_PER_GAME must be at least 1"
+[ -n "$jobs" ] || jobs=$(( $(nproc) / cores_per_game ))
+((jobs >= 1)) || jobs=1
 
-mkdir -p "$out" && out=$(cd "$out" && pwd)
-mkdir -p "$out/config" "$out/vectors" "$out/games"
-# Configurations for this training: ours (learned, with the chosen algorithm) and the baseline's.
-sed -e 's/^decision: .*/decision: learned/' -e "s|^formation: .*|formation: $ROOT/config/formation.yaml|" \
-  "$ROOT/config/team.yaml" >"$out/config/team.yaml"
-sed -e 's/^decision: .*/decision: baseline/' -e "s|^formation: .*|formation: $ROOT/config/formation.yaml|" \
-  "$ROOT/config/team.yaml" >"$out/config/baseline.yaml"
-sed -e "s/^algorithm: .*/algorithm: $algorithm/" "$ROOT/config/learning.yaml" >"$out/config/learning.yaml"
-echo "run,game,cycle,unum,activity,candidate,value,outcome,reward" >"$out/decisions.csv"
-echo "run,game,our_score,their_score,goal_diff,shots,goals,passes_completed,passes_intercepted,dribbles,possession_share,decisions,mean_reward" >"$out/games.csv"
+# --opponents: split at commas outside single quotes; game g plays opponents[min(g, n) - 1].
+opponents=() item="" quoted=0
+for ((i = 0; i < ${#opponent_list}; i++)); do
+  c=${opponent_list:i:1}
+  if [ "$c" = "'" ]; then quoted=$((1 - quoted))
+  elif [ "$c" = , ] && ((!quoted)); then opponents+=("$item"); item=""
+  else item+=$c; fi
+done
+opponents+=("$item")
+((!quoted)) || bad "--opponents: unbalanced single quote in '$opponent_list'"
+for o in "${opponents[@]}"; do [ -n "${o// }" ] || bad "--opponents: empty item in '$opponent_list'"; done
+opponent_of() { local n=${#opponents[@]}; echo "${opponents[$(( $1 < n ? $1 - 1 : n - 1 ))]}"; }
 
-pids=()
+if [ -n "${FUZZBALL_BIN_DIR:-}" ]; then BIN=$FUZZBALL_BIN_DIR
+elif [ "$mode" = collect ]; then BIN="$ROOT/build/bin"
+else "$ROOT/scripts/setup.sh" || exit 1; BIN="$ROOT/build/bin"; fi
+if [ "$mode" != collect ]; then
+  BIN=$(cd "$BIN" 2>/dev/null && pwd) || die "binaries folder '$BIN' not found"
+  export FUZZBALL_BIN_DIR=$BIN
+  own_server=0
+  [ -n "$server_bin" ] || { server_bin="$BIN/fuzzball-server"; own_server=1; }
+  for b in "$server_bin" "$BIN/fuzzball-player" "$BIN/fuzzball-goalie" "$BIN/fuzzball-wss"; do
+    [ -x "$b" ] || die "'$b' not found or not executable"
+  done
+  for t in setsid setpriv flock; do
+    command -v "$t" >/dev/null || die "$t not found (Debian util-linux)"
+  done
+fi
+
+mkdir -p "$out" 2>/dev/null || die "cannot create the output folder '$out'"
+out=$(cd "$out" && pwd)
+[ -n "$name" ] || name=$(basename "$out")
+
+# What the results depend on; a folder started with other settings is not continued.
+settings() {
+  printf 'games=%s\nalgorithm=%s\nwss=%s\nseed=%s\nserver=%s\n' "$games" "$algorithm" "$wss" "$seed" \
+    "${server_bin:-fuzzball-server}"
+  local i=0 o; for o in "${opponents[@]}"; do i=$((i + 1)); printf 'opponent.%d=%s\n' "$i" "$o"; done
+  local a; for a in "${server_args[@]}"; do printf 'option=%s\n' "$a"; done
+}
+atomic_write() { # FILE < content
+  local tmp; tmp=$(mktemp "$1.tmp.XXXXXX") || return 1
+  cat >"$tmp" && mv -f "$tmp" "$1"
+}
+check_settings() {
+  local want; want=$(settings)
+  if [ ! -f "$out/settings" ]; then
+    [ "$mode" = run ] && die "$out/settings not found on $(hostname): the output folder must be set up by train.sh (and, under Slurm, be on a filesystem the nodes share)"
+    return 0
+  fi
+  [ "$want" = "$(cat "$out/settings")" ] && return 0
+  local diffline key
+  diffline=$(diff <(cat "$out/settings") <(echo "$want") | grep -m 1 '^[<>]' || true)
+  key=${diffline:2}; key=${key%%=*}
+  die "$out/settings: this folder was started with other settings ($key: was '$(grep -m 1 "^$key=" "$out/settings" | cut -d= -f2-)', now '$(echo "$want" | grep -m 1 "^$key=" | cut -d= -f2-)'); use the same settings to continue it, or another --out"
+}
+
+prepare() {
+  check_settings
+  mkdir -p "$out/config" "$out/runs" || die "cannot write in $out"
+  # Configurations for this training: ours (learned, with the chosen algorithm) and the baseline's.
+  sed -e 's/^decision: .*/decision: learned/' -e "s|^formation: .*|formation: $ROOT/config/formation.yaml|" \
+    "$ROOT/config/team.yaml" | atomic_write "$out/config/team.yaml"
+  sed -e 's/^decision: .*/decision: baseline/' -e "s|^formation: .*|formation: $ROOT/config/formation.yaml|" \
+    "$ROOT/config/team.yaml" | atomic_write "$out/config/baseline.yaml"
+  sed -e "s/^algorithm: .*/algorithm: $algorithm/" "$ROOT/config/learning.yaml" | atomic_write "$out/config/learning.yaml"
+  [ -f "$out/settings" ] || settings | atomic_write "$out/settings"
+}
+
+done_games() { # RUN -> number of finished games (the done/gG folders are committed in order)
+  local g=0
+  while ((g < games)) && [ -f "$out/runs/r$1/done/g$((g + 1))/games.csv" ]; do g=$((g + 1)); done
+  echo "$g"
+}
+unfinished_runs() { local r; for r in $(seq 1 "$runs"); do (($(done_games "$r") < games)) && echo "$r"; done; }
+
+# ---- progress: per game one line; ETA over the whole campaign (FUZZBALL_CAMPAIGN_*) ----
+campaign_done() {
+  find "${FUZZBALL_CAMPAIGN_DIR:-$out}" -mindepth 4 -maxdepth 6 -type f -name games.csv -path '*/runs/r*/done/g*' 2>/dev/null | wc -l
+}
+init_campaign() { # exported so that every worker and Slurm task counts the same campaign
+  [ -n "${FUZZBALL_CAMPAIGN_DIR:-}" ] && return
+  export FUZZBALL_CAMPAIGN_DIR=$out FUZZBALL_CAMPAIGN_TOTAL=$((runs * games))
+  FUZZBALL_CAMPAIGN_START=$(date +%s)
+  FUZZBALL_CAMPAIGN_DONE0=$(campaign_done)
+  FUZZBALL_PROGRESS_TTY=0
+  [ -t 2 ] && FUZZBALL_PROGRESS_TTY=1
+  export FUZZBALL_CAMPAIGN_START FUZZBALL_CAMPAIGN_DONE0 FUZZBALL_PROGRESS_TTY
+}
+hms() { local s=$1; if ((s >= 3600)); then printf '%dh%02dm' $((s / 3600)) $((s % 3600 / 60));
+        elif ((s >= 60)); then printf '%dm%02ds' $((s / 60)) $((s % 60)); else printf '%ds' "$s"; fi; }
+progress() { # "campaign D/T games, ETA ..." (+ a bar line on a terminal)
+  local d t d0 el eta="" bar
+  d=$(campaign_done) t=${FUZZBALL_CAMPAIGN_TOTAL:-0} d0=${FUZZBALL_CAMPAIGN_DONE0:-0}
+  el=$(( $(date +%s) - ${FUZZBALL_CAMPAIGN_START:-$(date +%s)} ))
+  if ((d > d0 && t > d)); then eta=", ETA $(hms $(( el * (t - d) / (d - d0) )))"; elif ((t <= d)); then eta=", done"; fi
+  echo "campaign $d/$t games$eta"
+  if [ "${FUZZBALL_PROGRESS_TTY:-0}" = 1 ] && ((t > 0)); then
+    bar=$(printf '%*s' $((40 * d / t)) '' | tr ' ' '#')$(printf '%*s' $((40 - 40 * d / t)) '' | tr ' ' '.')
+    echo "[$bar] $((100 * d / t))% $d/$t games${eta#,}" >&2
+  fi
+}
+
+# ---- one game ----
+pids=() port_fd=""
 stop_all() {
+  local pid
   for pid in "${pids[@]}"; do kill -TERM -- "-$pid" 2>/dev/null || kill -TERM "$pid" 2>/dev/null || true; done
   for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
   pids=()
 }
-trap 'stop_all; echo "train.sh: interrupted" >&2; exit 130' INT TERM
-
+release_ports() { [ -z "$port_fd" ] || { eval "exec $port_fd>&-"; port_fd=""; }; }
 port_busy() { grep -qi ":$(printf '%04X' "$1") " /proc/net/udp /proc/net/udp6 2>/dev/null; }
+# A free block of 3 UDP ports, held (flock) until release_ports so that no other training on
+# this machine takes it; a port bound by anything else is skipped.
+claim_ports() {
+  local lockdir=${FUZZBALL_PORT_LOCK_DIR:-/tmp/fuzzball-ports} first p i fd
+  mkdir -p "$lockdir" 2>/dev/null && chmod 1777 "$lockdir" 2>/dev/null
+  first=${port:-$((20000 + 3 * ((RANDOM * 32768 + RANDOM + $$) % 13000)))}
+  for ((i = 0; i < 500; i++)); do
+    p=$((first + 3 * i)); ((p + 2 <= 65535)) || p=$((20000 + (p - 20000) % 39000))
+    exec {fd}>"$lockdir/$p.lock" || continue
+    if flock -n "$fd"; then
+      if ! port_busy "$p" && ! port_busy $((p + 1)) && ! port_busy $((p + 2)); then
+        port_fd=$fd game_port=$p; return 0
+      fi
+    fi
+    eval "exec $fd>&-"
+  done
+  die "no free block of 3 UDP ports found from $first on (locks in $lockdir)"
+}
 game_time() { # last cycle in the game log so far
   local rcg; rcg=$(ls "$1"/*.rcg 2>/dev/null | head -n 1)
   [ -n "$rcg" ] || { echo 0; return; }
   grep -a -o '^(show [0-9]*' "$rcg" 2>/dev/null | tail -n 1 | tr -dc '0-9' || true
 }
+# Started processes die with this script, even on kill -9 (parent-death signal), so that a
+# cut-off game never goes on writing beside its replay.
+spawn() { setsid setpriv --pdeathsig TERM "$@"; }
 
-# Plays game $2 of run $1 into $3; writes "OUR THEIR" to $3/score; 77 when games cannot run.
-play_game() {
-  local r=$1 g=$2 dir=$3
-  mkdir -p "$dir/decisions"
-  for p in "$port" $((port + 1)) $((port + 2)); do
-    port_busy "$p" && { echo "train.sh: UDP port $p is in use; choose --port N" >&2; return 1; }
+team_failed() { # WHO LOG STATUS VECTORS_SOURCE
+  echo "--- $2 (last lines)" >&2
+  tail -n 15 "$2" >&2
+  local files f
+  files=$(grep -o 'player_[0-9]*\.yaml' "$2" | sort -u)
+  for f in $files; do
+    echo "train.sh: vector file $f: refused by the player; the copy it was given came from ${4:-the initial values}/$f, which is left as it was" >&2
   done
-  local args=(server::port="$port" server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2))
-              server::synch_mode=true server::auto_mode=true server::game_logging=true
-              server::game_log_dir="$dir" server::game_log_dated=false server::text_logging=false
-              server::nr_extra_halfs=0 server::penalty_shoot_outs=false "${server_args[@]}")
-  ((own_server)) && args+=(--seed $((seed + 1000 * r + g)))
-  (cd "$dir" && exec setsid "$server_bin" "${args[@]}" >"$dir/server.out" 2>&1) &
-  local server_pid=$!
-  pids=("$server_pid")
-  for _ in $(seq 1 100); do port_busy "$port" && break; sleep 0.05; done
-  port_busy "$port" || { cat "$dir/server.out" >&2; echo "train.sh: the server did not open port $port" >&2; stop_all; return 1; }
-
-  FUZZBALL_LEARNING=on FUZZBALL_VECTORS_DIR="$out/vectors" FUZZBALL_DECISIONS_DIR="$dir/decisions" \
-    FUZZBALL_LEARNING_CONFIG="$out/config/learning.yaml" \
-    setsid "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$port" -t Fuzzball --config "$out/config/team.yaml" \
-    >"$dir/ours.out" 2>&1 &
-  pids+=("$!")
-  sleep 0.3
-  case "$opponent" in
-    baseline)
-      setsid "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$port" -t Baseline --config "$out/config/baseline.yaml" \
-        >"$dir/theirs.out" 2>&1 & ;;
-    self)
-      mkdir -p "$dir/opponent_vectors"
-      cp "$out"/vectors/player_*.yaml "$dir/opponent_vectors/" 2>/dev/null || true
-      FUZZBALL_LEARNING=off FUZZBALL_VECTORS_DIR="$dir/opponent_vectors" FUZZBALL_DECISIONS_DIR="" \
-        FUZZBALL_LEARNING_CONFIG="$out/config/learning.yaml" \
-        setsid "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$port" -t Self --config "$out/config/team.yaml" \
-        >"$dir/theirs.out" 2>&1 & ;;
-    *) setsid bash -c "$opponent -h 127.0.0.1 -p $port" >"$dir/theirs.out" 2>&1 & ;;
-  esac
-  pids+=("$!")
-
-  local elapsed=0 t=0
-  while kill -0 "$server_pid" 2>/dev/null; do
-    sleep 1
-    elapsed=$((elapsed + 1))
-    t=$(game_time "$dir"); t=${t:-0}
-    if ((t == 0 && elapsed >= kickoff_wait)); then
-      echo "train.sh: no kick-off within $kickoff_wait s (game time still 0): whole games cannot run on $server_bin yet" >&2
-      stop_all; return 77
-    fi
-    if ((elapsed >= timeout_s)); then
-      echo "train.sh: the game did not end within $timeout_s s (game time $t): whole games cannot run on $server_bin yet" >&2
-      stop_all; return 77
-    fi
-  done
-  # The players leave at time over and save their vectors; give them a moment.
-  for pid in "${pids[@]:1}"; do
-    for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
-  done
-  stop_all
-  local rcg final
-  rcg=$(ls "$dir"/*.rcg 2>/dev/null | head -n 1)
-  [ -n "$rcg" ] || { echo "train.sh: no game log in $dir" >&2; return 1; }
-  final=$(grep -a '^(team ' "$rcg" | tail -n 1)
-  read -r _ _ lname _ lscore rscore _ <<<"${final//[()]/ }"
-  if [ "$lname" = Fuzzball ]; then echo "${lscore:-0} ${rscore:-0}" >"$dir/score"
-  else echo "${rscore:-0} ${lscore:-0}" >"$dir/score"; fi
+  echo "train.sh: run $r game $g: $1 exited with status $3 before the game ended" >&2
 }
 
-summarise_game() { # run game dir our their -> appends decisions.csv / games.csv, prints the summary
-  local r=$1 g=$2 dir=$3 ours=$4 theirs=$5
-  for f in "$dir"/decisions/player_*.csv; do
-    [ -f "$f" ] && tail -n +2 "$f" | sed "s/^/$r,$g,/" >>"$out/decisions.csv"
+# Plays game $g of run $r in $gdir with the vectors in $vec; writes "OUR THEIR" to $gdir/score.
+play_game() {
+  local opp=$1 src=$2 attempt status=1
+  for attempt in 1 2 3; do
+    rm -rf "$gdir"; mkdir -p "$gdir/decisions"
+    claim_ports
+    play_on_port "$opp" "$src"; status=$?
+    release_ports
+    ((status == 3)) || return "$status"   # 3: the server could not open its port: try another
   done
-  local share
-  share=$(cat "$dir"/decisions/player_*.possession 2>/dev/null |
+  return 1
+}
+play_on_port() {
+  local opp=$1 src=$2 p=$game_port
+  local args=(server::port="$p" server::coach_port=$((p + 1)) server::olcoach_port=$((p + 2))
+              server::synch_mode=true server::auto_mode=true server::game_logging=true
+              server::game_log_dir="$gdir" server::game_log_dated=false server::text_logging=false
+              server::nr_extra_halfs=0 server::penalty_shoot_outs=false "${server_args[@]}")
+  ((own_server)) && args+=(--seed $((seed + 1000 * r + g)))
+  (cd "$gdir" && exec setsid setpriv --pdeathsig TERM "$server_bin" "${args[@]}" >"$gdir/server.out" 2>&1) &
+  local server_pid=$!
+  pids=("$server_pid")
+  for _ in $(seq 1 100); do port_busy "$p" && break; kill -0 "$server_pid" 2>/dev/null || break; sleep 0.05; done
+  if ! port_busy "$p"; then
+    stop_all
+    grep -qi 'address already in use\|bind' "$gdir/server.out" && return 3
+    cat "$gdir/server.out" >&2; echo "train.sh: the server did not open port $p" >&2; return 1
+  fi
+
+  FUZZBALL_LEARNING=on FUZZBALL_VECTORS_DIR="$vec" FUZZBALL_DECISIONS_DIR="$gdir/decisions" \
+    FUZZBALL_LEARNING_CONFIG="$out/config/learning.yaml" \
+    spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Fuzzball --config "$out/config/team.yaml" \
+    >"$gdir/ours.out" 2>&1 &
+  pids+=("$!")
+  sleep 0.3
+  case "$opp" in
+    baseline)
+      spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Baseline --config "$out/config/baseline.yaml" \
+        >"$gdir/theirs.out" 2>&1 & ;;
+    self)
+      mkdir -p "$gdir/opponent_vectors"
+      cp "$vec"/player_*.yaml "$gdir/opponent_vectors/" 2>/dev/null || true
+      FUZZBALL_LEARNING=off FUZZBALL_VECTORS_DIR="$gdir/opponent_vectors" FUZZBALL_DECISIONS_DIR="" \
+        FUZZBALL_LEARNING_CONFIG="$out/config/learning.yaml" \
+        spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Self --config "$out/config/team.yaml" \
+        >"$gdir/theirs.out" 2>&1 & ;;
+    *) spawn bash -c "$opp -h 127.0.0.1 -p $p" >"$gdir/theirs.out" 2>&1 & ;;
+  esac
+  pids+=("$!")
+  local -A exited=()
+  local start=$SECONDS t=0 i pid code
+  local who=("" "the Fuzzball team" "the opponent ($opp)") logs=("" "$gdir/ours.out" "$gdir/theirs.out")
+  while kill -0 "$server_pid" 2>/dev/null; do
+    sleep 0.5
+    # A team that fails (a refused vector file, no connection, a crash) stops the training.
+    for i in 1 2; do
+      pid=${pids[$i]}
+      [ -z "${exited[$i]:-}" ] && ! kill -0 "$pid" 2>/dev/null || continue
+      code=0; wait "$pid" || code=$?
+      exited[$i]=$code
+      if ((code != 0)) && kill -0 "$server_pid" 2>/dev/null; then
+        team_failed "${who[$i]}" "${logs[$i]}" "$code" "$src"; stop_all; return 1
+      fi
+    done
+    t=$(game_time "$gdir"); t=${t:-0}
+    if ((t == 0 && SECONDS - start >= kickoff_wait)); then
+      echo "train.sh: run $r game $g: no kick-off within $kickoff_wait s (game time still 0) on $server_bin; logs in $gdir" >&2
+      stop_all; return 1
+    fi
+    if ((SECONDS - start >= timeout_s)); then
+      echo "train.sh: run $r game $g: the game did not end within $timeout_s s (game time $t); logs in $gdir" >&2
+      stop_all; return 1
+    fi
+  done
+  code=0; wait "$server_pid" || code=$?
+  ((code == 0)) || { tail -n 15 "$gdir/server.out" >&2; echo "train.sh: run $r game $g: the server exited with status $code" >&2; stop_all; return 1; }
+  # The players leave at time over and save their vectors; give them a moment.
+  for i in 1 2; do
+    pid=${pids[$i]}
+    [ -n "${exited[$i]:-}" ] && continue
+    for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -0 "$pid" 2>/dev/null && continue
+    code=0; wait "$pid" || code=$?
+    ((code == 0 || i == 2)) || { team_failed "${who[$i]}" "${logs[$i]}" "$code" "$src"; stop_all; return 1; }
+  done
+  stop_all
+  local rcg final lname lscore rscore
+  rcg=$(ls "$gdir"/*.rcg 2>/dev/null | head -n 1)
+  [ -n "$rcg" ] || { echo "train.sh: no game log in $gdir" >&2; return 1; }
+  final=$(grep -a '^(team ' "$rcg" | tail -n 1)
+  read -r _ _ lname _ lscore rscore _ <<<"${final//[()]/ }"
+  if [ "$lname" = Fuzzball ]; then echo "${lscore:-0} ${rscore:-0}" >"$gdir/score"
+  else echo "${rscore:-0} ${lscore:-0}" >"$gdir/score"; fi
+}
+
+# Game $g's results into $1 (a folder): decisions.csv (rows "run,game,..."), games.csv (one row).
+summarise_game() {
+  local dest=$1 ours=$2 theirs=$3 wall=$4 f share
+  for f in "$gdir"/decisions/player_*.csv; do
+    [ -f "$f" ] && tail -n +2 "$f" | sed "s/^/$r,$g,/"
+  done >"$dest/decisions.csv"
+  share=$(cat "$gdir"/decisions/player_*.possession 2>/dev/null |
           awk '{ if ($1 + $2 > 0) { s += $1 / ($1 + $2); n++ } } END { if (n) printf "%.4f", s / n; else printf "" }')
-  awk -F, -v r="$r" -v g="$g" -v ours="$ours" -v theirs="$theirs" -v share="$share" '
-    $1 == r && $2 == g {
+  awk -F, -v r="$r" -v g="$g" -v ours="$ours" -v theirs="$theirs" -v share="$share" -v wall="$wall" '
+    {
       n++
       if ($5 == "shoot") { shots++; if ($8 == "goal_for") goals++ }
       if ($5 == "pass") {
@@ -177,29 +360,166 @@ summarise_game() { # run game dir our their -> appends decisions.csv / games.csv
     }
     END {
       mean = rewarded ? sprintf("%.4f", sum / rewarded) : ""
-      printf "%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%s,%d,%s\n", r, g, ours, theirs, ours - theirs,
-             shots, goals, done_, lost, dribbles, share, n, mean
-    }' "$out/decisions.csv" >>"$out/games.csv"
+      printf "%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%s,%d,%s,%s\n", r, g, ours, theirs, ours - theirs,
+             shots, goals, done_, lost, dribbles, share, n, mean, wall
+    }' "$dest/decisions.csv" >"$dest/games.csv"
 }
 
-echo "train.sh: $runs run(s) x $games game(s), $algorithm, WSS $wss, opponent $opponent -> $out"
-for r in $(seq 1 "$runs"); do
-  rm -f "$out"/vectors/player_*.yaml "$out"/vectors/*.bak "$out"/vectors/*.tmp.*  # back to the initial values
-  for g in $(seq 1 "$games"); do
-    dir="$out/games/r${r}_g${g}"
-    rm -rf "$dir"
-    play_game "$r" "$g" "$dir"; status=$?
-    ((status == 0)) || exit "$status"
-    read -r ours theirs <"$dir/score"
-    summarise_game "$r" "$g" "$dir" "$ours" "$theirs"
-    line=$(tail -n 1 "$out/games.csv")
-    IFS=, read -r _ _ _ _ _ shots goals pc pi dr share n mean <<<"$line"
-    echo "run $r/$runs game $g/$games: Fuzzball $ours - $theirs $opponent | $n decisions, mean reward ${mean:-n/a}, shots $shots, passes $pc/$((pc + pi)) completed, dribbles $dr, possession ${share:-n/a}"
+# Plays the unfinished games of run $1. Each finished game is committed as runs/rR/done/gG/
+# (games.csv row, decisions.csv rows, the vectors after the game and the WSS merge) by one
+# rename, so that a run cut off anywhere resumes after its last committed game.
+play_run() {
+  r=$1
+  local rdir="$out/runs/r$r" lock last src opp ours theirs t0 wall line mean n
+  mkdir -p "$rdir/done" "$rdir/games" || die "cannot write in $rdir"
+  exec {lock}>"$rdir/lock"
+  flock -n "$lock" || die "run $r of $out is being played by another process (lock $rdir/lock)"
+  rm -rf "$rdir"/done/*.tmp "$rdir"/work.*
+  last=$(done_games "$r")
+  ((last == 0)) || echo "train.sh: [$name] run $r/$runs: continuing after game $last/$games"
+  for ((g = last + 1; g <= games; g++)); do
+    src=""; ((g > 1)) && src="$rdir/done/g$((g - 1))/vectors"
+    vec="$rdir/work.$$.$g/vectors"; gdir="$rdir/games/g$g"
+    mkdir -p "$vec"
+    [ -z "$src" ] || cp "$src"/player_*.yaml "$vec"/ 2>/dev/null || true
+    opp=$(opponent_of "$g")
+    t0=$(date +%s.%N)
+    play_game "$opp" "$src" || exit 1
+    read -r ours theirs <"$gdir/score"
     if [ "$wss" = on ] && ((g < games)); then
-      "$BIN/fuzzball-wss" merge --in "$out/vectors" --out "$out/vectors" >"$dir/wss.out" 2>&1 ||
-        { cat "$dir/wss.out" >&2; echo "train.sh: fuzzball-wss failed" >&2; exit 1; }
+      "$BIN/fuzzball-wss" merge --in "$vec" --out "$vec" >"$gdir/wss.out" 2>&1 ||
+        { cat "$gdir/wss.out" >&2; die "run $r game $g: fuzzball-wss failed"; }
     fi
+    wall=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+    local tmp="$rdir/done/g$g.tmp"
+    rm -rf "$tmp"; mkdir -p "$tmp"
+    summarise_game "$tmp" "$ours" "$theirs" "$wall"
+    cp -r "$vec" "$tmp/vectors"
+    sync -f "$tmp/games.csv" 2>/dev/null || true
+    mv "$tmp" "$rdir/done/g$g" || die "cannot commit $rdir/done/g$g"
+    rm -rf "$rdir/work.$$.$g"
+    line=$(cat "$rdir/done/g$g/games.csv")
+    IFS=, read -r _ _ _ _ _ _ _ _ _ _ _ n mean _ <<<"$line"
+    echo "train.sh: [$name] run $r/$runs game $g/$games: Fuzzball $ours - $theirs $opp | reward ${mean:-n/a} ($n decisions) | ${wall} s | $(progress)"
   done
-done
-"$ROOT/scripts/plot_training.sh" "$out" || echo "train.sh: plots failed (CSVs are complete)" >&2
-echo "train.sh: wrote $out/decisions.csv, $out/games.csv, $out/reward.png, $out/goal_diff.png"
+  rm -rf "$rdir/vectors.tmp"; cp -r "$rdir/done/g$games/vectors" "$rdir/vectors.tmp" &&
+    rm -rf "$rdir/vectors" && mv "$rdir/vectors.tmp" "$rdir/vectors"
+}
+
+# ---- collect: the finished games of every run into OUT/games.csv, OUT/decisions.csv ----
+collect() {
+  local r g d header_g header_d incomplete=() running=""
+  header_g="run,game,our_score,their_score,goal_diff,shots,goals,passes_completed,passes_intercepted,dribbles,possession_share,decisions,mean_reward,wall_s"
+  header_d="run,game,cycle,unum,activity,candidate,value,outcome,reward"
+  { echo "$header_g"; for r in $(seq 1 "$runs"); do d=$(done_games "$r"); for ((g = 1; g <= d; g++)); do
+      cat "$out/runs/r$r/done/g$g/games.csv"; done; done; } | atomic_write "$out/games.csv"
+  { echo "$header_d"; for r in $(seq 1 "$runs"); do d=$(done_games "$r"); for ((g = 1; g <= d; g++)); do
+      cat "$out/runs/r$r/done/g$g/decisions.csv"; done; done; } | atomic_write "$out/decisions.csv"
+  if [ -s "$out/slurm/jobs" ] && command -v squeue >/dev/null; then
+    running=$(squeue -h -r -j "$(paste -sd, "$out/slurm/jobs")" -o '%K %T' 2>/dev/null || true)
+  fi
+  for r in $(seq 1 "$runs"); do
+    d=$(done_games "$r")
+    ((d < games)) || continue
+    local state="not running"
+    if [ -n "$running" ]; then
+      state=$(awk -v r="$r" '$1 == r { print tolower($2); f = 1 } END { if (!f) print "no Slurm task" }' <<<"$running")
+    elif [ -f "$out/runs/r$r/lock" ] && ! flock -n "$out/runs/r$r/lock" true 2>/dev/null; then
+      state="playing now"
+    fi
+    incomplete+=("run $r: $d/$games games ($state)")
+  done
+  local rows=$(($(wc -l <"$out/games.csv") - 1))
+  echo "train.sh: [$name] collected $rows of $((runs * games)) games into $out/games.csv, $out/decisions.csv"
+  if ((${#incomplete[@]})); then
+    echo "train.sh: [$name] runs still in progress or stopped (re-run the same command to continue them):"
+    printf '  %s\n' "${incomplete[@]}"
+  fi
+  ((rows == 0)) || "$ROOT/scripts/plot_training.sh" "$out" || echo "train.sh: plots failed (CSVs are complete)" >&2
+}
+
+# The command line that plays one run, without its "--run R" (for GNU parallel and Slurm tasks).
+run_command() {
+  local a=(--runs "$runs" --games "$games" --opponents "$opponent_list" --algorithm "$algorithm"
+           --wss "$wss" --out "$out" --seed "$seed" --kickoff-wait "$kickoff_wait" --timeout "$timeout_s"
+           --name "$name")
+  [ -z "$port" ] || a+=(--port "$port")
+  ((own_server)) || a+=(--server "$server_bin")
+  printf 'FUZZBALL_BIN_DIR=%q %q' "$BIN" "$SELF"; printf ' %q' "${a[@]}" "${server_args[@]}"
+}
+
+# ---- Slurm: one array job, a task per unfinished run ----
+slurm_common=()
+slurm_setup() {
+  command -v sbatch >/dev/null || die "sbatch not found: --engine slurm needs the Slurm client (Debian slurm-client)"
+  [ -z "$partition" ] || slurm_common+=(--partition "$partition")
+  [ -z "$time_limit" ] || slurm_common+=(--time "$time_limit")
+}
+# A task must be able to write OUT: a one-second probe job writes a file there, which this
+# machine must then see. FUZZBALL_SLURM_PROBE_WAIT (default 300 s) bounds the wait for it.
+slurm_check_shared() {
+  local probe="$out/slurm/probe.$$.$RANDOM" wait_s=${FUZZBALL_SLURM_PROBE_WAIT:-300} rc=0
+  timeout "$wait_s" sbatch --quiet --wait --job-name "fuzzball-probe" --output /dev/null "${slurm_common[@]}" \
+    --wrap "hostname > '$probe'" >/dev/null 2>"$out/slurm/probe.err" || rc=$?
+  if [ -s "$probe" ]; then rm -f "$probe" "$out/slurm/probe.err"; return 0; fi
+  if ((rc == 124)); then
+    echo "train.sh: could not check that Slurm tasks can write $out: the probe job did not run within $wait_s s; submitting anyway (a task that cannot see $out stops with a message)" >&2
+    return 0
+  fi
+  cat "$out/slurm/probe.err" >&2
+  die "$out is not writable from a Slurm task (a probe job could not leave a file there that this machine sees): put --out on a filesystem shared by the nodes and this machine (e.g. an NFS home), not /tmp"
+}
+slurm_submit() {
+  slurm_setup
+  mkdir -p "$out/slurm"
+  local list; list=$(unfinished_runs | paste -sd, -)
+  if [ -z "$list" ]; then echo "train.sh: [$name] every run has finished"; return 0; fi
+  slurm_check_shared
+  local task="$out/slurm/task.sh" job r
+  { echo '#!/usr/bin/env bash'
+    echo "# A Slurm array task: run \$SLURM_ARRAY_TASK_ID of $out (written by train.sh)."
+    echo "export FUZZBALL_CAMPAIGN_DIR=$(printf %q "${FUZZBALL_CAMPAIGN_DIR:-$out}") FUZZBALL_CAMPAIGN_TOTAL=${FUZZBALL_CAMPAIGN_TOTAL:-$((runs * games))}"
+    echo 'export FUZZBALL_CAMPAIGN_START=$(date +%s) FUZZBALL_PROGRESS_TTY=0'
+    echo "export FUZZBALL_CAMPAIGN_DONE0=\$(find $(printf %q "${FUZZBALL_CAMPAIGN_DIR:-$out}") -mindepth 4 -maxdepth 6 -type f -name games.csv -path '*/runs/r*/done/g*' | wc -l)"
+    echo "exec env $(run_command) --run \"\$SLURM_ARRAY_TASK_ID\""
+  } | atomic_write "$task"
+  chmod +x "$task"
+  job=$(sbatch --parsable --array="$list" --job-name "fuzzball-$name" --cpus-per-task "$cores_per_game" \
+        --output "$out/slurm/%A_%a.out" "${slurm_common[@]}" "${sbatch_args[@]}" "$task") ||
+    die "sbatch failed for $out"
+  job=${job%%;*}
+  echo "$job" >>"$out/slurm/jobs"
+  echo "train.sh: [$name] submitted Slurm job $job: runs $list, output $out/slurm/${job}_R.out"
+  if ((wait_slurm)); then slurm_wait "$job"; fi
+}
+slurm_wait() { # JOB...: until none of their tasks is pending or running
+  local ids; ids=$(IFS=,; echo "$*")
+  while [ -n "$(squeue -h -j "$ids" -o %i 2>/dev/null)" ]; do sleep 2; done
+}
+
+case "$mode" in
+  prepare) prepare ;;
+  print-jobs) for r in $(unfinished_runs); do echo "$(run_command) --run $r"; done ;;
+  run) check_settings; init_campaign; trap 'stop_all; echo "train.sh: run $only_run stopped" >&2; exit 130' INT TERM
+       play_run "$only_run" ;;
+  collect) collect ;;
+  all)
+    prepare
+    init_campaign
+    if [ "$engine" = slurm ]; then
+      slurm_submit || exit 1
+      if ((wait_slurm)); then collect; else echo "train.sh: when the tasks are done, add --collect to this command for the CSVs and plots"; fi
+      exit 0
+    fi
+    command -v parallel >/dev/null || die "GNU parallel not found (Debian parallel)"
+    pending=$(unfinished_runs | wc -l)
+    echo "train.sh: [$name] $runs run(s) x $games game(s), $algorithm, WSS $wss, opponents ${opponent_list} -> $out ($pending run(s) to play, $jobs at once)"
+    status=0
+    if ((pending)); then
+      for r in $(unfinished_runs); do echo "$(run_command) --run $r"; done |
+        parallel --jobs "$jobs" --line-buffer --halt now,fail=1 || status=1
+    fi
+    collect
+    ((status == 0)) || die "[$name] stopped: a run failed (see above); re-run the same command to continue"
+    ;;
+esac

@@ -1,0 +1,24 @@
+# Thesis figure 4.9: PHC with and without weighted strategy sharing (WSS: fuzzball-wss
+# merges the players' vectors between the games of a run), against the Dummy team,
+# 5 runs x 10 full games each.
+campaign: fig4_9
+description: >
+  PHC with and without weighted strategy sharing against the Dummy (baseline) team.
+defaults:
+  runs: 5
+  games: 10
+  seed: 1
+  algorithm: phc
+  opponents: [baseline]
+  server: fuzzball-server
+  server_options:
+    half_time: 300
+series:
+  phc:
+    wss: off
+  phc-wss:
+    wss: on
+plots:
+  - file: wss.png
+    title: PHC with and without WSS
+    series: [phc, phc-wss]
