@@ -11,6 +11,8 @@ bool algorithmHasPi(const std::string& a) { return a == "phc" || a == "wolf" || 
 
 bool algorithmHasPibar(const std::string& a) { return a == "wolf"; }
 
+bool algorithmHasSlopes(const std::string& a) { return a == "pdwolf"; }
+
 std::size_t fuzzyStateCount(int labels, int variables) {
     if (labels < 1 || variables < 1) return 0;
     std::size_t k = 1;

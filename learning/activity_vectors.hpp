@@ -18,11 +18,18 @@ struct ActivityVectors {
     std::vector<double> q;
     std::vector<double> pi;      // empty for q
     std::vector<double> pibar;   // wolf only
+    // PD-WoLF only: the slopes Delta(k,a) and Delta^2(k,a) (3.11-3.13), |A| rows of K,
+    // row a at [a K, (a + 1) K). actions is that |A|; 0 with both empty means "not
+    // recorded" (a version-1 file): the learner then starts them at 0 (3.11).
+    std::size_t actions = 0;
+    std::vector<double> slope;
+    std::vector<double> slope2;
 
     bool operator==(const ActivityVectors& o) const {
         return algorithm == o.algorithm && labels == o.labels && variables == o.variables &&
                totalReward == o.totalReward && updates == o.updates && q == o.q && pi == o.pi &&
-               pibar == o.pibar;
+               pibar == o.pibar && actions == o.actions && slope == o.slope &&
+               slope2 == o.slope2;
     }
     bool operator!=(const ActivityVectors& o) const { return !(*this == o); }
 };
@@ -30,6 +37,7 @@ struct ActivityVectors {
 // Which vectors an algorithm carries; false for unknown names.
 bool algorithmHasPi(const std::string& algorithm);
 bool algorithmHasPibar(const std::string& algorithm);
+bool algorithmHasSlopes(const std::string& algorithm);
 bool isKnownAlgorithm(const std::string& algorithm);
 
 // labels^variables, or 0 if it would exceed 2^24 or the inputs are not positive.

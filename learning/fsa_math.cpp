@@ -73,4 +73,12 @@ void averagePolicyStep(double* pibar, const double* pi, std::size_t k, double co
     for (std::size_t i = 0; i < k; ++i) pibar[i] += (pi[i] - pibar[i]) * inv;
 }
 
+void slopeStep(double* slope, double* slope2, const double* mu, std::size_t k, double d) {
+    for (std::size_t i = 0; i < k; ++i) {
+        const double change2 = d - slope[i];
+        slope2[i] += mu[i] * (change2 - slope2[i]);
+        slope[i] += mu[i] * change2;
+    }
+}
+
 }  // namespace fuzzball::learning::fsa

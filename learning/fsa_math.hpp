@@ -50,4 +50,9 @@ double normalisePolicy(double* pi, const double* muSum, std::size_t k);
 // pibar(k) <- pibar(k) + (pi(k) - pibar(k)) / C                        (3.9)
 void averagePolicyStep(double* pibar, const double* pi, std::size_t k, double count);
 
+// PD-WoLF slopes of one action after its step, d = sum_k (Delta_sa / K) mu_k(s,a)
+// (3.12), each fuzzy state taking d by its membership (see PdWolfLearner):
+//   slope2(k) += mu_k ((d - slope(k)) - slope2(k));  slope(k) += mu_k (d - slope(k))
+void slopeStep(double* slope, double* slope2, const double* mu, std::size_t k, double d);
+
 }  // namespace fuzzball::learning::fsa

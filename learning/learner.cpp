@@ -37,6 +37,10 @@ void Learner::reset() {
     const double pi0 = initialPolicy(vectors_.labels, actions_, k_);
     vectors_.pi.assign(algorithmHasPi(vectors_.algorithm) ? k_ : 0, pi0);
     vectors_.pibar.assign(algorithmHasPibar(vectors_.algorithm) ? k_ : 0, pi0);
+    const bool slopes = algorithmHasSlopes(vectors_.algorithm);
+    vectors_.actions = slopes ? actions_ : 0;
+    vectors_.slope.assign(slopes ? k_ * actions_ : 0, 0.0);  // (3.11)
+    vectors_.slope2.assign(vectors_.slope.size(), 0.0);
     last_rate_ = 0.0;
 }
 
@@ -55,8 +59,33 @@ void Learner::setVectors(ActivityVectors v) {
         throw std::invalid_argument("learner: vector lengths do not match K = " +
                                     std::to_string(k_));
     }
+    checkSlopes(v);
     vectors_ = std::move(v);
     onVectorsReplaced();
+}
+
+// Slopes not recorded (a version-1 file) start at 0 (3.11); recorded ones must be
+// for this learner's |A|.
+void Learner::checkSlopes(ActivityVectors& v) const {
+    if (!algorithmHasSlopes(v.algorithm)) {
+        if (v.actions != 0 || !v.slope.empty() || !v.slope2.empty()) {
+            throw std::invalid_argument("learner: " + v.algorithm + " vectors carry slopes");
+        }
+        return;
+    }
+    if (v.actions == 0 && v.slope.empty() && v.slope2.empty()) {
+        v.actions = actions_;
+        v.slope.assign(k_ * actions_, 0.0);
+        v.slope2.assign(k_ * actions_, 0.0);
+    }
+    if (v.actions != actions_) {
+        throw std::invalid_argument("learner: slopes are for " + std::to_string(v.actions) +
+                                    " actions, learner has |A| = " + std::to_string(actions_));
+    }
+    if (v.slope.size() != k_ * actions_ || v.slope2.size() != k_ * actions_) {
+        throw std::invalid_argument("learner: slope lengths do not match K x |A| = " +
+                                    std::to_string(k_ * actions_));
+    }
 }
 
 void Learner::checkSet(const CandidateSet& set, std::size_t chosen) const {
@@ -66,6 +95,14 @@ void Learner::checkSet(const CandidateSet& set, std::size_t chosen) const {
                                     std::to_string(k_));
     }
     if (chosen >= set.size()) throw std::out_of_range("learner: chosen candidate out of range");
+    for (std::size_t row = 0; row < set.size(); ++row) {
+        if (set.action(row) >= actions_) {
+            throw std::out_of_range("learner: candidate " + std::to_string(row) + " has action id " +
+                                    std::to_string(set.action(row)) + ", the domain has |A| = " +
+                                    std::to_string(actions_) + " actions (ids 0.." +
+                                    std::to_string(actions_ - 1) + ")");
+        }
+    }
 }
 
 double Learner::qValue(const double* mu) const { return fsa::qValue(vectors_.q.data(), mu, k_); }

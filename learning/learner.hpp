@@ -23,7 +23,8 @@ namespace fuzzball::learning {
 
 class Learner {
 public:
-    // actions is |A| of the domain, used only for the initial pi (3.2).
+    // actions is |A| of the domain: the initial pi (3.2), delta / (|A| - 1) (3.6) and
+    // the PD-WoLF slopes (K x |A|) use it; candidates' action ids must be below it.
     Learner(std::string algorithm, int labels, int variables, std::size_t actions,
             const LearnerParams& params);
     virtual ~Learner() = default;
@@ -48,7 +49,8 @@ public:
     double maxQ(const CandidateSet& set) const;
 
     // One learning step for candidate `chosen` of `set`: q update (2.4, 2.6) and, for
-    // the PHC family, the policy step over the same candidates (3.3-3.13).
+    // the PHC family, the policy step over the same candidates (3.3-3.13). Throws
+    // std::out_of_range if chosen is not a row or a row's action id is not below |A|.
     // reward is added to totalReward. maxNextQ is max_a' Q(s',a') (0 if terminal).
     virtual void update(const CandidateSet& set, std::size_t chosen, double reward,
                         double maxNextQ) = 0;
@@ -59,7 +61,8 @@ public:
 
     const ActivityVectors& vectors() const { return vectors_; }
     // Replaces the vectors (e.g. loaded from a file). Throws std::invalid_argument if
-    // the algorithm, labels, variables or lengths do not match this learner.
+    // the algorithm, labels, variables, lengths or PD-WoLF's |A| do not match this
+    // learner. PD-WoLF vectors without slopes (a version-1 file) get zero slopes.
     void setVectors(ActivityVectors vectors);
     void resetTotalReward() { vectors_.totalReward = 0.0; }
     // Back to the initial values (3.2, 3.8), zero counters.
@@ -67,6 +70,7 @@ public:
 
 protected:
     void checkSet(const CandidateSet& set, std::size_t chosen) const;
+    void checkSlopes(ActivityVectors& v) const;
     virtual void onVectorsReplaced() {}
 
     ActivityVectors vectors_;

@@ -34,8 +34,25 @@ std::size_t PhcLearner::choose(const CandidateSet& set, std::mt19937_64& rng) co
     return set.size() - 1;
 }
 
-double PhcLearner::selectRate(const CandidateSet&, std::size_t, const double*) const {
+double PhcLearner::selectRate(const CandidateSet&, std::size_t, const double*) {
     return params_.delta;
+}
+
+std::size_t PhcLearner::sumAndGreedy(const CandidateSet& set) {
+    double* muSum = mu_sum_.data();
+    std::fill(muSum, muSum + k_, 0.0);
+    std::size_t greedy = 0;
+    double greedyQ = 0.0;
+    for (std::size_t a = 0; a < set.size(); ++a) {
+        const double* m = set.mu(a);
+        for (std::size_t i = 0; i < k_; ++i) muSum[i] += m[i];
+        const double qa = qValue(m);
+        if (a == 0 || qa > greedyQ) {
+            greedy = a;
+            greedyQ = qa;
+        }
+    }
+    return greedy;
 }
 
 void PhcLearner::update(const CandidateSet& set, std::size_t chosen, double reward,
@@ -51,77 +68,56 @@ void PhcLearner::update(const CandidateSet& set, std::size_t chosen, double rewa
     vectors_.totalReward += reward;
     ++vectors_.updates;
 
-    if (small_deltas_.size() < n) small_deltas_.resize(n);
-    double* muSum = mu_sum_.data();
-    std::fill(muSum, muSum + k_, 0.0);
-    std::size_t greedy = 0;
-    double greedyQ = 0.0;
-    for (std::size_t a = 0; a < n; ++a) {
-        const double* m = set.mu(a);
-        for (std::size_t i = 0; i < k_; ++i) muSum[i] += m[i];
-        const double qa = fsa::qValue(q, m, k_);
-        if (a == 0 || qa > greedyQ) {
-            greedy = a;
-            greedyQ = qa;
-        }
-    }
-
-    const double rate = selectRate(set, chosen, muSum);
+    const std::size_t greedy = sumAndGreedy(set);
+    const double rate = selectRate(set, chosen, mu_sum_.data());
     last_rate_ = rate;
+    // delta / (|A| - 1) with the domain's |A|, the same |A| as the initial pi (3.2):
+    // a decision offering fewer candidates does not take bigger steps.
+    if (small_deltas_.size() < n) small_deltas_.resize(n);
     for (std::size_t a = 0; a < n; ++a) {
-        small_deltas_[a] = fsa::smallDelta(fsa::dot(pi, set.mu(a), k_), rate, n);
+        small_deltas_[a] = fsa::smallDelta(fsa::dot(pi, set.mu(a), k_), rate, actions_);
     }
     const double bigDeltaSa = fsa::bigDelta(small_deltas_.data(), n, chosen, greedy);
     fsa::policyStep(pi, mu, k_, bigDeltaSa);
     for (std::size_t i = 0; i < k_; ++i) pi[i] = std::max(pi[i], 0.0);
-    fsa::normalisePolicy(pi, muSum, k_);
+    fsa::normalisePolicy(pi, mu_sum_.data(), k_);
     afterPolicyStep(set, chosen, bigDeltaSa);
 }
 
-double WolfLearner::selectRate(const CandidateSet&, std::size_t, const double* muSum) const {
+double WolfLearner::selectRate(const CandidateSet&, std::size_t, const double* muSum) {
+    // C counts the loops of the algorithm (thesis 3.2), this one included.
+    fsa::averagePolicyStep(vectors_.pibar.data(), vectors_.pi.data(), k_,
+                           static_cast<double>(vectors_.updates));
     const double* q = vectors_.q.data();
     const double current = fsa::dot3(vectors_.pi.data(), q, muSum, k_);
     const double average = fsa::dot3(vectors_.pibar.data(), q, muSum, k_);
     return current > average ? params_.deltaWin : params_.deltaLose;
 }
 
-void WolfLearner::afterPolicyStep(const CandidateSet&, std::size_t, double) {
-    // C counts the loops of the algorithm (thesis 3.2), i.e. the updates so far.
-    fsa::averagePolicyStep(vectors_.pibar.data(), vectors_.pi.data(), k_,
-                           static_cast<double>(vectors_.updates));
+double PdWolfLearner::slope(std::size_t k, std::size_t action) const {
+    return vectors_.slope.at(action * k_ + k);
 }
 
-void PdWolfLearner::reset() {
-    PhcLearner::reset();
-    resetSlopes();
+double PdWolfLearner::slope2(std::size_t k, std::size_t action) const {
+    return vectors_.slope2.at(action * k_ + k);
 }
 
-double PdWolfLearner::policyChange(std::size_t action) const {
-    return action < change_.size() ? change_[action] : 0.0;
-}
-
-double PdWolfLearner::policyChangeDelta(std::size_t action) const {
-    return action < change2_.size() ? change2_[action] : 0.0;
-}
-
-double PdWolfLearner::selectRate(const CandidateSet&, std::size_t chosen, const double*) const {
-    return policyChange(chosen) * policyChangeDelta(chosen) < 0.0 ? params_.deltaWin
-                                                                   : params_.deltaLose;
+double PdWolfLearner::selectRate(const CandidateSet& set, std::size_t chosen, const double*) {
+    const double* mu = set.mu(chosen);
+    const std::size_t row = set.action(chosen) * k_;
+    const double change = fsa::dot(vectors_.slope.data() + row, mu, k_);    // Delta(s,a)
+    const double change2 = fsa::dot(vectors_.slope2.data() + row, mu, k_);  // Delta^2(s,a)
+    return change * change2 < 0.0 ? params_.deltaWin : params_.deltaLose;  // (3.13)
 }
 
 void PdWolfLearner::afterPolicyStep(const CandidateSet& set, std::size_t chosen,
                                     double bigDeltaSa) {
-    if (change_.size() <= chosen) {
-        change_.resize(chosen + 1, 0.0);
-        change2_.resize(chosen + 1, 0.0);
-    }
-    // d = sum_k (Delta_sa / K) mu_k(s,a)                                (3.12)
-    double muTotal = 0.0;
     const double* mu = set.mu(chosen);
+    double muTotal = 0.0;
     for (std::size_t i = 0; i < k_; ++i) muTotal += mu[i];
-    const double d = bigDeltaSa / static_cast<double>(k_) * muTotal;
-    change2_[chosen] = d - change_[chosen];
-    change_[chosen] = d;
+    const double d = bigDeltaSa / static_cast<double>(k_) * muTotal;  // (3.12)
+    const std::size_t row = set.action(chosen) * k_;
+    fsa::slopeStep(vectors_.slope.data() + row, vectors_.slope2.data() + row, mu, k_, d);
 }
 
 }  // namespace fuzzball::learning

@@ -1,4 +1,4 @@
-// Reading, validating and writing fuzzball-vectors/1 files.
+// Reading, validating and writing fuzzball-vectors files (version 2; version 1 read).
 #include "learning/vector_file.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -8,6 +8,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 namespace fuzzball::learning {
@@ -40,6 +41,30 @@ void appendVector(std::string& out, const char* key, const std::vector<double>& 
         appendNumber(out, v[i]);
     }
     out += "]\n";
+}
+
+// Dotted path of the block-map keys that enclose 0-based `line`, e.g.
+// "activities.pass.q": YAML syntax errors (a file cut short inside a list) come
+// with a position only.
+std::string fieldAtLine(const std::string& text, int line) {
+    std::vector<std::pair<std::size_t, std::string>> open;  // indent, key
+    std::istringstream in(text);
+    std::string l;
+    for (int i = 0; i <= line && std::getline(in, l); ++i) {
+        const auto indent = l.find_first_not_of(' ');
+        if (indent == std::string::npos || l[indent] == '#') continue;
+        const auto colon = l.find(':', indent);
+        if (colon == std::string::npos) continue;  // a list continuing from above
+        std::string key = l.substr(indent, colon - indent);
+        if (key.size() >= 2 && (key.front() == '"' || key.front() == '\'') && key.back() == key.front()) {
+            key = key.substr(1, key.size() - 2);
+        }
+        while (!open.empty() && open.back().first >= indent) open.pop_back();
+        open.emplace_back(indent, key);
+    }
+    std::string path;
+    for (const auto& kv : open) path += (path.empty() ? "" : ".") + kv.second;
+    return path;
 }
 
 class Reader {
@@ -107,7 +132,8 @@ private:
     std::string file_;
 };
 
-ActivityVectors readActivity(const Reader& r, const YAML::Node& node, const std::string& path) {
+ActivityVectors readActivity(const Reader& r, const YAML::Node& node, const std::string& path,
+                             bool hasSlopeFields) {
     if (!node.IsMap()) r.fail(path, "must be a map");
     ActivityVectors a;
     a.algorithm = r.scalar<std::string>(node, "algorithm", path + ".algorithm", "a string");
@@ -117,6 +143,8 @@ ActivityVectors readActivity(const Reader& r, const YAML::Node& node, const std:
     std::set<std::string> allowed{"algorithm", "labels", "variables", "total_reward", "updates", "q"};
     if (algorithmHasPi(a.algorithm)) allowed.insert("pi");
     if (algorithmHasPibar(a.algorithm)) allowed.insert("pibar");
+    const bool slopes = hasSlopeFields && algorithmHasSlopes(a.algorithm);
+    if (slopes) allowed.insert({"actions", "slope", "slope2"});
     r.onlyKeys(node, allowed, path + ".");
     a.labels = r.scalar<int>(node, "labels", path + ".labels", "an integer");
     a.variables = r.scalar<int>(node, "variables", path + ".variables", "an integer");
@@ -125,7 +153,44 @@ ActivityVectors readActivity(const Reader& r, const YAML::Node& node, const std:
     a.q = r.numbers(node, "q", path + ".q");
     if (algorithmHasPi(a.algorithm)) a.pi = r.numbers(node, "pi", path + ".pi");
     if (algorithmHasPibar(a.algorithm)) a.pibar = r.numbers(node, "pibar", path + ".pibar");
+    if (slopes) {
+        const auto actions = r.scalar<std::int64_t>(node, "actions", path + ".actions", "an integer");
+        if (actions < 0) r.fail(path + ".actions", "must not be negative");
+        a.actions = static_cast<std::size_t>(actions);
+        a.slope = r.numbers(node, "slope", path + ".slope");
+        a.slope2 = r.numbers(node, "slope2", path + ".slope2");
+    }
     return a;
+}
+
+// Length `expected` (explained by `shape` in the message) and finite values.
+void checkVector(const Reader& r, const std::vector<double>& vec, const std::string& field,
+                 std::size_t expected, const std::string& shape) {
+    if (vec.size() != expected) {
+        r.fail(field, "has " + std::to_string(vec.size()) + " values, expected " + shape);
+    }
+    for (std::size_t i = 0; i < vec.size(); ++i) {
+        if (!std::isfinite(vec[i])) r.fail(field + "[" + std::to_string(i) + "]", "must be finite");
+    }
+}
+
+// PD-WoLF: K x actions slopes each (none when not recorded); nothing elsewhere.
+void validateSlopes(const Reader& r, const ActivityVectors& a, const std::string& path,
+                    std::size_t k) {
+    if (!algorithmHasSlopes(a.algorithm)) {
+        const std::string unused = "not used by algorithm " + a.algorithm;
+        if (a.actions != 0) r.fail(path + ".actions", unused);
+        if (!a.slope.empty()) r.fail(path + ".slope", unused);
+        if (!a.slope2.empty()) r.fail(path + ".slope2", unused);
+        return;
+    }
+    if (a.actions > (std::size_t{1} << 24) / k) {
+        r.fail(path + ".actions", "labels^variables x actions exceeds 2^24");
+    }
+    const std::string shape = "labels^variables x actions = " + std::to_string(k) + " x " +
+                              std::to_string(a.actions) + " = " + std::to_string(k * a.actions);
+    checkVector(r, a.slope, path + ".slope", k * a.actions, shape);
+    checkVector(r, a.slope2, path + ".slope2", k * a.actions, shape);
 }
 
 }  // namespace
@@ -151,19 +216,14 @@ void validateVectors(const AgentVectors& v, const std::string& source) {
         if (a.updates < 0) r.fail(path + ".updates", "must not be negative");
         const auto check = [&](const std::vector<double>& vec, const char* key, bool wanted) {
             const std::string field = path + "." + key;
-            const std::size_t expected = wanted ? k : 0;
-            if (vec.size() != expected) {
-                if (!wanted) r.fail(field, "not used by algorithm " + a.algorithm);
-                r.fail(field, "has " + std::to_string(vec.size()) +
-                                  " values, expected labels^variables = " + std::to_string(k));
-            }
-            for (std::size_t i = 0; i < vec.size(); ++i) {
-                if (!std::isfinite(vec[i])) r.fail(field + "[" + std::to_string(i) + "]", "must be finite");
-            }
+            if (!wanted && !vec.empty()) r.fail(field, "not used by algorithm " + a.algorithm);
+            checkVector(r, vec, field, wanted ? k : 0,
+                        "labels^variables = " + std::to_string(k));
         };
         check(a.q, "q", true);
         check(a.pi, "pi", algorithmHasPi(a.algorithm));
         check(a.pibar, "pibar", algorithmHasPibar(a.algorithm));
+        validateSlopes(r, a, path, k);
     }
 }
 
@@ -188,7 +248,14 @@ std::string formatVectors(const AgentVectors& v) {
         appendVector(out, "q", a.q, a.labels);
         if (algorithmHasPi(a.algorithm)) appendVector(out, "pi", a.pi, a.labels);
         if (algorithmHasPibar(a.algorithm)) appendVector(out, "pibar", a.pibar, a.labels);
+        if (algorithmHasSlopes(a.algorithm)) {
+            out += "    actions: " + std::to_string(a.actions) + "\n";
+            appendVector(out, "slope", a.slope, a.labels);
+            appendVector(out, "slope2", a.slope2, a.labels);
+        }
     }
+    // Written last: a copy cut short anywhere before it does not load.
+    out += "activity_count: " + std::to_string(v.activities.size()) + "\n";
     return out;
 }
 
@@ -198,14 +265,18 @@ AgentVectors parseVectors(const std::string& text, const std::string& source) {
     try {
         root = YAML::Load(text);
     } catch (const YAML::Exception& e) {
-        r.fail("", std::string("not valid YAML: ") + e.what());
+        r.fail(fieldAtLine(text, e.mark.line), std::string("not valid YAML: ") + e.what());
     }
     if (!root.IsMap()) r.fail("", "must be a YAML map");
-    r.onlyKeys(root, {"format", "team", "unum", "games", "activities"}, "");
     const auto format = r.scalar<std::string>(root, "format", "format", "a string");
-    if (format != kVectorFormat) {
-        r.fail("format", std::string("must be ") + kVectorFormat + ", got '" + format + "'");
+    if (format != kVectorFormat && format != kVectorFormatV1) {
+        r.fail("format", std::string("must be ") + kVectorFormat + " or " + kVectorFormatV1 +
+                             ", got '" + format + "'");
     }
+    const bool v1 = format == kVectorFormatV1;
+    std::set<std::string> keys{"format", "team", "unum", "games", "activities"};
+    if (!v1) keys.insert("activity_count");
+    r.onlyKeys(root, keys, "");
     AgentVectors v;
     v.team = r.scalar<std::string>(root, "team", "team", "a string");
     v.unum = r.scalar<int>(root, "unum", "unum", "an integer");
@@ -214,7 +285,16 @@ AgentVectors parseVectors(const std::string& text, const std::string& source) {
     if (!acts.IsMap()) r.fail("activities", "must be a map of activity name to vectors");
     for (const auto& kv : acts) {
         const auto name = kv.first.as<std::string>();
-        v.activities[name] = readActivity(r, kv.second, "activities." + name);
+        v.activities[name] = readActivity(r, kv.second, "activities." + name, !v1);
+    }
+    if (!v1) {
+        const auto count = r.scalar<std::int64_t>(root, "activity_count", "activity_count",
+                                                  "an integer");
+        if (count != static_cast<std::int64_t>(v.activities.size())) {
+            r.fail("activity_count", "is " + std::to_string(count) + " but the file has " +
+                                         std::to_string(v.activities.size()) +
+                                         " activities (cut short or edited?)");
+        }
     }
     validateVectors(v, source);
     return v;

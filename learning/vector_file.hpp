@@ -1,6 +1,9 @@
-// The saved-vector file, one YAML file per agent (format tag fuzzball-vectors/1):
-// team, unum, games and one record of learned vectors per activity. Loading validates
-// every field and reports the file and the field; saving is atomic.
+// The saved-vector file, one YAML file per agent (format tag fuzzball-vectors/2):
+// team, unum, games and one record of learned vectors per activity. Version 2 adds
+// PD-WoLF's slopes (actions, slope, slope2); version-1 files still load, their
+// PD-WoLF records without slopes (the learner starts them at 0). Loading validates
+// every field and reports the file and the field; saving is atomic and writes
+// version 2.
 #pragma once
 
 #include <cstdint>
@@ -13,7 +16,8 @@
 
 namespace fuzzball::learning {
 
-inline constexpr const char* kVectorFormat = "fuzzball-vectors/1";
+inline constexpr const char* kVectorFormat = "fuzzball-vectors/2";
+inline constexpr const char* kVectorFormatV1 = "fuzzball-vectors/1";  // read only
 
 struct AgentVectors {
     std::string team = "Fuzzball";

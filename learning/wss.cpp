@@ -1,6 +1,7 @@
 // Learning-from-all weights and the merge of q (and optionally pi) vectors.
 #include "learning/wss.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -116,6 +117,12 @@ WssResult mergeStrategies(const std::vector<WssInput>& inputs, WssWeighting weig
             a.totalReward = 0.0;
             if (!pi.empty()) a.pi = pi;
             if (!pibar.empty()) a.pibar = pibar;
+            // The slopes record how this agent's own pi moved; a merged pi has no
+            // such history, so it starts afresh as a new policy does (3.11).
+            if (!pi.empty()) {
+                std::fill(a.slope.begin(), a.slope.end(), 0.0);
+                std::fill(a.slope2.begin(), a.slope2.end(), 0.0);
+            }
         }
         result.activities.push_back(std::move(aw));
     }

@@ -48,6 +48,9 @@ std::vector<double> learningFromAllWeights(const std::vector<double>& expertness
 // dominates by its scale, the result scaled back to the weighted mean of the input
 // sums (the learner's own normalisation over the next decision fixes the scale).
 // total_reward is reset to 0; games, updates, team and unum are kept per agent.
+// PD-WoLF's slopes describe the dynamics of the agent's own pi: they are kept when
+// only q is merged and set to 0 (3.11) with mergePi, as the merged pi is a new
+// policy. They are never averaged.
 // Throws WssError naming the files that disagree.
 WssResult mergeStrategies(const std::vector<WssInput>& inputs, WssWeighting weighting,
                           bool mergePi);

@@ -32,6 +32,13 @@ fl::ActivityVectors activity(const std::string& algorithm, int labels, int varia
     if (fl::algorithmHasPibar(algorithm)) {
         for (std::size_t i = 0; i < k; ++i) a.pibar.push_back(0.01 * static_cast<double>(i % 13));
     }
+    if (fl::algorithmHasSlopes(algorithm)) {
+        a.actions = 5;
+        for (std::size_t i = 0; i < k * a.actions; ++i) {
+            a.slope.push_back(0.001 * static_cast<double>(i % 17) - 0.008);
+            a.slope2.push_back(-0.002 * static_cast<double>(i % 11) + seed);
+        }
+    }
     return a;
 }
 
@@ -48,7 +55,7 @@ fl::AgentVectors agent() {
 }
 
 // A valid file with one activity, as text, to break field by field.
-const char* kValid = R"(format: fuzzball-vectors/1
+const char* kValid = R"(format: fuzzball-vectors/2
 team: Fuzzball
 unum: 7
 games: 3
@@ -61,6 +68,43 @@ activities:
     updates: 118
     q: [1, 2, 3, 4]
     pi: [0.1, 0.2, 0.3, 0.4]
+activity_count: 1
+)";
+
+// A valid PD-WoLF record: K = 2, |A| = 3, slopes row by action.
+const char* kValidPdwolf = R"(format: fuzzball-vectors/2
+team: Fuzzball
+unum: 7
+games: 3
+activities:
+  dribble:
+    algorithm: pdwolf
+    labels: 2
+    variables: 1
+    total_reward: 4
+    updates: 9
+    q: [1, 2]
+    pi: [0.3, 0.4]
+    actions: 3
+    slope: [0.01, -0.02, 0, 0, 0.5, 0.25]
+    slope2: [0.03, 0.04, 0, 0, -0.5, 0.125]
+activity_count: 1
+)";
+
+// The same record as a version-1 file wrote it: no slopes, no activity_count.
+const char* kValidPdwolfV1 = R"(format: fuzzball-vectors/1
+team: Fuzzball
+unum: 7
+games: 3
+activities:
+  dribble:
+    algorithm: pdwolf
+    labels: 2
+    variables: 1
+    total_reward: 4
+    updates: 9
+    q: [1, 2]
+    pi: [0.3, 0.4]
 )";
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
@@ -96,7 +140,8 @@ TEST(VectorFile, RoundTripIsExact) {
     EXPECT_EQ(back.activities.at("tileworld").q.size(), 81u);
     // The file is the documented format and leaves no temporary behind.
     const std::string text = fl::test::readFile(path);
-    EXPECT_EQ(text.find("format: fuzzball-vectors/1"), text.find("format:"));
+    EXPECT_EQ(text.find("format: fuzzball-vectors/2"), text.find("format:"));
+    EXPECT_EQ(back.activities.at("tileworld").slope.size(), 81u * 5u);
     EXPECT_NE(text.find("algorithm: wolf"), std::string::npos);
     int files = 0;
     for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir.path())) ++files;
@@ -120,8 +165,11 @@ TEST(VectorFile, ValidTextLoads) {
 TEST(VectorFile, EveryLoadErrorNamesFileAndField) {
     TempDir dir("vectors");
     const std::string v = kValid;
-    expectLoadError(dir, replace(v, "fuzzball-vectors/1", "fuzzball-vectors/2"), "format");
-    expectLoadError(dir, replace(v, "format: fuzzball-vectors/1\n", ""), "format");
+    expectLoadError(dir, replace(v, "fuzzball-vectors/2", "fuzzball-vectors/9"), "format");
+    expectLoadError(dir, replace(v, "format: fuzzball-vectors/2\n", ""), "format");
+    expectLoadError(dir, replace(v, "activity_count: 1\n", ""), "activity_count");
+    expectLoadError(dir, replace(v, "activity_count: 1", "activity_count: 2"), "activity_count");
+    expectLoadError(dir, replace(v, "activity_count: 1", "activity_count: one"), "activity_count");
     expectLoadError(dir, replace(v, "q: [1, 2, 3, 4]", "q: [1, 2, 3]"), "activities.pass.q");
     expectLoadError(dir, replace(v, "pi: [0.1, 0.2, 0.3, 0.4]", "pi: [0.1, 0.2, 0.3, 0.4, 0.5]"),
                     "activities.pass.pi");
@@ -147,14 +195,89 @@ TEST(VectorFile, EveryLoadErrorNamesFileAndField) {
     expectLoadError(dir, replace(v, "team: Fuzzball\n", ""), "team");
     expectLoadError(dir, replace(v, "games: 3", "games: many"), "games");
     expectLoadError(dir, replace(v, "games: 3", "games: -1"), "games");
-    expectLoadError(dir, "format: fuzzball-vectors/1\nteam: F\nunum: 1\ngames: 0\n", "activities");
+    expectLoadError(dir, "format: fuzzball-vectors/2\nteam: F\nunum: 1\ngames: 0\n", "activities");
     expectLoadError(dir, replace(v, "updates: 118", "updates: 118\n    extra: 1"), "activities.pass.extra");
-    expectLoadError(dir, "format: [unclosed\n", "");
+    // Slopes belong to PD-WoLF records only.
+    expectLoadError(dir, replace(v, "updates: 118", "updates: 118\n    actions: 2"), "activities.pass.actions");
+    // A YAML syntax error is reported at the field it is in.
+    expectLoadError(dir, "format: [unclosed\n", "format");
+    expectLoadError(dir, v.substr(0, v.find("0.3, 0.4]")), "activities.pass.pi");
     try {
         fl::loadVectors(dir.file("missing.yaml"));
         ADD_FAILURE();
     } catch (const fl::VectorFileError& e) {
         EXPECT_EQ(e.file(), dir.file("missing.yaml"));
+    }
+}
+
+TEST(VectorFile, PdwolfSlopeErrorsNameTheField) {
+    TempDir dir("vectors");
+    const std::string v = kValidPdwolf;
+    const std::string slope = "slope: [0.01, -0.02, 0, 0, 0.5, 0.25]";
+    const std::string slope2 = "slope2: [0.03, 0.04, 0, 0, -0.5, 0.125]";
+    expectLoadError(dir, replace(v, slope, "slope: [0.01, -0.02, 0, 0, 0.5]"), "activities.dribble.slope");
+    expectLoadError(dir, replace(v, slope2, "slope2: [0.03, 0.04, 0, 0, -0.5, 0.125, 1]"),
+                    "activities.dribble.slope2");
+    expectLoadError(dir, replace(v, "actions: 3", "actions: 2"), "activities.dribble.slope");
+    expectLoadError(dir, replace(v, "actions: 3", "actions: -3"), "activities.dribble.actions");
+    expectLoadError(dir, replace(v, "actions: 3", "actions: three"), "activities.dribble.actions");
+    expectLoadError(dir, replace(v, "actions: 3", "actions: 100000000"), "activities.dribble.actions");
+    expectLoadError(dir, replace(v, "    actions: 3\n", ""), "activities.dribble.actions");
+    expectLoadError(dir, replace(v, "    " + slope + "\n", ""), "activities.dribble.slope");
+    expectLoadError(dir, replace(v, "    " + slope2 + "\n", ""), "activities.dribble.slope2");
+    expectLoadError(dir, replace(v, "0.5, 0.25]", ".nan, 0.25]"), "activities.dribble.slope[4]");
+    expectLoadError(dir, replace(v, "-0.5, 0.125]", "-0.5, x]"), "activities.dribble.slope2[5]");
+    // A version-1 file has no slopes to give.
+    expectLoadError(dir, replace(replace(v, "fuzzball-vectors/2", "fuzzball-vectors/1"), "activity_count: 1\n", ""),
+                    "activities.dribble.actions");
+    const auto loaded = [&] {
+        fl::test::writeFile(dir.file("ok.yaml"), v);
+        return fl::loadVectors(dir.file("ok.yaml")).activities.at("dribble");
+    }();
+    EXPECT_EQ(loaded.actions, 3u);
+    EXPECT_EQ(loaded.slope, (std::vector<double>{0.01, -0.02, 0, 0, 0.5, 0.25}));
+    EXPECT_EQ(loaded.slope2, (std::vector<double>{0.03, 0.04, 0, 0, -0.5, 0.125}));
+}
+
+TEST(VectorFile, Version1FilesStillLoadWithoutSlopes) {
+    TempDir dir("vectors");
+    fl::test::writeFile(dir.file("old.yaml"), kValidPdwolfV1);
+    auto v = fl::loadVectors(dir.file("old.yaml"));
+    const auto& a = v.activities.at("dribble");
+    EXPECT_EQ(a.actions, 0u);
+    EXPECT_TRUE(a.slope.empty());
+    EXPECT_EQ(a.pi, (std::vector<double>{0.3, 0.4}));
+    // Saved again it is a version-2 file that keeps "not recorded" ...
+    fl::saveVectors(dir.file("new.yaml"), v);
+    EXPECT_NE(fl::test::readFile(dir.file("new.yaml")).find("fuzzball-vectors/2"), std::string::npos);
+    EXPECT_TRUE(fl::loadVectors(dir.file("new.yaml")) == v);
+    // ... and a version-1 phc file loads as before.
+    fl::test::writeFile(dir.file("phc.yaml"), replace(replace(kValid, "fuzzball-vectors/2", "fuzzball-vectors/1"),
+                                                      "activity_count: 1\n", ""));
+    EXPECT_EQ(fl::loadVectors(dir.file("phc.yaml")).activities.at("pass").q[3], 4.0);
+}
+
+// A copy cut short at any byte (a full disk, a copy interrupted) does not load, and
+// the error names the file; past the header it also names a field.
+TEST(VectorFile, EveryTruncationIsAnError) {
+    fl::AgentVectors v;
+    v.unum = 4;
+    v.activities["dribble"] = activity("pdwolf", 2, 1, 0.5);
+    v.activities["pass"] = activity("wolf", 2, 2, 1.5);
+    const std::string full = fl::formatVectors(v);
+    const std::size_t header = full.find("format:");
+    ASSERT_EQ(full.back(), '\n');
+    const std::string path = "/data/cut.yaml";
+    for (std::size_t n = 0; n + 1 < full.size(); ++n) {
+        try {
+            fl::parseVectors(full.substr(0, n), path);
+            ADD_FAILURE() << "loaded a copy cut at byte " << n << " of " << full.size();
+        } catch (const fl::VectorFileError& e) {
+            EXPECT_EQ(e.file(), path);
+            if (n > header + 8) {
+                EXPECT_FALSE(e.field().empty()) << "cut at " << n << ": " << e.what();
+            }
+        }
     }
 }
 
@@ -165,6 +288,12 @@ TEST(VectorFile, RefusesToSaveWhatCouldNotBeLoaded) {
     EXPECT_THROW(fl::saveVectors(dir.file("bad.yaml"), v), fl::VectorFileError);
     v = agent();
     v.activities.at("pass").pi.pop_back();
+    EXPECT_THROW(fl::saveVectors(dir.file("bad.yaml"), v), fl::VectorFileError);
+    v = agent();
+    v.activities.at("tileworld").slope2.pop_back();
+    EXPECT_THROW(fl::saveVectors(dir.file("bad.yaml"), v), fl::VectorFileError);
+    v = agent();
+    v.activities.at("pass").actions = 5;  // phc has no slopes
     EXPECT_THROW(fl::saveVectors(dir.file("bad.yaml"), v), fl::VectorFileError);
     EXPECT_FALSE(std::filesystem::exists(dir.file("bad.yaml")));
 }

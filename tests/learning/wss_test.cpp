@@ -156,6 +156,74 @@ TEST(WssMerge, RefusesMixedInputsNamingTheFiles) {
     EXPECT_THROW(fl::mergeStrategies(in, fl::WssWeighting::LearningFromAll, false), fl::WssError);
 }
 
+namespace {
+
+// Three PD-WoLF agents of one activity (K = 2, |A| = 2), each with its own slopes.
+std::vector<fl::WssInput> threePdwolfAgents() {
+    std::vector<fl::WssInput> in(3);
+    for (int j = 0; j < 3; ++j) {
+        auto a = act("pdwolf", 10.0 * (j + 1), {1.0 + j, 2.0}, {0.2 + 0.1 * j, 0.5});
+        a.actions = 2;
+        a.slope = {0.1 * j, -0.2, 0.3, 0.04 * j};
+        a.slope2 = {-0.1, 0.2 * j, 0.0, 0.5};
+        in[j].file = "pd" + std::to_string(j + 1) + ".yaml";
+        in[j].vectors.activities["dribble"] = a;
+    }
+    return in;
+}
+
+}  // namespace
+
+// Slopes record how an agent's own pi moved: kept when only q is merged, 0 when pi
+// is replaced by the merged one; never averaged.
+TEST(WssMerge, PdwolfSlopesStayWithTheirPolicy) {
+    const auto in = threePdwolfAgents();
+    const auto qOnly = fl::mergeStrategies(in, fl::WssWeighting::LearningFromAll, false);
+    for (std::size_t j = 0; j < 3; ++j) {
+        const auto& own = in[j].vectors.activities.at("dribble");
+        const auto& m = qOnly.merged[j].activities.at("dribble");
+        EXPECT_EQ(m.slope, own.slope) << j;
+        EXPECT_EQ(m.slope2, own.slope2) << j;
+        EXPECT_EQ(m.pi, own.pi) << j;
+        EXPECT_NEAR(m.q[0], (10.0 * 1 + 20.0 * 2 + 30.0 * 3) / 60.0, 1e-12);
+    }
+    const auto withPi = fl::mergeStrategies(in, fl::WssWeighting::LearningFromAll, true);
+    for (std::size_t j = 0; j < 3; ++j) {
+        const auto& m = withPi.merged[j].activities.at("dribble");
+        EXPECT_EQ(m.actions, 2u);
+        EXPECT_EQ(m.slope, std::vector<double>(4, 0.0)) << j;
+        EXPECT_EQ(m.slope2, std::vector<double>(4, 0.0)) << j;
+    }
+}
+
+// Version-1 files (PD-WoLF without slopes) merge and come out as loadable
+// version-2 files; a mix of both versions merges too.
+TEST(WssTool, MergesVersion1Files) {
+    TempDir dir("wss");
+    std::filesystem::create_directory(dir.path() / "in");
+    auto in = threePdwolfAgents();
+    for (std::size_t j = 0; j < 3; ++j) {
+        std::string text = fl::formatVectors(in[j].vectors);
+        if (j < 2) {  // what a version-1 writer left: no slopes, no activity_count
+            text.replace(text.find("fuzzball-vectors/2"), 18, "fuzzball-vectors/1");
+            text.erase(text.find("    actions:"));
+        }
+        fl::test::writeFile(dir.file("in/" + in[j].file), text);
+    }
+    std::ostringstream out, err;
+    ASSERT_EQ(fl::runWssMerge({dir.file("in"), dir.file("out"), fl::WssWeighting::LearningFromAll, false},
+                              out, err),
+              0)
+        << err.str();
+    const auto old = fl::loadVectors(dir.file("out/pd1.yaml")).activities.at("dribble");
+    EXPECT_EQ(old.actions, 0u);  // still "not recorded": the learner starts them at 0
+    EXPECT_TRUE(old.slope.empty());
+    EXPECT_NEAR(old.q[0], (10.0 * 1 + 20.0 * 2 + 30.0 * 3) / 60.0, 1e-12);
+    const auto recent = fl::loadVectors(dir.file("out/pd3.yaml")).activities.at("dribble");
+    EXPECT_EQ(recent.slope, in[2].vectors.activities.at("dribble").slope);
+    EXPECT_NE(fl::test::readFile(dir.file("out/pd1.yaml")).find("fuzzball-vectors/2"), std::string::npos);
+}
+
 TEST(WssTool, MergesIntoANewFolder) {
     TempDir dir("wss");
     const auto in = threeAgents();
