@@ -73,7 +73,6 @@ public:
     void kickOff();
 
     const World& world() const { return world_; }
-    World& mutableWorld() { return world_; }
     int connectedPlayers() const;
     // Current paths of the logs (after finish(): the final names); empty without logs.
     std::string gameLogPath() const;

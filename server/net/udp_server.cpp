@@ -27,7 +27,6 @@ UdpServer::~UdpServer() = default;
 
 int UdpServer::playerPort() const { return listeners_[0]->socket.local_endpoint().port(); }
 int UdpServer::trainerPort() const { return listeners_[1]->socket.local_endpoint().port(); }
-int UdpServer::coachPort() const { return listeners_[2]->socket.local_endpoint().port(); }
 
 void UdpServer::start() {
     for (auto& l : listeners_) listen(*l);

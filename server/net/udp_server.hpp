@@ -36,7 +36,6 @@ public:
     // The ports actually bound (useful with port 0 in tests).
     int playerPort() const;
     int trainerPort() const;
-    int coachPort() const;
 
 private:
     enum class PortKind { Player, Trainer, Coach };

@@ -11,7 +11,6 @@ namespace fuzzball::server {
 class TimeRule : public Rule {
 public:
     void analyse(GameControl& g, RefereeMemory& m) override;
-    int halvesPlayed() const { return half_count_; }
 
 private:
     int half_count_ = 0;  // half-time calls so far

@@ -24,10 +24,6 @@ public:
         core::appendNumber(out_, v);
         return *this;
     }
-    MessageBuilder& numNoSpace(double v) {
-        core::appendNumber(out_, v);
-        return *this;
-    }
     MessageBuilder& integer(long long v) {
         out_ += ' ';
         out_ += std::to_string(v);

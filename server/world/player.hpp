@@ -71,8 +71,6 @@ struct Player {
     bool ear_our_complete = true, ear_opp_complete = true;
     bool ear_our_partial = false, ear_opp_partial = false;
 
-    bool done = false;  // synch mode: (done) received this cycle
-
     int sideIndex() const { return side > 0 ? 0 : 1; }
     char sideChar() const { return side > 0 ? 'l' : 'r'; }
 };

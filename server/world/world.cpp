@@ -39,8 +39,6 @@ void World::setType(Player& p, int type_id) {
     p.body.type = &types.at(type_id);
 }
 
-bool isPlayOn(PlayMode m) { return m == PlayMode::PlayOn; }
-
 bool isStoppedMode(PlayMode m) {
     switch (m) {
         case PlayMode::AfterGoal_L: case PlayMode::AfterGoal_R:

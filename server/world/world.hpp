@@ -22,7 +22,6 @@ struct Team {
     int score = 0;
     int pen_score = 0, pen_miss = 0;
     bool pen_won = false;  // won the coin toss after a drawn shoot-out (pen_random_winner)
-    int subs = 0;
 };
 
 struct World {
@@ -57,7 +56,6 @@ struct World {
     void setType(Player& p, int type_id);
 };
 
-bool isPlayOn(core::PlayMode m);
 // Modes in which the clock stops but objects move (reference 4.1).
 bool isStoppedMode(core::PlayMode m);
 // Modes in which kicks have no effect (reference 3.3 kick).
