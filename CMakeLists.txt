@@ -67,10 +67,81 @@ foreach(layer core server worldmodel skills learning agent goalie)
 endforeach()
 set(fuzzball_extra_dirs tools fuzz)
 if(FUZZBALL_BUILD_TESTS)
-  list(APPEND fuzzball_extra_dirs tests bench)
+  list(APPEND fuzzball_extra_dirs tests tests/install bench)
 endif()
 foreach(dir ${fuzzball_extra_dirs})
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# ---- Install and package -------------------------------------------------------------
+# `cmake --install build --prefix P` gives a tree that runs without the source tree:
+#   P/bin/            the programs and the `fuzzball` front end
+#   P/share/fuzzball/ config/, scripts/, viewer/ (no node_modules, no tests), LICENSE, docs
+# The scripts locate everything from their own folder (ROOT = scripts/..) and look for the
+# binaries in ROOT/build/bin, so share/fuzzball/build/bin is a relative link to P/bin: the
+# tree stays relocatable and the scripts work unchanged. docs/install.md has the details.
+include(GNUInstallDirs)
+set(FUZZBALL_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/fuzzball)
+
+set(fuzzball_programs fuzzball-server fuzzball-player fuzzball-goalie fuzzball-scripted-team
+    fuzzball_wss fuzzball_tileworld fuzzball-wm-replay)
+foreach(program ${fuzzball_programs})
+  if(TARGET ${program})
+    install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endforeach()
+install(PROGRAMS scripts/fuzzball DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+install(DIRECTORY config/ DESTINATION ${FUZZBALL_SHARE_DIR}/config)
+# The scripts a user runs. setup.sh, test.sh and the viewer's setup/test scripts build or
+# test a checkout, and snapshot.sh needs the viewer's npm dev-dependency (node_modules is
+# not installed): they stay in the checkout.
+install(PROGRAMS scripts/match.sh scripts/start.sh scripts/train.sh scripts/experiment.sh
+        scripts/plot_training.sh scripts/view.sh
+        DESTINATION ${FUZZBALL_SHARE_DIR}/scripts)
+# match.sh always runs ROOT/scripts/setup.sh first (to install packages and build); in an
+# installed tree the package manager did the first and nothing is left to build, so the
+# installed setup.sh only checks that the programs are there.
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/install-layout/setup.sh @ONLY CONTENT [=[
+#!/usr/bin/env bash
+# Installed Fuzzball: the programs are already built and installed; nothing to set up.
+# (A source checkout's scripts/setup.sh installs the build dependencies and builds.)
+set -euo pipefail
+bin="$(cd "$(dirname "${BASH_SOURCE[0]}")/../build/bin" && pwd)"
+for p in fuzzball-server fuzzball-player fuzzball-goalie fuzzball-scripted-team; do
+  [ -x "$bin/$p" ] || { echo "setup: $bin/$p is missing; reinstall Fuzzball" >&2; exit 1; }
+done
+]=])
+install(PROGRAMS ${CMAKE_BINARY_DIR}/install-layout/setup.sh DESTINATION ${FUZZBALL_SHARE_DIR}/scripts)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/install-layout/build)
+file(RELATIVE_PATH fuzzball_bin_from_share
+     ${CMAKE_INSTALL_PREFIX}/${FUZZBALL_SHARE_DIR}/build ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR})
+file(CREATE_LINK ${fuzzball_bin_from_share} ${CMAKE_BINARY_DIR}/install-layout/build/bin SYMBOLIC)
+install(FILES ${CMAKE_BINARY_DIR}/install-layout/build/bin DESTINATION ${FUZZBALL_SHARE_DIR}/build)
+
+install(FILES viewer/index.html viewer/style.css viewer/serve.mjs viewer/snapshot.mjs
+        viewer/package.json viewer/package-lock.json DESTINATION ${FUZZBALL_SHARE_DIR}/viewer)
+install(DIRECTORY viewer/js viewer/node DESTINATION ${FUZZBALL_SHARE_DIR}/viewer)
+install(FILES LICENSE README.md DESTINATION ${FUZZBALL_SHARE_DIR})
+install(DIRECTORY docs/ DESTINATION ${FUZZBALL_SHARE_DIR}/docs)
+
+# `cpack -G DEB` in the build folder: fuzzball_VERSION_ARCH.deb for
+# `apt-get install ./fuzzball_*.deb`. The library dependencies come from dpkg-shlibdeps;
+# the rest are what the scripts call at run time.
+set(CPACK_PACKAGE_NAME fuzzball)
+set(CPACK_PACKAGE_VENDOR "The Fuzzball developers")
+set(CPACK_PACKAGE_CONTACT "The Fuzzball developers <fuzzball@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "RoboCup Soccer Simulation 2D team, learning platform and rcssserver-compatible server")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION games)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "bash, gawk | mawk, gzip, procps, util-linux")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, nodejs")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "chromium")
+include(CPack)
