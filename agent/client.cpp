@@ -38,7 +38,7 @@ public:
           deadline_(io_), signals_(io_, SIGINT, SIGTERM), log_(logger("net")) {}
 
     ClientExit run() {
-        if (!connect()) return ClientExit::NoServer;
+        if (!connect()) return setup_failed_ ? ClientExit::SetupFailed : ClientExit::NoServer;
         signals_.async_wait([this](boost::system::error_code ec, int sig) {
             if (ec) return;
             log_->info("signal {}: leaving the game", sig);
@@ -89,6 +89,11 @@ private:
                 if (const auto* reply = std::get_if<msg::InitReply>(&*parsed)) {
                     peer_ = from;  // the server answers from this client's own port
                     brain_ = factory_(*reply);
+                    if (!brain_) {  // the factory said why; leave the game cleanly
+                        sendToPeer("(bye)");
+                        setup_failed_ = true;
+                        return false;
+                    }
                     brain_->onMessage(*parsed);
                     log_->info("{} connected to {}:{} as {} {}{}", opt_.team, opt_.host, opt_.port,
                                reply->side ? msg::sideText(*reply->side) : "?", reply->unum,
@@ -240,6 +245,7 @@ private:
 
     const ClientOptions& opt_;
     const BrainFactory& factory_;
+    bool setup_failed_ = false;
     ClientStats* stats_;
     boost::asio::io_context io_;
     udp::socket socket_;

@@ -49,9 +49,11 @@ enum class ClientExit {
     Finished = 0,     // time over or signal
     NoServer = 1,     // init not answered or refused
     ServerSilent = 2, // the server went quiet
+    SetupFailed = 3,  // the brain could not be built (e.g. a bad vector file): nothing played
 };
 
-// Builds the brain once the init reply has told side and unum.
+// Builds the brain once the init reply has told side and unum; nullptr (after saying why)
+// ends the client with SetupFailed.
 using BrainFactory = std::function<std::unique_ptr<Brain>(const core::msg::InitReply&)>;
 
 // Connects, plays until the game is over (or a signal / silence), then calls shutdown on the

@@ -1,7 +1,7 @@
 // The decision with the ball: when the ball is kickable in play, a Decision chooses one
 // activity (pass / dribble / shoot, or hold / clear) and its candidate; the deliberator
 // carries it out with the skills. The if-else baseline (the thesis's "Dummy team") is
-// BaselineDecision; the learned FSA+PHC decision (issue 5) implements the same interface:
+// BaselineDecision; the learned FSA+PHC decision implements the same interface:
 //   observe()   every cycle, before anything else: outcome detection (events + view),
 //   decide()    at each decision point (the ball is kickable and it is our play),
 //   executed()  the kick carrying out a choice was sent (the possession's start),
@@ -31,7 +31,7 @@ struct BallDecision {
     Activity activity = Activity::Dribble;
     core::Vec2 target{0.0, 0.0};  // team frame: receiver, dribble point, goal point, ...
     int candidate = -1;           // pass: receiver unum; dribble: direction index; shoot: point
-    double value = 0.0;           // the decision's value of this choice (learning: Pi(s,a))
+    double value = 0.0;           // the decision's value of this choice (learned: Q(s,a))
     double end_speed = -1.0;      // pass: wanted arrival speed (< 0: the skill's default)
 };
 

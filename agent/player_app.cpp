@@ -124,6 +124,7 @@ int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory
         case ClientExit::Finished: return 0;
         case ClientExit::NoServer: return 1;
         case ClientExit::ServerSilent: return 2;
+        case ClientExit::SetupFailed: return 3;
     }
     return 1;
 }

@@ -1,4 +1,4 @@
-# The learned pass / dribble / shoot decision (issue 5; Wardell 2006, sections 3.5.2, 3.6),
+# The learned pass / dribble / shoot decision (Wardell 2006, sections 3.5.2, 3.6),
 # used by fuzzball-player when config/team.yaml says `decision: learned`. Found next to the
 # team configuration (or FUZZBALL_LEARNING_CONFIG). Validated on load: an unknown key, a
 # value of the wrong kind or out of range stops the player with an error naming this file
@@ -20,8 +20,13 @@ learner:
   delta: 0.5
   delta_w: 0.2
   delta_l: 0.8
-  initial_q: 20.0
   selection: argmax
+# The expected return Q(s,a) every candidate of every activity starts with. A fuzzy state's
+# memberships add up to labels^(variables - 1) (9 for pass and shoot, 3 for dribble), so each
+# activity's q(k) starts at initial_return over that: the three activities then start level
+# and are compared on one reward scale. 20 is optimistic (a completed 20 m forward pass), so
+# an untried candidate is tried before one that has disappointed.
+initial_return: 20.0
 # Where each player keeps player_NN.yaml (relative to this file; --vectors and
 # FUZZBALL_VECTORS_DIR override it). Loaded at the start if present, saved atomically at
 # time over, on SIGINT / SIGTERM, when the server goes silent and every checkpoint.

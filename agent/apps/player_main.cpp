@@ -1,6 +1,7 @@
 // fuzzball-player: one Fuzzball field player process.
+#include <iostream>
+
 #include "agent/decision.hpp"
-#include "agent/log.hpp"
 #include "agent/player_app.hpp"
 #include "agent/player_brain.hpp"
 
@@ -11,8 +12,12 @@ int main(int argc, char** argv) {
                             -> std::unique_ptr<Brain> {
                             auto d = makeDecision(setup.config.decision, setup.config, init.unum);
                             if (!d) {
-                                logger("agent")->error("{}", d.error().message);
-                                d = makeDecision("baseline", setup.config, init.unum);
+                                // Playing on with another decision would hide the fault and
+                                // waste a training game: stop, and leave the file alone.
+                                std::cerr << "fuzzball-player " << init.unum << ": cannot build the '"
+                                          << setup.config.decision
+                                          << "' decision: " << d.error().message << "\n";
+                                return nullptr;
                             }
                             return std::make_unique<PlayerBrain>(setup, init, std::move(*d));
                         });

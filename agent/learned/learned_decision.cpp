@@ -41,6 +41,19 @@ std::size_t actionsOf(Activity a) {
     return a == Activity::Pass ? kPassActions : a == Activity::Dribble ? kDribbleDirections : kShootPoints;
 }
 
+// Every crisp state's memberships add up to labels^(variables - 1) (mu_k is the mean of
+// the variables' memberships), so Q(s,a) = sum_k q(k) mu_k(s,a) starts at initial_return for
+// every candidate of every activity only if q(k) starts at initial_return over that mass.
+learning::LearnerParams paramsFor(const FuzzyStateSpace& space, const LearningConfig& c) {
+    learning::LearnerParams p = c.learner;
+    p.initialQ = c.initial_return / std::pow(space.labels(), space.variables() - 1);
+    return p;
+}
+
+// Equal up to rounding: fresh vectors give the same Q to every candidate, and the last bits
+// of a sum must not decide between activities.
+bool sameValue(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(a)); }
+
 std::string twoDigits(int n) {
     char b[16];
     std::snprintf(b, sizeof b, "%02d", n);
@@ -51,16 +64,15 @@ std::string twoDigits(int n) {
 
 LearnedDecision::LearnedDecision(const LearningConfig& config, int unum)
     : config_(config), unum_(unum), learning_(config.learning),
-      models_{Model{Activity::Pass, spaceOf(Activity::Pass, config), nullptr, learning::CandidateSet(), {}, {}},
-              Model{Activity::Dribble, spaceOf(Activity::Dribble, config), nullptr, learning::CandidateSet(), {}, {}},
-              Model{Activity::Shoot, spaceOf(Activity::Shoot, config), nullptr, learning::CandidateSet(), {}, {}}},
+      models_{Model{Activity::Pass, spaceOf(Activity::Pass, config), nullptr, learning::CandidateSet(), {}},
+              Model{Activity::Dribble, spaceOf(Activity::Dribble, config), nullptr, learning::CandidateSet(), {}},
+              Model{Activity::Shoot, spaceOf(Activity::Shoot, config), nullptr, learning::CandidateSet(), {}}},
       rng_(static_cast<std::uint64_t>(config.seed) * 1000003u + static_cast<std::uint64_t>(unum)) {
     for (Model& m : models_) {
         m.learner = learning::makeLearner(config.algorithm, m.space.labels(), m.space.variables(),
-                                          actionsOf(m.activity), config.learner);
+                                          actionsOf(m.activity), paramsFor(m.space, config));
         m.set = learning::CandidateSet(m.space.size(), 0);
         m.candidates.reserve(16);
-        m.values.reserve(16);
     }
     if (!config.vectors_dir.empty())
         vector_path_ = (fs::path(config.vectors_dir) / ("player_" + twoDigits(unum) + ".yaml")).string();
@@ -166,71 +178,64 @@ void LearnedDecision::observe(const DecisionContext& ctx) {
 BallDecision LearnedDecision::decide(const DecisionContext& ctx) {
     const skills::WorldView& w = ctx.view;
     buildCandidates(w);
+    if (pending_.active) resolve(Outcome::Self, maxNextQ(), w.ball.pos.x());
 
-    if (pending_.active) {
-        const Model& pm = models_[static_cast<std::size_t>(pending_.model)];
-        // The previous choice has not kicked yet (a dribble turning with the ball): the same
-        // choice again continues it rather than counting as a new possession.
-        const bool not_kicked = ctx.events.last_kick_time < pending_.mark.kick_time;
-        if (not_kicked) {
-            for (std::size_t i = 0; i < pm.candidates.size(); ++i) {
-                if (pm.candidates[i].id != pending_.candidate.id) continue;
-                BallDecision d;
-                d.activity = pm.activity;
-                d.candidate = pending_.candidate.id;
-                d.target = pm.candidates[i].target;
-                d.value = pending_.value;
-                staged_.active = false;
-                return d;
-            }
-        }
-        double max_next = -std::numeric_limits<double>::infinity();
-        for (const Model& m : models_)
-            if (!m.set.empty()) max_next = std::max(max_next, m.learner->maxQ(m.set));
-        if (!std::isfinite(max_next)) max_next = 0.0;
-        resolve(Outcome::Self, max_next, w.ball.pos.x());
-    }
-
-    int best = -1;
-    std::size_t best_index = 0;
-    double best_value = -std::numeric_limits<double>::infinity();
-    for (std::size_t mi = 0; mi < models_.size(); ++mi) {
-        Model& m = models_[mi];
-        if (m.set.empty()) continue;
-        m.values.resize(m.set.size());
-        m.learner->values(m.set, m.values.data());
-        const std::size_t i = m.learner->choose(m.set, rng_);
-        if (m.values[i] > best_value) {
-            best_value = m.values[i];
-            best = static_cast<int>(mi);
-            best_index = i;
-        }
-    }
+    const std::optional<Choice> choice = chooseActivity();
     BallDecision d;
-    if (best < 0) {  // nothing to choose from (cannot happen on the pitch): keep the ball
+    if (!choice) {  // nothing to choose from (cannot happen on the pitch): keep the ball
         d.activity = Activity::Hold;
         d.target = skills::WorldView::theirGoal();
         staged_.active = false;
         return d;
     }
-    Model& m = models_[static_cast<std::size_t>(best)];
-    const Candidate& c = m.candidates[best_index];
+    Model& m = models_[choice->model];
+    const Candidate& c = m.candidates[choice->index];
     d.activity = m.activity;
     d.candidate = c.id;
     d.target = c.target;
-    d.value = best_value;
+    d.value = choice->value;
 
     staged_.active = true;
-    staged_.model = best;
-    staged_.index = best_index;
+    staged_.model = static_cast<int>(choice->model);
+    staged_.index = choice->index;
     staged_.candidate = c;
-    staged_.value = best_value;
+    staged_.value = choice->value;
     staged_.facts.activity = m.activity;
     staged_.facts.kick_x = w.ball.pos.x();
     const double to_goal = core::angleOf(skills::WorldView::theirGoal() - w.self.pos);
     staged_.facts.goal_cos = std::cos(core::normalizeAngle(c.dir_rad - to_goal));
     staged_.set = m.set;  // the decision's candidates, kept for the update (reuses capacity)
     return d;
+}
+
+double LearnedDecision::maxNextQ() const {
+    double best = -std::numeric_limits<double>::infinity();
+    for (const Model& m : models_)
+        if (!m.set.empty()) best = std::max(best, m.learner->maxQ(m.set));
+    return std::isfinite(best) ? best : 0.0;
+}
+
+// Each activity's learner picks its candidate (PHC by Pi(s,a), eq. 3.1; Q-learning by Q);
+// the activities are then compared by that candidate's Q(s,a), the learned expected return
+// in reward units. Pi is not comparable across activities: it is normalised over however
+// many candidates the activity has. Ties go to a draw, so no activity is preferred by rank.
+std::optional<LearnedDecision::Choice> LearnedDecision::chooseActivity() {
+    std::optional<Choice> best;
+    int tied = 0;
+    for (std::size_t mi = 0; mi < models_.size(); ++mi) {
+        Model& m = models_[mi];
+        if (m.set.empty()) continue;
+        const std::size_t i = m.learner->choose(m.set, rng_);
+        const Choice c{mi, i, m.learner->qValue(m.set.mu(i))};
+        if (!best || (!sameValue(c.value, best->value) && c.value > best->value)) {
+            best = c;
+            tied = 1;
+        } else if (sameValue(c.value, best->value) &&
+                   std::uniform_int_distribution<int>(0, tied++)(rng_) == 0) {
+            best = c;  // reservoir draw: each of the tied activities equally likely
+        }
+    }
+    return best;
 }
 
 void LearnedDecision::executed(const BallDecision& choice, const DecisionContext& ctx) {

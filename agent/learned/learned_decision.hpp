@@ -1,10 +1,12 @@
-// The learned ball decision (issue 5; thesis 3.5.2, 3.6): for each activity (pass,
-// dribble, shoot) the best candidate by its decision value — Pi(s,a) = sum_k pi q mu for the
-// PHC family (eq. 3.1), Q(s,a) for Q-learning — then the activity whose best value is
-// highest. Each possession's outcome (outcome.hpp) updates that activity's learner and adds
-// to its total_reward. Vectors are loaded from DIR/player_NN.yaml at the start and saved
-// atomically at time over, on a signal, when the server goes silent and every
-// checkpoint_cycles; with learning off they are frozen and never written.
+// The learned ball decision (thesis 3.5.2, 3.6). Each activity (pass, dribble, shoot) has a
+// fuzzy state space and a learner; the learner picks the activity's candidate by its decision
+// value (Pi(s,a) = sum_k pi q mu for the PHC family, eq. 3.1; Q(s,a) for Q-learning), and the
+// activities are compared by that candidate's Q(s,a), the learned expected return, which is
+// on one reward scale whatever the activity's candidate or variable count. Each possession's
+// outcome (outcome.hpp) updates that activity's learner and adds to its total_reward.
+// Vectors are loaded from DIR/player_NN.yaml at the start and saved atomically at time over,
+// on a signal, when the server goes silent and every checkpoint_cycles; with learning off they
+// are frozen and never written.
 #pragma once
 
 #include <array>
@@ -72,7 +74,6 @@ private:
         std::unique_ptr<learning::Learner> learner;
         learning::CandidateSet set;
         std::vector<Candidate> candidates;
-        std::vector<double> values;
     };
     struct Possession {
         bool active = false;
@@ -89,7 +90,14 @@ private:
     Model& model(Activity a) { return models_[index(a)]; }
     const Model& model(Activity a) const { return models_[index(a)]; }
     static std::size_t index(Activity a) { return a == Activity::Pass ? 0 : a == Activity::Dribble ? 1 : 2; }
+    struct Choice {
+        std::size_t model = 0;
+        std::size_t index = 0;
+        double value = 0.0;  // Q(s,a) of the candidate
+    };
     void buildCandidates(const skills::WorldView& w);
+    std::optional<Choice> chooseActivity();
+    double maxNextQ() const;
     void resolve(Outcome o, double max_next_q, double receive_x);
     void record(const PossessionRecord& r);
     void writeSummary();

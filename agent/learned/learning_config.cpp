@@ -55,7 +55,7 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
     if (!r.load(root)) return r.error();
     LearningConfig c;
     c.file = path;
-    r.onlyKeys(root, "", {"learning", "algorithm", "labels", "learner", "vectors_dir",
+    r.onlyKeys(root, "", {"learning", "algorithm", "labels", "learner", "initial_return", "vectors_dir",
                           "decisions_dir", "checkpoint_cycles", "outcome_timeout_cycles", "seed",
                           "pass", "dribble", "shoot", "rewards"});
     std::string on = "on";
@@ -64,6 +64,8 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
     r.text(root, "", "algorithm", c.algorithm, learning::learnerNames());
     r.integer(root, "", "labels", c.labels, 2, 9);
     if (YAML::Node l = r.child(root, "", "learner", false); l.IsDefined()) {
+        if (l.IsMap() && l["initial_q"])
+            r.fail("learner.initial_q", "the decision sets q(k) per activity: use initial_return");
         try {
             c.learner = learning::learnerParamsFromYaml(l, path + ": learner");
             learning::validate(c.learner);
@@ -71,6 +73,7 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
             r.fail("learner", e.what());
         }
     }
+    r.number(root, "", "initial_return", c.initial_return, -1000, 1000);
     std::string vectors = c.vectors_dir, decisions = c.decisions_dir;
     r.text(root, "", "vectors_dir", vectors, {});
     r.text(root, "", "decisions_dir", decisions, {});

@@ -1,4 +1,4 @@
-// config/learning.yaml: what the learned pass / dribble / shoot decision needs (issue 5):
+// config/learning.yaml: what the learned pass / dribble / shoot decision needs:
 // the fuzzy variables' ranges, the candidates' geometry, the learner and its parameters,
 // the reward constants, where vectors and decision records go, the checkpoint interval and
 // the outcome time-out. Every value has a default equal to the shipped file's; loading
@@ -67,7 +67,8 @@ struct LearningConfig {
     bool learning = true;               // false: play with frozen vectors, never save
     std::string algorithm = "phc";      // q | phc | wolf | pdwolf
     int labels = 3;
-    learning::LearnerParams learner;
+    learning::LearnerParams learner;    // its initialQ is set per activity from initial_return
+    double initial_return = 20.0;       // Q(s,a) of every candidate before any learning
     std::string vectors_dir;            // absolute after loading; "" = do not persist
     std::string decisions_dir;          // absolute after loading; "" = do not record
     int checkpoint_cycles = 600;        // save the vectors this often (0: only at the end)

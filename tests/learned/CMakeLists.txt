@@ -1,10 +1,12 @@
-# Tests of the learned decision (agent/learned, issue 5). `ctest -L learned` selects them.
+# Tests of the learned decision (agent/learned). `ctest -L learned` selects them.
 set_property(DIRECTORY PROPERTY LABELS learned)
 fuzzball_add_gtest(learned_features_test SOURCES features_test.cpp LIBS fuzzball_agent)
 fuzzball_add_gtest(learned_decision_test SOURCES decision_test.cpp LIBS fuzzball_agent)
 fuzzball_add_gtest(learned_lifecycle_test SOURCES lifecycle_test.cpp LIBS fuzzball_agent)
-# 1 run x 2 short games through scripts/train.sh; skipped (exit 77) while whole games cannot
-# run on fuzzball-server.
+# 1 run x 2 short games through scripts/train.sh.
 add_test(NAME learned_train_e2e
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_e2e_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
-set_tests_properties(learned_train_e2e PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1500 LABELS learned)
+set_tests_properties(learned_train_e2e PROPERTIES TIMEOUT 1500 LABELS learned)
+add_test(NAME learned_bad_vectors
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_vectors_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(learned_bad_vectors PROPERTIES TIMEOUT 120 LABELS learned)

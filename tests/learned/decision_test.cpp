@@ -1,14 +1,14 @@
-// The learned decision on scripted situations: what it chooses with fresh vectors, and for
-// each outcome type the reward and the update. Q-learning updates are computed by hand here
-// (q(k) += alpha (r + gamma maxQ' - Q(s,a)) mu_k(s,a), eqs. 2.4-2.6, with memberships worked
-// out independently); the PHC update is compared with the learning library's own learner
-// fed the same candidates.
+// The learned decision on scripted situations: how it compares the activities, and for each
+// outcome type the reward and the update. Expected values are worked out here from the
+// thesis's equations (Q: eqs. 2.4-2.6; PHC: 3.1-3.6) with memberships computed by hand, never
+// by calling the learning library.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "agent/learned/learned_decision.hpp"
-#include "learning/learner_factory.hpp"
+#include "learning/vector_file.hpp"
 #include "tests/learned/scene.hpp"
 
 namespace fuzzball::agent::learned {
@@ -29,6 +29,19 @@ std::unique_ptr<LearnedDecision> make(const LearningConfig& c) {
     auto d = LearnedDecision::create(c, 7);
     EXPECT_TRUE(d) << (d ? "" : d.error().message);
     return std::move(*d);
+}
+
+// A decision whose vectors make `activity` the choice: the other activities' q are lowered so
+// that their Q(s,a) = -50 everywhere, while `activity` keeps its fresh vectors (so the update
+// tests can work from fresh values). The vectors go through a file, as in a game.
+std::unique_ptr<LearnedDecision> favouring(Activity activity, LearningConfig c, const test::TempDir& dir) {
+    c.vectors_dir = dir.str();
+    learning::AgentVectors v = make(c)->vectors();
+    for (auto& [name, av] : v.activities)
+        if (name != activityName(activity))
+            for (double& q : av.q) q = -50.0 / (av.variables == 3 ? 9.0 : 3.0);
+    learning::saveVectors(dir.file("player_07.yaml"), v);
+    return make(c);
 }
 
 // Decides and executes at time t; the kick is sent in the same cycle.
@@ -56,9 +69,12 @@ std::vector<double> muPassTo(int unum) {
     return muOf({labels3(0, 0, 2), labels3(20, 5, 35), labels3(0, -20, 20)});
 }
 
-// q after one Q-learning step from q = 20 everywhere.
+// Fresh q(k): initial_return 20 over the membership mass 3^(N-1) (27 states: N = 3).
+double freshQ(std::size_t states) { return states == 27 ? 20.0 / 9.0 : 20.0 / 3.0; }
+
+// q after one Q-learning step from fresh vectors.
 std::vector<double> qAfter(const std::vector<double>& mu, double reward, double max_next) {
-    std::vector<double> q(mu.size(), 20.0);
+    std::vector<double> q(mu.size(), freshQ(mu.size()));
     const double Q = test::dot(q, mu);
     const double delta = reward + 0.3 * max_next - Q;
     for (size_t k = 0; k < q.size(); ++k) q[k] += 0.1 * delta * mu[k];
@@ -70,23 +86,25 @@ void expectVector(const std::vector<double>& got, const std::vector<double>& wan
     for (size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], want[k], 1e-9) << "k = " << k;
 }
 
-TEST(LearnedDecision, FreshQVectorsPreferPassThenFirstReceiver) {
-    Scene s;
-    passScene(s);
-    auto d = make(qConfig());
-    const BallDecision b = play(*d, s, 100);
-    // Fresh q = 20: Q(s,a) = 20 * sum_k mu_k = 20 * 3^(N-1): pass 180, dribble 60.
-    EXPECT_EQ(b.activity, Activity::Pass);
-    EXPECT_TRUE(b.candidate == 2 || b.candidate == 3) << b.candidate;
-    EXPECT_NEAR(b.value, 180.0, 1e-9);
-    EXPECT_EQ(b.target, b.candidate == 2 ? Vec2(20, 5) : Vec2(10, 25));
-    EXPECT_TRUE(d->pending());
+TEST(LearnedDecision, FreshVectorsValueEveryActivityAtTheInitialReturn) {
+    for (const char* algorithm : {"q", "phc", "wolf", "pdwolf"}) {
+        Scene s;
+        passScene(s);
+        LearningConfig c;
+        c.algorithm = algorithm;
+        auto d = make(c);
+        const BallDecision b = play(*d, s, 100);
+        // Q(s,a) = sum_k q(k) mu_k(s,a) = 20 whatever the activity's variable count.
+        EXPECT_NEAR(b.value, 20.0, 1e-9) << algorithm;
+        EXPECT_TRUE(d->pending());
+    }
 }
 
 TEST(LearnedDecision, CompletedForwardPassRewardAndUpdate) {
     Scene s;
     passScene(s);
-    auto d = make(qConfig());
+    test::TempDir dir("decision");
+    auto d = favouring(Activity::Pass, qConfig(), dir);
     const int to = play(*d, s, 100).candidate;
     s.time(105);
     s.view.ball.pos = Vec2(21, 5);  // a teammate controls it 11 m ahead of the kick
@@ -108,7 +126,8 @@ TEST(LearnedDecision, CompletedForwardPassRewardAndUpdate) {
 TEST(LearnedDecision, CompletedBackwardPassReward) {
     Scene s;
     passScene(s);
-    auto d = make(qConfig());
+    test::TempDir dir("decision");
+    auto d = favouring(Activity::Pass, qConfig(), dir);
     const int to = play(*d, s, 100).candidate;
     s.time(104);
     s.view.ball.pos = Vec2(-5, 5);  // received 15 m behind: 5 - 20 * 15/20 = -10
@@ -124,7 +143,8 @@ TEST(LearnedDecision, CompletedBackwardPassReward) {
 TEST(LearnedDecision, InterceptedPass) {
     Scene s;
     passScene(s);
-    auto d = make(qConfig());
+    test::TempDir dir("decision");
+    auto d = favouring(Activity::Pass, qConfig(), dir);
     const int to = play(*d, s, 100).candidate;
     s.time(101);
     d->observe(s.ctx());  // nothing yet
@@ -137,8 +157,9 @@ TEST(LearnedDecision, InterceptedPass) {
     expectVector(d->learner(Activity::Pass).vectors().q, qAfter(muPassTo(to), -30.0, 0.0));
 }
 
-// Shot scene: nobody to pass to, 15 m in front of the goal; fresh Q: shoot 180 > dribble 60.
-// The 7 points tie up to rounding; the chosen point's state, from features_test: opponents
+// Shot scene: nobody to pass to, 15 m in front of the goal. The shot is forced in the tests
+// below by lowering the other activities' values (favouring); the 7 points tie up to
+// rounding; the chosen point's state, from features_test: opponents
 // in the cone 0 (y = 0, +-6) or 1 (y = +-2, +-4), |y - 3| to the goalie, sqrt(15^2 + y^2).
 void shotScene(Scene& s) {
     s.at(Vec2(40, 0));
@@ -154,7 +175,8 @@ std::vector<double> muShot(int y) {
 TEST(LearnedDecision, GoalFromAShot) {
     Scene s;
     shotScene(s);
-    auto d = make(qConfig());
+    test::TempDir dir("decision");
+        auto d = favouring(Activity::Shoot, qConfig(), dir);
     const BallDecision b = play(*d, s, 200);
     ASSERT_EQ(b.activity, Activity::Shoot);
     EXPECT_EQ(b.target, Vec2(55, b.candidate));
@@ -171,7 +193,8 @@ TEST(LearnedDecision, ShotCaughtOrOutIsLost) {
     for (auto mode : {core::PlayMode::FreeKick_R /* their goalie's catch */, core::PlayMode::GoalKick_R}) {
         Scene s;
         shotScene(s);
-        auto d = make(qConfig());
+        test::TempDir dir("decision");
+        auto d = favouring(Activity::Shoot, qConfig(), dir);
         const int y = play(*d, s, 200).candidate;
         s.time(207);
         s.mode(mode);
@@ -185,7 +208,8 @@ TEST(LearnedDecision, ShotCaughtOrOutIsLost) {
 TEST(LearnedDecision, ShotToOurCornerKickEarnsNothing) {
     Scene s;
     shotScene(s);
-    auto d = make(qConfig());
+    test::TempDir dir("decision");
+        auto d = favouring(Activity::Shoot, qConfig(), dir);
     const int y = play(*d, s, 200).candidate;
     s.time(207);
     s.mode(core::PlayMode::CornerKick_L);
@@ -195,7 +219,7 @@ TEST(LearnedDecision, ShotToOurCornerKickEarnsNothing) {
     expectVector(d->learner(Activity::Shoot).vectors().q, qAfter(muShot(y), 0.0, 0.0));
 }
 
-// Dribble scene: alone at (10, 5); fresh Q ties at 60 over the 8 directions (up to
+// Dribble scene: alone at (10, 5); fresh Q ties at 20 over the 8 directions (up to
 // rounding). Direction i is -90 + 45 i degrees; the goal path is at atan2(-5, 42.5).
 void dribbleScene(Scene& s) { s.at(Vec2(10, 5)); }
 double angleToGoalDeg(int i) {
@@ -222,24 +246,21 @@ TEST(LearnedDecision, DribbleKeptContinuesIntoTheNextDecision) {
     const double reward = 4.5 * std::cos(angleToGoalDeg(b.candidate) * M_PI / 180.0);
     EXPECT_NEAR(*r.reward, reward, 1e-12);
     // Not terminal: max_a' Q(s',a') over the next decision (the same state, fresh vectors):
-    // the dribble's 60 (no pass, no shot from here).
-    expectVector(d->learner(Activity::Dribble).vectors().q, qAfter(muDribble(b.candidate), reward, 60.0));
+    // 20, the initial return of every candidate.
+    expectVector(d->learner(Activity::Dribble).vectors().q, qAfter(muDribble(b.candidate), reward, 20.0));
 }
 
-TEST(LearnedDecision, DribbleTurnWithoutKickIsTheSamePossession) {
+TEST(LearnedDecision, AChoiceThatWasNotKickedStartsNoPossession) {
     Scene s;
     dribbleScene(s);
     auto d = make(qConfig());
     s.time(300);
     d->observe(s.ctx());
-    BallDecision b = d->decide(s.ctx());
-    d->executed(b, s.ctx());  // a turn: no kick sent (last_kick_time stays -1)
+    d->decide(s.ctx());  // the skill turned or dashed: the brain does not call executed()
+    EXPECT_FALSE(d->pending());
     s.time(301);
     d->observe(s.ctx());
-    const int first = b.candidate;
-    b = d->decide(s.ctx());
-    d->executed(b, s.ctx());
-    EXPECT_EQ(b.candidate, first);
+    d->decide(s.ctx());
     EXPECT_FALSE(d->lastRecord());  // nothing resolved
     EXPECT_EQ(d->learner(Activity::Dribble).vectors().updates, 0);
 }
@@ -295,14 +316,15 @@ TEST(LearnedDecision, TimeoutAndUnresolved) {
         EXPECT_EQ(d->lastRecord()->outcome, Outcome::Unresolved);
         EXPECT_FALSE(d->lastRecord()->reward);
         EXPECT_EQ(d->learner(Activity::Dribble).vectors().updates, 0);
-        EXPECT_DOUBLE_EQ(d->learner(Activity::Dribble).vectors().q[0], 20.0);
+        EXPECT_DOUBLE_EQ(d->learner(Activity::Dribble).vectors().q[0], 20.0 / 3.0);
     }
 }
 
 TEST(LearnedDecision, GoalAgainstWhilePendingIsLost) {
     Scene s;
     passScene(s);
-    auto d = make(qConfig());
+    test::TempDir dir("decision");
+    auto d = favouring(Activity::Pass, qConfig(), dir);
     play(*d, s, 100);
     s.time(120);
     s.events.their_score = 1;
@@ -316,44 +338,155 @@ TEST(LearnedDecision, LearningOffKeepsVectorsButRecords) {
     passScene(s);
     LearningConfig c = qConfig();
     c.learning = false;
-    auto d = make(c);
+    test::TempDir dir("decision");
+    auto d = favouring(Activity::Pass, c, dir);
     play(*d, s, 100);
     s.time(104);
     s.owner(BallOwner::Opponent, 3);
     d->observe(s.ctx());
     EXPECT_DOUBLE_EQ(*d->lastRecord()->reward, -30.0);
     EXPECT_EQ(d->learner(Activity::Pass).vectors().updates, 0);
-    EXPECT_EQ(d->learner(Activity::Pass).vectors().q, std::vector<double>(27, 20.0));
+    EXPECT_EQ(d->learner(Activity::Pass).vectors().q, std::vector<double>(27, 20.0 / 9.0));
 }
 
-TEST(LearnedDecision, PhcUpdateMatchesTheLibraryLearner) {
+// One PHC step worked out by hand (eqs. 2.4-2.6 for q, then 3.6, 3.5, 3.4 and the linear
+// normalisation 3.3 over the 8 dribble candidates, |A| = 8, K = 9).
+TEST(LearnedDecision, PhcStepByHand) {
     Scene s;
-    passScene(s);
-    LearningConfig c;  // phc
-    auto d = make(c);
+    dribbleScene(s);
+    auto d = make(LearningConfig{});  // phc
     const BallDecision b = play(*d, s, 100);
-    // PHC's initial Pi(s,a) = 20 / |A| for every candidate: pass 2.0, dribble 2.5, so a
-    // dribble wins.
     ASSERT_EQ(b.activity, Activity::Dribble);
-    EXPECT_NEAR(b.value, 20.0 / 8.0, 1e-12);
-    // The reference: the library's PHC learner with the same 8 candidates.
-    const learning::FuzzyStateSpace& space = d->space(Activity::Dribble);
-    auto ref = learning::makeLearner("phc", 3, 2, 8, learning::LearnerParams{});
-    learning::CandidateSet set(space.size(), 8);
-    const double to_goal = std::atan2(-5.0, 42.5) * 180.0 / M_PI;
-    for (int i = 0; i < 8; ++i) {
-        double diff = std::abs(-90.0 + 45.0 * i - to_goal);
-        if (diff > 180) diff = 360 - diff;
-        const double opp = (i == 2) ? 1.0 : 0.0;  // the opponent at (15, 6.5) is ahead
-        const double crisp[2] = {opp, diff};
-        space.fill(set, static_cast<size_t>(i), crisp);
-    }
+    const auto chosen = static_cast<std::size_t>(b.candidate);
     s.time(103);
     s.owner(BallOwner::Opponent, 5);
+    d->observe(s.ctx());  // lost: -30, terminal
+
+    const std::size_t K = 9, A = 8;
+    std::vector<std::vector<double>> mu(A);
+    for (std::size_t a = 0; a < A; ++a) mu[a] = muDribble(static_cast<int>(a));
+    const std::vector<double> q = qAfter(mu[chosen], -30.0, 0.0);
+    std::size_t greedy = 0;
+    for (std::size_t a = 1; a < A; ++a)
+        if (test::dot(q, mu[a]) > test::dot(q, mu[greedy])) greedy = a;
+    std::vector<double> pi(K, 3.0 / (8.0 * 9.0));  // L / (|A| K), eq. 3.2
+    std::vector<double> small(A);
+    for (std::size_t a = 0; a < A; ++a) small[a] = std::min(test::dot(pi, mu[a]), 0.5 / (A - 1.0));
+    double big = -small[chosen];
+    if (chosen == greedy) {
+        big = 0.0;
+        for (std::size_t a = 0; a < A; ++a)
+            if (a != chosen) big += small[a];
+    }
+    for (std::size_t k = 0; k < K; ++k) pi[k] = std::max(0.0, pi[k] + big / K * mu[chosen][k]);
+    double total = 0.0;
+    for (std::size_t a = 0; a < A; ++a) total += test::dot(pi, mu[a]);
+    for (double& p : pi) p /= total;
+    expectVector(d->learner(Activity::Dribble).vectors().q, q);
+    expectVector(d->learner(Activity::Dribble).vectors().pi, pi);
+    EXPECT_NE(chosen, greedy);  // the lost direction is no longer the greedy one
+}
+
+// A scene with all three activities: 30 m from their goal (shots), a free teammate ahead
+// (a pass), room to dribble.
+void allActivitiesScene(Scene& s) {
+    s.at(Vec2(25, 0));
+    s.teammate(9, Vec2(38, 8));
+}
+
+TEST(LearnedDecision, NoBuiltInPreferenceBetweenActivities) {
+    for (const char* algorithm : {"q", "phc"}) {
+        std::map<Activity, int> count;
+        const int n = 300;
+        for (int seed = 1; seed <= n; ++seed) {
+            Scene s;
+            allActivitiesScene(s);
+            LearningConfig c;
+            c.algorithm = algorithm;
+            c.seed = static_cast<unsigned>(seed);
+            ++count[play(*make(c), s, 100).activity];
+        }
+        // Equal values: each activity about a third of the time (binomial sd 8 of 300).
+        for (Activity a : {Activity::Pass, Activity::Dribble, Activity::Shoot})
+            EXPECT_GT(count[a], 70) << algorithm << " " << activityName(a);
+    }
+}
+
+// Pass to a free teammate 20 m ahead: fuzzy labels (opponents 0, distance medium, forward
+// large), state k = 0 + 1 * 3 + 2 * 9 = 21, every membership 1 there.
+void freeForwardPassScene(Scene& s) {
+    s.at(Vec2(-20, 5));
+    s.teammate(2, Vec2(0, 5));
+}
+// Pass 35 m back into two opponents: labels (2, 2, 0), sharing none with k = 21.
+void crowdedBackPassScene(Scene& s) {
+    s.at(Vec2(10, 5));
+    s.opponent(Vec2(-10, 9));
+    s.opponent(Vec2(-10, 1));
+    s.teammate(2, Vec2(-25, 5));
+}
+
+std::unique_ptr<LearnedDecision> withPassState21(LearningConfig c, const test::TempDir& dir,
+                                                 double raise) {
+    c.vectors_dir = dir.str();
+    learning::AgentVectors v = make(c)->vectors();
+    v.activities.at("pass").q[21] += raise;
+    learning::saveVectors(dir.file("player_07.yaml"), v);
+    return make(c);
+}
+
+TEST(LearnedDecision, RaisingAPassStateMakesPassTheChoiceThereOnly) {
+    for (const char* algorithm : {"q", "phc"}) {
+        int passes_there = 0, passes_elsewhere = 0;
+        const int n = 40;
+        for (int seed = 1; seed <= n; ++seed) {
+            test::TempDir dir("decision");
+            LearningConfig c;
+            c.algorithm = algorithm;
+            c.seed = static_cast<unsigned>(seed);
+            Scene there;
+            freeForwardPassScene(there);
+            const BallDecision b = play(*withPassState21(c, dir, 5.0), there, 100);
+            passes_there += b.activity == Activity::Pass;
+            if (b.activity == Activity::Pass) {
+                EXPECT_NEAR(b.value, 25.0, 1e-9);
+            }
+            Scene elsewhere;
+            crowdedBackPassScene(elsewhere);
+            passes_elsewhere += play(*withPassState21(c, dir, 5.0), elsewhere, 100).activity == Activity::Pass;
+        }
+        EXPECT_EQ(passes_there, n) << algorithm;
+        // Unchanged values there: pass wins only its share of the draw (1/2: pass or dribble;
+        // binomial sd 3.2 of 40).
+        EXPECT_GT(passes_elsewhere, 10) << algorithm;
+        EXPECT_LT(passes_elsewhere, 30) << algorithm;
+    }
+}
+
+// The thesis's PHC value Pi(s,a) would rise after a single-candidate pass that earned less
+// than expected (the normalisation lifts its policy mass to 1); the expected return falls,
+// so the same state now prefers the untried dribble.
+TEST(LearnedDecision, ADisappointingPassIsNotChosenAgain) {
+    test::TempDir dir("decision");
+    Scene s;
+    freeForwardPassScene(s);
+    auto d = withPassState21(LearningConfig{}, dir, 1.0);  // phc; pass Q = 21 here
+    const BallDecision first = play(*d, s, 100);
+    ASSERT_EQ(first.activity, Activity::Pass);
+    s.time(110);
+    s.view.ball.pos = Vec2(-20.0 + 20.0 / 3.0, 5);  // received 6.67 m ahead: reward +10
+    s.owner(BallOwner::Teammate, 2);
     d->observe(s.ctx());
-    ref->update(set, static_cast<size_t>(b.candidate), -30.0, 0.0);
-    expectVector(d->learner(Activity::Dribble).vectors().q, ref->vectors().q);
-    expectVector(d->learner(Activity::Dribble).vectors().pi, ref->vectors().pi);
+    EXPECT_NEAR(*d->lastRecord()->reward, 10.0, 1e-9);
+    // Q += alpha (r - Q) sum_k mu_k^2, with sum_k mu_k^2 = 5 at the labels' centres.
+    s.at(Vec2(-20, 5));
+    s.owner(BallOwner::Self);
+    const BallDecision second = play(*d, s, 120);
+    EXPECT_EQ(second.activity, Activity::Dribble);
+    EXPECT_NEAR(second.value, 20.0, 1e-9);
+    const double q_pass = 21.0 + 0.1 * (10.0 - 21.0) * 5.0;  // 15.5
+    const std::vector<double> mu = muOf({labels3(0, 0, 2), labels3(20, 5, 35), labels3(20, -20, 20)});
+    EXPECT_NEAR(test::dot(d->learner(Activity::Pass).vectors().q, mu), q_pass, 1e-9);
 }
 
 }  // namespace

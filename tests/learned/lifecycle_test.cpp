@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -71,7 +72,7 @@ TEST(LearnedLifecycle, SavedAtTimeOverAndLoadedNextGame) {
     EXPECT_EQ(saved.unum, 7);
     EXPECT_EQ(saved.activities.at("dribble").q, after.activities.at("dribble").q);
     EXPECT_DOUBLE_EQ(saved.activities.at("dribble").totalReward, -30.0);
-    EXPECT_NE(saved.activities.at("dribble").q, std::vector<double>(9, 20.0));
+    EXPECT_NE(saved.activities.at("dribble").q, std::vector<double>(9, 20.0 / 3.0));
 
     // The next game starts from them, with this game's total_reward back at 0.
     auto d2 = LearnedDecision::create(c, 7);
@@ -85,7 +86,10 @@ TEST(LearnedLifecycle, SavedAtTimeOverAndLoadedNextGame) {
     // The decisions were recorded, one line per resolved possession plus the header.
     const std::string csv = slurp(dir.file("decisions/player_07.csv"));
     EXPECT_EQ(csv.rfind(std::string(kDecisionsHeader) + "\n", 0), 0u);
-    EXPECT_NE(csv.find("100,7,dribble,0,2.5,opponent,-30\n"), std::string::npos) << csv;
+    // Fresh vectors value every candidate at the initial return, 20; the 8 directions tie up
+    // to rounding, so the row names whichever one the learner took.
+    const std::regex row("\n100,7,dribble,[0-7],20,opponent,-30\n");
+    EXPECT_TRUE(std::regex_search(csv, row)) << csv;
     EXPECT_TRUE(std::filesystem::exists(dir.file("decisions/player_07.possession")));
 }
 
@@ -144,12 +148,24 @@ TEST(LearnedLifecycle, LearningOffNeverWrites) {
 TEST(LearnedLifecycle, GoalieDoesNotLearn) {
     TempDir dir("learned-goalie");
     auto d = LearnedDecision::create(configIn(dir), 1);
+    ASSERT_TRUE(d) << d.error().message;
+    const learning::AgentVectors fresh = (*d)->vectors();
+    // A possession of the goalie's with a reward: recorded, but nothing changes or is saved.
     Scene s;
     s.view.goalie = true;
     s.at(Vec2(10, 5));
-    s.time(10);
+    s.time(100);
     (*d)->observe(s.ctx());
-    EXPECT_FALSE((*d)->learning());
+    (*d)->executed((*d)->decide(s.ctx()), s.ctx());
+    s.events.last_kick_time = 100;
+    s.time(103);
+    s.owner(BallOwner::Opponent, 4);
+    (*d)->observe(s.ctx());
+    ASSERT_TRUE((*d)->lastRecord());
+    EXPECT_TRUE((*d)->lastRecord()->reward);
+    EXPECT_EQ((*d)->vectors(), fresh);
+    (*d)->shutdown(ShutdownReason::TimeOver);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("vectors/player_01.yaml")));
 }
 
 TEST(LearnedLifecycle, InvalidOrMismatchedFilesAreRefused) {
