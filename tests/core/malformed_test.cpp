@@ -48,7 +48,7 @@ bool parses(const std::string& text, size_t* error_offset = nullptr) {
 class Malformed : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!test::sharedDir()) GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR)";
+        FUZZBALL_REQUIRE_RECORDINGS();
         messages_ = recordedMessages();
         ASSERT_FALSE(messages_.empty());
     }

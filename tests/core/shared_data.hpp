@@ -1,8 +1,11 @@
 // Test helper: locates ../shared (FUZZBALL_SHARED_DIR overrides) and reads the recorded
-// client logs of ../shared/rcss-traces line by line.
+// client logs of ../shared/rcss-traces line by line. Every C++ test that needs the
+// recordings finds them through sharedDir() and FUZZBALL_REQUIRE_SHARED, so all of them
+// agree on where the folder is and on what happens when it is missing.
 #pragma once
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,25 +15,50 @@
 
 namespace fuzzball::test {
 
+// FUZZBALL_SHARED_DIR when set and not empty, else the folder `shared` beside the source tree.
+inline std::filesystem::path sharedDirLocation() {
+    if (const char* env = std::getenv("FUZZBALL_SHARED_DIR"); env && *env) return env;
+    return std::filesystem::path(FUZZBALL_SOURCE_DIR "/../shared").lexically_normal();
+}
+
+// The shared folder if it holds rcss-traces/, else nullopt.
 inline std::optional<std::filesystem::path> sharedDir() {
-    std::filesystem::path dir;
-    if (const char* env = std::getenv("FUZZBALL_SHARED_DIR"); env && *env) {
-        dir = env;
-    } else {
-        dir = std::filesystem::path(FUZZBALL_SOURCE_DIR "/../shared");
-    }
+    const std::filesystem::path dir = sharedDirLocation();
     std::error_code ec;
     if (!std::filesystem::is_directory(dir / "rcss-traces", ec)) return std::nullopt;
     return dir;
 }
 
-#define FUZZBALL_REQUIRE_SHARED(var)                                                         \
-    const auto var##_opt = ::fuzzball::test::sharedDir();                                    \
-    if (!var##_opt) {                                                                        \
-        GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR to the "   \
-                        "folder holding rcss-traces/); recordings are not part of the repo"; \
-    }                                                                                        \
-    const std::filesystem::path var = *var##_opt
+// CI=true (or 1 / yes): a test that cannot run there must fail, or a missing checkout of
+// the recordings would leave every conformance test skipped and the run green.
+inline bool runningInCi() {
+    const char* env = std::getenv("CI");
+    if (!env) return false;
+    std::string v(env);
+    std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::tolower(c); });
+    return v == "true" || v == "1" || v == "yes";
+}
+
+inline std::string missingSharedMessage() {
+    return (sharedDirLocation() / "rcss-traces").string() +
+           " not found: the rcssserver recordings are not part of the repo; put the folder "
+           "holding rcss-traces/ beside the checkout or set FUZZBALL_SHARED_DIR to it" +
+           (runningInCi() ? " (CI: a missing folder is a failure, not a skip)" : "");
+}
+
+// Skips the test (outside CI) or fails it (in CI) when the recordings are missing. Usable in
+// TEST bodies and in SetUp(); FUZZBALL_REQUIRE_SHARED(var) also binds `var` to the folder.
+#define FUZZBALL_REQUIRE_RECORDINGS()                                          \
+    if (!::fuzzball::test::sharedDir()) {                                      \
+        if (::fuzzball::test::runningInCi()) {                                 \
+            GTEST_FAIL() << ::fuzzball::test::missingSharedMessage();          \
+        }                                                                      \
+        GTEST_SKIP() << ::fuzzball::test::missingSharedMessage();              \
+    }
+
+#define FUZZBALL_REQUIRE_SHARED(var) \
+    FUZZBALL_REQUIRE_RECORDINGS();   \
+    const std::filesystem::path var = *::fuzzball::test::sharedDir()
 
 // Scenario directories of rcss-traces, sorted.
 inline std::vector<std::filesystem::path> scenarioDirs(const std::filesystem::path& shared) {

@@ -13,17 +13,13 @@
 
 #include "core/rcg/rcg_reader.hpp"
 #include "core/sexp.hpp"
+#include "tests/core/shared_data.hpp"
 #include "tests/server/scripted_match.hpp"
 
 namespace fuzzball::server {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path sharedDir() {
-    if (const char* env = std::getenv("FUZZBALL_SHARED_DIR")) return env;
-    return fs::path(FUZZBALL_SOURCE_DIR) / ".." / "shared";
-}
 
 fs::path freshDir(const std::string& name) {
     fs::path d = fs::temp_directory_path() / ("fuzzball_" + name + "_" + std::to_string(::getpid()));
@@ -111,8 +107,8 @@ std::vector<std::string> showShapes(const std::string& line) {
 }
 
 TEST(log_Rcg, StructureMatchesTheRecordings) {
-    const fs::path shared = sharedDir() / "rcss-traces";
-    if (!fs::exists(shared)) GTEST_SKIP() << "no recordings at " << shared << " (set FUZZBALL_SHARED_DIR)";
+    FUZZBALL_REQUIRE_SHARED(shared_dir);
+    const fs::path shared = shared_dir / "rcss-traces";
     const fs::path dir = freshDir("log_structure");
     const auto ours = readLines(play(shortGame(dir, 5)));
     ASSERT_GT(ours.size(), 25u);

@@ -1,5 +1,5 @@
-// Test helpers: where ../shared is, and truth.jsonl of the recordings (per time: ball and
-// every player, global coordinates, degrees as recorded).
+// Test helpers: truth.jsonl of the recordings (per time: ball and every player, global
+// coordinates, degrees as recorded). Where ../shared is: tests/core/shared_data.hpp.
 #pragma once
 
 #include <algorithm>
@@ -13,12 +13,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace fuzzball::wm::test {
+#include "tests/core/shared_data.hpp"
 
-inline std::filesystem::path sharedDir() {
-    if (const char* env = std::getenv("FUZZBALL_SHARED_DIR")) return env;
-    return std::filesystem::path(FUZZBALL_SOURCE_DIR) / ".." / "shared";
-}
+namespace fuzzball::wm::test {
 
 struct TruthPlayer {
     double x = 0, y = 0, vx = 0, vy = 0, body_deg = 0, neck_deg = 0;

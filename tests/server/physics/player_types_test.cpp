@@ -5,6 +5,7 @@
 #include <random>
 
 #include "server/physics/physics.hpp"
+#include "tests/core/shared_data.hpp"
 #include "tests/server/physics/trace_data.hpp"
 
 namespace fuzzball::server::physics {
@@ -14,8 +15,8 @@ using testing::readInitBurst;
 using testing::tracesDir;
 
 void expectRecordedTypes(const std::string& log_name) {
-    auto dir = tracesDir();
-    if (!dir) GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR): skipped";
+    FUZZBALL_REQUIRE_RECORDINGS();
+    const auto dir = tracesDir();
     std::string error;
     auto burst = readInitBurst(*dir + "/init_messages/" + log_name, &error);
     ASSERT_TRUE(burst) << error;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "tests/core/shared_data.hpp"
 #include "tests/server/physics/replay.hpp"
 #include "tests/server/physics/trace_data.hpp"
 
@@ -41,8 +42,7 @@ void printReport(const ReplayReport& r, const char* label) {
 class ServerPhysicsOneStep : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ServerPhysicsOneStep, MatchesTruth) {
-    if (!tracesDir())
-        GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR): skipped";
+    FUZZBALL_REQUIRE_RECORDINGS();
     std::string error;
     auto rec = load(GetParam(), &error);
     ASSERT_TRUE(rec) << error;
@@ -61,8 +61,7 @@ INSTANTIATE_TEST_SUITE_P(Recordings, ServerPhysicsOneStep, ::testing::ValuesIn(k
 class ServerPhysicsFreeRun : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ServerPhysicsFreeRun, StaysWithinToleranceWithoutResync) {
-    if (!tracesDir())
-        GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR): skipped";
+    FUZZBALL_REQUIRE_RECORDINGS();
     std::string error;
     auto rec = load(GetParam(), &error);
     ASSERT_TRUE(rec) << error;
@@ -90,8 +89,7 @@ const char* const kNoisyScenarios[] = {"noisy_walk", "noisy_play", "noisy_long"}
 class ServerPhysicsNoiseBounds : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ServerPhysicsNoiseBounds, RecordedResultWithinTheNoise) {
-    if (!tracesDir())
-        GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR): skipped";
+    FUZZBALL_REQUIRE_RECORDINGS();
     std::string error;
     auto rec = load(GetParam(), &error);
     ASSERT_TRUE(rec) << error;
@@ -110,8 +108,7 @@ INSTANTIATE_TEST_SUITE_P(Recordings, ServerPhysicsNoiseBounds, ::testing::Values
 // The only recorded goal-post contacts (noisy_long, three player bounces): our post
 // handling reproduces each with some noise draw inside the server's bound.
 TEST(ServerPhysicsNoiseBounds, PostBouncesExplainedByNoise) {
-    if (!tracesDir())
-        GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR): skipped";
+    FUZZBALL_REQUIRE_RECORDINGS();
     std::string error;
     auto rec = load("noisy_long", &error);
     ASSERT_TRUE(rec) << error;
@@ -128,8 +125,7 @@ TEST(ServerPhysicsNoiseBounds, PostBouncesExplainedByNoise) {
 
 // The summary table of the README.
 TEST(ServerPhysicsConformance, PrintTable) {
-    if (!tracesDir())
-        GTEST_SKIP() << "../shared/rcss-traces not found (set FUZZBALL_SHARED_DIR): skipped";
+    FUZZBALL_REQUIRE_RECORDINGS();
     std::printf("%s\n", formatTableHeader().c_str());
     for (const char* name : kScenarios) {
         std::string error;

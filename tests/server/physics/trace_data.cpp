@@ -8,30 +8,16 @@
 #include <sstream>
 
 #include "core/sexp.hpp"
+#include "tests/core/shared_data.hpp"
 
 namespace fuzzball::server::physics::testing {
 
 namespace fs = std::filesystem;
 
-std::optional<std::string> sharedDir() {
-    std::string dir;
-    if (const char* env = std::getenv("FUZZBALL_SHARED_DIR"); env && *env) {
-        dir = env;
-    } else {
-        dir = std::string(FUZZBALL_SOURCE_DIR) + "/../shared";
-    }
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) return std::nullopt;
-    return dir;
-}
-
 std::optional<std::string> tracesDir() {
-    auto shared = sharedDir();
+    const auto shared = fuzzball::test::sharedDir();
     if (!shared) return std::nullopt;
-    std::string dir = *shared + "/rcss-traces";
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) return std::nullopt;
-    return dir;
+    return (*shared / "rcss-traces").string();
 }
 
 std::optional<InitBurst> readInitBurst(const std::string& log_path, std::string* error) {

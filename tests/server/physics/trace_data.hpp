@@ -12,9 +12,10 @@
 
 namespace fuzzball::server::physics::testing {
 
-// FUZZBALL_SHARED_DIR if set, else FUZZBALL_SOURCE_DIR/../shared; nullopt when absent.
-std::optional<std::string> sharedDir();
-std::optional<std::string> tracesDir();  // <shared>/rcss-traces
+// <shared>/rcss-traces, located by tests/core/shared_data.hpp (FUZZBALL_SHARED_DIR if set,
+// else ../shared beside the source tree); nullopt when absent. Tests guard themselves with
+// FUZZBALL_REQUIRE_RECORDINGS(), which fails instead of skipping in CI.
+std::optional<std::string> tracesDir();
 
 struct InitBurst {
     core::ServerParams sp;
