@@ -4,7 +4,6 @@
 // field-to-canvas transform), select it with a click, jump to a goal, load a
 // gzipped log and a file from the file picker. Saves build/artifacts/viewer.png.
 
-import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -13,13 +12,12 @@ import { startServer } from '../node/server.mjs';
 import { browserUnavailable, launchChromium } from '../node/browser.mjs';
 import { COLORS } from '../js/render.mjs';
 import {
-  traceLogs, NO_TRACES, TRACES_DIR, BUILD_DIR, rawShows, rawBall, rawLines, tmpDir, lonePlayer,
+  gatedTest, traceLogs, NO_TRACES, TRACES_DIR, BUILD_DIR, rawShows, rawBall, rawLines, tmpDir, lonePlayer,
   insidePoint, hexRgb, colorClose,
 } from './helpers.mjs';
 
 const why = await browserUnavailable();
-const skip = why ? `e2e skipped: ${why}` : traceLogs().length ? false : NO_TRACES;
-if (skip) console.log(`# ${skip}`);
+const skip = why ? `no browser for the e2e test: ${why}` : traceLogs().length ? false : NO_TRACES;
 
 const SPAN_X = 115; // 105 m pitch + 2 x 5 m margin
 const SPAN_Y = 78;
@@ -50,7 +48,7 @@ function goalLog(dir) {
   return file;
 }
 
-test('viewer page in headless Chromium', { skip, timeout: 60000 }, async (t) => {
+gatedTest('viewer page in headless Chromium', { timeout: 60000 }, skip, async (t) => {
   const src = path.join(TRACES_DIR, 'noisy_play', 'game.rcg');
   const text = fs.readFileSync(src, 'utf8');
   const shows = rawShows(text);

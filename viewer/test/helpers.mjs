@@ -7,10 +7,15 @@ import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
 
 export const VIEWER_DIR = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 export const REPO_DIR = path.resolve(VIEWER_DIR, '..');
-export const TRACES_DIR = path.resolve(REPO_DIR, '..', 'shared', 'rcss-traces');
+// FUZZBALL_SHARED_DIR as in the C++ and Python tests, else the shared/ folder beside the repo.
+export const SHARED_DIR = process.env.FUZZBALL_SHARED_DIR
+  ? path.resolve(process.env.FUZZBALL_SHARED_DIR) : path.resolve(REPO_DIR, '..', 'shared');
+export const TRACES_DIR = path.join(SHARED_DIR, 'rcss-traces');
 export const BUILD_DIR = path.join(REPO_DIR, 'build');
 
 export function traceLogs() {
@@ -20,7 +25,20 @@ export function traceLogs() {
     .filter((t) => fs.existsSync(t.file));
 }
 
-export const NO_TRACES = `recorded traces not found at ${TRACES_DIR} (the shared/ folder beside the repo); skipping`;
+export const NO_TRACES = `recorded traces not found at ${TRACES_DIR} (the shared/ folder beside `
+  + 'the repo, or set FUZZBALL_SHARED_DIR to the folder holding rcss-traces/)';
+
+export const IN_CI = ['true', '1', 'yes'].includes((process.env.CI || '').trim().toLowerCase());
+// scripts/test_viewer.sh looks for this in the TAP output to report the run as skipped.
+export const UNAVAILABLE = 'cannot run here:';
+
+// A test that cannot run here (`reason`: no recordings, no browser) is skipped with the
+// reason; in CI it fails with it instead, so a broken setup never passes as green.
+export function gatedTest(name, options, reason, fn) {
+  if (!reason) return test(name, options, fn);
+  if (IN_CI) return test(name, options, () => assert.fail(`${reason} (CI: a test that cannot run is a failure)`));
+  return test(name, { ...options, skip: `${UNAVAILABLE} ${reason}` }, fn);
+}
 
 export function tmpDir(tag) {
   const dir = path.join(BUILD_DIR, 'tmp', 'viewer-tests');

@@ -13,13 +13,12 @@ import { parseRcgFile } from '../node/rcg_node.mjs';
 import { GameIndex, GOAL_LEAD_FRAMES, heatGrid } from '../js/game_index.mjs';
 import { packFrames, unpackFrames } from '../js/frame_pack.mjs';
 import {
-  traceLogs, NO_TRACES, TRACES_DIR, rawShows, rawBall, rawPlayers, rawTags, rawMessages, rawParam,
+  gatedTest, traceLogs, NO_TRACES, TRACES_DIR, rawShows, rawBall, rawPlayers, rawTags, rawMessages, rawParam,
   rawLines, sampleIndices, toUlg5, toJson, tmpDir,
 } from './helpers.mjs';
 
 const traces = traceLogs();
 const skipTraces = traces.length ? false : NO_TRACES;
-if (skipTraces) console.log(`# ${NO_TRACES}`);
 const read = (name) => fs.readFileSync(path.join(TRACES_DIR, name, 'game.rcg'), 'utf8');
 // -0 and 0 are the same position (the server prints -0, JSON writes 0)
 const z = (v) => (typeof v === 'number' ? v + 0 : v);
@@ -47,7 +46,7 @@ function checkBall(frame, line) {
   assert.deepEqual(zs(frame.ball), zs(rawBall(line)), `ball at time ${frame.time}`);
 }
 
-test('recorded rcssserver logs parse like the raw text reads', { skip: skipTraces }, async (t) => {
+gatedTest('recorded rcssserver logs parse like the raw text reads', {}, skipTraces, async (t) => {
   for (const { name, file } of traces) {
     await t.test(name, () => {
       const text = fs.readFileSync(file, 'utf8');
@@ -95,7 +94,7 @@ test('recorded rcssserver logs parse like the raw text reads', { skip: skipTrace
   }
 });
 
-test('noisy scenarios agree with truth.jsonl (built by the recorder from the same rcg)', { skip: skipTraces }, () => {
+gatedTest('noisy scenarios agree with truth.jsonl (built by the recorder from the same rcg)', {}, skipTraces, () => {
   let checked = 0;
   for (const { name, file } of traces) {
     const truthFile = path.join(path.dirname(file), 'truth.jsonl');
@@ -121,7 +120,7 @@ test('noisy scenarios agree with truth.jsonl (built by the recorder from the sam
   assert.ok(checked > 0, 'no truth records were compared');
 });
 
-test('ULG5 log (no focus point, 11 counters) parses', { skip: skipTraces }, () => {
+gatedTest('ULG5 log (no focus point, 11 counters) parses', {}, skipTraces, () => {
   const text6 = read('noisy_walk');
   const text5 = toUlg5(text6);
   assert.ok(!text5.includes('(fp '));
@@ -141,7 +140,7 @@ test('ULG5 log (no focus point, 11 counters) parses', { skip: skipTraces }, () =
   assert.deepEqual(arms(g5), arms(g6));
 });
 
-test('JSON log (rcssserver 19 array, one element per line) parses', { skip: skipTraces }, () => {
+gatedTest('JSON log (rcssserver 19 array, one element per line) parses', {}, skipTraces, () => {
   const text = read('noisy_play');
   const json = toJson(text);
   assert.ok(json.startsWith('[\n{"version"'));
@@ -164,7 +163,7 @@ test('JSON log (rcssserver 19 array, one element per line) parses', { skip: skip
   assert.equal(gj.messages.length, rawMessages(text).length);
 });
 
-test('monitor-protocol show lines with (pm N) and (tm ...) parse', { skip: skipTraces }, () => {
+gatedTest('monitor-protocol show lines with (pm N) and (tm ...) parse', {}, skipTraces, () => {
   const shows = rawShows(read('noisy_play')).slice(0, 3);
   const lines = ['ULG5'];
   shows.forEach((s, k) => lines.push(s.text.replace(/^\(show (\d+) /,
@@ -177,7 +176,7 @@ test('monitor-protocol show lines with (pm N) and (tm ...) parse', { skip: skipT
   checkBall(g.frames[2], shows[2].text);
 });
 
-test('a gzipped log parses identically', { skip: skipTraces }, async () => {
+gatedTest('a gzipped log parses identically', {}, skipTraces, async () => {
   const src = path.join(TRACES_DIR, 'noisy_long', 'game.rcg');
   const gz = path.join(tmpDir('gz'), 'game.rcg.gz');
   fs.writeFileSync(gz, zlib.gzipSync(fs.readFileSync(src)));
@@ -189,7 +188,7 @@ test('a gzipped log parses identically', { skip: skipTraces }, async () => {
   assert.deepEqual(b.serverParam, a.serverParam);
 });
 
-test('feeding the text in tiny random chunks gives the same frames', { skip: skipTraces }, () => {
+gatedTest('feeding the text in tiny random chunks gives the same frames', {}, skipTraces, () => {
   const text = read('goalie_catch');
   const whole = parseRcgText(text);
   const p = new RcgParser();
@@ -223,7 +222,7 @@ test('feeding the text in tiny random chunks gives the same frames', { skip: ski
   assert.equal(whole.messages[whole.messages.length - 1].frame, whole.frames.length, 'the result message follows the last show');
 });
 
-test('damaged lines are reported with their line numbers and skipped', { skip: skipTraces }, () => {
+gatedTest('damaged lines are reported with their line numbers and skipped', {}, skipTraces, () => {
   const lines = rawLines(read('noisy_play'));
   const showAt = lines.findIndex((l) => l.startsWith('(show 10 '));
   lines[showAt] = lines[showAt].slice(0, 300);                       // cut in the middle
@@ -251,7 +250,7 @@ test('unsupported or empty input gives one clear error and no frames', () => {
   assert.match(parseRcgText('').stats.errors[0].message, /empty log/);
 });
 
-test('goals, stopped clock and play-mode changes are indexed', { skip: skipTraces }, () => {
+gatedTest('goals, stopped clock and play-mode changes are indexed', {}, skipTraces, () => {
   // noisy_play with a goal for the left team at cycle 40: goal_l with the clock
   // stopped for five more shows, then the kick-off for the right team.
   const lines = rawLines(read('noisy_play'));
@@ -293,7 +292,7 @@ test('goals, stopped clock and play-mode changes are indexed', { skip: skipTrace
   assert.deepEqual(i2.goals.map((x) => [g2.frames[x.frame].time, x.side]), [[60, 'r']]);
 });
 
-test('packed frames (worker to page) keep every field', { skip: skipTraces }, () => {
+gatedTest('packed frames (worker to page) keep every field', {}, skipTraces, () => {
   const g = parseRcgText(read('noisy_walk'));
   const packed = packFrames(g.frames);
   const back = unpackFrames(structuredClone(packed));
@@ -315,7 +314,7 @@ test('packed frames (worker to page) keep every field', { skip: skipTraces }, ()
   assert.deepEqual(heatGrid(back, 'l').cells, heatGrid(g.frames, 'l').cells);
 });
 
-test('a 20 MB log parses in a few seconds', { skip: skipTraces }, () => {
+gatedTest('a 20 MB log parses in a few seconds', {}, skipTraces, () => {
   const lines = rawLines(read('noisy_long'));
   const head = lines.filter((l) => !l.startsWith('(show '));
   const shows = lines.filter((l) => l.startsWith('(show '));

@@ -12,17 +12,16 @@ import { browserUnavailable } from '../node/browser.mjs';
 import { renderSnapshots, describeResult } from '../snapshot.mjs';
 import { COLORS, fieldTransform, playerRadiusPx } from '../js/render.mjs';
 import {
-  REPO_DIR, TRACES_DIR, NO_TRACES, traceLogs, rawShows, rawLines, tmpDir, decodePng, lonePlayer,
+  REPO_DIR, TRACES_DIR, NO_TRACES, gatedTest, traceLogs, rawShows, rawLines, tmpDir, decodePng, lonePlayer,
   insidePoint, hexRgb, colorClose,
 } from './helpers.mjs';
 
 const run = promisify(execFile);
 const SNAPSHOT = path.join(REPO_DIR, 'scripts', 'snapshot.sh');
 const why = await browserUnavailable();
-const skip = why ? `snapshot tests skipped: ${why}` : traceLogs().length ? false : NO_TRACES;
-if (skip) console.log(`# ${skip}`);
+const skip = why ? `no browser for the snapshot tests: ${why}` : traceLogs().length ? false : NO_TRACES;
 
-test('snapshot of one cycle draws the players where the log has them', { skip, timeout: 30000 }, async () => {
+gatedTest('snapshot of one cycle draws the players where the log has them', { timeout: 30000 }, skip, async () => {
   const log = path.join(TRACES_DIR, 'noisy_long', 'game.rcg');
   const shows = rawShows(fs.readFileSync(log, 'utf8'));
   const cycle = 333;
@@ -47,7 +46,7 @@ test('snapshot of one cycle draws the players where the log has them', { skip, t
   assert.ok(!colorClose(grass, want), 'no player colour 8 m away');
 });
 
-test('strip of goals, heat maps and errors (one browser session)', { skip, timeout: 30000 }, async () => {
+gatedTest('strip of goals, heat maps and errors (one browser session)', { timeout: 30000 }, skip, async () => {
   const dir = tmpDir('strip');
   const lines = rawLines(fs.readFileSync(path.join(TRACES_DIR, 'noisy_play', 'game.rcg'), 'utf8'));
   // two goals: left at cycle 30, right at cycle 70
