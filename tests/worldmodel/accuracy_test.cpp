@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/worldmodel/trace_truth.hpp"
@@ -126,14 +127,52 @@ void printRow(const std::string& name, const Metrics& m) {
                 cell(m.ball_pos_any).c_str(), cell(m.mates).c_str(), cell(m.opps).c_str());
 }
 
-class worldmodel_accuracy : public ::testing::TestWithParam<const char*> {};
+void printHeader() {
+    std::printf("\n%-22s %5s | %-13s | %-13s | %-13s %11s | %-13s | %-13s | %-13s | %-13s\n", "log",
+                "cyc", "self pos m", "body deg", "ball<20m fresh", "cover excl", "ball vel m/c",
+                "ball<20m any", "teammates m", "opponents m");
+    std::printf("%-22s %5s | %-13s | %-13s | %-13s %11s | %-13s | %-13s | %-13s | %-13s\n", "", "",
+                "mean   p95", "mean   p95", "mean   p95", "", "mean   p95", "mean   p95", "mean   p95",
+                "mean   p95");
+}
+
+// Upper limits per recording, about 1.5 times what the world model achieved when they were
+// set (the printed table), so a real loss of accuracy fails; coverage: the share of cycles
+// with the ball within 20 m in which a fresh estimate existed, a lower limit.
+struct Limits {
+    const char* scenario;
+    double self_mean, self_p95, body_mean;
+    double ball_mean, ball_any_mean, ball_vel_mean, min_coverage;
+    double mates_mean, opps_mean;
+};
+
+// measured: walk 0.017 0.038 0.152 | 0.207 0.181 0.032 67% | 1.23 1.56
+//           play 0.022 0.057 0.020 | 0.416 0.758 0.047 53% | 0.44 1.04
+//           long 0.023 0.046 0.293 | 0.242 0.680 0.039 57% | 0.92 1.12
+const Limits kLimits[] = {
+    {"noisy_walk", 0.03, 0.06, 0.25, 0.32, 0.28, 0.05, 0.60, 1.85, 2.35},
+    {"noisy_play", 0.035, 0.085, 0.035, 0.62, 1.1, 0.07, 0.47, 0.66, 1.55},
+    {"noisy_long", 0.035, 0.07, 0.45, 0.36, 1.0, 0.06, 0.51, 1.4, 1.7},
+};
+
+// Every quantity must have been measured, or its limit proves nothing.
+void expectSamples(const Metrics& m) {
+    const std::pair<const char*, const Stat*> stats[] = {{"ball fresh", &m.ball_pos},
+                                                         {"ball velocity", &m.ball_vel},
+                                                         {"ball any", &m.ball_pos_any},
+                                                         {"teammates", &m.mates},
+                                                         {"opponents", &m.opps}};
+    for (const auto& [what, st] : stats) EXPECT_GE(st->v.size(), 20u) << "too few samples: " << what;
+    EXPECT_GT(m.ball_near_cycles, 20);
+}
+
+class worldmodel_accuracy : public ::testing::TestWithParam<Limits> {};
 
 TEST_P(worldmodel_accuracy, MeetsTargets) {
-    const fs::path dir = test::sharedDir() / "rcss-traces" / GetParam();
-    if (!fs::exists(dir / "truth.jsonl")) {
-        GTEST_SKIP() << "recordings not found at " << dir
-                     << " (set FUZZBALL_SHARED_DIR to the folder holding rcss-traces/)";
-    }
+    const Limits& lim = GetParam();
+    FUZZBALL_REQUIRE_SHARED(shared);
+    const fs::path dir = shared / "rcss-traces" / lim.scenario;
+    ASSERT_TRUE(fs::exists(dir / "truth.jsonl")) << dir << " has no truth.jsonl";
     const auto truth = test::loadTruth(dir / "truth.jsonl");
     const auto ball_moves = test::trainerBallMoves(dir / "scenario.json");
     ASSERT_FALSE(truth.empty());
@@ -144,12 +183,7 @@ TEST_P(worldmodel_accuracy, MeetsTargets) {
     }
     std::sort(logs.begin(), logs.end());
     ASSERT_FALSE(logs.empty());
-    std::printf("\n%-22s %5s | %-13s | %-13s | %-13s %11s | %-13s | %-13s | %-13s | %-13s\n", "log",
-                "cyc", "self pos m", "body deg", "ball<20m fresh", "cover excl", "ball vel m/c",
-                "ball<20m any", "teammates m", "opponents m");
-    std::printf("%-22s %5s | %-13s | %-13s | %-13s %11s | %-13s | %-13s | %-13s | %-13s\n", "", "",
-                "mean   p95", "mean   p95", "mean   p95", "", "mean   p95", "mean   p95", "mean   p95",
-                "mean   p95");
+    printHeader();
     Metrics all;
     for (const auto& log : logs) {
         const Metrics m = replayLog(log, truth, ball_moves);
@@ -157,30 +191,23 @@ TEST_P(worldmodel_accuracy, MeetsTargets) {
         EXPECT_GT(m.self_pos.v.size(), truth.size() * 9 / 10) << log;
         all.merge(m);
     }
-    printRow(std::string(GetParam()) + " (all)", all);
-
-    // The targets.
-    EXPECT_LT(all.self_pos.mean(), 0.5);
-    if (!all.ball_pos.v.empty()) {
-        EXPECT_LT(all.ball_pos.mean(), 1.0);
-    }
-    // Sane bounds for the rest (several times what was measured; see README.md, "World model").
-    EXPECT_LT(all.self_pos.p95(), 1.0);
-    EXPECT_LT(all.self_body.mean(), 2.0);
-    if (!all.ball_vel.v.empty()) {
-        EXPECT_LT(all.ball_vel.mean(), 0.3);
-    }
-    if (!all.mates.v.empty()) {
-        EXPECT_LT(all.mates.mean(), 3.0);
-    }
-    if (!all.opps.v.empty()) {
-        EXPECT_LT(all.opps.mean(), 3.0);
-    }
+    printRow(std::string(lim.scenario) + " (all)", all);
+    expectSamples(all);
+    EXPECT_LT(all.self_pos.mean(), lim.self_mean);
+    EXPECT_LT(all.self_pos.p95(), lim.self_p95);
+    EXPECT_LT(all.self_body.mean(), lim.body_mean);
+    EXPECT_LT(all.ball_pos.mean(), lim.ball_mean);
+    EXPECT_LT(all.ball_pos_any.mean(), lim.ball_any_mean);
+    EXPECT_LT(all.ball_vel.mean(), lim.ball_vel_mean);
+    EXPECT_GE(static_cast<double>(all.ball_pos.v.size()) / all.ball_near_cycles, lim.min_coverage)
+        << "fresh ball estimates in " << all.ball_pos.v.size() << " of " << all.ball_near_cycles
+        << " cycles with the ball within " << kBallRange << " m";
+    EXPECT_LT(all.mates.mean(), lim.mates_mean);
+    EXPECT_LT(all.opps.mean(), lim.opps_mean);
 }
 
-INSTANTIATE_TEST_SUITE_P(NoisyRecordings, worldmodel_accuracy,
-                         ::testing::Values("noisy_walk", "noisy_play", "noisy_long"),
-                         [](const auto& info) { return std::string(info.param); });
+INSTANTIATE_TEST_SUITE_P(NoisyRecordings, worldmodel_accuracy, ::testing::ValuesIn(kLimits),
+                         [](const auto& info) { return std::string(info.param.scenario); });
 
 }  // namespace
 }  // namespace fuzzball::wm

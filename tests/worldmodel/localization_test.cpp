@@ -1,10 +1,20 @@
-// Self-localisation from synthetic see messages built with the server's own quantisation
-// formulas (reference 2.4, 2.6) from a known pose.
+// Self-localisation from see messages made by fuzzball-server's visual sensor (the server's
+// quantisation, reference 2.4, 2.6, linked from server/sensors) for a known pose, and from
+// literal message text: the world model's ObservationModel only reads them, so a wrong
+// inverse of the quantisation shows up as an error instead of cancelling itself out.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <variant>
 
 #include "core/field.hpp"
+#include "core/messages/server_message.hpp"
+#include "server/sensors/visual_sensor.hpp"
+#include "server/world/world.hpp"
 #include "worldmodel/self_localizer.hpp"
 
 namespace fuzzball::wm {
@@ -12,22 +22,33 @@ namespace {
 
 using core::field::LineId;
 
-// A see of every landmark within the view cone, as the server prints it.
-core::msg::SeeMessage syntheticSee(const Vec2& pos, double head, double half_view,
-                                   const ObservationModel& om) {
-    core::msg::SeeMessage see;
-    const auto table = core::field::landmarks();
-    for (int i = 0; i < core::field::kLandmarkCount; ++i) {
-        const Vec2 rel = table[i].pos - pos;
-        const double dir = core::normalizeAngle(core::angleOf(rel) - head);
-        if (std::abs(dir) >= half_view) continue;
-        core::msg::SeenLandmark l;
-        l.index = i;
-        l.dist_m = om.quantizeDistance(rel.norm(), ObjectKind::Landmark);
-        l.dir_deg = std::rint(core::rad2deg(dir));
-        see.landmarks.push_back(l);
-    }
-    return see;
+// Limits of ServerSeesAllOverThePitch, about 1.5 times what the localiser achieved when they
+// were set (504 poses: mean 0.033 m, max 0.130 m, head max 0.23 deg).
+constexpr double kMaxPosErrorM = 0.2;
+constexpr double kMaxHeadErrorDeg = 0.35;
+constexpr double kMeanPosErrorM = 0.05;
+
+core::msg::SeeMessage parseSee(const std::string& text) {
+    auto parsed = core::parseServerMessage(text);
+    EXPECT_TRUE(parsed) << text;
+    if (!parsed) return {};
+    const auto* see = std::get_if<core::msg::SeeMessage>(&*parsed);
+    EXPECT_TRUE(see) << text;
+    return see ? *see : core::msg::SeeMessage{};
+}
+
+// The see the server sends a lone player at `pos` (normal view width, focus on itself).
+core::msg::SeeMessage serverSee(const Vec2& pos, double body_rad, double neck_rad) {
+    const core::ServerParams sp;
+    const core::PlayerParams pp;
+    server::World w(sp, pp, 1);
+    server::Player& me = w.player(1, 1);
+    me.enabled = true;
+    me.body.pos = pos;
+    me.body.body = body_rad;
+    me.body.neck = neck_rad;
+    std::mt19937 rng(1);  // only the probabilistic change fields use it
+    return parseSee(server::seeMessage(w, me, rng));
 }
 
 TEST(worldmodel_SelfLocalizer, ExactSeeGivesPoseWithinQuantisation) {
@@ -35,7 +56,7 @@ TEST(worldmodel_SelfLocalizer, ExactSeeGivesPoseWithinQuantisation) {
     const SelfLocalizer loc;
     const Vec2 pos(10.3, -5.7);
     const double head = core::deg2rad(33.0);
-    const auto see = syntheticSee(pos, head, core::deg2rad(60.0), om);
+    const auto see = serverSee(pos, core::deg2rad(13.0), core::deg2rad(20.0));
     ASSERT_GE(see.landmarks.size(), 5u);
     const PoseEstimate est = loc.localize(see, om, PosePrior{});
     ASSERT_TRUE(est.ok);
@@ -49,7 +70,7 @@ TEST(worldmodel_SelfLocalizer, PriorIsFusedWhenConsistentAndDroppedWhenNot) {
     const SelfLocalizer loc;
     const Vec2 pos(-20.0, 12.0);
     const double head = core::deg2rad(-120.0);
-    const auto see = syntheticSee(pos, head, core::deg2rad(60.0), om);
+    const auto see = serverSee(pos, head, 0.0);
     PosePrior prior;
     prior.has_pos = true;
     prior.pos = pos + Vec2(0.02, -0.01);
@@ -83,34 +104,81 @@ TEST(worldmodel_SelfLocalizer, HeadFromLineFollowsTheServersConvention) {
 TEST(worldmodel_SelfLocalizer, OneFlagAndALineFixThePose) {
     const ObservationModel om;
     const SelfLocalizer loc;
-    const Vec2 pos(40.0, 0.0);
-    const double head = 0.0;
-    core::msg::SeeMessage see;
-    core::msg::SeenLandmark g;
-    g.index = core::field::landmarkIndex("g r");
-    g.dist_m = om.quantizeDistance(12.5, ObjectKind::Landmark);
-    g.dir_deg = 0.0;
-    see.landmarks.push_back(g);
-    core::msg::SeenLine l;
-    l.line = LineId::Right;
-    l.dist_m = om.quantizeDistance(12.5, ObjectKind::Landmark);
-    l.dir_deg = 90.0;
-    see.lines.push_back(l);
+    // At (40, 0) facing the right goal 12.5 m away: rcssserver prints 12.6 for both
+    // (exp(quantise(log 12.5, 0.01)) = 12.55, rounded to 0.1).
+    const auto see = parseSee("(see 0 ((g r) 12.6 0) ((l r) 12.6 90))");
+    ASSERT_EQ(see.landmarks.size(), 1u);
+    ASSERT_EQ(see.lines.size(), 1u);
     const PoseEstimate est = loc.localize(see, om, PosePrior{});
     ASSERT_TRUE(est.ok);
-    EXPECT_LT((est.pos - pos).norm(), 0.1);
-    EXPECT_NEAR(est.head_rad, head, core::deg2rad(0.5));
+    EXPECT_LT((est.pos - Vec2(40.0, 0.0)).norm(), 0.1);
+    EXPECT_NEAR(est.head_rad, 0.0, core::deg2rad(0.5));
 }
 
-TEST(worldmodel_ObservationModel, InverseQuantisationContainsTheTruth) {
+// Poses all over the pitch, every 45 degrees: the server's sees localise within what the
+// quantisation allows (flags at up to ~60 m are printed to about 0.5%).
+TEST(worldmodel_SelfLocalizer, ServerSeesAllOverThePitch) {
     const ObservationModel om;
-    for (double d = 0.3; d < 120.0; d *= 1.07) {
-        for (ObjectKind k : {ObjectKind::Landmark, ObjectKind::Movable}) {
-            const Estimate e = om.distance(om.quantizeDistance(d, k), k);
-            // Uniform interval: half-width = sqrt(3) sigma.
-            EXPECT_LE(std::abs(e.value - d), std::sqrt(3.0) * e.sigma + 1e-9) << d;
+    const SelfLocalizer loc;
+    double worst_pos = 0, worst_head = 0, sum_pos = 0;
+    int poses = 0;
+    for (double x = -48.0; x <= 48.0; x += 12.0) {
+        for (double y = -30.0; y <= 30.0; y += 10.0) {
+            for (int deg = -180; deg < 180; deg += 45) {
+                const Vec2 pos(x, y);
+                const double head = core::deg2rad(deg);
+                const auto see = serverSee(pos, head, 0.0);
+                if (see.landmarks.size() < 3) continue;
+                const PoseEstimate est = loc.localize(see, om, PosePrior{});
+                ASSERT_TRUE(est.ok) << x << " " << y << " " << deg;
+                const double e = (est.pos - pos).norm();
+                const double h = std::abs(core::rad2deg(core::normalizeAngle(est.head_rad - head)));
+                EXPECT_LT(e, kMaxPosErrorM) << x << " " << y << " " << deg;
+                EXPECT_LT(h, kMaxHeadErrorDeg) << x << " " << y << " " << deg;
+                worst_pos = std::max(worst_pos, e);
+                worst_head = std::max(worst_head, h);
+                sum_pos += e;
+                ++poses;
+            }
         }
     }
+    std::printf("%d poses: position error mean %.4f max %.4f m, head max %.4f deg\n", poses,
+                sum_pos / poses, worst_pos, worst_head);
+    EXPECT_GE(poses, 350);
+    EXPECT_LT(sum_pos / poses, kMeanPosErrorM);
+}
+
+// The distances the server prints for the right goal (a landmark) and for the ball (a
+// movable object) straight ahead at d metres: the inverse model's interval contains d.
+TEST(worldmodel_ObservationModel, InverseQuantisationContainsTheTruth) {
+    const ObservationModel om;
+    const core::ServerParams sp;
+    const core::PlayerParams pp;
+    int checked = 0;
+    for (double d = 0.3; d < 120.0; d *= 1.07) {
+        server::World w(sp, pp, 1);
+        server::Player& me = w.player(1, 1);
+        me.enabled = true;
+        me.body.pos = Vec2(core::field::kHalfLength - d, 0.0);
+        w.ball.pos = me.body.pos + Vec2(d, 0.0);
+        std::mt19937 rng(1);
+        const auto see = parseSee(server::seeMessage(w, me, rng));
+        const int goal = core::field::landmarkIndex("g r");
+        for (const auto& l : see.landmarks) {
+            if (l.index != goal || !l.dist_m) continue;
+            const Estimate e = om.distance(*l.dist_m, ObjectKind::Landmark);
+            // Uniform interval: half-width = sqrt(3) sigma.
+            EXPECT_LE(std::abs(e.value - d), std::sqrt(3.0) * e.sigma + 1e-9) << "flag at " << d;
+            ++checked;
+        }
+        if (see.ball && see.ball->dist_m) {
+            const Estimate e = om.distance(*see.ball->dist_m, ObjectKind::Movable);
+            EXPECT_LE(std::abs(e.value - d), std::sqrt(3.0) * e.sigma + 1e-9) << "ball at " << d;
+            ++checked;
+        }
+    }
+    std::printf("%d server distances checked\n", checked);
+    EXPECT_GE(checked, 170);  // the ball only up to its max observation length
 }
 
 }  // namespace
