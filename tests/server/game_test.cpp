@@ -123,22 +123,41 @@ TEST(game_FullMatch, SixThousandCyclesWithScriptedSides) {
 namespace fuzzball::server {
 namespace {
 
-// Short halves, a level score after extra time: the shoot-out decides and the game ends.
+bool isPenaltyMode(core::PlayMode m) {
+    return m >= core::PlayMode::PenaltySetup_L && m <= core::PlayMode::PenaltyScore_R;
+}
+
+// Short halves, a level score after extra time: the shoot-out decides and the game ends. The
+// draw is made, not hoped for: until the shoot-out the trainer puts the ball back on the
+// centre spot every cycle, so nobody can score whatever the scripted players do.
 TEST(game_PenaltyShootOut, DrawnGameEndsAfterPenalties) {
     SimulationOptions o;
     o.seed = 3;
     o.pp.random_seed = 1;
     o.sp.synch_mode = true;
     o.sp.auto_mode = true;
+    o.sp.coach_w_referee = true;  // a trainer may connect, the referee still runs the game
     o.write_logs = false;
     o.sp.half_time = 3;        // 30 cycles
     o.sp.extra_half_time = 2;  // 20 cycles
     o.sp.kick_off_wait = 5;
     testing::ScriptedMatch match(o, "Alpha", "Beta");
+    ASSERT_TRUE(match.connectTrainer());
     match.keepMessages(true);
+    const World& w = match.sim().world();
+    int level_steps = 0;
+    while (level_steps < 20000 && !isPenaltyMode(w.mode) && match.cycle()) {
+        match.trainer("(move (ball) 0 0)");
+        ASSERT_LT(w.ball.pos.norm(), 1e-9) << "the trainer's move was not executed";
+        ++level_steps;
+    }
+    ASSERT_TRUE(isPenaltyMode(w.mode)) << "no shoot-out after " << level_steps << " steps";
+    EXPECT_EQ(w.teams[0].score, 0);
+    EXPECT_EQ(w.teams[1].score, 0);
+    EXPECT_GE(w.time, w.sp.halfTimeCycles() * w.sp.nr_normal_halfs +
+                          w.sp.extraHalfTimeCycles() * w.sp.nr_extra_halfs);
     match.play(20000);
     ASSERT_TRUE(match.sim().gameOver());
-    const World& w = match.sim().world();
     std::vector<std::string> referee;
     for (const std::string& m : match.received(2))
         if (m.find(" referee ") != std::string::npos) referee.push_back(m.substr(m.find("referee ") + 8));
@@ -148,14 +167,14 @@ TEST(game_PenaltyShootOut, DrawnGameEndsAfterPenalties) {
         return false;
     };
     EXPECT_TRUE(heard("half_time"));
-    if (w.teams[0].score != w.teams[1].score) {
-        GTEST_SKIP() << "this seed did not give a draw (" << w.teams[0].score << ":" << w.teams[1].score << ")";
-    }
     EXPECT_TRUE(heard("time_extended"));
     EXPECT_TRUE(heard("penalty_onfield_"));
     EXPECT_TRUE(heard("penalty_setup_"));
     EXPECT_TRUE(heard("penalty_winner_") || heard("penalty_draw"));
     EXPECT_EQ(w.mode, core::PlayMode::TimeOver);
+    // the shoot-out does not change the score of the game
+    EXPECT_EQ(w.teams[0].score, 0);
+    EXPECT_EQ(w.teams[1].score, 0);
     const int kicks = w.teams[0].pen_score + w.teams[0].pen_miss + w.teams[1].pen_score + w.teams[1].pen_miss;
     EXPECT_GE(kicks, 6);  // someone leads for good after 3 kicks each at the earliest
     EXPECT_LE(kicks, 2 * (w.sp.pen_nr_kicks + w.sp.pen_max_extra_kicks) + 1);

@@ -77,6 +77,17 @@ void ScriptedMatch::deliver(ClientId id, const std::string& text) {
     sim_->receive(id, text + std::string(1, '\0'));
 }
 
+bool ScriptedMatch::connectTrainer() {
+    const bool ok = sim_->connectTrainer(kTrainer, "(init (version 19))");
+    inbox_[kTrainer].clear();
+    return ok;
+}
+
+void ScriptedMatch::trainer(const std::string& command) {
+    deliver(kTrainer, command);
+    inbox_[kTrainer].clear();
+}
+
 int ScriptedMatch::play(int max_steps) {
     while (steps_ < max_steps && cycle()) {
     }

@@ -31,6 +31,10 @@ public:
     // Everything player `id` (1..22: left 1-11, right 12-22) received, if kept.
     const std::vector<std::string>& received(int id) const;
     void keepMessages(bool on) { keep_ = on; }
+    // A trainer (offline coach, eye off: the cycle never waits for it) for tests that steer
+    // the game; trainer() sends it one command, executed at once. The replies are dropped.
+    bool connectTrainer();
+    void trainer(const std::string& command);
     int steps() const { return steps_; }
 
     void send(ClientId client, std::string_view message) override;
@@ -43,6 +47,7 @@ private:
     std::map<ClientId, std::vector<std::string>> inbox_;
     std::map<ClientId, std::vector<std::string>> kept_;
     bool keep_ = false;
+    static constexpr ClientId kTrainer = 100;  // above the 22 player ids
     int steps_ = 0;
 };
 
