@@ -9,7 +9,9 @@ exactly the recorded round sequence) and compares, cycle by cycle,
     of messages; sense_body / fullstate / hear / see / see_global field by field (integers
     and names exact, reals to print precision; in see messages the probabilistic fields of
     the v18+ model between 20 and 40 m are compared only where both runs contain them).
-Prints a table and exits 1 if a scenario fails, 77 if the recordings are absent.
+Prints a table and exits 1 if a scenario fails; without the recordings it exits 77 (CTest:
+skipped), or 1 when the environment says CI (CI=true), where a missing folder must not pass.
+The folder: --shared, else FUZZBALL_SHARED_DIR, else ../shared beside the source tree.
 
   conformance.py --server BIN [--shared DIR] [--port BASE] [--out DIR] [SCENARIO ...]
 """
@@ -23,6 +25,11 @@ import sys
 import tempfile
 
 SKIP = 77
+
+
+def running_in_ci():
+    # the same rule as tests/core/shared_data.hpp
+    return os.environ.get('CI', '').strip().lower() in ('true', '1', 'yes')
 
 
 def load_rcsstrace(shared):
@@ -242,30 +249,207 @@ def mask_hear(m):
     return re.sub(r'^\(hear (\d+) -?\d+ (our|opp)', r'(hear \1 DIR \2', m)
 
 
-def compare_noisy_log(rec_lines, our_lines, name, problems, notes):
-    """Noisy scenarios: the same message kinds in the same order (see periods, think, hear
-    delivery, replies) and the same hear / reply texts (directions masked), up to the first
-    referee decision that the noise made differently (e.g. the ball leaving the field)."""
-    ra = [m for (_, d, m) in rec_lines if d == 'RECV']
-    oa = [m for (_, d, m) in our_lines if d == 'RECV']
-    n = min(len(ra), len(oa))
-    for i in range(n):
-        a, b = ra[i], oa[i]
-        if 'referee' in a.split(' ')[:3] or 'referee' in b.split(' ')[:3]:
-            if a != b:
-                notes.append('%s: noise-driven referee divergence at message %d: %s vs %s' % (name, i, a, b))
-                return 0
-        if kind(a) != kind(b):
-            problems.append('%s: message kinds differ at #%d: %s vs %s' % (name, i, a[:60], b[:60]))
-            return 1
-        if kind(a) in ('hear', 'ok', 'error', 'warning', 'think', 'change_player_type') and \
-                mask_hear(a) != mask_hear(b):
-            problems.append('%s: %s vs %s' % (name, a[:80], b[:80]))
-            return 1
-    if len(ra) != len(oa):
-        problems.append('%s: %d recorded messages, %d ours' % (name, len(ra), len(oa)))
+# a player hears `(hear TIME referee CALL)`, the trainer `(hear referee TIME CALL)`
+_REFEREE = re.compile(r'^\(hear (?:(\d+) referee|referee (\d+)) (.*)\)$')
+
+
+def is_referee(msg):
+    return _REFEREE.match(msg) is not None
+
+
+# sense_body fields that follow from the noisy motion: the rest (stamina, counts, view, neck,
+# tackle and arm timers, focus, fouls) follows from the commands alone.
+_NOISY_BODY_FIELDS = ('speed', 'collision', 'target')
+
+
+def mask_noisy(tree):
+    """The parse tree with every noise-dependent sense_body field replaced by a marker."""
+    if not isinstance(tree, list):
+        return tree
+    if tree and tree[0] in _NOISY_BODY_FIELDS:
+        return [tree[0], 'NOISY']
+    return [mask_noisy(x) for x in tree]
+
+
+def shape(tree):
+    """Structure with every number masked (see_global: which objects, not where)."""
+    if isinstance(tree, list):
+        return [shape(x) for x in tree]
+    return '#' if is_num(tree) else tree
+
+
+def by_cycle(lines):
+    """RECV messages per log cycle, in order, without the referee's calls."""
+    out = {}
+    for (t, d, m) in lines:
+        if d == 'RECV' and not is_referee(m):
+            out.setdefault(t, []).append(m)
+    return out
+
+
+def noisy_problem(a, b):
+    """Why two same-cycle messages of a noisy run differ in what the noise cannot change."""
+    k = kind(a)
+    if kind(b) != k:
+        return 'message kinds differ: %s | %s' % (a[:100], b[:100])
+    if k == 'see':
+        return None  # which objects are in view depends on the noisy positions
+    if k == 'sense_body':
+        ta, tb = parse(a), parse(b)
+        if ta is None or tb is None or mask_noisy(ta) != mask_noisy(tb):
+            return 'sense_body differs beyond speed / collision / arm target: %s | %s' % (a[:300], b[:300])
+        return None
+    if k == 'see_global':
+        ta, tb = parse(a), parse(b)
+        if ta is None or tb is None or shape(ta) != shape(tb):
+            return 'see_global objects differ: %s | %s' % (a[:200], b[:200])
+        return None
+    if mask_hear(a) != mask_hear(b):
+        return '%s | %s' % (a[:150], b[:150])
+    return None
+
+
+def compare_noisy_log(rec_lines, our_lines, name, problems):
+    """Noisy scenarios, every cycle of the recording: the same messages in the same order
+    (see periods, think, sense_body, hear delivery, replies), each compared in what does not
+    depend on random draws (see noisy_problem). The referee's calls: compare_calls."""
+    rec, our = by_cycle(rec_lines), by_cycle(our_lines)
+    bad = 0
+    for t in sorted(set(rec) | set(our)):
+        ra, oa = rec.get(t, []), our.get(t, [])
+        found = ['cycle %d: %d recorded messages, %d ours (%s | %s)' % (
+            t, len(ra), len(oa), ' '.join(kind(m) for m in ra), ' '.join(kind(m) for m in oa))] \
+            if len(ra) != len(oa) else []
+        found += ['cycle %d: %s' % (t, p) for p in map(noisy_problem, ra, oa) if p]
+        for p in found:
+            bad += 1
+            if bad <= 4:
+                problems.append('%s %s' % (name, p))
+    if bad > 4:
+        problems.append('%s: %d differences in all' % (name, bad))
+    return bad
+
+
+def referee_calls(lines):
+    """(time, call) of every referee message, the time the message carries."""
+    out = []
+    for (_, d, m) in lines:
+        r = _REFEREE.match(m) if d == 'RECV' else None
+        if r:
+            out.append((int(r.group(1) or r.group(2)), r.group(3)))
+    return out
+
+
+def ball_placements(scn):
+    """Steps whose trainer commands place the ball: they start a new, noise-free history."""
+    return sorted(int(k) for k, cmds in scn.get('commands', {}).get('trainer', {}).items()
+                  if any(c.startswith('(move (ball)') for c in cmds))
+
+
+def segment(t, placements):
+    return sum(1 for p in placements if p < t)
+
+
+def ball_params(lines):
+    """ball_rand, ball_decay, ball_size from the recorded (server_param ...) line."""
+    text = next(m for (_, d, m) in lines if m.startswith('(server_param '))
+    get = lambda name: float(re.search(r'\(%s ([-\d.e]+)\)' % name, text).group(1))
+    return get('ball_rand'), get('ball_decay'), get('ball_size')
+
+
+def marginal_segments(scn, params, sigmas=3.0):
+    """Stretches between ball placements in which the noise decides whether the untouched
+    ball leaves the pitch: where the noise-free ball stops (or is at the next placement)
+    within `sigmas` standard deviations of the accumulated ball noise (rcssserver adds
+    uniform +-ball_rand * speed to each velocity component every cycle) of the touch or goal
+    line. There a drop_ball may be called or not, and the run still conforms."""
+    rand, decay, size = params
+    placements = ball_placements(scn)
+    out = set()
+    for i, step in enumerate(placements):
+        cmd = next(c for c in scn['commands']['trainer'][str(step)] if c.startswith('(move (ball)'))
+        nums = [float(v) for v in cmd[len('(move (ball)'):].strip(' )').split()]
+        if len(nums) < 5:
+            continue  # a ball at rest stays where it is put
+        x, y, vx, vy = nums[0], nums[1], nums[3], nums[4]
+        n = (placements[i + 1] if i + 1 < len(placements) else scn['steps']) - step
+        speed = math.hypot(vx, vy)
+        travel = (1 - decay ** n) / (1 - decay)
+        var = sum((rand * speed * decay ** k) ** 2 / 3 * ((1 - decay ** (n - 1 - k)) / (1 - decay)) ** 2
+                  for k in range(n))
+        ex, ey = x + vx * travel, y + vy * travel
+        past = max(abs(ex) - 52.5 - size, abs(ey) - 34.0 - size)  # > 0: out without noise
+        if abs(past) < sigmas * math.sqrt(var):
+            out.add(segment(step + 1, placements))
+    return out
+
+
+def episodes(events):
+    """Events grouped from a call that stops play (drop_ball, kick_in_r, ...) to the play_on
+    that resumes it: (time of the first event, [events])."""
+    out = []
+    for t, e in events:
+        if out and out[-1][1][-1] != 'play_on':
+            out[-1][1].append(e)
+        else:
+            out.append((t, [e]))
+    return out
+
+
+def compare_events(rec, our, what, placements, problems, marginal=frozenset()):
+    """The same events (referee calls or play-mode changes) in the same order. A call that
+    follows from the noisy ball (a slow ball crossing the line) may come some cycles earlier or
+    later, but never in another stretch between two of the trainer's ball placements. What
+    starts in a marginal stretch (marginal_segments) may differ, up to the play_on after it."""
+    def decisive(events):
+        return [(t, e) for t, e in episodes(events) if segment(t, placements) not in marginal]
+    rec_d, our_d = decisive(rec), decisive(our)
+    if [e for _, e in rec_d] != [e for _, e in our_d]:
+        problems.append('%s differ: recorded %s | ours %s' % (what, rec_d[:12], our_d[:12]))
         return 1
-    return 0
+    bad = 0
+    for (tr, e), (to, _) in zip(rec_d, our_d):
+        if segment(tr, placements) != segment(to, placements):
+            bad += 1
+            problems.append('%s: %s at %d recorded, %d ours (another ball placement)' % (what, e, tr, to))
+    return bad
+
+
+def shifted(rec, our):
+    """Notes on events that came at another cycle than recorded (within the allowed stretch)."""
+    return ['%s at %d recorded, %d ours' % (e, tr, to) for (tr, e), (to, _) in zip(rec, our) if tr != to]
+
+
+def compare_noisy_calls(scn, rec_lines, our_lines, name, problems, notes, marginal):
+    rec, our = referee_calls(rec_lines), referee_calls(our_lines)
+    bad = compare_events(rec, our, name + ': referee calls', ball_placements(scn), problems, marginal)
+    if not bad and rec != our:
+        notes.append('%s: referee calls recorded %s | ours %s (noise-shifted or marginal)' % (
+            name, ' '.join('%d:%s' % c for c in rec), ' '.join('%d:%s' % c for c in our)))
+    return bad
+
+
+def play_mode_changes(truth_path):
+    out, prev = [], None
+    for line in open(truth_path):
+        j = json.loads(line)
+        if j['playmode'] != prev:
+            out.append((j['step'], j['playmode']))
+            prev = j['playmode']
+    return out
+
+
+def compare_noisy_play_modes(scn, rec_path, our_path, problems, notes, marginal):
+    rec, our = play_mode_changes(rec_path), play_mode_changes(our_path)
+    n_rec, n_our = sum(1 for _ in open(rec_path)), sum(1 for _ in open(our_path))
+    bad = 0
+    if n_rec != n_our:
+        problems.append('truth: %d recorded steps, %d ours' % (n_rec, n_our))
+        bad += 1
+    bad += compare_events(rec, our, 'play modes', ball_placements(scn), problems, marginal)
+    if not bad and shifted(rec, our):
+        notes.append('noise-shifted play modes: %s' % '; '.join(shifted(rec, our)))
+    return bad
 
 
 def free_port_triple(start):
@@ -304,53 +488,73 @@ def run(args, scn_name, rcsstrace, base_port):
                                worst, problems)
     else:
         cycles = len(open(os.path.join(out, 'truth.jsonl')).readlines())
-        rec_pm = [json.loads(l)['playmode'] for l in open(os.path.join(scn_dir, 'truth.jsonl'))]
-        our_pm = [json.loads(l)['playmode'] for l in open(os.path.join(out, 'truth.jsonl'))]
-        if len(rec_pm) != len(our_pm):
-            problems.append('%d recorded steps, %d ours' % (len(rec_pm), len(our_pm)))
-        elif rec_pm != our_pm:
-            i = next(i for i, (x, y) in enumerate(zip(rec_pm, our_pm)) if x != y)
-            notes.append('play modes diverge from step %d (%s vs %s): noise-driven' % (i + 1, rec_pm[i], our_pm[i]))
     msg_bad = 0
     stats = {}
+    marginal = set()
     if noisy:
-        for logname, sync in rmeta['log_sync_line'].items():
-            ours_sync = meta['sync_line'].get(logname)
-            rec = read_log(os.path.join(scn_dir, logname))[sync - 1:]
-            mine = read_log(os.path.join(out, logname))[ours_sync - 1:]
-            msg_bad += compare_noisy_log(rec, mine, logname, problems, notes)
-    else:
-        for logname, sync in rmeta['log_sync_line'].items():
-            ours_sync = meta['sync_line'].get(logname)
-            rec = read_log(os.path.join(scn_dir, logname))[sync - 1:]
-            mine = read_log(os.path.join(out, logname))[ours_sync - 1:]
+        first_log = next(iter(rmeta['log_sync_line']))
+        marginal = marginal_segments(scn, ball_params(read_log(os.path.join(scn_dir, first_log))))
+        if marginal:
+            notes.append('stretches after ball placements %s: whether the ball leaves the pitch '
+                         'depends on the noise' % sorted(ball_placements(scn)[m - 1] for m in marginal))
+    for logname, sync in rmeta['log_sync_line'].items():
+        ours_sync = meta['sync_line'].get(logname)
+        rec = read_log(os.path.join(scn_dir, logname))[sync - 1:]
+        mine = read_log(os.path.join(out, logname))[ours_sync - 1:]
+        if noisy:
+            msg_bad += compare_noisy_log(rec, mine, logname, problems)
+            msg_bad += compare_noisy_calls(scn, rec, mine, logname, problems, notes, marginal)
+        else:
             msg_bad += compare_log(rec, mine, logname, stats, problems, 1e-5)
+    if noisy:
+        msg_bad += compare_noisy_play_modes(scn, os.path.join(scn_dir, 'truth.jsonl'),
+                                            os.path.join(out, 'truth.jsonl'), problems, notes, marginal)
     failed = bool(problems) or any(worst.v.get(k, 0) > TOL[k] for k in TOL) or worst.v.get('playmode', 0) or \
         worst.v.get('flags', 0)
     return {'name': scn_name, 'cycles': cycles, 'worst': worst, 'msg_bad': msg_bad, 'stats': stats,
             'problems': problems, 'failed': failed, 'noisy': noisy, 'notes': notes}
 
 
+def seeded_server(server, seed, out):
+    """rcsstrace starts the server with the recording's parameters only: a wrapper adds the
+    seed, so that the draws of a noisy run (and with them its result) are reproducible."""
+    os.makedirs(out, exist_ok=True)
+    path = os.path.join(out, 'fuzzball-server-seed%d' % seed)
+    with open(path, 'w') as f:
+        f.write('#!/bin/sh\nexec "%s" --seed %d "$@"\n' % (server, seed))
+    os.chmod(path, 0o755)
+    return path
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--server', required=True)
-    ap.add_argument('--shared', default=os.environ.get('FUZZBALL_SHARED_DIR'))
+    ap.add_argument('--shared', default=os.environ.get('FUZZBALL_SHARED_DIR') or None)
     ap.add_argument('--port', type=int, default=17000)
     ap.add_argument('--out', default=None)
+    ap.add_argument('--seed', type=int, default=1,
+                    help="fuzzball-server's --seed: a noisy run is the same every time (-1: none)")
     ap.add_argument('scenarios', nargs='*')
     a = ap.parse_args()
     a.server = os.path.abspath(a.server)  # rcsstrace starts it in a temporary folder
     if not a.shared:
         a.shared = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'shared')
-    traces = os.path.join(a.shared, 'rcss-traces')
+    traces = os.path.normpath(os.path.join(a.shared, 'rcss-traces'))
     if not os.path.isdir(traces):
-        print('SKIP: recordings not found at %s (set FUZZBALL_SHARED_DIR)' % traces)
+        why = ('%s not found: the rcssserver recordings are not part of the repo; put the folder '
+               'holding rcss-traces/ beside the checkout or set FUZZBALL_SHARED_DIR to it' % traces)
+        if running_in_ci():
+            print('FAIL: %s (CI: a missing folder is a failure, not a skip)' % why)
+            return 1
+        print('SKIP: ' + why)
         return SKIP
     if a.out is None:
         a.out = tempfile.mkdtemp(prefix='fuzzball-conformance-')
     names = a.scenarios or sorted(d for d in os.listdir(traces)
                                   if os.path.isfile(os.path.join(traces, d, 'scenario.json')))
     rcsstrace = load_rcsstrace(a.shared)
+    if a.seed >= 0:
+        a.server = seeded_server(a.server, a.seed, a.out)
     results = []
     for i, n in enumerate(names):
         results.append(run(a, n, rcsstrace, free_port_triple(a.port + 10 * i)))

@@ -5,7 +5,8 @@
 add_executable(fuzzball_server_tests
   ${CMAKE_CURRENT_LIST_DIR}/command_parser_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simulation_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/reliability_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/reliability_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/synch_timer_test.cpp)
 target_link_libraries(fuzzball_server_tests PRIVATE fuzzball_server GTest::gtest GTest::gtest_main
   Threads::Threads)
 set_target_properties(fuzzball_server_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
@@ -32,16 +33,32 @@ target_compile_definitions(fuzzball_referee_tests PRIVATE
 gtest_discover_tests(fuzzball_referee_tests TEST_PREFIX server_ DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 900)
 
+# Python runs the conformance replay: without it those tests would silently not exist, so it
+# is required (scripts/setup.sh installs it).
 find_package(Python3 COMPONENTS Interpreter QUIET)
-if(Python3_Interpreter_FOUND)
-  set(_scenarios dash_straight dash_variants goalie_catch kick_power noisy_long noisy_play
-      noisy_walk stamina_long tackle turn_inertia turn_neck_view)
-  set(_port 17100)
-  foreach(scn ${_scenarios})
-    add_test(NAME server_conformance_${scn}
-      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/conformance.py
-              --server $<TARGET_FILE:fuzzball-server> --port ${_port} ${scn})
-    set_tests_properties(server_conformance_${scn} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
-    math(EXPR _port "${_port} + 40")
-  endforeach()
+if(NOT Python3_Interpreter_FOUND)
+  message(FATAL_ERROR "Python 3 not found: it runs the server conformance tests "
+                      "(tests/server/conformance.py); install it, e.g. with scripts/setup.sh")
 endif()
+set(_scenarios dash_straight dash_variants goalie_catch kick_power noisy_long noisy_play
+    noisy_walk stamina_long tackle turn_inertia turn_neck_view)
+set(_port 17100)
+foreach(scn ${_scenarios})
+  add_test(NAME server_conformance_${scn}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/conformance.py
+            --server $<TARGET_FILE:fuzzball-server> --port ${_port} ${scn})
+  set_tests_properties(server_conformance_${scn} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  math(EXPR _port "${_port} + 40")
+endforeach()
+
+# The fuzzball-server binary from outside: command-line errors and shutdown by signal.
+add_test(NAME server_cli_unknown_option
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/server_cli_test.py
+          --server $<TARGET_FILE:fuzzball-server> unknown-option)
+foreach(sig INT TERM)
+  add_test(NAME server_cli_logs_closed_on_sig${sig}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/server_cli_test.py
+            --server $<TARGET_FILE:fuzzball-server> signal ${sig})
+endforeach()
+set_tests_properties(server_cli_unknown_option server_cli_logs_closed_on_sigINT
+  server_cli_logs_closed_on_sigTERM PROPERTIES TIMEOUT 120)
