@@ -1,4 +1,4 @@
-# Learner parameters of the fuzzy-state-aggregation learners (learning/, issue 3).
+# Learner parameters of the fuzzy-state-aggregation learners (learning/).
 # These are the thesis's values (Wardell 2006, section 4.1) and equal the built-in
 # defaults of fuzzball::learning::LearnerParams (a test keeps the two in step).
 # Load with fuzzball::learning::loadLearnerParams(path) or
@@ -11,9 +11,13 @@ learner:
   alpha: 0.1
   # Discount of the next decision's best Q in the Bellman error (eq. 2.4).
   gamma: 0.3
-  # PHC policy step: delta_sa = min(sum_k pi(k) mu_k(s,a), delta / (|A| - 1)) (eq. 3.6).
+  # PHC policy step: delta_sa = min(sum_k pi(k) mu_k(s,a), delta / (|A| - 1)) (eq. 3.6),
+  # |A| being the domain's number of actions (as in the initial pi, eq. 3.2), however
+  # many candidates a decision offers.
   delta: 0.5
-  # WoLF-PHC and PD-WoLF step while winning (eqs. 3.10, 3.13) ...
+  # WoLF-PHC and PD-WoLF step while winning (eqs. 3.10, 3.13) ... WoLF first moves
+  # its average policy toward pi, then compares (thesis Table 2); PD-WoLF reads its
+  # slopes per fuzzy state and action, saved in the vector file.
   delta_w: 0.2
   # ... and while losing; must be larger than delta_w (Bowling and Veloso: ratio 4).
   delta_l: 0.8

@@ -120,11 +120,17 @@ public:
         return out;
     }
 
+    // A map key as text; a list or map used as a key is an error, not a YAML throw.
+    std::string key(const YAML::Node& k, const std::string& where) const {
+        if (!k.IsScalar()) fail(where, "has a key that is not a name");
+        return k.Scalar();
+    }
+
     void onlyKeys(const YAML::Node& map, const std::set<std::string>& allowed,
                   const std::string& prefix) const {
         for (const auto& kv : map) {
-            const auto key = kv.first.as<std::string>();
-            if (!allowed.count(key)) fail(prefix + key, "unexpected field");
+            const auto name = key(kv.first, prefix.empty() ? "" : prefix.substr(0, prefix.size() - 1));
+            if (!allowed.count(name)) fail(prefix + name, "unexpected field");
         }
     }
 
@@ -284,7 +290,7 @@ AgentVectors parseVectors(const std::string& text, const std::string& source) {
     const YAML::Node acts = r.require(root, "activities", "activities");
     if (!acts.IsMap()) r.fail("activities", "must be a map of activity name to vectors");
     for (const auto& kv : acts) {
-        const auto name = kv.first.as<std::string>();
+        const auto name = r.key(kv.first, "activities");
         v.activities[name] = readActivity(r, kv.second, "activities." + name, !v1);
     }
     if (!v1) {

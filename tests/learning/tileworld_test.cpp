@@ -10,6 +10,9 @@
 #include <set>
 #include <sstream>
 
+#include "learning/fuzzy_state_space.hpp"
+#include "learning/phc_learner.hpp"
+#include "learning/stats.hpp"
 #include "learning/tileworld.hpp"
 #include "learning/tileworld_experiment.hpp"
 #include "learning/tileworld_report.hpp"
@@ -364,4 +367,87 @@ TEST(TileworldBinary, WritesTheDocumentedCsvFilesDeterministically) {
 
     EXPECT_NE(run(kTileworld + " --algorithms sarsa --games 2 --out " + dir.file("e"), &output), 0);
     EXPECT_NE(output.find("sarsa"), std::string::npos) << output;
+}
+
+namespace {
+
+// Reinforcement per 10 steps over bins [from, to) of one game.
+double perTenSteps(const std::vector<double>& bins, std::size_t from, std::size_t to) {
+    double sum = 0.0;
+    for (std::size_t b = from; b < to; ++b) sum += bins[b];
+    return sum / static_cast<double>(to - from);
+}
+
+// Lower end of the Wilson score interval for k successes in n trials.
+double wilsonLower(double k, double n, double z) {
+    const double p = k / n;
+    const double centre = p + z * z / (2 * n);
+    const double spread = z * std::sqrt(p * (1 - p) / n + z * z / (4 * n * n));
+    return (centre - spread) / (1 + z * z / n);
+}
+
+// One PHC game as playGame plays it, except that the learner is told the
+// reinforcement times `seen`: with 0 it learns from nothing, a control for the same
+// learner on the same worlds.
+std::vector<double> playPhc(const fl::ExperimentConfig& c, int game, double seen) {
+    std::mt19937_64 worldRng(fl::worldSeed(c.seed, game));
+    std::mt19937_64 agentRng(fl::agentSeed(c.seed, "phc", 3, game));
+    fl::Tileworld world(c.world, worldRng);
+    const fl::FuzzyStateSpace space(fl::Tileworld::fuzzyVariables(3, c.world));
+    fl::PhcLearner learner(3, fl::Tileworld::kVariables, world.rewardCount(), c.params);
+    fl::CandidateSet now(space.size(), world.rewardCount()), next = now;
+    const auto observe = [&](fl::CandidateSet& set) {
+        double crisp[fl::Tileworld::kVariables];
+        for (std::size_t a = 0; a < set.size(); ++a) {
+            world.observe(a, crisp);
+            space.fill(set, a, crisp);
+        }
+    };
+    std::vector<double> bins(static_cast<std::size_t>(c.steps / fl::kBinSteps), 0.0);
+    observe(now);
+    for (int t = 0; t < c.steps; ++t) {
+        const std::size_t a = learner.choose(now, agentRng);
+        const double r = world.step(a, worldRng);
+        bins[static_cast<std::size_t>(t / fl::kBinSteps)] += r;
+        observe(next);
+        learner.update(now, a, seen * r, learner.maxQ(next));
+        now.swap(next);
+    }
+    return bins;
+}
+
+}  // namespace
+
+// PHC learns: over the last 50 steps of a game it gathers clearly more than a
+// uniformly random choice of target on the same initial worlds, and more than the
+// same learner told no reinforcement (which only shows what steady pursuit of some
+// target gives). Bounds are 99.9% (z = 3.29): a learner that does not learn fails
+// by far, a correct one about once in 1000 seeds.
+TEST(TileworldExperiment, PhcLearnsToBeatARandomPolicy) {
+    fl::ExperimentConfig c;  // the thesis's parameters, 200 steps
+    c.seed = 2024;
+    const int games = 600;
+    const double z = 3.29;
+    const std::size_t bins = static_cast<std::size_t>(c.steps / fl::kBinSteps);
+    const auto late = [&](const std::vector<double>& b) { return perTenSteps(b, bins - 5, bins); };
+    fl::RunningStats overRandom, overBlind;
+    int wins = 0;
+    for (int g = 0; g < games; ++g) {
+        const auto phc = fl::playGame("phc", 3, c, g);
+        ASSERT_EQ(playPhc(c, g, 1.0), phc) << "the control loop must be playGame's";
+        const double mine = late(phc), random = late(fl::playGame("random", 3, c, g));
+        overRandom.add(mine - random);
+        overBlind.add(mine - late(playPhc(c, g, 0.0)));
+        wins += mine > random;
+    }
+    const auto lower = [&](const fl::RunningStats& s) {
+        return s.mean() - z * std::sqrt(s.variance() / static_cast<double>(s.count()));
+    };
+    // Random gathers about 7 points per 10 steps, PHC about 26 late in a game.
+    EXPECT_GT(lower(overRandom), 10.0) << "mean " << overRandom.mean();
+    EXPECT_GT(wilsonLower(wins, games, z), 0.6) << wins << " of " << games;
+    EXPECT_GT(lower(overBlind), 10.0) << "mean " << overBlind.mean();
+    std::printf("phc - random %.2f (lower %.2f), wins %d/%d (lower %.3f), phc - blind phc %.2f (lower %.2f)\n",
+                overRandom.mean(), lower(overRandom), wins, games, wilsonLower(wins, games, z),
+                overBlind.mean(), lower(overBlind));
 }

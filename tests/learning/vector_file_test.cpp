@@ -201,6 +201,10 @@ TEST(VectorFile, EveryLoadErrorNamesFileAndField) {
     expectLoadError(dir, replace(v, "updates: 118", "updates: 118\n    actions: 2"), "activities.pass.actions");
     // A YAML syntax error is reported at the field it is in.
     expectLoadError(dir, "format: [unclosed\n", "format");
+    // Keys that are lists or maps are errors, not leaked YAML exceptions.
+    expectLoadError(dir, replace(v, "  pass:", "  [pass]:"), "activities");
+    expectLoadError(dir, replace(v, "    labels: 2", "    {labels: 2}: 2"), "activities.pass");
+    expectLoadError(dir, replace(v, "games: 3", "games: 3\n[x]: 1"), "");
     expectLoadError(dir, v.substr(0, v.find("0.3, 0.4]")), "activities.pass.pi");
     try {
         fl::loadVectors(dir.file("missing.yaml"));
