@@ -123,16 +123,34 @@ TEST(ServerPhysicsNoiseBounds, PostBouncesExplainedByNoise) {
     }
 }
 
-// The summary table of the README.
-TEST(ServerPhysicsConformance, PrintTable) {
+// The conformance table of docs/server.md, printed and checked: every scenario passes with
+// the number of compared and skipped steps the table gives, so the one-step replay cannot
+// quietly compare less than documented.
+struct TableRow {
+    const char* scenario;
+    int compared, skipped;
+};
+const TableRow kDocumentedTable[] = {
+    {"dash_straight", 70, 0}, {"dash_variants", 163, 0}, {"turn_inertia", 48, 0},
+    {"turn_neck_view", 62, 0}, {"kick_power", 294, 0}, {"stamina_long", 400, 0},
+    {"tackle", 176, 0},        {"goalie_catch", 155, 22},
+};
+
+TEST(ServerPhysicsConformance, TableAsDocumented) {
     FUZZBALL_REQUIRE_RECORDINGS();
     std::printf("%s\n", formatTableHeader().c_str());
-    for (const char* name : kScenarios) {
+    for (const TableRow& row : kDocumentedTable) {
         std::string error;
-        auto rec = load(name, &error);
+        auto rec = load(row.scenario, &error);
         ASSERT_TRUE(rec) << error;
         Replayer replayer(*rec);
-        std::printf("%s\n", formatTableRow(replayer.replayOneStep()).c_str());
+        const ReplayReport r = replayer.replayOneStep();
+        std::printf("%s\n", formatTableRow(r).c_str());
+        int skipped = 0;
+        for (const auto& [reason, count] : r.skipped) skipped += count;
+        EXPECT_EQ(r.compared, row.compared) << row.scenario;
+        EXPECT_EQ(skipped, row.skipped) << row.scenario;
+        EXPECT_TRUE(r.mismatches.empty()) << row.scenario;
     }
 }
 
