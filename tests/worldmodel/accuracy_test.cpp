@@ -136,8 +136,8 @@ void printHeader() {
                 "mean   p95");
 }
 
-// Upper limits per recording, about 1.5 times what the world model achieved when they were
-// set (the printed table), so a real loss of accuracy fails; coverage: the share of cycles
+// Upper limits per recording, 1.3 (ball) to 1.5 times what the world model achieved when
+// they were set (the printed table), so a real loss of accuracy fails; coverage: the share of cycles
 // with the ball within 20 m in which a fresh estimate existed, a lower limit.
 struct Limits {
     const char* scenario;
@@ -150,9 +150,9 @@ struct Limits {
 //           play 0.022 0.057 0.020 | 0.416 0.758 0.047 53% | 0.44 1.04
 //           long 0.023 0.046 0.293 | 0.242 0.680 0.039 57% | 0.92 1.12
 const Limits kLimits[] = {
-    {"noisy_walk", 0.03, 0.06, 0.25, 0.32, 0.28, 0.05, 0.60, 1.85, 2.35},
-    {"noisy_play", 0.035, 0.085, 0.035, 0.62, 1.1, 0.07, 0.47, 0.66, 1.55},
-    {"noisy_long", 0.035, 0.07, 0.45, 0.36, 1.0, 0.06, 0.51, 1.4, 1.7},
+    {"noisy_walk", 0.03, 0.06, 0.25, 0.27, 0.28, 0.05, 0.60, 1.85, 2.35},
+    {"noisy_play", 0.035, 0.085, 0.035, 0.54, 1.1, 0.07, 0.47, 0.66, 1.55},
+    {"noisy_long", 0.035, 0.07, 0.45, 0.32, 1.0, 0.06, 0.51, 1.4, 1.7},
 };
 
 // Every quantity must have been measured, or its limit proves nothing.
