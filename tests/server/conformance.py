@@ -8,12 +8,19 @@ exactly the recorded round sequence) and compares, cycle by cycle,
   * the messages every recorded client received after the view-sync line: the same sequence
     of messages; sense_body / fullstate / hear / see / see_global field by field (integers
     and names exact, reals to print precision; in see messages the probabilistic fields of
-    the v18+ model between 20 and 40 m are compared only where both runs contain them).
+    the v18+ model between 20 and 40 m are compared only where both runs contain them);
+  * noisy scenarios (default noise; our draws are not rcssserver's), over the whole run:
+    per cycle the same messages in the same order, hear / replies / think exact (the
+    direction of a heard player masked), sense_body except speed, collision and arm target,
+    see_global's objects; the referee's calls and the play modes in the same order, each in
+    the same stretch between two trainer ball placements, except where the noise decides
+    whether the untouched ball leaves the pitch (marginal_segments). fuzzball-server runs
+    with --seed (default 1), so a noisy run gives the same result every time.
 Prints a table and exits 1 if a scenario fails; without the recordings it exits 77 (CTest:
 skipped), or 1 when the environment says CI (CI=true), where a missing folder must not pass.
 The folder: --shared, else FUZZBALL_SHARED_DIR, else ../shared beside the source tree.
 
-  conformance.py --server BIN [--shared DIR] [--port BASE] [--out DIR] [SCENARIO ...]
+  conformance.py --server BIN [--shared DIR] [--port BASE] [--out DIR] [--seed N] [SCENARIO ...]
 """
 import argparse
 import importlib.util
