@@ -10,6 +10,7 @@ add_library(fuzzball_agent STATIC
   decision_factory.cpp
   formation.cpp
   log.cpp
+  marking.cpp
   play_situation.cpp
   player_app.cpp
   player_brain.cpp

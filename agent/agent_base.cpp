@@ -81,6 +81,8 @@ void AgentBase::buildView() {
         (*p.side == side_ ? v.teammates : v.opponents).push_back(q);
     }
     v.catch_ban_cycles = std::max(0, catch_ban_until_ - wm_.time());
+    v.player_types = &wm_.playerTypes();
+    v.intercept_cache.reset();
 }
 
 void AgentBase::updateEvents() {

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "skills/body_intercept.hpp"
 
 namespace fuzzball::agent {
 
@@ -30,20 +29,20 @@ double positionValue(const core::Vec2& pos, std::optional<double> body_rad, cons
 ChaseJudgement judgeChase(const skills::WorldView& w, const RoleParams& p, bool chasing_now) {
     ChaseJudgement j;
     if (!w.ball.known) return j;
-    // The same simple reach model for self and teammates: with the full model for self only,
-    // two players could each rate the other better and nobody would go.
-    const skills::InterceptPlan self_plan = skills::playerIntercept(w, w.self.pos);
-    j.self_cycles = self_plan.reachable ? self_plan.cycles : 200;
+    // The intercept table models self and teammates alike (own type, turns where the body
+    // direction is known), so two players rarely rate each other better.
+    const wm::InterceptTable& table = w.intercepts();
+    j.self_cycles = table.self_cycles >= 0 ? table.self_cycles : 200;
     j.self_score = j.self_cycles -
                    p.position_value_weight_cycles *
                        positionValue(w.self.pos, w.self.body_rad, w.ball.pos);
     if (chasing_now) j.self_score -= p.keep_bonus_cycles;
     bool beaten = false;
-    for (const auto& t : w.teammates) {
+    for (const wm::PlayerIntercept& row : table.teammates) {
+        const wm::PlayerState& t = w.teammates[static_cast<size_t>(row.index)];
         if (t.goalie || t.age_cycles > p.max_teammate_age_cycles) continue;
         // Older estimates: the teammate may have moved toward the ball meanwhile; no bonus.
-        const skills::InterceptPlan plan = skills::playerIntercept(w, t.pos);
-        const double cycles = plan.reachable ? plan.cycles : 200;
+        const double cycles = row.cycles >= 0 ? row.cycles : 200;
         const double score =
             cycles - p.position_value_weight_cycles * positionValue(t.pos, t.body_rad, w.ball.pos);
         if (score < j.best_other_score) {

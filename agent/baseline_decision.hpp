@@ -1,21 +1,21 @@
-// The thesis's if-else "Dummy team" decision: shoot when close to the goal with a clear
-// line, else pass to the most forward open teammate, else dribble toward the goal. Two
-// guards of our own: clear the ball when pressed inside our penalty area, and hold it when
-// an opponent blocks the dribble and nobody is open.
+// The if-else decision with the ball ("baseline"): shoot at the goal point the opponents
+// reach last when close enough; else the safe pass (receiver first to the ball by the
+// intercept table, through passes included) that gains the most ground; clear when pressed
+// in our third; else dribble in the direction the dribbler keeps best; pressed with nothing
+// safe, any safe pass, a clear in our half, or hold the ball.
 #pragma once
 
 #include "agent/decision.hpp"
+#include "skills/ball_options.hpp"
 
 namespace fuzzball::agent {
 
 struct BaselineParams {
     double shoot_distance_m = 22.0;   // shoot from closer than this to the goal centre
-    double pass_min_m = 5.0;          // receivers nearer than this are not worth a pass
-    double pass_max_m = 30.0;         // nor farther than this
-    double pass_back_m = 5.0;         // a receiver may be this far behind us ("forward": x >= ours - this)
-    double max_teammate_age = 10.0;   // only teammates seen within this many cycles
     double pressed_m = 4.0;           // an opponent this near presses the ball
-    double own_area_clear_x = -36.0;  // inside our penalty area (x below this) clear when pressed
+    double own_area_clear_x = -17.5;  // pressed behind this x with no safe pass: clear
+    double pass_gain_m = 3.0;         // unpressed, a pass must gain this much ground over us
+    skills::OptionParams options;     // how passes, shots and dribbles are judged
 };
 
 class BaselineDecision : public Decision {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "agent/marking.hpp"
 #include "agent/yaml_reader.hpp"
 #include "core/field.hpp"
 
@@ -70,7 +71,7 @@ core::Result<Formation> loadFormation(const std::string& path) {
     YAML::Node root;
     if (!r.load(root)) return r.error();
     Formation f;
-    r.onlyKeys(root, "", {"flc", "positioning", "players"});
+    r.onlyKeys(root, "", {"flc", "positioning", "defence", "players"});
 
     const YAML::Node flc = r.child(root, "", "flc");
     r.onlyKeys(flc, "flc", {"ball_labels", "agent_labels", "agent_input", "posture_offsets_m"});
@@ -95,11 +96,21 @@ core::Result<Formation> loadFormation(const std::string& path) {
 
     const YAML::Node pos = r.child(root, "", "positioning");
     r.onlyKeys(pos, "positioning",
-               {"ball_y_attraction", "cover_distance_m", "cover_max_age_cycles", "onside_margin_m"});
+               {"ball_y_attraction", "cover_distance_m", "cover_max_age_cycles", "onside_margin_m",
+                "mark_ball_side_share", "mark_zone_margin_m", "spacing_m"});
     r.number(pos, "positioning", "ball_y_attraction", f.ball_y_attraction, 0.0, 1.0, true);
     r.number(pos, "positioning", "cover_distance_m", f.cover_distance_m, 0.0, 10.0, true);
     r.number(pos, "positioning", "cover_max_age_cycles", f.cover_max_age_cycles, 0.0, 100.0);
     r.number(pos, "positioning", "onside_margin_m", f.onside_margin_m, 0.0, 10.0);
+    r.number(pos, "positioning", "mark_ball_side_share", f.mark_ball_side_share, 0.0, 1.0);
+    r.number(pos, "positioning", "mark_zone_margin_m", f.mark_zone_margin_m, 0.0, 30.0);
+    r.number(pos, "positioning", "spacing_m", f.spacing_m, 0.0, 20.0);
+    const YAML::Node def = r.child(root, "", "defence");
+    r.onlyKeys(def, "defence", {"line_behind_ball_m", "line_min_x", "line_max_x"});
+    r.number(def, "defence", "line_behind_ball_m", f.line_behind_ball_m, 0.0, 60.0);
+    r.number(def, "defence", "line_min_x", f.line_min_x, -52.0, 0.0);
+    r.number(def, "defence", "line_max_x", f.line_max_x, -52.0, 52.0);
+    if (f.line_max_x < f.line_min_x) r.fail("defence.line_max_x", "must not be below line_min_x");
 
     const YAML::Node players = r.child(root, "", "players");
     for (int unum = 2; unum <= 11; ++unum) {
@@ -153,23 +164,17 @@ PositionTarget positionTarget(const Formation& f, const PositioningFlc& flc,
     p.y() = std::clamp(p.y(), z.centre.y() - z.half_width, z.centre.y() + z.half_width);
 
     if (!ball_ours) {
-        // Cover the opponent in the zone nearest our goal: stand goal-side of him.
-        const wm::PlayerState* mark = nullptr;
-        double best = 1e9;
-        for (const auto& o : w.opponents) {
-            if (o.age_cycles > f.cover_max_age_cycles || o.goalie || !z.contains(o.pos)) continue;
-            const double d = (o.pos - skills::WorldView::ourGoal()).norm();
-            if (d < best) {
-                best = d;
-                mark = &o;
-            }
-        }
-        if (mark) {
-            const Vec2 to_goal = skills::WorldView::ourGoal() - mark->pos;
-            p = mark->pos + to_goal.normalized() * f.cover_distance_m;
+        // Defenders hold one line; the marked opponent (one marker each) pulls the target to
+        // him, defenders never stepping out of the line to do it.
+        const double line = std::clamp(ball.x() - f.line_behind_ball_m, f.line_min_x, f.line_max_x);
+        if (slot.role == Role::Defender) p.x() = line;
+        if (const auto mark = assignedMark(f, w)) {
+            p = markPoint(f, w.opponents[*mark].pos, ball);
+            if (slot.role == Role::Defender) p.x() = std::min(p.x(), line);
             out.covering = true;
         }
     }
+    p = keepSpacing(f, w, p);
     if (offside_x) p.x() = std::min(p.x(), *offside_x - f.onside_margin_m);
     p.x() = std::clamp(p.x(), -core::field::kHalfLength + 1.0, core::field::kHalfLength - 1.0);
     p.y() = std::clamp(p.y(), -core::field::kHalfWidth + 1.0, core::field::kHalfWidth - 1.0);

@@ -46,6 +46,14 @@ struct Formation {
     double cover_distance_m = 1.5;
     double cover_max_age_cycles = 10;
     double onside_margin_m = 1.0;
+    double mark_ball_side_share = 0.3;  // marking point: share turned from goal-side to ball-side
+    double mark_zone_margin_m = 4.0;    // a player marks opponents this far outside its zone too
+    double spacing_m = 4.0;             // no two teammates' targets closer than this
+    // Defensive line (defenders without the ball): x of the line is the ball's x minus
+    // line_behind_ball_m, kept within [line_min_x, line_max_x].
+    double line_behind_ball_m = 14.0;
+    double line_min_x = -44.0;
+    double line_max_x = -8.0;
     std::array<FormationSlot, 12> slots{};  // by unum (index 0 unused)
 
     const FormationSlot& slot(int unum) const { return slots[std::clamp(unum, 1, 11)]; }

@@ -103,15 +103,15 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
         chasing_ = false;
         return searchBall();
     }
-    if (w.ballKickable(0.05)) {
+    // Just took a set play: no second touch before someone else plays the ball.
+    const bool just_took = w.time - set_plays_.lastTakeTime() < 20 &&
+                           ctx.events.owner_since <= set_plays_.lastTakeTime();
+    if (w.ballKickable(0.05) && !just_took) {
         chasing_ = true;
         say_ = "c0";  // the ball is mine: nobody else needs to come
         return ballAction(ctx);
     }
     committed_.reset();
-    // Just took a set play: no second touch before someone else plays the ball.
-    const bool just_took = w.time - set_plays_.lastTakeTime() < 20 &&
-                           ctx.events.owner_since <= set_plays_.lastTakeTime();
     const ChaseJudgement j = judgeChase(w, config().roles, chasing_);
     bool chase = j.chase && !just_took;
     // Views differ (noise, teammates out of sight): the chasers announce their intercept
@@ -127,7 +127,7 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
     if (chasing_) {
         setActivity("chase");
         say_ = "c" + std::to_string(std::min(j.self_cycles, 99));
-        return skills::interceptCommand(w);
+        return skills::interceptCommand(w, config().stamina.chase_reserve);
     }
     const bool ball_ours = ctx.events.owner == BallOwner::Self ||
                            ctx.events.owner == BallOwner::Teammate;
@@ -190,7 +190,7 @@ std::optional<skills::BodyCommand> PlayerBrain::position(bool ball_ours) {
     setActivity(t.covering ? "cover" : "position");
     skills::GoToOptions opt;
     opt.dist_tolerance_m = 1.0;
-    opt.stamina_reserve = 4000.0;
+    opt.stamina_reserve = config().stamina.position_reserve;
     if (auto go = skills::goToPoint(w, t.point, opt)) return go;
     return skills::turnToPoint(w, w.ball.pos, 0.3);
 }

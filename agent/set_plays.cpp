@@ -120,7 +120,7 @@ std::optional<skills::BodyCommand> SetPlays::support(const skills::WorldView& w,
     }
     skills::GoToOptions opt;
     opt.dist_tolerance_m = 1.0;
-    opt.stamina_reserve = 4000.0;
+    opt.stamina_reserve = config_.stamina.position_reserve;
     // Inside the clearance circle: get out now, whatever the stamina.
     if (!s.ours && w.ball.known && w.ballDist() < config_.set_plays.clearance_m) opt.stamina_reserve = 0.0;
     if (auto go = skills::goToPoint(w, p, opt)) return go;

@@ -17,7 +17,7 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     TeamConfig c;
     c.file = path;
     r.onlyKeys(root, "", {"decision", "formation", "log_level", "client", "roles", "set_plays",
-                          "baseline", "goalie"});
+                          "baseline", "stamina", "goalie"});
     r.text(root, "", "decision", c.decision, decisionNames(), true);
     std::string formation = "formation.yaml";
     r.text(root, "", "formation", formation, {}, true);
@@ -46,16 +46,35 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
 
     const YAML::Node b = r.child(root, "", "baseline", false);
     r.onlyKeys(b, "baseline", {"shoot_distance_m", "pass_min_m", "pass_max_m", "pass_back_m",
-                               "max_teammate_age", "pressed_m", "own_area_clear_x"});
-    r.number(b, "baseline", "shoot_distance_m", c.baseline.shoot_distance_m, 0, 60);
-    r.number(b, "baseline", "pass_min_m", c.baseline.pass_min_m, 0, 60);
-    r.number(b, "baseline", "pass_max_m", c.baseline.pass_max_m, 1, 80);
-    r.number(b, "baseline", "pass_back_m", c.baseline.pass_back_m, 0, 60);
-    r.number(b, "baseline", "max_teammate_age", c.baseline.max_teammate_age, 0, 100);
-    r.number(b, "baseline", "pressed_m", c.baseline.pressed_m, 0, 20);
-    r.number(b, "baseline", "own_area_clear_x", c.baseline.own_area_clear_x, -52.5, 52.5);
-    if (c.baseline.pass_min_m >= c.baseline.pass_max_m)
+                               "max_teammate_age", "pressed_m", "own_area_clear_x", "pass_gain_m",
+                               "pass_safety_cycles", "through_lead_m", "pass_end_speed",
+                               "through_end_speed", "shot_safety_cycles",
+                               "dribble_safety_cycles", "dribble_kick_m"});
+    BaselineParams& bp = c.baseline;
+    skills::OptionParams& op = bp.options;
+    r.number(b, "baseline", "shoot_distance_m", bp.shoot_distance_m, 0, 60);
+    r.number(b, "baseline", "pressed_m", bp.pressed_m, 0, 20);
+    r.number(b, "baseline", "own_area_clear_x", bp.own_area_clear_x, -52.5, 52.5);
+    r.number(b, "baseline", "pass_gain_m", bp.pass_gain_m, -30, 30);
+    r.number(b, "baseline", "pass_min_m", op.pass_min_m, 0, 60);
+    r.number(b, "baseline", "pass_max_m", op.pass_max_m, 1, 80);
+    r.number(b, "baseline", "pass_back_m", op.pass_back_m, 0, 60);
+    r.integer(b, "baseline", "max_teammate_age", op.max_teammate_age, 0, 100);
+    r.integer(b, "baseline", "pass_safety_cycles", op.pass_safety_cycles, -5, 20);
+    r.number(b, "baseline", "through_lead_m", op.through_lead_m, 0, 30);
+    r.number(b, "baseline", "pass_end_speed", op.pass_end_speed, 0.1, 3.0);
+    r.number(b, "baseline", "through_end_speed", op.through_end_speed, 0.1, 3.0);
+    r.integer(b, "baseline", "shot_safety_cycles", op.shot_safety_cycles, -5, 20);
+    r.integer(b, "baseline", "dribble_safety_cycles", op.dribble_safety_cycles, -5, 20);
+    r.number(b, "baseline", "dribble_kick_m", op.dribble_kick_m, 0.5, 10);
+    if (op.pass_min_m >= op.pass_max_m)
         r.fail("baseline.pass_min_m", "must be below baseline.pass_max_m");
+
+    const YAML::Node st = r.child(root, "", "stamina", false);
+    r.onlyKeys(st, "stamina", {"chase_reserve", "position_reserve", "goalie_guard_reserve"});
+    r.number(st, "stamina", "chase_reserve", c.stamina.chase_reserve, 0, 8000);
+    r.number(st, "stamina", "position_reserve", c.stamina.position_reserve, 0, 8000);
+    r.number(st, "stamina", "goalie_guard_reserve", c.stamina.goalie_guard_reserve, 0, 8000);
 
     const YAML::Node g = r.child(root, "", "goalie", false);
     r.onlyKeys(g, "goalie", {"line_depth_m", "max_advance_m", "leave_goal_margin_cycles",

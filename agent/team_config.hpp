@@ -31,6 +31,14 @@ struct GoalieParams {
     int kick_out_wait_cycles = 20;    // after a catch: wait (teammates spread) before kicking
 };
 
+// Stamina kept in reserve by each kind of run (the dash power falls below it): above the
+// recovery threshold (recover_dec_thr * stamina_max = 2400), the recovery never drops.
+struct StaminaParams {
+    double chase_reserve = 2600.0;         // going for the ball
+    double position_reserve = 4000.0;      // positioning and set-play support
+    double goalie_guard_reserve = 2600.0;  // the goalie's guard moves (saves spend everything)
+};
+
 struct TeamConfig {
     std::string file;  // where it was loaded from
     std::string decision = "baseline";
@@ -42,6 +50,7 @@ struct TeamConfig {
     SetPlayParams set_plays;
     BaselineParams baseline;
     GoalieParams goalie;
+    StaminaParams stamina;
     Formation formation;
     // Command-line settings of the learned decision (--learning on|off, --vectors DIR); they
     // win over config/learning.yaml and the FUZZBALL_* environment variables.

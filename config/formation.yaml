@@ -40,6 +40,23 @@ positioning:
   cover_max_age_cycles: 10
   # Stay this far behind the offside line.
   onside_margin_m: 1.0
+  # Marking (ball not ours): every opponent gets at most one marker, the most dangerous
+  # (nearest our goal) first, each the nearest teammate whose zone, grown by
+  # mark_zone_margin_m, holds him. The marker stands cover_distance_m from him, goal-side,
+  # turned toward the ball by mark_ball_side_share (0: straight goal-side, 1: on the pass line).
+  mark_ball_side_share: 0.3
+  mark_zone_margin_m: 4.0
+  # No two players on one spot: a target closer than this to a teammate who is nearer to it
+  # moves away to this distance from him.
+  spacing_m: 4.0
+
+defence:
+  # The defenders' line while the ball is not ours: the ball's x minus line_behind_ball_m,
+  # kept between line_min_x and line_max_x (team frame). All defenders stand on it (an
+  # offside trap for attackers in front of it); a marking defender never steps out of it.
+  line_behind_ball_m: 14.0
+  line_min_x: -44.0
+  line_max_x: -8.0
 
 # Field players 2..11 (1 is the goalie, positioned by goalie/). role: defender | midfielder |
 # forward. zone: centre (x, y) and half sizes; the FLC target is clamped to the zone.

@@ -42,19 +42,44 @@ set_plays:
   clearance_m: 9.65
 
 baseline:
-  # Shoot from closer than this (m) to the centre of their goal, if the line is clear.
+  # Shoot from closer than this (m) to the centre of their goal, at the goal point the
+  # opponents (their goalie above all) reach last, if the ball crosses the line at least
+  # shot_safety_cycles before any of them can reach it.
   shoot_distance_m: 22.0
-  # Pass receivers between these distances (m).
+  shot_safety_cycles: 1
+  # Pass receivers between these distances (m), seen within max_teammate_age cycles, and
+  # (unless pressed) no more than pass_back_m behind us. A pass is safe when the receiver
+  # reaches the ball pass_safety_cycles before any opponent (intercept table of the kick).
   pass_min_m: 5.0
   pass_max_m: 30.0
-  # A receiver counts as "forward" up to this far (m) behind the passer.
   pass_back_m: 5.0
-  # Teammates seen within this many cycles are pass candidates.
   max_teammate_age: 10
+  pass_safety_cycles: 2
+  # Through passes aim through_lead_m (m) ahead of the receiver (toward their goal) and
+  # arrive at through_end_speed (m/cycle); plain passes arrive at pass_end_speed.
+  through_lead_m: 6.0
+  pass_end_speed: 0.9
+  through_end_speed: 1.4
+  # Unpressed, a pass must move the ball at least this far (m) forward of us.
+  pass_gain_m: 3.0
   # An opponent within this distance (m) of the ball presses the player.
   pressed_m: 4.0
-  # Pressed behind this x (our penalty area edge is -36), clear the ball.
-  own_area_clear_x: -36.0
+  # Pressed behind this x with no safe pass, clear the ball (-17.5: our third).
+  own_area_clear_x: -17.5
+  # Dribble kicks go dribble_kick_m (m) ahead, in the direction (within 90 degrees of the
+  # goal's) where we reach the ball at least dribble_safety_cycles before any opponent.
+  dribble_kick_m: 3.0
+  dribble_safety_cycles: 2
+
+stamina:
+  # Stamina each kind of run keeps in reserve (the dash power falls so it never goes below).
+  # The recovery drops for good below recover_dec_thr * stamina_max = 2400: stay above it.
+  # Going for the ball (chase, intercept, the dribbler's runs):
+  chase_reserve: 2600
+  # Positioning in open play and around set plays:
+  position_reserve: 4000
+  # The goalie's guard moves (a save spends whatever it needs):
+  goalie_guard_reserve: 2600
 
 goalie:
   # Stand on the ball-goal line this far (m) in front of the goal line ...

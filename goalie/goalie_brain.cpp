@@ -37,13 +37,18 @@ std::optional<double> GoalieGeometry::goalLineCrossingY(const Vec2& pos, const V
 GoalieBrain::GoalieBrain(const AgentSetup& setup, const core::msg::InitReply& init)
     : agent::AgentBase(setup, init) {}
 
-Vec2 GoalieBrain::guardPoint(const Vec2& ball, double line_depth_m) {
-    const Vec2 goal(-field::kHalfLength, 0.0);
-    const Vec2 to_ball = ball - goal;
+Vec2 GoalieBrain::guardPoint(const Vec2& ball, double line_depth_m, double goal_width_m) {
+    // The bisector of the angle the posts make at the ball meets the goal line where the
+    // distances to the posts divide it (angle bisector theorem): the goalie stands on it.
+    const double half = goal_width_m / 2.0;
+    const Vec2 post_a(-field::kHalfLength, -half), post_b(-field::kHalfLength, half);
+    const double da = (ball - post_a).norm(), db = (ball - post_b).norm();
+    const Vec2 foot(-field::kHalfLength, -half + 2.0 * half * da / std::max(1e-6, da + db));
+    const Vec2 to_ball = ball - foot;
     const double d = to_ball.norm();
-    // Further out as the ball comes nearer the side: cut the angle, but stay in the goal area.
+    // Further out as the ball comes nearer: cut the angle, but stay in the goal area.
     const double r = std::clamp(line_depth_m + 0.05 * std::min(d, 40.0), line_depth_m, 4.5);
-    Vec2 p = d < 1e-6 ? Vec2(goal.x() + line_depth_m, 0.0) : Vec2(goal + to_ball * (r / d));
+    Vec2 p = d < 1e-6 ? Vec2(foot.x() + line_depth_m, foot.y()) : Vec2(foot + to_ball * (std::min(r, d) / d));
     p.x() = std::clamp(p.x(), -field::kHalfLength + 0.5,
                        -field::kHalfLength + field::kGoalAreaLength - 0.3);
     p.y() = std::clamp(p.y(), -(field::kGoalAreaHalfWidth - 2.5), field::kGoalAreaHalfWidth - 2.5);
@@ -172,16 +177,12 @@ std::optional<skills::BodyCommand> GoalieBrain::playOn() {
     }
     // A loose ball near our goal that we reach clearly first: go out and get it.
     const skills::InterceptPlan mine = skills::selfIntercept(w);
-    int opp_best = 1000;
-    for (const auto& o : w.opponents) {
-        if (o.age_cycles > 10) continue;
-        opp_best = std::min(opp_best, skills::playerIntercept(w, o.pos).cycles);
-    }
+    const int opp_best = w.intercepts().opponentCycles();
     if (mine.reachable && GoalieGeometry::inOurPenaltyArea(mine.point, 0.5) &&
         (mine.point - Vec2(-field::kHalfLength, 0.0)).norm() <= config().goalie.max_advance_m + 4.0 &&
         mine.cycles + config().goalie.leave_goal_margin_cycles < opp_best) {
         setActivity("leave_goal");
-        return skills::interceptCommand(w);
+        return skills::interceptCommand(w, config().stamina.chase_reserve);
     }
     return guard();
 }
@@ -191,10 +192,10 @@ std::optional<skills::BodyCommand> GoalieBrain::guard() {
     if (!w.ball.known) return skills::turnCommand(core::deg2rad(60.0));
     // Aim at where the ball will be shortly, so the goalie is ready when it arrives.
     const Vec2 ball_soon = skills::ballPositionAfter(w.ball.pos, w.ball.vel, w.params().ball_decay, 3);
-    const Vec2 p = guardPoint(ball_soon, config().goalie.line_depth_m);
+    const Vec2 p = guardPoint(ball_soon, config().goalie.line_depth_m, w.params().goal_width);
     skills::GoToOptions opt;
     opt.dist_tolerance_m = 0.4;
-    opt.stamina_reserve = 2000.0;
+    opt.stamina_reserve = config().stamina.goalie_guard_reserve;
     opt.angle_tolerance_rad = 0.35;
     if (auto go = skills::goToPoint(w, p, opt)) return go;
     return skills::turnToPoint(w, w.ball.pos, 0.25);

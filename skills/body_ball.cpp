@@ -91,26 +91,24 @@ int opponentsInCone(const WorldView& w, const Vec2& from, const Vec2& to, double
     return n;
 }
 
-bool lineIsClear(const WorldView& w, const Vec2& from, const Vec2& to, double first_speed) {
+PassReach passReach(const WorldView& w, const Vec2& from, const Vec2& to, double first_speed,
+                    int receiver) {
+    PassReach r;
     const Vec2 axis = to - from;
     const double len = axis.norm();
-    if (len < 1e-6) return true;
-    const Vec2 u = axis / len;
-    const double decay = w.params().ball_decay;
-    for (const auto& o : w.opponents) {
-        const Vec2 rel = o.pos - from;
-        const double along = rel.dot(u);
-        if (along < 0.0 || along > len + 1.0) continue;
-        const double side = std::abs(u.x() * rel.y() - u.y() * rel.x());
-        // Cycles of the ball to the closest point vs the opponent's run there (+ kickable reach).
-        const int ball_c = std::max(0, ballCyclesToTravel(along, first_speed, decay));
-        const double reach = w.kickableArea() + (o.goalie ? 1.0 : 0.0);
-        const double run = std::max(0.0, side - reach);
-        // From rest a player covers about 0.6, 1.4, 2.4, 3.4 ... m: (n - 1.6) m after n cycles
-        // at top speed 1 m/cycle, one cycle more when it has to turn first.
-        if (run <= std::max(0.0, ball_c + 1 - 1.6)) return false;
-    }
-    return true;
+    const Vec2 vel = len < 1e-6 ? Vec2::Zero() : Vec2(axis / len * first_speed);
+    const wm::InterceptTable t = w.interceptsFor(from, vel, false);
+    const int travel = len < 1e-6 ? 0 : ballCyclesToTravel(len, first_speed, w.params().ball_decay);
+    r.ball_cycles = travel < 0 ? wm::InterceptTable::kNever : travel;
+    r.opponent_cycles = t.opponentCycles();
+    if (receiver >= 0 && static_cast<size_t>(receiver) < t.teammates.size())
+        r.receiver_cycles = wm::InterceptTable::cycles(t.teammates[static_cast<size_t>(receiver)].cycles);
+    return r;
+}
+
+bool lineIsClear(const WorldView& w, const Vec2& from, const Vec2& to, double first_speed) {
+    const PassReach r = passReach(w, from, to, first_speed, -1);
+    return r.opponent_cycles > r.ball_cycles;
 }
 
 Vec2 bestShootPoint(const WorldView& w) {

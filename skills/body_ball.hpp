@@ -45,7 +45,17 @@ std::optional<KickPlan> clearBall(const WorldView& w);
 // than `to` (plus a margin): the thesis's cone counts.
 int opponentsInCone(const WorldView& w, const Vec2& from, const Vec2& to, double half_angle_rad,
                     double extra_m = 0.0);
-// True when no opponent can reach the ball's path before it passes (a "clear line").
+// For a ball kicked from `from` toward `to` at first_speed (the intercept table of that
+// ball): the cycles it needs to get to `to`, and those of the fastest opponent and of the
+// receiver (index into w.teammates; -1: none) to have it within reach.
+struct PassReach {
+    int ball_cycles = 0;
+    int opponent_cycles = wm::InterceptTable::kNever;
+    int receiver_cycles = wm::InterceptTable::kNever;
+};
+PassReach passReach(const WorldView& w, const Vec2& from, const Vec2& to, double first_speed,
+                    int receiver);
+// True when no opponent can reach the ball before it gets to `to` (a "clear line").
 bool lineIsClear(const WorldView& w, const Vec2& from, const Vec2& to, double first_speed);
 
 }  // namespace fuzzball::skills

@@ -1,6 +1,6 @@
-// Body_Intercept: the earliest point on the ball's predicted path the player can reach, and
-// the command that goes there. The same estimate ranks teammates and opponents (who gets to
-// the ball first), with a simpler reach model for players whose body direction is unknown.
+// Body_Intercept: the earliest point on the ball's predicted path the player can reach (the
+// view's intercept table, which ranks teammates and opponents with the same model), and the
+// command that goes there.
 #pragma once
 
 #include <optional>
@@ -16,15 +16,14 @@ struct InterceptPlan {
     bool reachable = false;
 };
 
-constexpr int kInterceptHorizon = 60;
-
-// Self: the full model (turns, dash acceleration, current velocity and body direction).
-InterceptPlan selfIntercept(const WorldView& w, int horizon = kInterceptHorizon);
-// Another player at pos (default type): the simple reach model.
-InterceptPlan playerIntercept(const WorldView& w, const Vec2& pos, int horizon = kInterceptHorizon);
+// Self, from the view's intercept table.
+InterceptPlan selfIntercept(const WorldView& w);
 
 // The command for this cycle: go to the interception point (turn or dash), or, once the ball
-// will be kickable next cycle without moving, nothing (wait).
-std::optional<BodyCommand> interceptCommand(const WorldView& w, int horizon = kInterceptHorizon);
+// will be kickable next cycle without moving, face it (wait). The dash power keeps the
+// stamina above `stamina_reserve` (the default: just above the recovery threshold, 2400).
+constexpr double kChaseStaminaReserve = 2600.0;
+std::optional<BodyCommand> interceptCommand(const WorldView& w,
+                                            double stamina_reserve = kChaseStaminaReserve);
 
 }  // namespace fuzzball::skills

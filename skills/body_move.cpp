@@ -67,7 +67,16 @@ std::optional<BodyCommand> goToPoint(const WorldView& w, const Vec2& target, con
     }
     power = staminaAwarePower(w, power, opt.stamina_reserve);
     if (power < 1.0) return std::nullopt;
-    return back ? dashCommand(power, core::kPi) : dashCommand(power);
+    if (back) return dashCommand(power, core::kPi);
+    // Steer only near the target (a side component costs acceleration) and only when the
+    // straight run would pass it by more than the tolerance.
+    if (opt.steer_dash && dist < opt.steer_within_m &&
+        dist * std::abs(std::sin(diff)) > opt.dist_tolerance_m) {
+        // A side component costs acceleration (dashDirRate): ask for that much more power.
+        const double rate = std::max(0.5, dashDirRate(sp, diff));
+        return dashCommand(std::min(opt.max_power, power / rate), diff);
+    }
+    return dashCommand(power);
 }
 
 }  // namespace fuzzball::skills

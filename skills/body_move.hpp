@@ -28,6 +28,10 @@ struct GoToOptions {
     bool allow_back_dash = true;
     // Slow down near the target so the player stops on it instead of overshooting.
     bool stop_at_target = true;
+    // Within the angle tolerance, dash toward the target with a dash direction instead of
+    // straight ahead: the run stays on the line to it without a turn.
+    bool steer_dash = false;
+    double steer_within_m = 6.0;  // ... only this near the target
 };
 
 // Go to a point: turn when the target is off to the side, else dash with a power that

@@ -18,6 +18,34 @@ const wm::PlayerState* nearest(const std::vector<wm::PlayerState>& ps, const Vec
 }
 }  // namespace
 
+const core::PlayerType& WorldView::typeOf(int type_id) const {
+    if (!player_types || player_types->empty()) return *self_type;
+    const size_t id = type_id >= 0 ? static_cast<size_t>(type_id) : 0;
+    return id < player_types->size() ? (*player_types)[id] : (*player_types)[0];
+}
+
+wm::InterceptTable WorldView::interceptsFor(const Vec2& pos, const Vec2& vel, bool with_self) const {
+    wm::InterceptInputs in;
+    in.sp = sp;
+    in.ball_pos = pos;
+    in.ball_vel = vel;
+    if (with_self) {
+        in.self = &self;
+        in.self_type = self_type;
+    }
+    in.teammates = &teammates;
+    in.opponents = &opponents;
+    in.type_of = [this](int id) -> const core::PlayerType& { return typeOf(id); };
+    return wm::buildInterceptTable(in);
+}
+
+const wm::InterceptTable& WorldView::intercepts() const {
+    return intercept_cache.get([this] {
+        if (!ball.known) return wm::InterceptTable{};
+        return interceptsFor(ball.pos, ball.vel, true);
+    });
+}
+
 const wm::PlayerState* WorldView::nearestOpponent(const Vec2& p) const {
     return nearest(opponents, p);
 }

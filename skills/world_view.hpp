@@ -11,11 +11,33 @@
 #include "core/geometry.hpp"
 #include "core/params.hpp"
 #include "core/play_mode.hpp"
+#include "worldmodel/intercept_table.hpp"
 #include "worldmodel/world_state.hpp"
 
 namespace fuzzball::skills {
 
 using core::Vec2;
+
+// The view's intercept table, built on first use; a copied view builds its own (its players
+// may be changed), and reset() drops it when the view is refilled for a new cycle.
+class InterceptCache {
+public:
+    InterceptCache() = default;
+    InterceptCache(const InterceptCache&) {}
+    InterceptCache& operator=(const InterceptCache&) {
+        table_.reset();
+        return *this;
+    }
+    void reset() { table_.reset(); }
+    template <class Build>
+    const wm::InterceptTable& get(Build&& build) const {
+        if (!table_) table_ = build();
+        return *table_;
+    }
+
+private:
+    mutable std::optional<wm::InterceptTable> table_;
+};
 
 struct WorldView {
     const core::ServerParams* sp = nullptr;       // never null once filled
@@ -31,6 +53,9 @@ struct WorldView {
     std::vector<wm::PlayerState> teammates;  // own frame, self excluded
     std::vector<wm::PlayerState> opponents;  // own frame
     int catch_ban_cycles = 0;                // goalie: cycles until a catch is allowed again
+    // Player types by id (the server's); null: every other player counted as our own type.
+    const std::vector<core::PlayerType>* player_types = nullptr;
+    InterceptCache intercept_cache;
 
     const core::ServerParams& params() const { return *sp; }
     const core::PlayerType& type() const { return *self_type; }
@@ -43,6 +68,13 @@ struct WorldView {
     }
     static Vec2 ourGoal() { return Vec2(-core::field::kHalfLength, 0.0); }
     static Vec2 theirGoal() { return Vec2(core::field::kHalfLength, 0.0); }
+
+    // A player's type by id: its own where known (-1: unknown), else the default type (id 0).
+    const core::PlayerType& typeOf(int type_id) const;
+    // Who reaches the current ball first and where (own frame; self, teammates, opponents).
+    const wm::InterceptTable& intercepts() const;
+    // The same table for a ball leaving `pos` at `vel` now (a kick under consideration).
+    wm::InterceptTable interceptsFor(const Vec2& pos, const Vec2& vel, bool with_self) const;
 
     // The opponent nearest to a point (nullptr if none is known).
     const wm::PlayerState* nearestOpponent(const Vec2& p) const;

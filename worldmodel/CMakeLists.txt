@@ -2,6 +2,7 @@
 add_library(fuzzball_worldmodel STATIC
   ball_tracker.cpp
   intercept.cpp
+  intercept_table.cpp
   observation_model.cpp
   player_tracker.cpp
   seen_object.cpp

@@ -23,6 +23,23 @@ struct Runner {
     }
 };
 
+// Turns before the body points within reach of the ball (or 12 degrees) of it: each turn
+// turns at most 180 / (1 + inertia_moment * speed) degrees, the speed decaying meanwhile.
+int turnCycles(const InterceptQuery& q, const core::PlayerType& type, const Vec2& to_ball,
+               double speed) {
+    const double dist = std::max(to_ball.norm(), 1e-6);
+    const double allowed =
+        std::max(std::asin(std::min(1.0, q.control_radius / dist)), core::deg2rad(12.0));
+    double off = std::abs(core::normalizeAngle(core::angleOf(to_ball) - *q.body_rad)) - allowed;
+    int turns = 0;
+    while (off > 0.0 && turns < 4) {
+        off -= core::kPi / (1.0 + type.inertia_moment * speed);
+        speed *= type.player_decay;
+        ++turns;
+    }
+    return turns;
+}
+
 }  // namespace
 
 double dashDistance(const core::PlayerType& type, const core::ServerParams& sp, double effort,
@@ -61,13 +78,7 @@ InterceptResult interceptCycles(const InterceptQuery& q, const core::PlayerType&
             res.point = bpos;
             return res;
         }
-        // Turning costs one cycle when the body is known and points too far off.
-        int turn = 0;
-        if (q.body_rad) {
-            const double off = std::abs(core::normalizeAngle(core::angleOf(to_ball) - *q.body_rad));
-            const double allowed = std::asin(std::min(1.0, q.control_radius / std::max(to_ball.norm(), 1e-6)));
-            if (off > std::max(allowed, core::deg2rad(12.0))) turn = 1;
-        }
+        const int turn = q.body_rad ? turnCycles(q, type, to_ball, q.vel.norm()) : 0;
         if (n - turn > 0) {
             if (run[static_cast<size_t>(n - turn)] >= gap) {
                 res.cycles = n;

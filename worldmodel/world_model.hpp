@@ -26,6 +26,7 @@
 #include "core/play_mode.hpp"
 #include "core/result.hpp"
 #include "worldmodel/ball_tracker.hpp"
+#include "worldmodel/intercept_table.hpp"
 #include "worldmodel/intercept.hpp"
 #include "worldmodel/observation_model.hpp"
 #include "worldmodel/player_tracker.hpp"
@@ -51,22 +52,6 @@ struct BallControl {
     const PlayerState* player = nullptr;  // Teammate / Opponent
     double dist_m = 0.0;
     bool kickable = false;
-};
-
-struct PlayerIntercept {
-    const PlayerState* player = nullptr;
-    int cycles = -1;  // -1: not within the horizon
-};
-
-struct InterceptTable {
-    int self_cycles = -1;
-    Vec2 self_point = Vec2::Zero();
-    std::vector<PlayerIntercept> teammates;
-    std::vector<PlayerIntercept> opponents;
-    int fastest_teammate_cycles = -1;  // excluding self
-    int fastest_opponent_cycles = -1;
-    const PlayerState* fastest_teammate = nullptr;
-    const PlayerState* fastest_opponent = nullptr;
 };
 
 class WorldModel {
@@ -134,6 +119,7 @@ public:
     // x (global) of our own last-but-one defender: the opponents' offside line.
     double defenseLineX(int max_age = 30) const;
     BallControl ballControl(int max_age = 5) const;
+    // Global frame; every identified player seen within max_age cycles (self: no reach margin).
     InterceptTable intercepts(int max_cycles = 100, int max_age = 30) const;
 
     // ---- parameters ----------------------------------------------------------------------
@@ -142,6 +128,7 @@ public:
     // The type with this id (type 0 if unknown).
     const core::PlayerType& playerType(int id) const;
     const core::PlayerType& selfType() const { return self_.type(); }
+    const std::vector<core::PlayerType>& playerTypes() const { return types_; }
     const ObservationModel& observationModel() const { return om_; }
     // Half of the current view angle (synch see: 30/60/90 degrees).
     double viewHalfAngleRad() const { return view_half_angle_; }

@@ -64,44 +64,24 @@ BallControl WorldModel::ballControl(int max_age) const {
 }
 
 InterceptTable WorldModel::intercepts(int max_cycles, int max_age) const {
-    InterceptTable table;
-    if (!ball_.state().known) return table;
-    const Vec2 bpos = ball_.state().pos, bvel = ball_.state().vel;
-    auto radius = [&](const core::PlayerType& t, bool goalie) {
-        const double kick = t.kickableArea(sp_);
-        return goalie ? std::max(kick, sp_.catchable_area_l * t.catchable_area_l_stretch) : kick;
-    };
-    {
-        InterceptQuery q;
-        q.pos = self().pos;
-        q.vel = self().vel;
-        q.body_rad = self().body_rad;
-        q.effort = self().effort;
-        q.control_radius = radius(self_.type(), self().goalie);
-        const InterceptResult r = interceptCycles(q, self_.type(), sp_, bpos, bvel, max_cycles);
-        table.self_cycles = r.cycles;
-        table.self_point = r.point;
-    }
+    if (!ball_.state().known || !side_) return {};
+    std::vector<PlayerState> mates, opps;
     for (const auto& p : players_.players()) {
-        if (p.age_cycles > max_age || !p.side || !side_) continue;
-        const core::PlayerType& t = playerType(std::max(p.type_id, 0));
-        InterceptQuery q;
-        q.pos = p.pos;
-        q.vel = p.vel_known ? p.vel : Vec2::Zero();
-        if (p.age_cycles <= 2) q.body_rad = p.body_rad;
-        q.effort = t.effort_max;
-        q.control_radius = radius(t, p.goalie);
-        const int cycles = interceptCycles(q, t, sp_, bpos, bvel, max_cycles).cycles;
-        const bool mate = *p.side == *side_;
-        (mate ? table.teammates : table.opponents).push_back({&p, cycles});
-        int& best = mate ? table.fastest_teammate_cycles : table.fastest_opponent_cycles;
-        const PlayerState*& who = mate ? table.fastest_teammate : table.fastest_opponent;
-        if (cycles >= 0 && (best < 0 || cycles < best)) {
-            best = cycles;
-            who = &p;
-        }
+        if (p.age_cycles > max_age || !p.side) continue;
+        (*p.side == *side_ ? mates : opps).push_back(p);
     }
-    return table;
+    InterceptInputs in;
+    in.sp = &sp_;
+    in.ball_pos = ball_.state().pos;
+    in.ball_vel = ball_.state().vel;
+    in.self = &self();
+    in.self_type = &self_.type();
+    in.teammates = &mates;
+    in.opponents = &opps;
+    in.type_of = [this](int id) -> const core::PlayerType& { return playerType(std::max(id, 0)); };
+    in.own_reach_margin_m = 0.0;
+    in.max_cycles = max_cycles;
+    return buildInterceptTable(in);
 }
 
 }  // namespace fuzzball::wm

@@ -11,3 +11,7 @@ endif()
 if(TARGET fuzzball-scripted-team)
   add_dependencies(agent_game_test fuzzball-scripted-team)
 endif()
+# scripts/strength.sh end to end: one short game against the scripted baseline (no peers).
+add_test(NAME agent_strength_script
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/strength_script_test.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(agent_strength_script PROPERTIES TIMEOUT 600)

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "skills/body_intercept.hpp"
 #include "skills/body_move.hpp"
@@ -66,38 +67,119 @@ TEST(SkillsMove, StaminaReserveIsKept) {
     EXPECT_GT(h.player().pos.x(), -50.0 + 150.0);  // and it still ran a long way
 }
 
-TEST(SkillsIntercept, ReachesARollingBall) {
+struct ChaseRun {
+    int predicted = -1;  // the table's cycles at the start (-1: unreachable)
+    int taken = -1;      // cycles until the ball was kickable (-1: not within 60)
+};
+
+// A random rolling ball (8..20 m away, 1..2 m/cycle across or away) chased by the skill.
+std::vector<ChaseRun> chaseRolledBalls(bool noise, int trials) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> ang(-core::kPi, core::kPi);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
-    int reached = 0;
-    const int trials = 30;
+    std::vector<ChaseRun> runs;
     for (int trial = 0; trial < trials; ++trial) {
-        PhysicsHarness h(true, 200 + trial);
+        PhysicsHarness h(noise, 200 + trial);
         h.addPlayer(Vec2(0.0, 0.0), ang(rng));
         h.ball.pos = core::polar(8.0 + 12.0 * u01(rng), ang(rng));
-        // Rolling across or away at 1 .. 2 m/cycle.
         h.ball.vel = core::polar(1.0 + u01(rng), ang(rng));
         const auto plan0 = skills::selfIntercept(h.view());
-        int c = 0;
-        bool ok = false;
-        for (; c < 80; ++c) {
+        ChaseRun r;
+        r.predicted = plan0.reachable ? plan0.cycles : -1;
+        for (int c = 0; c < 60 && r.taken < 0; ++c) {
             auto w = h.view();
             if (w.ballKickable()) {
-                ok = true;
+                r.taken = c;
                 break;
             }
-            auto cmd = skills::interceptCommand(w);
-            if (cmd) h.command(*cmd);
+            if (auto cmd = skills::interceptCommand(w)) h.command(*cmd);
             h.step();
         }
-        if (ok) ++reached;
-        // The estimate must not be far off what it took.
-        if (ok && plan0.reachable) {
-            EXPECT_LE(c, plan0.cycles + 6) << "trial " << trial;
-        }
+        runs.push_back(r);
     }
-    EXPECT_GE(reached, trials - 1);
+    return runs;
+}
+
+// The intercept table's prediction for self is what the intercept skill then takes: without
+// noise within two cycles (a naive chaser running at the ball's current position is far
+// slower on crossing balls and fails this).
+TEST(SkillsIntercept, PredictedCycleIsTheCycleTakenWithoutNoise) {
+    const auto runs = chaseRolledBalls(false, 30);
+    int predicted = 0;
+    for (size_t i = 0; i < runs.size(); ++i) {
+        if (runs[i].predicted < 0) continue;
+        ++predicted;
+        ASSERT_GE(runs[i].taken, 0) << "trial " << i;
+        EXPECT_NEAR(runs[i].taken, runs[i].predicted, 2) << "trial " << i;
+    }
+    EXPECT_GE(predicted, 20);
+}
+
+// With the server's noise (ball and player movement) the ball drifts off its predicted path:
+// within 2 cycles for short chases, within 2 cycles plus 10% for long ones.
+TEST(SkillsIntercept, PredictedCycleHoldsUnderNoise) {
+    const auto runs = chaseRolledBalls(true, 30);
+    int predicted = 0, reached = 0;
+    for (size_t i = 0; i < runs.size(); ++i) {
+        if (runs[i].predicted < 0) {
+            EXPECT_FALSE(runs[i].taken >= 0 && runs[i].taken < 30)
+                << "trial " << i << ": reached in " << runs[i].taken << " but predicted unreachable";
+            continue;
+        }
+        ++predicted;
+        if (runs[i].taken < 0) continue;
+        ++reached;
+        EXPECT_NEAR(runs[i].taken, runs[i].predicted, 2.0 + 0.1 * runs[i].predicted) << "trial " << i;
+    }
+    EXPECT_GE(predicted, 20);
+    EXPECT_GE(reached, predicted - 1);
+}
+
+// Who is first: the table's ranking matches a race between two players running the skill.
+TEST(SkillsIntercept, TableNamesTheFirstOfTwoChasers) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-15.0, 15.0);
+    int agree = 0, races = 0;
+    for (int trial = 0; trial < 20; ++trial) {
+        PhysicsHarness h(false);
+        h.addPlayer(Vec2(u(rng), u(rng)), 0.0);
+        h.addPlayer(Vec2(u(rng), u(rng)), core::kPi);
+        h.ball.pos = Vec2(0.0, 0.0);
+        h.ball.vel = core::polar(1.2, u(rng) / 5.0);
+        const auto table = h.view(0).intercepts();
+        const int mine = table.selfCycles(), other = table.teammateCycles();
+        if (std::abs(mine - other) < 3) continue;  // too close to call
+        ++races;
+        int first = -1;
+        for (int c = 0; c < 60 && first < 0; ++c) {
+            for (size_t i = 0; i < 2 && first < 0; ++i)
+                if (h.view(i).ballKickable()) first = static_cast<int>(i);
+            for (size_t i = 0; i < 2; ++i)
+                if (auto cmd = skills::interceptCommand(h.view(i))) h.command(*cmd, i);
+            h.step();
+        }
+        if (first == (mine < other ? 0 : 1)) ++agree;
+    }
+    ASSERT_GE(races, 10);
+    EXPECT_GE(agree, races - 1);
+}
+
+// A faster type (the table uses each player's own type) gets there sooner.
+TEST(SkillsIntercept, TableUsesEachPlayersType) {
+    PhysicsHarness h(false);
+    h.addPlayer(Vec2(-20.0, 0.0), 0.0);
+    h.addPlayer(Vec2(20.0, 0.0), core::kPi, true);
+    h.ball.pos = Vec2(0.0, 0.0);
+    std::vector<core::PlayerType> types(2, h.type);
+    types[1].player_speed_max = 1.3;
+    types[1].dash_power_rate *= 1.4;
+    skills::WorldView w = h.view();
+    w.player_types = &types;
+    const int same = w.intercepts().opponentCycles();
+    w.opponents[0].type_id = 1;
+    w.intercept_cache.reset();
+    EXPECT_EQ(same, w.intercepts().selfCycles());
+    EXPECT_LT(w.intercepts().opponentCycles(), same);
 }
 
 TEST(SkillsIntercept, EarliestPointIsOnTheBallPath) {

@@ -1,0 +1,121 @@
+// See ball_options.hpp.
+#include "skills/ball_options.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/field.hpp"
+#include "skills/body_ball.hpp"
+#include "skills/body_model.hpp"
+
+namespace fuzzball::skills {
+
+namespace {
+
+// The opponents' offside line in our frame: the second-last opponent's x (at least 0).
+double offsideX(const WorldView& w) {
+    double first = 0.0, second = 0.0;
+    for (const auto& o : w.opponents) {
+        if (o.pos.x() > first) {
+            second = first;
+            first = o.pos.x();
+        } else if (o.pos.x() > second) {
+            second = o.pos.x();
+        }
+    }
+    return std::max({second, w.ball.pos.x(), 0.0});
+}
+
+bool onPitch(const Vec2& p, double margin) {
+    return std::abs(p.x()) < core::field::kHalfLength - margin &&
+           std::abs(p.y()) < core::field::kHalfWidth - margin;
+}
+
+// Ground a pass gains: forward progress, more near their goal, less for a tight margin.
+double passValue(const WorldView& w, const PassOption& o) {
+    const double gain = o.target.x() - w.ball.pos.x();
+    const double goal_near = std::max(0.0, 30.0 - (WorldView::theirGoal() - o.target).norm());
+    return gain + 0.5 * goal_near + std::min(o.margin_cycles, 6) * 0.5;
+}
+
+std::optional<PassOption> judgePass(const WorldView& w, const OptionParams& p, size_t index,
+                                    const Vec2& target, double end_speed, bool through) {
+    const double dist = (target - w.ball.pos).norm();
+    if (dist < p.pass_min_m || dist > p.pass_max_m || !onPitch(target, 1.5)) return std::nullopt;
+    const double v0 = std::min(w.params().ball_speed_max,
+                               firstSpeedFor(dist, end_speed, w.params().ball_decay));
+    const PassReach r = passReach(w, w.ball.pos, target, v0, static_cast<int>(index));
+    if (r.receiver_cycles + p.pass_safety_cycles > r.opponent_cycles) return std::nullopt;
+    PassOption o;
+    o.target = target;
+    o.unum = w.teammates[index].unum;
+    o.first_speed = v0;
+    o.end_speed = end_speed;
+    o.margin_cycles = r.opponent_cycles - r.receiver_cycles;
+    o.through = through;
+    return o;
+}
+
+}  // namespace
+
+std::optional<PassOption> bestPass(const WorldView& w, const OptionParams& p, bool forward_only) {
+    std::optional<PassOption> best;
+    double best_value = -1e9;
+    const double offside = offsideX(w);
+    for (size_t i = 0; i < w.teammates.size(); ++i) {
+        const wm::PlayerState& t = w.teammates[i];
+        if (t.goalie || t.unum == 1 || t.age_cycles > p.max_teammate_age) continue;
+        if (t.pos.x() > offside) continue;  // would be offside
+        if (forward_only && t.pos.x() < w.ball.pos.x() - p.pass_back_m) continue;
+        const Vec2 ahead = t.pos + Vec2(p.through_lead_m, 0.0);
+        for (const auto& o : {judgePass(w, p, i, t.pos, p.pass_end_speed, false),
+                              judgePass(w, p, i, ahead, p.through_end_speed, true)}) {
+            if (!o) continue;
+            const double v = passValue(w, *o);
+            if (v > best_value) {
+                best_value = v;
+                best = o;
+            }
+        }
+    }
+    return best;
+}
+
+std::optional<ShotOption> bestShot(const WorldView& w, const OptionParams& p) {
+    std::optional<ShotOption> best;
+    const double half = w.params().goal_width / 2.0 - 0.7;  // inside the posts
+    for (int i = -6; i <= 6; ++i) {
+        const Vec2 point(core::field::kHalfLength + 0.5, half * i / 6.0);
+        const PassReach r = passReach(w, w.ball.pos, point, w.params().ball_speed_max, -1);
+        const int margin = r.opponent_cycles - r.ball_cycles;
+        if (r.ball_cycles >= wm::InterceptTable::kNever || margin < p.shot_safety_cycles) continue;
+        // Ties: the point farther from the goalie's side wins by being nearer a post.
+        if (!best || margin > best->margin_cycles ||
+            (margin == best->margin_cycles && std::abs(point.y()) > std::abs(best->point.y())))
+            best = ShotOption{point, margin};
+    }
+    return best;
+}
+
+std::optional<DribbleOption> bestDribble(const WorldView& w, const OptionParams& p) {
+    std::optional<DribbleOption> best;
+    const double to_goal = core::angleOf(WorldView::theirGoal() - w.ball.pos);
+    double best_value = -1e9;
+    for (int k = -4; k <= 4; ++k) {
+        const double dir = core::normalizeAngle(to_goal + k * core::kPi / 8.0);
+        const Vec2 next = w.ball.pos + core::polar(p.dribble_kick_m, dir);
+        if (!onPitch(next, 2.0)) continue;
+        const double v0 = firstSpeedFor(p.dribble_kick_m, 0.6, w.params().ball_decay);
+        const wm::InterceptTable t = w.interceptsFor(w.ball.pos, core::polar(v0, dir), true);
+        const int margin = t.opponentCycles() - t.selfCycles();
+        if (margin < p.dribble_safety_cycles) continue;
+        const double value = std::min(margin, 8) - 1.5 * std::abs(k);
+        if (value > best_value) {
+            best_value = value;
+            best = DribbleOption{dir, margin};
+        }
+    }
+    return best;
+}
+
+}  // namespace fuzzball::skills
