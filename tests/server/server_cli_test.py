@@ -14,11 +14,12 @@ import argparse
 import glob
 import os
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
 import time
+
+from conformance import free_port_triple  # this folder: other tests use UDP ports too
 
 
 def fail(why):
@@ -39,29 +40,6 @@ def unknown_option(server):
                 return fail('%s: wrote %s before rejecting the option' % (arg, os.listdir(cwd)))
             print('ok: %s -> exit 2: %s' % (arg, r.stderr.strip()))
     return 0
-
-
-def free_port_triple():
-    """A base port whose base, base+1 and base+2 are free on loopback (other tests run too)."""
-    for _ in range(200):
-        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-            s.bind(('127.0.0.1', 0))
-            base = s.getsockname()[1]
-        if base + 2 > 65535:
-            continue
-        socks = []
-        try:
-            for p in (base, base + 1, base + 2):
-                t = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-                socks.append(t)
-                t.bind(('0.0.0.0', p))
-            return base
-        except OSError:
-            continue
-        finally:
-            for t in socks:
-                t.close()
-    raise RuntimeError('no three free UDP ports')
 
 
 def wait_for(predicate, seconds):
@@ -95,7 +73,7 @@ def stop_by_signal(server, signame):
     sig = getattr(signal, 'SIG' + signame)
     with tempfile.TemporaryDirectory(prefix='fuzzball-cli-') as cwd:
         logs = os.path.join(cwd, 'logs')
-        base = free_port_triple()
+        base = free_port_triple(20000 + os.getpid() % 20000)
         args = [server, '--seed', '1', '--bind', '127.0.0.1',
                 'server::port=%d' % base, 'server::coach_port=%d' % (base + 1),
                 'server::olcoach_port=%d' % (base + 2),

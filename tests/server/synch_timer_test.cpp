@@ -17,11 +17,16 @@ namespace {
 namespace asio = boost::asio;
 using Clock = std::chrono::steady_clock;
 
-TEST(ServerSynchTimer, SilentPlayerEndsTheRunAfterMoreThanTwentyMissedCycles) {
+SimulationOptions synchOptions() {
     SimulationOptions o;
     o.write_logs = false;
     o.seed = 1;
     o.sp.synch_mode = true;
+    return o;
+}
+
+TEST(ServerSynchTimer, SilentPlayerEndsTheRunAfterMoreThanTwentyMissedCycles) {
+    const SimulationOptions o = synchOptions();
     testing::Recorder out;
     Simulation sim(o, out);
     ASSERT_TRUE(sim.connectPlayer(1, "(init Silent (version 19))"));
@@ -80,10 +85,7 @@ private:
 
 // A cycle whose (done) arrives ends at once: the time-out is only for missing answers.
 TEST(ServerSynchTimer, AnsweredCyclesDoNotWaitForTheTimeOut) {
-    SimulationOptions o;
-    o.write_logs = false;
-    o.seed = 1;
-    o.sp.synch_mode = true;
+    const SimulationOptions o = synchOptions();
     asio::io_context io;
     auto work = asio::make_work_guard(io);
     constexpr int kCycles = 30;
