@@ -78,9 +78,10 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
 
     const YAML::Node g = r.child(root, "", "goalie", false);
     r.onlyKeys(g, "goalie", {"line_depth_m", "max_advance_m", "leave_goal_margin_cycles",
-                             "kick_out_wait_cycles"});
+                             "kick_out_wait_cycles", "watch_ball_within_m"});
     r.number(g, "goalie", "line_depth_m", c.goalie.line_depth_m, 0, 5.5);
     r.number(g, "goalie", "max_advance_m", c.goalie.max_advance_m, 0, 16.5);
+    r.number(g, "goalie", "watch_ball_within_m", c.goalie.watch_ball_within_m, 0, 120);
     r.number(g, "goalie", "leave_goal_margin_cycles", c.goalie.leave_goal_margin_cycles, 0, 20);
     r.integer(g, "goalie", "kick_out_wait_cycles", c.goalie.kick_out_wait_cycles, 0, 90);
 

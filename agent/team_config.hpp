@@ -29,6 +29,7 @@ struct GoalieParams {
     double max_advance_m = 12.0;      // never further out than this along the ball-goal line
     double leave_goal_margin_cycles = 2.0;  // go for a ball it reaches this much before anyone
     int kick_out_wait_cycles = 20;    // after a catch: wait (teammates spread) before kicking
+    double watch_ball_within_m = 35.0;  // narrow view on the ball this near our goal
 };
 
 // Stamina kept in reserve by each kind of run (the dash power falls below it): above the

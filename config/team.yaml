@@ -90,3 +90,6 @@ goalie:
   leave_goal_margin_cycles: 2.0
   # After a catch, wait this many cycles (teammates spread out) before the kick out.
   kick_out_wait_cycles: 20
+  # With the ball this near (m) our goal centre the goalie keeps the narrow view (a see
+  # every cycle in synch mode) and its neck on the ball.
+  watch_ball_within_m: 35.0

@@ -39,6 +39,7 @@ private:
     std::optional<skills::BodyCommand> tryCatch();
     std::optional<skills::BodyCommand> guard();
     double catchReach() const;
+    void lookAtBall(agent::ActionEffector& out, const std::optional<skills::BodyCommand>& body);
 
     int catch_time_ = -1000;   // last successful catch (free kick for us began)
     int moves_done_ = 0;

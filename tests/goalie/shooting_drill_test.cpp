@@ -109,6 +109,9 @@ DrillResult runDrill(int shots, unsigned seed, bool with_goalie = true) {
             }
             if (w.ball.vel.norm() < 0.05 || w.mode != core::PlayMode::PlayOn) break;
         }
+        if (scored && std::getenv("DRILL_DEBUG") != nullptr)
+            std::printf("  GOAL: ball (%.2f,%.2f) goalie (%.2f,%.2f)\n", w.ball.pos.x(), w.ball.pos.y(),
+                        w.players[0].body.pos.x(), w.players[0].body.pos.y());
         if (scored && target) ++r.goals;
         if (scored && !target) ++r.goals, ++r.on_target;  // deflected in: counts as on target
         if (caught) ++r.catches;

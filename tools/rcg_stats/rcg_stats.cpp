@@ -28,13 +28,18 @@ struct Touch {
 };
 
 // The player of this show who kicked, tackled or caught the ball (nearest to it), if any.
-Touch touchOf(const rcg::Show& s) {
+// A show is written after the step: the ball was kicked where it was before this cycle's
+// move, pos - vel / decay.
+Touch touchOf(const rcg::Show& s, double decay) {
     Touch t;
     double best = kTouchRangeM;
+    const double bx = s.ball.x_m - s.ball.vx_m_per_cycle / decay;
+    const double by = s.ball.y_m - s.ball.vy_m_per_cycle / decay;
     for (const auto& p : s.players) {
         if (!p.connected()) continue;
         if (!p.has(rcg::kKick) && !p.has(rcg::kTackle) && !p.has(rcg::kCatch)) continue;
-        const double d = std::hypot(p.x_m - s.ball.x_m, p.y_m - s.ball.y_m);
+        const double d = std::min(std::hypot(p.x_m - bx, p.y_m - by),
+                                  std::hypot(p.x_m - s.ball.x_m, p.y_m - s.ball.y_m));
         if (d <= best) {
             best = d;
             t.who = &p;
@@ -127,7 +132,7 @@ void Accumulator::clumping(const rcg::Show& s) {
 }
 
 void Accumulator::cycle(const rcg::Show& s, PlayMode mode) {
-    const Touch t = touchOf(s);
+    const Touch t = touchOf(s, decay);
     // A shot that just ended: at this show a goal, a stoppage or another player's touch.
     resolveShot(mode, t.who != nullptr);
     if (mode != PlayMode::PlayOn) {
