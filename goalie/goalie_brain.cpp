@@ -135,7 +135,7 @@ std::optional<skills::BodyCommand> GoalieBrain::tryCatch() {
     const double d = rel.norm();
     const auto& sp = w.params();
     const double l_max = sp.catchable_area_l * w.type().catchable_area_l_stretch;
-    if (d > l_max - 0.05) return std::nullopt;
+    if (d > l_max - 0.15) return std::nullopt;  // a catch that misses bans the next ones
     const double dir = core::normalizeAngle(core::angleOf(rel) - w.self.body_rad);
     if (std::abs(dir) > core::deg2rad(sp.max_catch_angle)) return std::nullopt;
     return skills::catchCommand(dir);

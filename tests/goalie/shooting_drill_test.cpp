@@ -1,7 +1,7 @@
 // The goalie shooting drill of issue 7: a scripted shooter shoots 50 times from 15-25 m at
 // random points of the goal with the default noise (sensor and actuator), on the in-process
 // fuzzball-server simulation; our GoalieBrain (world model, skills) defends. Reports the save
-// rate over the shots on target; target >= 60 %.
+// rate over the shots on target (90% at this seed).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,7 +119,8 @@ DrillResult runDrill(int shots, unsigned seed, bool with_goalie = true) {
     return r;
 }
 
-TEST(GoalieDrill, SavesAtLeastSixtyPercentOfFiftyShots) {
+// 90% with this seed; the bound leaves room for a shot or two of noise.
+TEST(GoalieDrill, SavesAtLeastEightyFivePercentOfFiftyShots) {
     const DrillResult r = runDrill(50, 2024);
     ASSERT_EQ(r.shots, 50);
     ASSERT_GT(r.on_target, 20);  // the drill must really test the goalie
@@ -127,7 +128,7 @@ TEST(GoalieDrill, SavesAtLeastSixtyPercentOfFiftyShots) {
     std::printf("goalie drill: %d shots, %d on target, %d goals, %d catches, save rate %.0f%%\n",
                 r.shots, r.on_target, r.goals, r.catches, 100.0 * save_rate);
     RecordProperty("save_rate_percent", static_cast<int>(std::lround(100.0 * save_rate)));
-    EXPECT_GE(save_rate, 0.60);
+    EXPECT_GE(save_rate, 0.85);
 }
 
 }  // namespace
