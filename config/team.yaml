@@ -4,7 +4,7 @@
 
 # Decision with the ball: "baseline" = the thesis's if-else "Dummy team" (shoot when close
 # with a clear line, else pass to the most forward open teammate, else dribble toward the
-# goal). The learned FSA+PHC decision (issue 5) adds its own name.
+# goal). The learned FSA+PHC decision adds its own name.
 decision: baseline
 
 # The formation file (zones, kick-off spots, positioning FLC), relative to this file.

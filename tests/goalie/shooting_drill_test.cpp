@@ -1,4 +1,4 @@
-// The goalie shooting drill of issue 7: a scripted shooter shoots 50 times from 15-25 m at
+// The goalie shooting drill: a scripted shooter shoots 50 times from 15-25 m at
 // random points of the goal with the default noise (sensor and actuator), on the in-process
 // fuzzball-server simulation; our GoalieBrain (world model, skills) defends. Reports the save
 // rate over the shots on target (90% at this seed).
