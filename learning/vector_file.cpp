@@ -210,7 +210,9 @@ void validateVectors(const AgentVectors& v, const std::string& source) {
     const Reader r(source);
     if (v.unum < 0) r.fail("unum", "must not be negative");
     if (v.games < 0) r.fail("games", "must not be negative");
-    for (const auto& [name, a] : v.activities) {
+    for (const auto& entry : v.activities) {  // not a structured binding: the lambda uses a
+        const std::string& name = entry.first;
+        const ActivityVectors& a = entry.second;
         const std::string path = "activities." + name;
         if (name.empty()) r.fail("activities", "activity name is empty");
         if (!isKnownAlgorithm(a.algorithm)) r.fail(path + ".algorithm", "unknown '" + a.algorithm + "'");

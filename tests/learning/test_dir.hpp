@@ -1,4 +1,4 @@
-// A fresh temporary folder per test, removed afterwards.
+// A fresh temporary folder per test, removed afterwards, and small file-text helpers.
 #pragma once
 
 #include <unistd.h>
@@ -39,6 +39,25 @@ inline std::string readFile(const std::string& path) {
 
 inline void writeFile(const std::string& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
+}
+
+// The text a version-1 writer would have left for a version-2 vector file's text:
+// old format tag, no PD-WoLF slopes (actions, slope, slope2), no activity_count.
+inline std::string asVersion1(const std::string& v2) {
+    std::istringstream in(v2);
+    std::string out;
+    bool dropping = false;  // inside a dropped list that continues on further lines
+    for (std::string line; std::getline(in, line);) {
+        if (dropping && line.rfind("      ", 0) == 0) continue;
+        dropping = false;
+        for (const char* key : {"    actions:", "    slope:", "    slope2:", "activity_count:"}) {
+            dropping |= line.rfind(key, 0) == 0;
+        }
+        if (dropping) continue;
+        if (line == "format: fuzzball-vectors/2") line = "format: fuzzball-vectors/1";
+        out += line + "\n";
+    }
+    return out;
 }
 
 }  // namespace fuzzball::learning::test

@@ -91,22 +91,6 @@ activities:
 activity_count: 1
 )";
 
-// The same record as a version-1 file wrote it: no slopes, no activity_count.
-const char* kValidPdwolfV1 = R"(format: fuzzball-vectors/1
-team: Fuzzball
-unum: 7
-games: 3
-activities:
-  dribble:
-    algorithm: pdwolf
-    labels: 2
-    variables: 1
-    total_reward: 4
-    updates: 9
-    q: [1, 2]
-    pi: [0.3, 0.4]
-)";
-
 std::string replace(std::string s, const std::string& from, const std::string& to) {
     const auto at = s.find(from);
     EXPECT_NE(at, std::string::npos) << from;
@@ -232,7 +216,7 @@ TEST(VectorFile, PdwolfSlopeErrorsNameTheField) {
     expectLoadError(dir, replace(v, "0.5, 0.25]", ".nan, 0.25]"), "activities.dribble.slope[4]");
     expectLoadError(dir, replace(v, "-0.5, 0.125]", "-0.5, x]"), "activities.dribble.slope2[5]");
     // A version-1 file has no slopes to give.
-    expectLoadError(dir, replace(replace(v, "fuzzball-vectors/2", "fuzzball-vectors/1"), "activity_count: 1\n", ""),
+    expectLoadError(dir, replace(fl::test::asVersion1(v), "    q: [1, 2]\n", "    q: [1, 2]\n    actions: 3\n"),
                     "activities.dribble.actions");
     const auto loaded = [&] {
         fl::test::writeFile(dir.file("ok.yaml"), v);
@@ -245,7 +229,7 @@ TEST(VectorFile, PdwolfSlopeErrorsNameTheField) {
 
 TEST(VectorFile, Version1FilesStillLoadWithoutSlopes) {
     TempDir dir("vectors");
-    fl::test::writeFile(dir.file("old.yaml"), kValidPdwolfV1);
+    fl::test::writeFile(dir.file("old.yaml"), fl::test::asVersion1(kValidPdwolf));
     auto v = fl::loadVectors(dir.file("old.yaml"));
     const auto& a = v.activities.at("dribble");
     EXPECT_EQ(a.actions, 0u);
@@ -256,8 +240,7 @@ TEST(VectorFile, Version1FilesStillLoadWithoutSlopes) {
     EXPECT_NE(fl::test::readFile(dir.file("new.yaml")).find("fuzzball-vectors/2"), std::string::npos);
     EXPECT_TRUE(fl::loadVectors(dir.file("new.yaml")) == v);
     // ... and a version-1 phc file loads as before.
-    fl::test::writeFile(dir.file("phc.yaml"), replace(replace(kValid, "fuzzball-vectors/2", "fuzzball-vectors/1"),
-                                                      "activity_count: 1\n", ""));
+    fl::test::writeFile(dir.file("phc.yaml"), fl::test::asVersion1(kValid));
     EXPECT_EQ(fl::loadVectors(dir.file("phc.yaml")).activities.at("pass").q[3], 4.0);
 }
 

@@ -203,12 +203,8 @@ TEST(WssTool, MergesVersion1Files) {
     std::filesystem::create_directory(dir.path() / "in");
     auto in = threePdwolfAgents();
     for (std::size_t j = 0; j < 3; ++j) {
-        std::string text = fl::formatVectors(in[j].vectors);
-        if (j < 2) {  // what a version-1 writer left: no slopes, no activity_count
-            text.replace(text.find("fuzzball-vectors/2"), 18, "fuzzball-vectors/1");
-            text.erase(text.find("    actions:"));
-        }
-        fl::test::writeFile(dir.file("in/" + in[j].file), text);
+        const std::string text = fl::formatVectors(in[j].vectors);
+        fl::test::writeFile(dir.file("in/" + in[j].file), j < 2 ? fl::test::asVersion1(text) : text);
     }
     std::ostringstream out, err;
     ASSERT_EQ(fl::runWssMerge({dir.file("in"), dir.file("out"), fl::WssWeighting::LearningFromAll, false},
