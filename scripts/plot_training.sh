@@ -80,7 +80,7 @@ if [ "${1:-}" = "--compare" ]; then
   need_gnuplot
   t=$(terminal)
   joined=$(IFS=,; echo "${plots[*]}")
-  gnuplot <<EOF || { echo "plot_training.sh: gnuplot failed" >&2; exit 1; }
+  gnuplot 2> >(grep -v "^Warning: empty . range" >&2) <<EOF || { echo "plot_training.sh: gnuplot failed" >&2; exit 1; }
 set terminal $t size 800,500
 set output '$png'
 set datafile separator ','
@@ -101,7 +101,7 @@ out=${1:-}
 curve "$out/games.csv" >"$out/curve.csv"
 need_gnuplot
 t=$(terminal)
-gnuplot <<EOF || { echo "plot_training.sh: gnuplot failed" >&2; exit 1; }
+gnuplot 2> >(grep -v "^Warning: empty . range" >&2) <<EOF || { echo "plot_training.sh: gnuplot failed" >&2; exit 1; }
 set terminal $t size 800,500
 set datafile separator ','
 set grid

@@ -262,7 +262,7 @@ play_on_port() {
               server::synch_mode=true server::auto_mode=true server::game_logging=true
               server::game_log_dir="$gdir" server::game_log_dated=false server::text_logging=false
               server::nr_extra_halfs=0 server::penalty_shoot_outs=false "${server_args[@]}")
-  ((own_server)) && args+=(--seed $((seed + 1000 * r + g)))
+  ((own_server)) && { args+=(--seed $((seed + 1000 * r + g))); echo $((seed + 1000 * r + g)) >"$gdir/seed"; }
   (cd "$gdir" && exec setsid setpriv --pdeathsig TERM "$server_bin" "${args[@]}" >"$gdir/server.out" 2>&1) &
   local server_pid=$!
   pids=("$server_pid")

@@ -4,3 +4,4 @@ foreach(layer core server worldmodel skills learning agent goalie viewer learned
     add_subdirectory(${layer})
   endif()
 endforeach()
+add_subdirectory(scripts)

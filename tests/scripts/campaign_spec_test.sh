@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Campaign files and train.sh arguments are validated: every shipped campaign loads, and bad
+# input stops with an error that names the file and the key (no game is played).
+#   campaign_spec_test.sh SOURCE_DIR BIN_DIR
+set -uo pipefail
+src=${1:?source dir} bin=${2:?bin dir}
+. "$src/tests/scripts/lib.sh"
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/fuzzball-spec-XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+reader=("$src/scripts/campaign.py")
+python3 -c 'import yaml' 2>/dev/null && reader=(python3 "${reader[@]}") || reader=(/usr/bin/python3 "${reader[@]}")
+
+for f in "$src"/config/experiments/*.yaml; do
+  "${reader[@]}" "$f" --var strong_team='/opt/strong/start.sh -t Strong' >"$tmp/ok.sh" 2>"$tmp/err" ||
+    { [[ $f == *fig4_6* ]] || { cat "$tmp/err"; fail "$f does not load"; }; }
+  [[ $f == *fig4_6* ]] || "${reader[@]}" "$f" >/dev/null 2>&1 || fail "$f needs a --var it should not"
+done
+"${reader[@]}" "$src/config/experiments/fig4_6.yaml" >/dev/null 2>"$tmp/err" && fail "fig4_6 loaded without its strong team"
+grep -q 'series.phc-strong.opponents\[0\].*--var strong_team' "$tmp/err" || fail "fig4_6 without --var: $(cat "$tmp/err")"
+"${reader[@]}" "$src/config/experiments/fig4_7_4_8.yaml" >"$tmp/ok.sh" || fail "fig4_7_4_8 does not load"
+grep -q "opponents baseline,baseline,self" "$tmp/ok.sh" || fail "fig4_7_4_8 schedule: $(cat "$tmp/ok.sh")"
+
+# expect_error YAML KEY_PATTERN: the reader must exit 2 naming the file and the key.
+expect_error() {
+  printf '%s\n' "$1" >"$tmp/c.yaml"
+  "${reader[@]}" "$tmp/c.yaml" >/dev/null 2>"$tmp/err"
+  local rc=$?
+  ((rc == 2)) || fail "exit $rc (expected 2) for: $1"
+  grep -q "$tmp/c.yaml: $2" "$tmp/err" || fail "error '$(cat "$tmp/err")' does not name '$2' for: $1"
+}
+base='defaults: {runs: 1, games: 2, seed: 1, algorithm: phc, wss: off, opponents: [baseline], server: fuzzball-server}'
+expect_error "$base"$'\n''series: {a: {wss: maybe}}' 'series.a.wss: must be on or off'
+expect_error "$base"$'\n''series: {a: {algorithm: sarsa}}' 'series.a.algorithm'
+expect_error "$base"$'\n''series: {a: {runs: 0}}' 'series.a.runs'
+expect_error "$base"$'\n''series: {a: {gmaes: 3}}' 'series.a.gmaes: unknown key'
+expect_error "$base"$'\n''series: {a: {opponents: []}}' 'series.a.opponents'
+expect_error "$base"$'\n''series: {a: {opponents: [baseline, self, self]}}' 'series.a.opponents: names 3 games'
+expect_error "$base"$'\n''series: {a: {opponents: ["{team}"]}}' 'series.a.opponents\[0\]: uses {team}'
+expect_error "$base"$'\n''series: {a: {server: ./no-such-server}}' 'series.a.server: .*not found'
+expect_error "$base"$'\n''series: {a: {server_options: {half_time: [1, 2]}}}' 'series.a.server_options.half_time'
+expect_error 'defaults: {runs: 1}'$'\n''series: {a: {}}' 'series.a.algorithm: missing'
+expect_error "$base"$'\n''series: {}' 'series: missing or empty'
+expect_error "$base"$'\n''series: {a: {}}'$'\n''plots: [{file: x.png, series: [b]}]' 'plots\[0\].series'
+expect_error "$base"$'\n''serie: {a: {}}' 'serie: unknown key'
+expect_error 'series: [a' 'not valid YAML'
+# experiment.sh passes the reader's error on and exits 2 without playing.
+printf '%s\n' "$base" 'series: {a: {wss: maybe}}' >"$tmp/c.yaml"
+FUZZBALL_BIN_DIR="$bin" "$src/scripts/experiment.sh" --spec "$tmp/c.yaml" --out "$tmp/x" >/dev/null 2>"$tmp/err"
+(($? == 2)) && grep -q 'series.a.wss' "$tmp/err" || fail "experiment.sh with a bad campaign: $(cat "$tmp/err")"
+
+# train.sh: bad arguments, and a folder started with other settings is not continued.
+t=(env FUZZBALL_BIN_DIR="$bin" "$src/scripts/train.sh")
+"${t[@]}" --opponents "baseline,'oops" --out "$tmp/t" 2>"$tmp/err"; (($? == 2)) || fail "unbalanced --opponents accepted"
+grep -q 'unbalanced single quote' "$tmp/err" || fail "--opponents error: $(cat "$tmp/err")"
+"${t[@]}" --games 2 --out "$tmp/t" --prepare || fail "train.sh --prepare failed"
+"${t[@]}" --games 3 --out "$tmp/t" --prepare 2>"$tmp/err" && fail "a folder was continued with other settings"
+grep -q "$tmp/t/settings: .*(games: was '2', now '3')" "$tmp/err" || fail "settings error: $(cat "$tmp/err")"
+echo "PASS: shipped campaigns load; bad campaigns and arguments name the file and key"
