@@ -69,6 +69,7 @@ series_cmd() { # I -> the train.sh command of series I in the array "cmd"
   cmd=("$ROOT/scripts/train.sh" "${sa[@]}" --out "$out/$n" --name "$n" "${train[@]}")
 }
 n_series=${#series_names[@]}
+played() { local f="$out/$1/games.csv"; [ -f "$f" ] && echo $(($(wc -l <"$f") - 1)) || echo 0; }
 
 if ((!collect_only)); then
   total=0
@@ -122,7 +123,7 @@ for ((i = 0; i < n_series; i++)); do series_cmd "$i"; "${cmd[@]}" --collect || s
 for ((i = 0; i < ${#plot_files[@]}; i++)); do
   declare -n members="plot_series_$i"
   specs=()
-  for m in "${members[@]}"; do [ -s "$out/$m/games.csv" ] && specs+=("$m=$out/$m"); done
+  for m in "${members[@]}"; do (($(played "$m") > 0)) && specs+=("$m=$out/$m"); done
   unset -n members
   ((${#specs[@]})) && "$ROOT/scripts/plot_training.sh" --compare "$out/${plot_files[$i]}" "${specs[@]}"
 done
@@ -157,7 +158,7 @@ stats() { # DIR -> "games all_mean all_ci last_mean last_ci gd_mean gd_ci"
   for ((i = 0; i < n_series; i++)); do
     n=${series_names[$i]}
     declare -n sa="series_args_$i"
-    if [ -s "$out/$n/games.csv" ]; then read -r rows am ac lm lc gm gc <<<"$(stats "$out/$n")"
+    if (($(played "$n") > 0)); then read -r rows am ac lm lc gm gc <<<"$(stats "$out/$n")"
     else rows=0 am=n/a ac=n/a lm=n/a lc=n/a gm=n/a gc=n/a; fi
     echo "| $n | \`${sa[*]}\` | $rows | $am +- $ac | $lm +- $lc | $gm +- $gc |"
     unset -n sa
