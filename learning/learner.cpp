@@ -61,7 +61,6 @@ void Learner::setVectors(ActivityVectors v) {
     }
     checkSlopes(v);
     vectors_ = std::move(v);
-    onVectorsReplaced();
 }
 
 // Slopes not recorded (a version-1 file) start at 0 (3.11); recorded ones must be

@@ -3,7 +3,8 @@
 // learning step after the chosen action's reward is known.
 //
 // Typical use, one decision per cycle:
-//   space.fill(now, a, crisp_a) for each candidate a
+//   space.fill(now, row, crisp) and now.setAction(row, id) for each candidate row
+//   (id: which of the domain's |A| actions it is; the row index if not set)
 //   a = learner.choose(now, rng);   ... act, observe reward ...
 //   space.fill(next, ...);           learner.update(now, a, reward, learner.maxQ(next));
 //   now.swap(next);
@@ -71,7 +72,6 @@ public:
 protected:
     void checkSet(const CandidateSet& set, std::size_t chosen) const;
     void checkSlopes(ActivityVectors& v) const;
-    virtual void onVectorsReplaced() {}
 
     ActivityVectors vectors_;
     LearnerParams params_;

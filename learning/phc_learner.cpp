@@ -2,6 +2,8 @@
 #include "learning/phc_learner.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "learning/fsa_math.hpp"
 
@@ -94,12 +96,20 @@ double WolfLearner::selectRate(const CandidateSet&, std::size_t, const double* m
     return current > average ? params_.deltaWin : params_.deltaLose;
 }
 
+std::size_t PdWolfLearner::slopeIndex(std::size_t k, std::size_t action) const {
+    if (k >= k_ || action >= actions_) {
+        throw std::out_of_range("pdwolf: no slope for fuzzy state " + std::to_string(k) +
+                                " and action " + std::to_string(action));
+    }
+    return action * k_ + k;
+}
+
 double PdWolfLearner::slope(std::size_t k, std::size_t action) const {
-    return vectors_.slope.at(action * k_ + k);
+    return vectors_.slope[slopeIndex(k, action)];
 }
 
 double PdWolfLearner::slope2(std::size_t k, std::size_t action) const {
-    return vectors_.slope2.at(action * k_ + k);
+    return vectors_.slope2[slopeIndex(k, action)];
 }
 
 double PdWolfLearner::selectRate(const CandidateSet& set, std::size_t chosen, const double*) {

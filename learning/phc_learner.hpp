@@ -80,12 +80,16 @@ public:
     PdWolfLearner(int labels, int variables, std::size_t actions, const LearnerParams& params)
         : PhcLearner("pdwolf", labels, variables, actions, params) {}
 
-    double slope(std::size_t k, std::size_t action) const;   // Delta(k,a)
-    double slope2(std::size_t k, std::size_t action) const;  // Delta^2(k,a)
+    // Delta(k,a) and Delta^2(k,a); std::out_of_range unless k < K and a < |A|.
+    double slope(std::size_t k, std::size_t action) const;
+    double slope2(std::size_t k, std::size_t action) const;
 
 protected:
     double selectRate(const CandidateSet& set, std::size_t chosen, const double* muSum) override;
     void afterPolicyStep(const CandidateSet& set, std::size_t chosen, double bigDeltaSa) override;
+
+private:
+    std::size_t slopeIndex(std::size_t k, std::size_t action) const;
 };
 
 }  // namespace fuzzball::learning

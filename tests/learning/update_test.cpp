@@ -444,6 +444,8 @@ TEST(PdWolfLearner, RejectsAnActionIdOutsideTheDomain) {
     set.setAction(1, 2);
     EXPECT_NO_THROW(learner.update(set, 1, 1.0, 0.0));
     EXPECT_NE(learner.slope(0, 2), 0.0);
+    EXPECT_THROW(learner.slope(0, 3), std::out_of_range);
+    EXPECT_THROW(learner.slope2(2, 0), std::out_of_range);
 }
 
 // The slopes are part of the vectors: a learner given another's vectors continues
