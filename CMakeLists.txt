@@ -86,7 +86,7 @@ include(GNUInstallDirs)
 set(FUZZBALL_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/fuzzball)
 
 set(fuzzball_programs fuzzball-server fuzzball-player fuzzball-goalie fuzzball-scripted-team
-    fuzzball_wss fuzzball_tileworld fuzzball-wm-replay)
+    fuzzball_wss fuzzball_tileworld fuzzball-wm-replay fuzzball-rcg-stats)
 foreach(program ${fuzzball_programs})
   if(TARGET ${program})
     install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -95,11 +95,12 @@ endforeach()
 install(PROGRAMS scripts/fuzzball DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 install(DIRECTORY config/ DESTINATION ${FUZZBALL_SHARE_DIR}/config)
-# The scripts a user runs. setup.sh, test.sh and the viewer's setup/test scripts build or
-# test a checkout, and snapshot.sh needs the viewer's npm dev-dependency (node_modules is
-# not installed): they stay in the checkout.
+# The scripts a user runs and their helpers. setup.sh, test.sh, slurm_local.sh and the
+# viewer's setup/test scripts build or test a checkout, and snapshot.sh needs the viewer's
+# npm dev-dependency (node_modules is not installed): they stay in the checkout.
 install(PROGRAMS scripts/match.sh scripts/start.sh scripts/train.sh scripts/experiment.sh
-        scripts/plot_training.sh scripts/view.sh
+        scripts/plot_training.sh scripts/view.sh scripts/strength.sh
+        scripts/campaign.py scripts/strength_summary.py scripts/ensure_packages.sh
         DESTINATION ${FUZZBALL_SHARE_DIR}/scripts)
 # match.sh always runs ROOT/scripts/setup.sh first (to install packages and build); in an
 # installed tree the package manager did the first and nothing is left to build, so the
@@ -141,7 +142,9 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION games)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "bash, gawk | mawk, gzip, util-linux")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, nodejs")
+# python3-yaml reads experiment campaigns, parallel plays training runs at once.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, nodejs, python3, python3-yaml, parallel")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "chromium")
 include(CPack)
