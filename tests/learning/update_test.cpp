@@ -152,7 +152,7 @@ TEST(PhcLearner, ReproducesTheThesisWorkedExample) {
     // The thesis prints q(L) = 4.72295, which multiplies by 0.27 instead of
     // mu_L(a2) = 0.37; equation (2.6) gives 4.73145.
     EXPECT_NEAR(v.q[1], 4.7 + 0.1 * 0.85 * 0.37, 1e-9);
-    // a2 stays greedy (Q 5.6725 > 5.1550), so Delta_sa = delta_sa(a1) =
+    // a2 stays greedy (Q 5.6904 > 5.1729), so Delta_sa = delta_sa(a1) =
     // min(mass(a1), 0.5 / (2 - 1)); pi += Delta_sa / 2 * mu(a2); then divide by
     // sum_a sum_k pi mu.
     const double bigDeltaSa = std::min(0.52 * 0.29 + 0.43 * 0.71, 0.5 / (2 - 1));
@@ -541,6 +541,11 @@ TEST(Learner, RejectsMismatchedVectorsAndSets) {
     auto w = learner->vectors();
     w.algorithm = "wolf";
     EXPECT_THROW(learner->setVectors(w), std::invalid_argument);
+    auto x = learner->vectors();
+    x.actions = 5;  // slopes are PD-WoLF's only
+    x.slope.assign(81 * 5, 0.0);
+    x.slope2 = x.slope;
+    EXPECT_THROW(learner->setVectors(x), std::invalid_argument);
     fl::CandidateSet wrongK(27, 2);
     EXPECT_THROW(learner->update(wrongK, 0, 0.0, 0.0), std::invalid_argument);
     fl::CandidateSet set(81, 2);
