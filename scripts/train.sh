@@ -173,14 +173,13 @@ unfinished_runs() { local r; for r in $(seq 1 "$runs"); do (($(done_games "$r") 
 campaign_done() {
   find "${FUZZBALL_CAMPAIGN_DIR:-$out}" -mindepth 4 -maxdepth 6 -type f -name games.csv -path '*/runs/r*/done/g*' 2>/dev/null | wc -l
 }
-init_campaign() { # exported so that every worker and Slurm task counts the same campaign
-  [ -n "${FUZZBALL_CAMPAIGN_DIR:-}" ] && return
-  export FUZZBALL_CAMPAIGN_DIR=$out FUZZBALL_CAMPAIGN_TOTAL=$((runs * games))
-  FUZZBALL_CAMPAIGN_START=$(date +%s)
-  FUZZBALL_CAMPAIGN_DONE0=$(campaign_done)
-  FUZZBALL_PROGRESS_TTY=0
-  [ -t 2 ] && FUZZBALL_PROGRESS_TTY=1
-  export FUZZBALL_CAMPAIGN_START FUZZBALL_CAMPAIGN_DONE0 FUZZBALL_PROGRESS_TTY
+init_campaign() { # what is not set yet; exported so that every worker counts the same campaign
+  export FUZZBALL_CAMPAIGN_DIR=${FUZZBALL_CAMPAIGN_DIR:-$out}
+  export FUZZBALL_CAMPAIGN_TOTAL=${FUZZBALL_CAMPAIGN_TOTAL:-$((runs * games))}
+  export FUZZBALL_CAMPAIGN_START=${FUZZBALL_CAMPAIGN_START:-$(date +%s)}
+  export FUZZBALL_CAMPAIGN_DONE0=${FUZZBALL_CAMPAIGN_DONE0:-$(campaign_done)}
+  [ -n "${FUZZBALL_PROGRESS_TTY:-}" ] || { FUZZBALL_PROGRESS_TTY=0; [ -t 2 ] && FUZZBALL_PROGRESS_TTY=1; }
+  export FUZZBALL_PROGRESS_TTY
 }
 hms() { local s=$1; if ((s >= 3600)); then printf '%dh%02dm' $((s / 3600)) $((s % 3600 / 60));
         elif ((s >= 60)); then printf '%dm%02ds' $((s / 60)) $((s % 60)); else printf '%ds' "$s"; fi; }
@@ -478,9 +477,7 @@ slurm_submit() {
   local task="$out/slurm/task.sh" job r
   { echo '#!/usr/bin/env bash'
     echo "# A Slurm array task: run \$SLURM_ARRAY_TASK_ID of $out (written by train.sh)."
-    echo "export FUZZBALL_CAMPAIGN_DIR=$(printf %q "${FUZZBALL_CAMPAIGN_DIR:-$out}") FUZZBALL_CAMPAIGN_TOTAL=${FUZZBALL_CAMPAIGN_TOTAL:-$((runs * games))}"
-    echo 'export FUZZBALL_CAMPAIGN_START=$(date +%s) FUZZBALL_PROGRESS_TTY=0'
-    echo "export FUZZBALL_CAMPAIGN_DONE0=\$(find $(printf %q "${FUZZBALL_CAMPAIGN_DIR:-$out}") -mindepth 4 -maxdepth 6 -type f -name games.csv -path '*/runs/r*/done/g*' | wc -l)"
+    echo "export FUZZBALL_CAMPAIGN_DIR=$(printf %q "$FUZZBALL_CAMPAIGN_DIR") FUZZBALL_CAMPAIGN_TOTAL=$FUZZBALL_CAMPAIGN_TOTAL FUZZBALL_PROGRESS_TTY=0"
     echo "exec env $(run_command) --run \"\$SLURM_ARRAY_TASK_ID\""
   } | atomic_write "$task"
   chmod +x "$task"
@@ -511,7 +508,7 @@ case "$mode" in
       if ((wait_slurm)); then collect; else echo "train.sh: when the tasks are done, add --collect to this command for the CSVs and plots"; fi
       exit 0
     fi
-    command -v parallel >/dev/null || die "GNU parallel not found (Debian parallel)"
+    command -v parallel >/dev/null || "$ROOT/scripts/ensure_packages.sh" parallel || die "GNU parallel not found (Debian parallel)"
     pending=$(unfinished_runs | wc -l)
     echo "train.sh: [$name] $runs run(s) x $games game(s), $algorithm, WSS $wss, opponents ${opponent_list} -> $out ($pending run(s) to play, $jobs at once)"
     status=0

@@ -7,13 +7,15 @@ src=${1:?source dir} bin=${2:?bin dir}
 . "$src/tests/scripts/lib.sh"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/fuzzball-spec-XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
+python3 -c 'import yaml' 2>/dev/null || /usr/bin/python3 -c 'import yaml' 2>/dev/null ||
+  "$src/scripts/ensure_packages.sh" python3-yaml || fail "python3-yaml cannot be installed"
 reader=("$src/scripts/campaign.py")
 python3 -c 'import yaml' 2>/dev/null && reader=(python3 "${reader[@]}") || reader=(/usr/bin/python3 "${reader[@]}")
 
 for f in "$src"/config/experiments/*.yaml; do
-  "${reader[@]}" "$f" --var strong_team='/opt/strong/start.sh -t Strong' >"$tmp/ok.sh" 2>"$tmp/err" ||
-    { [[ $f == *fig4_6* ]] || { cat "$tmp/err"; fail "$f does not load"; }; }
-  [[ $f == *fig4_6* ]] || "${reader[@]}" "$f" >/dev/null 2>&1 || fail "$f needs a --var it should not"
+  vars=(); [[ $f == */fig4_6.yaml ]] && vars=(--var strong_team='/opt/strong/start.sh -t Strong')
+  "${reader[@]}" "$f" "${vars[@]}" >"$tmp/ok.sh" 2>"$tmp/err" || { cat "$tmp/err"; fail "$f does not load"; }
+  grep -q '^series_args_0=(--runs ' "$tmp/ok.sh" || fail "$f: no series read"
 done
 "${reader[@]}" "$src/config/experiments/fig4_6.yaml" >/dev/null 2>"$tmp/err" && fail "fig4_6 loaded without its strong team"
 grep -q 'series.phc-strong.opponents\[0\].*--var strong_team' "$tmp/err" || fail "fig4_6 without --var: $(cat "$tmp/err")"
