@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -165,6 +166,9 @@ void expectSamples(const Metrics& m) {
     for (const auto& [what, st] : stats) EXPECT_GE(st->v.size(), 20u) << "too few samples: " << what;
     EXPECT_GT(m.ball_near_cycles, 20);
 }
+
+// Test names and CTest listings show the scenario, not the bytes of the limits.
+void PrintTo(const Limits& limits, std::ostream* os) { *os << limits.scenario; }
 
 class worldmodel_accuracy : public ::testing::TestWithParam<Limits> {};
 
