@@ -83,6 +83,7 @@ void AgentBase::buildView() {
     v.catch_ban_cycles = std::max(0, catch_ban_until_ - wm_.time());
     v.player_types = &wm_.playerTypes();
     v.intercept_cache.reset();
+    v.offside_x = offsideLine();
 }
 
 void AgentBase::updateEvents() {

@@ -29,10 +29,10 @@ double positionValue(const core::Vec2& pos, std::optional<double> body_rad, cons
 ChaseJudgement judgeChase(const skills::WorldView& w, const RoleParams& p, bool chasing_now) {
     ChaseJudgement j;
     if (!w.ball.known) return j;
-    // The intercept table models self and teammates alike (own type, turns where the body
-    // direction is known), so two players rarely rate each other better.
+    // Self without turns, as the teammates' tables see us and as ours sees them: two players
+    // never each rate the other better.
     const wm::InterceptTable& table = w.intercepts();
-    j.self_cycles = table.self_cycles >= 0 ? table.self_cycles : 200;
+    j.self_cycles = table.self_cycles_unturned >= 0 ? table.self_cycles_unturned : 200;
     j.self_score = j.self_cycles -
                    p.position_value_weight_cycles *
                        positionValue(w.self.pos, w.self.body_rad, w.ball.pos);

@@ -24,7 +24,8 @@ std::vector<Marker> markers(const Formation& f, const skills::WorldView& w) {
     std::vector<Marker> out{{w.unum, w.self.pos, true}};
     const wm::InterceptTable& table = w.intercepts();
     int chaser = -1;
-    if (table.fastest_teammate >= 0 && table.teammateCycles() < table.selfCycles())
+    if (table.fastest_teammate >= 0 &&
+        table.teammateCycles() < wm::InterceptTable::cycles(table.self_cycles_unturned))
         chaser = table.fastest_teammate;
     for (size_t i = 0; i < w.teammates.size(); ++i) {
         const wm::PlayerState& t = w.teammates[i];

@@ -2,9 +2,10 @@
 # by default this file, found next to the build). Validated on load: an unknown key, a value
 # of the wrong kind or out of range stops the player with an error naming this file and key.
 
-# Decision with the ball: "baseline" = the thesis's if-else "Dummy team" (shoot when close
-# with a clear line, else pass to the most forward open teammate, else dribble toward the
-# goal). The learned FSA+PHC decision adds its own name.
+# Decision with the ball: "baseline" = the if-else decision (agent/baseline_decision.hpp:
+# shoot at the goal point the opponents reach last, else the safe pass that gains most
+# ground, clear when pressed in our third, else dribble where we keep the ball). The
+# learned FSA+PHC decision adds its own name.
 decision: baseline
 
 # The formation file (zones, kick-off spots, positioning FLC), relative to this file.

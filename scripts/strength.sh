@@ -107,7 +107,11 @@ for ((i = 1; i <= games; i++)); do
   game_seed=""
   [ -n "$seed" ] && game_seed=$((seed + i))
   rcg=$(play_game "$out_dir/game_$i" "$game_seed")
-  row=$("$bin_dir/fuzzball-rcg-stats" --csv --team Fuzzball "$rcg")
+  if ! row=$("$bin_dir/fuzzball-rcg-stats" --csv --team Fuzzball "$rcg"); then
+    tail -n 5 "$out_dir/game_$i/fuzzball.out" "$out_dir/game_$i/opponent.out" >&2
+    echo "strength.sh: game $i has no usable result (did a team fail to start?)" >&2
+    exit 1
+  fi
   echo "$i,${game_seed:-},$rcg,$row" >>"$csv"
   if ((heatmap)); then
     "$ROOT/scripts/snapshot.sh" "$rcg" --heatmap ball --out "$out_dir/heat_ball_$i.png" >/dev/null 2>&1 ||

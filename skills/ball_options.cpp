@@ -12,20 +12,6 @@ namespace fuzzball::skills {
 
 namespace {
 
-// The opponents' offside line in our frame: the second-last opponent's x (at least 0).
-double offsideX(const WorldView& w) {
-    double first = 0.0, second = 0.0;
-    for (const auto& o : w.opponents) {
-        if (o.pos.x() > first) {
-            second = first;
-            first = o.pos.x();
-        } else if (o.pos.x() > second) {
-            second = o.pos.x();
-        }
-    }
-    return std::max({second, w.ball.pos.x(), 0.0});
-}
-
 bool onPitch(const Vec2& p, double margin) {
     return std::abs(p.x()) < core::field::kHalfLength - margin &&
            std::abs(p.y()) < core::field::kHalfWidth - margin;
@@ -61,7 +47,7 @@ std::optional<PassOption> judgePass(const WorldView& w, const OptionParams& p, s
 std::optional<PassOption> bestPass(const WorldView& w, const OptionParams& p, bool forward_only) {
     std::optional<PassOption> best;
     double best_value = -1e9;
-    const double offside = offsideX(w);
+    const double offside = w.offside_x.value_or(core::field::kHalfLength);
     for (size_t i = 0; i < w.teammates.size(); ++i) {
         const wm::PlayerState& t = w.teammates[i];
         if (t.goalie || t.unum == 1 || t.age_cycles > p.max_teammate_age) continue;

@@ -56,6 +56,8 @@ struct WorldView {
     // Player types by id (the server's); null: every other player counted as our own type.
     const std::vector<core::PlayerType>* player_types = nullptr;
     InterceptCache intercept_cache;
+    // Their offside line (team-frame x) as the world model has it; nothing: unknown.
+    std::optional<double> offside_x;
 
     const core::ServerParams& params() const { return *sp; }
     const core::PlayerType& type() const { return *self_type; }

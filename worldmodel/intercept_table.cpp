@@ -19,7 +19,7 @@ void fillSide(const InterceptInputs& in, const std::vector<PlayerState>& players
         InterceptQuery q;
         q.pos = p.pos;
         q.vel = p.vel_known ? p.vel : Vec2::Zero();
-        if (p.age_cycles <= 2) q.body_rad = p.body_rad;
+        if (!ours && p.age_cycles <= 2) q.body_rad = p.body_rad;
         q.effort = t.effort_max;
         q.control_radius = controlRadius(t, *in.sp, p.goalie) - (ours ? in.own_reach_margin_m : 0.0);
         const InterceptResult r =
@@ -47,6 +47,9 @@ InterceptTable buildInterceptTable(const InterceptInputs& in) {
             interceptCycles(q, *in.self_type, *in.sp, in.ball_pos, in.ball_vel, in.max_cycles);
         table.self_cycles = r.cycles;
         table.self_point = r.point;
+        q.body_rad.reset();
+        table.self_cycles_unturned =
+            interceptCycles(q, *in.self_type, *in.sp, in.ball_pos, in.ball_vel, in.max_cycles).cycles;
     }
     if (in.teammates)
         fillSide(in, *in.teammates, true, table.teammates, table.fastest_teammate,

@@ -26,7 +26,11 @@ struct InterceptTable {
     static constexpr int kNever = 1000;  // cycles() of a player who does not get there
     int self_cycles = -1;
     Vec2 self_point = Vec2::Zero();
-    std::vector<PlayerIntercept> teammates;  // same order as the input, self excluded
+    // Self as the teammates' tables see us (body direction unknown to them: no turns), to
+    // compare with the teammates' rows on equal terms.
+    int self_cycles_unturned = -1;
+    // Same order as the input, self excluded; teammates without turns (as self_cycles_unturned).
+    std::vector<PlayerIntercept> teammates;
     std::vector<PlayerIntercept> opponents;
     int fastest_teammate_cycles = -1;  // excluding self; -1: none gets there
     int fastest_opponent_cycles = -1;
