@@ -111,7 +111,7 @@ if ((!collect_only)); then
     status=0
     if ((jobs)); then
       echo "experiment.sh: $jobs run(s) to play, $njobs at once"
-      parallel --jobs "$njobs" --line-buffer --halt now,fail=1 :::: "$jobs_file" || status=1
+      setpriv --pdeathsig TERM parallel --jobs "$njobs" --line-buffer --halt now,fail=1 :::: "$jobs_file" || status=1
     fi
   fi
 fi

@@ -496,7 +496,7 @@ slurm_wait() { # JOB...: until none of their tasks is pending or running
 
 case "$mode" in
   prepare) prepare ;;
-  print-jobs) for r in $(unfinished_runs); do echo "$(run_command) --run $r"; done ;;
+  print-jobs) for r in $(unfinished_runs); do echo "exec setpriv --pdeathsig TERM env $(run_command) --run $r"; done ;;
   run) check_settings; init_campaign; trap 'stop_all; echo "train.sh: run $only_run stopped" >&2; exit 130' INT TERM
        play_run "$only_run" ;;
   collect) collect ;;
@@ -513,8 +513,9 @@ case "$mode" in
     echo "train.sh: [$name] $runs run(s) x $games game(s), $algorithm, WSS $wss, opponents ${opponent_list} -> $out ($pending run(s) to play, $jobs at once)"
     status=0
     if ((pending)); then
-      for r in $(unfinished_runs); do echo "$(run_command) --run $r"; done |
-        parallel --jobs "$jobs" --line-buffer --halt now,fail=1 || status=1
+      # Workers and parallel get TERM when their parent dies (even by kill -9), and stop their games.
+      for r in $(unfinished_runs); do echo "exec setpriv --pdeathsig TERM env $(run_command) --run $r"; done |
+        setpriv --pdeathsig TERM parallel --jobs "$jobs" --line-buffer --halt now,fail=1 || status=1
     fi
     collect
     ((status == 0)) || die "[$name] stopped: a run failed (see above); re-run the same command to continue"
