@@ -53,12 +53,15 @@ void passCandidates(const skills::WorldView& w, const PassConfig& c, std::vector
     for (const auto& t : w.teammates) {
         // The goalie starts first (scripts/start.sh), so unum 1 is ours even when the see
         // did not carry the goalie marker.
-        if (t.goalie || t.unum <= 1 || t.age_cycles > c.max_teammate_age_cycles) continue;
+        if (t.goalie || t.unum <= 1 || t.unum > 1 + kPassActions ||
+            t.age_cycles > c.max_teammate_age_cycles)
+            continue;
         const double dist = (t.pos - ball).norm();
         if (dist < c.min_distance_m || dist > c.max_distance_m) continue;
         if (!clearLine(w, ball, t.pos, c.clear_line_m)) continue;
         Candidate k;
         k.id = t.unum;
+        k.action = static_cast<std::size_t>(t.unum - 2);
         k.target = t.pos;
         k.dir_rad = core::angleOf(t.pos - ball);
         k.crisp = {static_cast<double>(coneCount(w, ball, t.pos, core::deg2rad(c.cone_deg),
@@ -82,6 +85,7 @@ void dribbleCandidates(const skills::WorldView& w, const DribbleConfig& c,
         }
         Candidate k;
         k.id = i;
+        k.action = static_cast<std::size_t>(i);
         k.target = me + core::polar(c.look_ahead_m, dir);
         k.dir_rad = dir;
         k.crisp = {static_cast<double>(coneCount(w, me, k.target, core::deg2rad(c.cone_deg), 0.0)),
@@ -100,6 +104,7 @@ void shootCandidates(const skills::WorldView& w, const ShootConfig& c, std::vect
     for (int i = 0; i < kShootPoints; ++i) {
         Candidate k;
         k.id = static_cast<int>(std::lround(shootPointY(i, c.point_spacing_m)));
+        k.action = static_cast<std::size_t>(i);
         k.target = Vec2(c.goal_x_m, shootPointY(i, c.point_spacing_m));
         k.dir_rad = core::angleOf(k.target - ball);
         k.crisp = {static_cast<double>(coneCount(w, ball, k.target, core::deg2rad(c.cone_deg), 0.0)),

@@ -24,6 +24,7 @@ inline constexpr int kPassActions = 10;  // |A| for pass: the ten field-player t
 
 struct Candidate {
     int id = 0;             // pass: receiver unum; dribble: direction 0..7; shoot: point y (m)
+    std::size_t action = 0; // which of the activity's |A| actions: pass unum - 2, else the index
     core::Vec2 target{0.0, 0.0};
     double dir_rad = 0.0;   // direction from the ball to the target
     std::array<double, 3> crisp{0.0, 0.0, 0.0};  // the state variables, in the order above

@@ -150,8 +150,10 @@ void LearnedDecision::buildCandidates(const skills::WorldView& w) {
     shootCandidates(w, config_.shoot, models_[2].candidates);
     for (Model& m : models_) {
         m.set.resize(m.candidates.size());
-        for (std::size_t i = 0; i < m.candidates.size(); ++i)
+        for (std::size_t i = 0; i < m.candidates.size(); ++i) {
             m.space.fill(m.set, i, m.candidates[i].crisp.data());
+            m.set.setAction(i, m.candidates[i].action);
+        }
     }
 }
 

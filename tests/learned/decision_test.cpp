@@ -489,5 +489,35 @@ TEST(LearnedDecision, ADisappointingPassIsNotChosenAgain) {
     EXPECT_NEAR(test::dot(d->learner(Activity::Pass).vectors().q, mu), q_pass, 1e-9);
 }
 
+// PD-WoLF keeps its slopes per domain action: a pass to teammate u is action u - 2 whatever
+// the order in which the teammates were seen.
+TEST(LearnedDecision, PdWolfSlopesFollowTheReceiverNotTheListOrder) {
+    for (bool reversed : {false, true}) {
+        Scene s;
+        s.at(Vec2(10, 5));
+        s.opponent(Vec2(15, 6.5));
+        if (reversed) s.teammate(3, Vec2(10, 25));
+        s.teammate(2, Vec2(20, 5));
+        if (!reversed) s.teammate(3, Vec2(10, 25));
+        test::TempDir dir("decision");
+        LearningConfig c;
+        c.algorithm = "pdwolf";
+        auto d = favouring(Activity::Pass, c, dir);
+        const BallDecision b = play(*d, s, 100);
+        ASSERT_EQ(b.activity, Activity::Pass);
+        s.time(103);
+        s.owner(BallOwner::Opponent, 4);
+        d->observe(s.ctx());
+        const std::vector<double>& slope = d->learner(Activity::Pass).vectors().slope;
+        ASSERT_EQ(slope.size(), 10u * 27u);
+        for (std::size_t a = 0; a < 10; ++a) {
+            double mass = 0.0;
+            for (std::size_t k = 0; k < 27; ++k) mass += std::abs(slope[a * 27 + k]);
+            if (a == static_cast<std::size_t>(b.candidate - 2)) EXPECT_GT(mass, 0.0) << a;
+            else EXPECT_EQ(mass, 0.0) << a;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace fuzzball::agent::learned
