@@ -171,6 +171,11 @@ TEST(game_PenaltyShootOut, DrawnGameEndsAfterPenalties) {
     EXPECT_TRUE(heard("penalty_onfield_"));
     EXPECT_TRUE(heard("penalty_setup_"));
     EXPECT_TRUE(heard("penalty_winner_") || heard("penalty_draw"));
+    // the call follows the penalty goals (pen_random_winner is off)
+    const int pen_l = w.teams[0].pen_score, pen_r = w.teams[1].pen_score;
+    EXPECT_EQ(heard("penalty_winner_l"), pen_l > pen_r) << pen_l << ":" << pen_r;
+    EXPECT_EQ(heard("penalty_winner_r"), pen_r > pen_l) << pen_l << ":" << pen_r;
+    EXPECT_EQ(heard("penalty_draw"), pen_l == pen_r) << pen_l << ":" << pen_r;
     EXPECT_EQ(w.mode, core::PlayMode::TimeOver);
     // the shoot-out does not change the score of the game
     EXPECT_EQ(w.teams[0].score, 0);
