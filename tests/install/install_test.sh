@@ -28,8 +28,10 @@ share=$prefix/share/fuzzball
 # Layout.
 for f in bin/fuzzball bin/fuzzball-server bin/fuzzball-player bin/fuzzball-goalie \
          bin/fuzzball-scripted-team bin/fuzzball-wss bin/fuzzball-tileworld \
-         share/fuzzball/scripts/match.sh share/fuzzball/scripts/start.sh \
-         share/fuzzball/scripts/train.sh share/fuzzball/scripts/view.sh \
+         bin/fuzzball-rcg-stats share/fuzzball/scripts/match.sh share/fuzzball/scripts/start.sh \
+         share/fuzzball/scripts/train.sh share/fuzzball/scripts/experiment.sh \
+         share/fuzzball/scripts/campaign.py share/fuzzball/scripts/strength.sh \
+         share/fuzzball/scripts/view.sh \
          share/fuzzball/build/bin/fuzzball-server; do
   [ -x "$prefix/$f" ] || fail "$f is not installed as an executable"
 done
