@@ -1,6 +1,7 @@
 // See player_brain.hpp.
 #include "agent/player_brain.hpp"
 
+#include <algorithm>
 #include <variant>
 
 #include "agent/ball_roles.hpp"
@@ -191,6 +192,14 @@ std::optional<skills::BodyCommand> PlayerBrain::position(bool ball_ours) {
     skills::GoToOptions opt;
     opt.dist_tolerance_m = 1.0;
     opt.stamina_reserve = config().stamina.position_reserve;
+    // Away from the ball, run at the power the stamina capacity affords for the rest of
+    // the game; near it (or near our goal) at full power.
+    const StaminaParams& st = config().stamina;
+    const bool urgent = (w.ball.pos - w.self.pos).norm() < st.urgent_ball_dist_m ||
+                        (w.ball.pos - skills::WorldView::ourGoal()).norm() < st.urgent_ball_dist_m;
+    if (!urgent)
+        opt.max_power = std::clamp(skills::capacityPower(w, opt.stamina_reserve) * st.capacity_share,
+                                   st.min_position_power, 100.0);
     if (auto go = skills::goToPoint(w, t.point, opt)) return go;
     return skills::turnToPoint(w, w.ball.pos, 0.3);
 }

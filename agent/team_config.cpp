@@ -71,7 +71,11 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
         r.fail("baseline.pass_min_m", "must be below baseline.pass_max_m");
 
     const YAML::Node st = r.child(root, "", "stamina", false);
-    r.onlyKeys(st, "stamina", {"chase_reserve", "position_reserve", "goalie_guard_reserve"});
+    r.onlyKeys(st, "stamina", {"chase_reserve", "position_reserve", "goalie_guard_reserve",
+                               "urgent_ball_dist_m", "capacity_share", "min_position_power"});
+    r.number(st, "stamina", "urgent_ball_dist_m", c.stamina.urgent_ball_dist_m, 0, 150);
+    r.number(st, "stamina", "capacity_share", c.stamina.capacity_share, 0, 10);
+    r.number(st, "stamina", "min_position_power", c.stamina.min_position_power, 0, 100);
     r.number(st, "stamina", "chase_reserve", c.stamina.chase_reserve, 0, 8000);
     r.number(st, "stamina", "position_reserve", c.stamina.position_reserve, 0, 8000);
     r.number(st, "stamina", "goalie_guard_reserve", c.stamina.goalie_guard_reserve, 0, 8000);

@@ -38,6 +38,9 @@ struct StaminaParams {
     double chase_reserve = 2600.0;         // going for the ball
     double position_reserve = 4000.0;      // positioning and set-play support
     double goalie_guard_reserve = 2600.0;  // the goalie's guard moves (saves spend everything)
+    double urgent_ball_dist_m = 20.0;  // positioning at full power with the ball this near
+    double capacity_share = 1.0;       // elsewhere at this share of the affordable power ...
+    double min_position_power = 30.0;  // ... but never below this
 };
 
 struct TeamConfig {

@@ -81,6 +81,13 @@ stamina:
   position_reserve: 4000
   # The goalie's guard moves (a save spends whatever it needs):
   goalie_guard_reserve: 2600
+  # Every stamina point spent is recovered from the stamina capacity (130600 a game), which
+  # never comes back: positioning with the ball farther than urgent_ball_dist_m (m) from
+  # the player and from our goal dashes at capacity_share times the power the capacity
+  # affords for the rest of the game, but at least min_position_power.
+  urgent_ball_dist_m: 20.0
+  capacity_share: 1.0
+  min_position_power: 30.0
 
 goalie:
   # Stand on the ball-goal line this far (m) in front of the goal line ...

@@ -33,6 +33,13 @@ double staminaAwarePower(const WorldView& w, double wanted, double reserve) {
     return std::clamp(std::min(wanted, affordable), 0.0, wanted);
 }
 
+double capacityPower(const WorldView& w, double reserve) {
+    const core::ServerParams& sp = w.params();
+    const int game = sp.half_time * 10 * std::max(1, sp.nr_normal_halfs);
+    const double left = std::max(100, game - w.time);
+    return (w.self.capacity + std::max(0.0, w.self.stamina - reserve)) / left;
+}
+
 std::optional<BodyCommand> goToPoint(const WorldView& w, const Vec2& target, const GoToOptions& opt) {
     const core::PlayerType& t = w.type();
     const core::ServerParams& sp = w.params();

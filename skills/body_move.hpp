@@ -42,4 +42,9 @@ std::optional<BodyCommand> goToPoint(const WorldView& w, const Vec2& target,
 // Dash power that keeps the stamina above the reserve (recovering stamina_inc_max per cycle).
 double staminaAwarePower(const WorldView& w, double wanted_power, double reserve);
 
+// The dash power the player can afford on average for the rest of the game: every point of
+// stamina it spends is recovered from its capacity, which does not come back (stamina
+// capacity + stamina above the reserve, over the cycles left).
+double capacityPower(const WorldView& w, double reserve);
+
 }  // namespace fuzzball::skills
