@@ -1,8 +1,10 @@
 // config/team.yaml and config/formation.yaml: the shipped files load; mistakes are reported
 // with the file and the key; every decision name resolves.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -92,11 +94,20 @@ TEST(AgentConfig, MissingAndMalformedFiles) {
 TEST(AgentConfig, EveryDecisionNameResolves) {
     auto c = loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
     ASSERT_TRUE(c);
+    // The learned decision loads vectors if they exist: point it at an empty folder, so the
+    // test does not depend on what a training left in out/vectors.
+    char folder[] = "/tmp/fuzzball-config-test-XXXXXX";
+    ASSERT_NE(::mkdtemp(folder), nullptr);
+    setenv("FUZZBALL_VECTORS_DIR", folder, 1);
+    setenv("FUZZBALL_LEARNING", "off", 1);
     for (const auto& name : decisionNames()) {
         auto d = makeDecision(name, *c, 7);
-        ASSERT_TRUE(d) << name;
+        ASSERT_TRUE(d) << name << ": " << d.error().message;
         EXPECT_EQ((*d)->name(), name);
     }
+    unsetenv("FUZZBALL_VECTORS_DIR");
+    unsetenv("FUZZBALL_LEARNING");
+    ::rmdir(folder);
     EXPECT_FALSE(makeDecision("nope", *c, 7));
 }
 
