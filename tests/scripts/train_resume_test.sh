@@ -16,6 +16,8 @@ cmd=(env FUZZBALL_BIN_DIR="$bin" "$src/scripts/train.sh" --runs 2 --games 2 --jo
 
 "${cmd[@]}" >"$tmp/first.log" 2>&1 &
 top=$!
+# The kill comes once a game is committed, in the middle of a later one.
+for _ in $(seq 1 1500); do ls "$out"/runs/r*/done/g1/games.csv >/dev/null 2>&1 && break; sleep 0.1; done
 game=$(wait_mid_game "$out" 150) || { cat "$tmp/first.log"; fail "no game got under way within 150 s"; }
 # SIGKILL to every script of the campaign at once (train.sh, GNU parallel, the run workers,
 # start.sh); the servers and players are left to the parent-death signal.
@@ -29,7 +31,7 @@ g=${game##*/g}
 before=$(cat "$out"/runs/r*/done/g*/games.csv 2>/dev/null | sort)
 nbefore=$(grep -c . <<<"$before")
 [ -z "$before" ] && nbefore=0
-((nbefore < 4)) || fail "all 4 games were finished before the kill; the kill came too late"
+((nbefore >= 1 && nbefore < 4)) || fail "$nbefore of 4 games were committed before the kill (expected 1 to 3)"
 
 "${cmd[@]}" >"$tmp/second.log" 2>&1 || { cat "$tmp/second.log"; fail "the resumed campaign failed"; }
 cat "$tmp/second.log"
