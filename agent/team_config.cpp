@@ -82,7 +82,8 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
 
     const YAML::Node g = r.child(root, "", "goalie", false);
     r.onlyKeys(g, "goalie", {"line_depth_m", "max_advance_m", "leave_goal_margin_cycles",
-                             "kick_out_wait_cycles", "watch_ball_within_m"});
+                             "kick_out_wait_cycles", "watch_ball_within_m", "no_recatch_cycles"});
+    r.integer(g, "goalie", "no_recatch_cycles", c.goalie.no_recatch_cycles, 0, 100);
     r.number(g, "goalie", "line_depth_m", c.goalie.line_depth_m, 0, 5.5);
     r.number(g, "goalie", "max_advance_m", c.goalie.max_advance_m, 0, 16.5);
     r.number(g, "goalie", "watch_ball_within_m", c.goalie.watch_ball_within_m, 0, 120);

@@ -30,6 +30,7 @@ struct GoalieParams {
     double leave_goal_margin_cycles = 2.0;  // go for a ball it reaches this much before anyone
     int kick_out_wait_cycles = 20;    // after a catch: wait (teammates spread) before kicking
     double watch_ball_within_m = 35.0;  // narrow view on the ball this near our goal
+    int no_recatch_cycles = 10;       // no catch this soon after our own kick
 };
 
 // Stamina kept in reserve by each kind of run (the dash power falls below it): above the

@@ -101,3 +101,6 @@ goalie:
   # With the ball this near (m) our goal centre the goalie keeps the narrow view (a see
   # every cycle in synch mode) and its neck on the ball.
   watch_ball_within_m: 35.0
+  # No catch within this many cycles of the goalie's own kick while nobody else touched the
+  # ball (a weak kick out would be caught again and again); it clears the ball instead.
+  no_recatch_cycles: 10

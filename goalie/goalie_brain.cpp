@@ -75,6 +75,11 @@ void GoalieBrain::act(agent::ActionEffector& out) {
     // Back-pass rule: a ball a teammate played last must not be caught.
     if (events().owner == agent::BallOwner::Teammate) teammate_touched_last_ = true;
     if (events().owner == agent::BallOwner::Opponent) teammate_touched_last_ = false;
+    // Right after our own kick (a kick out) no catch: catching it again would hold the ball
+    // for ever (and is a second touch after a free kick); the goalie clears it instead.
+    self_kicked_last_ = events().last_kick_time >= 0 &&
+                        w.time - events().last_kick_time <= config().goalie.no_recatch_cycles &&
+                        events().owner_since <= events().last_kick_time;
 
     std::optional<skills::BodyCommand> body;
     switch (s.kind) {
@@ -129,7 +134,8 @@ void GoalieBrain::lookAtBall(agent::ActionEffector& out, const std::optional<ski
 
 std::optional<skills::BodyCommand> GoalieBrain::tryCatch() {
     const skills::WorldView& w = view();
-    if (!w.ball.known || w.catch_ban_cycles > 0 || teammate_touched_last_) return std::nullopt;
+    if (!w.ball.known || w.catch_ban_cycles > 0 || teammate_touched_last_ || self_kicked_last_)
+        return std::nullopt;
     if (!GoalieGeometry::inOurPenaltyArea(w.ball.pos, 0.3)) return std::nullopt;
     const Vec2 rel = w.ball.pos - w.self.pos;
     const double d = rel.norm();

@@ -45,6 +45,7 @@ private:
     int moves_done_ = 0;
     core::PlayMode last_mode_ = core::PlayMode::Null;
     bool teammate_touched_last_ = false;
+    bool self_kicked_last_ = false;  // our kick just now, nobody else touched the ball since
 };
 
 }  // namespace fuzzball::goalie
