@@ -1,7 +1,7 @@
 // The goalie shooting drill: a scripted shooter shoots 50 times from 15-25 m at
 // random points of the goal with the default noise (sensor and actuator), on the in-process
 // fuzzball-server simulation; our GoalieBrain (world model, skills) defends. Reports the save
-// rate over the shots on target (90% at this seed).
+// rate over the shots on target (88% at this seed).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,7 +119,7 @@ DrillResult runDrill(int shots, unsigned seed, bool with_goalie = true) {
     return r;
 }
 
-// 90% with this seed; the bound leaves room for a shot or two of noise.
+// 88-90% with this seed; the bound leaves room for a shot or two of noise.
 TEST(GoalieDrill, SavesAtLeastEightyFivePercentOfFiftyShots) {
     const DrillResult r = runDrill(50, 2024);
     ASSERT_EQ(r.shots, 50);
