@@ -25,7 +25,8 @@ double staminaAwarePower(const WorldView& w, double wanted, double reserve) {
     if (stamina >= reserve + wanted) return wanted;
     // At the reserve spend no more than the recovery per cycle (a forward dash costs its power:
     // two legs of P/2 each in the bipedal model).
-    const double recovery = w.type().stamina_inc_max * w.self.recovery;
+    // An exhausted stamina capacity recovers nothing.
+    const double recovery = w.self.capacity > 0.0 ? w.type().stamina_inc_max * w.self.recovery : 0.0;
     // With no reserve, the type's extra_stamina may be borrowed too (the server lets a dash
     // spend stamina + extra_stamina), so even an exhausted player still moves.
     const double borrow = reserve <= 0.0 ? w.type().extra_stamina : 0.0;
