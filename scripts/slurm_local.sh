@@ -10,6 +10,7 @@
 #
 #   FUZZBALL_SLURM_DIR   state folder (default /tmp/fuzzball-slurm-$UID)
 #   FUZZBALL_SLURM_PORT  slurmctld port; slurmd gets the next one (default 16817)
+#   FUZZBALL_SLURM_CPUS  CPUs the node offers (default nproc; more lets tasks share cores)
 #
 # `start` installs the missing Debian packages (as scripts/setup.sh does), then waits until
 # the node is idle; it exits 1 with the daemons' log when the cluster does not come up.
@@ -32,7 +33,7 @@ show_logs() {
 write_conf() {
   local host cpus mem
   host=$(hostname -s)
-  cpus=$(nproc)
+  cpus=${FUZZBALL_SLURM_CPUS:-$(nproc)}
   mem=$(awk '/MemTotal/ { printf "%d", $2 / 1024 * 0.9 }' /proc/meminfo)
   cat >"$CONF" <<EOF
 # Written by scripts/slurm_local.sh: a one-node cluster on this machine.
@@ -60,6 +61,7 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 MpiDefault=none
 ReturnToService=2
+SlurmdParameters=config_overrides
 KillWait=5
 InactiveLimit=0
 MinJobAge=300
@@ -97,7 +99,7 @@ start() {
     idle|mixed|allocated) ;;
     *) show_logs; die "the node did not come up (state '${state:-no answer from slurmctld}')" ;;
   esac
-  echo "slurm_local.sh: one-node cluster up ($(hostname -s), $(nproc) CPUs, state in $DIR)"
+  echo "slurm_local.sh: one-node cluster up ($(hostname -s), ${FUZZBALL_SLURM_CPUS:-$(nproc)} CPUs, state in $DIR)"
   echo "export SLURM_CONF=$CONF"
 }
 

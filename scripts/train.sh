@@ -277,7 +277,13 @@ play_on_port() {
     spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Fuzzball --config "$out/config/team.yaml" \
     >"$gdir/ours.out" 2>&1 &
   pids+=("$!")
-  sleep 0.3
+  # The first team to connect plays on the left: wait for our goalie, so that the sides
+  # do not depend on the machine's load.
+  for _ in $(seq 1 200); do
+    grep -q 'connected to .* as [lr] 1 ' "$gdir/ours.out" 2>/dev/null && break
+    kill -0 "${pids[1]}" 2>/dev/null || break
+    sleep 0.05
+  done
   case "$opp" in
     baseline)
       spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Baseline --config "$out/config/baseline.yaml" \
@@ -454,19 +460,19 @@ slurm_setup() {
   [ -z "$partition" ] || slurm_common+=(--partition "$partition")
   [ -z "$time_limit" ] || slurm_common+=(--time "$time_limit")
 }
-# A task must be able to write OUT: a one-second probe job writes a file there, which this
-# machine must then see. FUZZBALL_SLURM_PROBE_WAIT (default 300 s) bounds the wait for it.
+# A task must be able to write OUT: a one-task srun writes a file there, which this machine
+# must then see. FUZZBALL_SLURM_PROBE_WAIT (default 300 s) bounds the wait for it.
 slurm_check_shared() {
   local probe="$out/slurm/probe.$$.$RANDOM" wait_s=${FUZZBALL_SLURM_PROBE_WAIT:-300} rc=0
-  timeout "$wait_s" sbatch --quiet --wait --job-name "fuzzball-probe" --output /dev/null "${slurm_common[@]}" \
-    --wrap "hostname > '$probe'" >/dev/null 2>"$out/slurm/probe.err" || rc=$?
+  timeout "$wait_s" srun --quiet --job-name fuzzball-probe --ntasks 1 "${slurm_common[@]}" \
+    sh -c "hostname > '$probe'" >/dev/null 2>"$out/slurm/probe.err" || rc=$?
   if [ -s "$probe" ]; then rm -f "$probe" "$out/slurm/probe.err"; return 0; fi
   if ((rc == 124)); then
-    echo "train.sh: could not check that Slurm tasks can write $out: the probe job did not run within $wait_s s; submitting anyway (a task that cannot see $out stops with a message)" >&2
+    echo "train.sh: could not check that Slurm tasks can write $out: the probe did not run within $wait_s s; submitting anyway (a task that cannot see $out stops with a message)" >&2
     return 0
   fi
   cat "$out/slurm/probe.err" >&2
-  die "$out is not writable from a Slurm task (a probe job could not leave a file there that this machine sees): put --out on a filesystem shared by the nodes and this machine (e.g. an NFS home), not /tmp"
+  die "$out is not writable from a Slurm task (a probe task could not leave a file there that this machine sees): put --out on a filesystem shared by the nodes and this machine (e.g. an NFS home), not /tmp"
 }
 slurm_submit() {
   slurm_setup

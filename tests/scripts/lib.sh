@@ -14,13 +14,14 @@ expect_no_procs() {
   fail "processes of the cut-off campaign still run after $2 s: $left"
 }
 
-# Waits up to $2 s (a whole number) until some game of series folder(s) $1 (a glob) that is
+# Waits up to $2 s (a whole number) until some game ($3, default any: g2 = the second game)
+# of series folder(s) $1 (a glob) that is
 # not committed yet is under way but far from its end: its game log holds 60-400 kB of a
 # 200-cycle game's ~620 kB (about cycles 30-130); prints that game's folder.
 wait_mid_game() {
   local i d g size
   for ((i = 0; i < $2 * 10; i++)); do
-    for d in $1/runs/r*/games/g*; do
+    for d in $1/runs/r*/games/${3:-g*}; do
       [ -d "$d" ] || continue
       g=${d##*/g}
       [ -d "${d%/games/*}/done/g$g" ] && continue

@@ -11,34 +11,37 @@ set -uo pipefail
 src=${1:?source dir} bin=${2:?bin dir}
 . "$src/tests/scripts/lib.sh"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/fuzzball-slurm-test-XXXXXX")
-export FUZZBALL_SLURM_DIR="$tmp/cluster" FUZZBALL_SLURM_PORT=$((17000 + ($$ % 400) * 2))
+# 4 CPUs on 2 cores: the 4 runs play at once (a short game mostly waits for connections).
+export FUZZBALL_SLURM_DIR="$tmp/cluster" FUZZBALL_SLURM_PORT=$((17000 + ($$ % 400) * 2)) FUZZBALL_SLURM_CPUS=4
 export SLURM_CONF="$FUZZBALL_SLURM_DIR/slurm.conf" FUZZBALL_BIN_DIR="$bin" FUZZBALL_CORES_PER_GAME=1
 trap '"$src/scripts/slurm_local.sh" stop >/dev/null 2>&1; rm -rf "$tmp"' EXIT
 "$src/scripts/slurm_local.sh" start >"$tmp/cluster.log" 2>&1 || { cat "$tmp/cluster.log"; fail "the one-node Slurm cluster did not start"; }
 
 args=(--spec "$src/config/experiments/fig4_5.yaml" --runs 2 --games 2 --seed 5 --kickoff-wait 30
-      --timeout 300 server::half_time=10 server::kick_off_wait=20)
+      --timeout 300 server::half_time=10 server::kick_off_wait=10)
 x="$src/scripts/experiment.sh"
 
 "$x" "${args[@]}" --out "$tmp/slurm" --engine slurm >"$tmp/submit.log" 2>&1 || { cat "$tmp/submit.log"; fail "submission failed"; }
-cat "$tmp/submit.log"
-game=$(wait_mid_game "$tmp/slurm/*" 150) || fail "no Slurm task got a game under way within 150 s"
+cat "$tmp/submit.log"; echo "[$SECONDS s] submitted"
+# The kill comes once a game is committed, in the middle of a later one.
+for _ in $(seq 1 1500); do ls "$tmp"/slurm/*/runs/r*/done/g1/games.csv >/dev/null 2>&1 && break; sleep 0.1; done
+game=$(wait_mid_game "$tmp/slurm/*" 150 g2) || fail "no Slurm task got a game under way within 150 s"
 series_dir=${game%/runs/*}; run=${game#*/runs/r}; run=${run%%/*}
 job=$(tail -n 1 "$series_dir/slurm/jobs")
 scancel --signal=KILL --full "${job}_${run}" || fail "scancel ${job}_${run} failed"
-echo "killed task ${job}_${run} while $game was playing"
+echo "[$SECONDS s] killed task ${job}_${run} while $game was playing"
 for _ in $(seq 1 100); do [ -z "$(squeue -h -j "${job}_${run}" 2>/dev/null)" ] && break; sleep 0.2; done
 expect_no_procs "$game" 15
 all_jobs=$(cat "$tmp"/slurm/*/slurm/jobs | paste -sd, -)
 for _ in $(seq 1 600); do [ -z "$(squeue -h -j "$all_jobs" 2>/dev/null)" ] && break; sleep 0.5; done
 [ -z "$(squeue -h -j "$all_jobs" 2>/dev/null)" ] || fail "the Slurm tasks did not finish within 300 s"
-"$x" "${args[@]}" --out "$tmp/slurm" --collect >"$tmp/collect.log" 2>&1
+echo "[$SECONDS s] tasks done"; "$x" "${args[@]}" --out "$tmp/slurm" --collect >"$tmp/collect.log" 2>&1
 cat "$tmp/collect.log"
-grep -q "run $run: 1/2 games\|run $run: 0/2 games" "$tmp/collect.log" || fail "--collect does not name the cut-off run $run"
+grep -q "run $run: [01]/2 games" "$tmp/collect.log" || fail "--collect does not name the cut-off run $run"
 before=$(cat "$tmp"/slurm/*/runs/r*/done/g*/games.csv | sort)
 
 "$x" "${args[@]}" --out "$tmp/slurm" --engine slurm --wait >"$tmp/resume.log" 2>&1 || { cat "$tmp/resume.log"; fail "the resumed campaign failed"; }
-cat "$tmp/resume.log"
+cat "$tmp/resume.log"; echo "[$SECONDS s] resumed"
 grep -q "submitted Slurm job .*: runs $run," "$tmp/resume.log" || fail "the resume did not resubmit exactly run $run"
 for s in q phc; do check_series "$tmp/slurm/$s" 2 2; done
 while read -r row; do
@@ -47,6 +50,7 @@ done <<<"$before"
 cat "$tmp"/slurm/*/slurm/*_*.out | grep -c 'Fuzzball .* - ' >/dev/null
 
 FUZZBALL_CORES_PER_GAME=1 "$x" "${args[@]}" --out "$tmp/local" --jobs 2 >"$tmp/local.log" 2>&1 || { cat "$tmp/local.log"; fail "the local campaign failed"; }
+echo "[$SECONDS s] local done"; grep "game [12]/2" "$tmp/local.log"
 for s in q phc; do check_series "$tmp/local/$s" 2 2; done
 
 # COMPARED: fuzzball-server applies a command when its datagram arrives and draws its noise

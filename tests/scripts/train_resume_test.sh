@@ -12,13 +12,13 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/fuzzball-resume-XXXXXX")
 trap 'kill -9 $(tree_of "${top:-0}") 2>/dev/null; rm -rf "$tmp"' EXIT
 out="$tmp/series"
 cmd=(env FUZZBALL_BIN_DIR="$bin" "$src/scripts/train.sh" --runs 2 --games 2 --jobs 2 --out "$out"
-     --seed 11 --kickoff-wait 30 --timeout 300 server::half_time=10 server::kick_off_wait=20)
+     --seed 11 --kickoff-wait 30 --timeout 300 server::half_time=10 server::kick_off_wait=10)
 
 "${cmd[@]}" >"$tmp/first.log" 2>&1 &
 top=$!
 # The kill comes once a game is committed, in the middle of a later one.
 for _ in $(seq 1 1500); do ls "$out"/runs/r*/done/g1/games.csv >/dev/null 2>&1 && break; sleep 0.1; done
-game=$(wait_mid_game "$out" 150) || { cat "$tmp/first.log"; fail "no game got under way within 150 s"; }
+game=$(wait_mid_game "$out" 150 g2) || { cat "$tmp/first.log"; fail "no game got under way within 150 s"; }
 # SIGKILL to every script of the campaign at once (train.sh, GNU parallel, the run workers,
 # start.sh); the servers and players are left to the parent-death signal.
 scripts=$(ps -o pid=,comm= -p "$(tree_of "$top" | paste -sd, -)" | awk '$2 !~ /^fuzzball-/ { print $1 }')
