@@ -57,6 +57,10 @@ pass:
   # to count the marker standing behind him.
   cone_deg: 45.0
   cone_beyond_m: 2.0
+  # Candidate filter from the intercept table of the pass's kick: the receiver must reach the
+  # ball at least this many cycles before the fastest opponent (2 = what the if-else decision
+  # asks). -100 keeps every receiver on a clear line (the thesis's candidate set).
+  safe_margin_cycles: 2
   # Opponents in the cone: labels at 0 / 1 / 2 (two or more is "many").
   opponents: [0, 2]
   # Distance to the teammate: labels at 5 (short), 20 (medium), 35 m (long); passes are
@@ -73,6 +77,9 @@ dribble:
   # Directions that leave the pitch within 5 m are not candidates (the ball would go out,
   # which the state variables cannot see); 0 keeps all 8.
   off_pitch_check_m: 5.0
+  # Only directions whose 3 m dribble kick the dribbler reaches this many cycles before any
+  # opponent; when no direction is safe all of them stay candidates. -100: no filter.
+  safe_margin_cycles: 1
   # Opponents in the cone: 0 / 1 / 2 or more.
   opponents: [0, 2]
   # Angle between the direction and the path to the goal: labels at 0 (straight at it),
@@ -88,6 +95,9 @@ shoot:
   cone_deg: 15.0
   goal_x_m: 55.0
   point_spacing_m: 2.0
+  # Only points a full-power shot reaches this many cycles before any opponent (their goalie
+  # included) can get to the ball. -100: every point (the thesis).
+  safe_margin_cycles: 1
   # Opponents in the cone: 0 / 1 / 2 or more.
   opponents: [0, 2]
   # |y of the point - y of their goalie| (goalie unseen: assumed at y = 0): labels at 0

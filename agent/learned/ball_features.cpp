@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "core/field.hpp"
+#include "skills/body_ball.hpp"
+#include "skills/body_model.hpp"
 
 namespace fuzzball::agent::learned {
 
@@ -47,10 +49,48 @@ bool clearLine(const skills::WorldView& w, const Vec2& from, const Vec2& to, dou
     return true;
 }
 
+// The intercept table of the kick each candidate would make: the receiver (pass), the goal
+// line (shot) or the dribbler (dribble) must be first by the configured margin, so the learner
+// chooses among options that can work, as the if-else decision does.
+bool passIsSafe(const skills::WorldView& w, std::size_t receiver, const PassConfig& c) {
+    if (c.safe_margin_cycles <= kNoMarginCheck) return true;
+    const Vec2 to = w.teammates[receiver].pos;
+    const double v0 = std::min(w.params().ball_speed_max,
+                               skills::firstSpeedFor((to - w.ball.pos).norm(), skills::kPassEndSpeed,
+                                                     w.params().ball_decay));
+    const skills::PassReach r = skills::passReach(w, w.ball.pos, to, v0, static_cast<int>(receiver));
+    return r.receiver_cycles + c.safe_margin_cycles <= r.opponent_cycles;
+}
+
+bool shotIsSafe(const skills::WorldView& w, const Vec2& point, const ShootConfig& c) {
+    if (c.safe_margin_cycles <= kNoMarginCheck) return true;
+    const skills::PassReach r = skills::passReach(w, w.ball.pos, point, w.params().ball_speed_max, -1);
+    return r.ball_cycles < wm::InterceptTable::kNever &&
+           r.opponent_cycles - r.ball_cycles >= c.safe_margin_cycles;
+}
+
+// The dribbler meets the ball where the dribble kick stops pushing it, so the opponents must
+// need longer than the ball takes to roll there. (The table's own self entry is 0: the ball
+// is kickable now.)
+bool dribbleIsSafe(const skills::WorldView& w, double dir, const DribbleConfig& c) {
+    if (c.safe_margin_cycles <= kNoMarginCheck) return true;
+    const double kick_m = skills::DribbleOptions{}.kick_dist_m;
+    const double decay = w.params().ball_decay;
+    double v = skills::firstSpeedFor(kick_m, 0.6, decay);
+    const wm::InterceptTable t = w.interceptsFor(w.ball.pos, core::polar(v, dir), false);
+    int roll_cycles = 0;
+    for (double travelled = 0.0; travelled < kick_m - 1e-6 && roll_cycles < 50; ++roll_cycles) {
+        travelled += v;
+        v *= decay;
+    }
+    return t.opponentCycles() - roll_cycles >= c.safe_margin_cycles;
+}
+
 void passCandidates(const skills::WorldView& w, const PassConfig& c, std::vector<Candidate>& out) {
     out.clear();
     const Vec2 ball = w.ball.pos;
-    for (const auto& t : w.teammates) {
+    for (std::size_t ti = 0; ti < w.teammates.size(); ++ti) {
+        const wm::PlayerState& t = w.teammates[ti];
         // The goalie starts first (scripts/start.sh), so unum 1 is ours even when the see
         // did not carry the goalie marker.
         if (t.goalie || t.unum <= 1 || t.unum > 1 + kPassActions ||
@@ -58,7 +98,7 @@ void passCandidates(const skills::WorldView& w, const PassConfig& c, std::vector
             continue;
         const double dist = (t.pos - ball).norm();
         if (dist < c.min_distance_m || dist > c.max_distance_m) continue;
-        if (!clearLine(w, ball, t.pos, c.clear_line_m)) continue;
+        if (!clearLine(w, ball, t.pos, c.clear_line_m) || !passIsSafe(w, ti, c)) continue;
         Candidate k;
         k.id = t.unum;
         k.action = static_cast<std::size_t>(t.unum - 2);
@@ -92,6 +132,11 @@ void dribbleCandidates(const skills::WorldView& w, const DribbleConfig& c,
                    std::abs(core::rad2deg(core::normalizeAngle(dir - to_goal))), 0.0};
         out.push_back(k);
     }
+    // Only the directions the dribbler keeps; when none is, all of them stay candidates, so
+    // the player still has a choice to learn from.
+    const auto unsafe = [&](const Candidate& k) { return !dribbleIsSafe(w, k.dir_rad, c); };
+    const auto kept = std::count_if(out.begin(), out.end(), [&](const Candidate& k) { return !unsafe(k); });
+    if (kept > 0) out.erase(std::remove_if(out.begin(), out.end(), unsafe), out.end());
 }
 
 void shootCandidates(const skills::WorldView& w, const ShootConfig& c, std::vector<Candidate>& out) {
@@ -102,6 +147,7 @@ void shootCandidates(const skills::WorldView& w, const ShootConfig& c, std::vect
     const wm::PlayerState* g = w.opponentGoalie();
     const double goalie_y = g ? g->pos.y() : 0.0;
     for (int i = 0; i < kShootPoints; ++i) {
+        if (!shotIsSafe(w, Vec2(c.goal_x_m, shootPointY(i, c.point_spacing_m)), c)) continue;
         Candidate k;
         k.id = static_cast<int>(std::lround(shootPointY(i, c.point_spacing_m)));
         k.action = static_cast<std::size_t>(i);

@@ -86,13 +86,14 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
     const YAML::Node p = r.child(root, "", "pass", false);
     r.onlyKeys(p, "pass", {"max_teammate_age_cycles", "min_distance_m", "max_distance_m",
                            "clear_line_m", "cone_deg", "cone_beyond_m", "opponents", "distance_m",
-                           "forward_m"});
+                           "forward_m", "safe_margin_cycles"});
     r.integer(p, "pass", "max_teammate_age_cycles", c.pass.max_teammate_age_cycles, 0, 1000);
     r.number(p, "pass", "min_distance_m", c.pass.min_distance_m, 0, 120);
     r.number(p, "pass", "max_distance_m", c.pass.max_distance_m, 0, 120);
     r.number(p, "pass", "clear_line_m", c.pass.clear_line_m, 0, 10);
     r.number(p, "pass", "cone_deg", c.pass.cone_deg, 1, 180);
     r.number(p, "pass", "cone_beyond_m", c.pass.cone_beyond_m, 0, 50);
+    r.integer(p, "pass", "safe_margin_cycles", c.pass.safe_margin_cycles, kNoMarginCheck, 50);
     range(r, p, "pass", "opponents", c.pass.opponents, 0, 11);
     range(r, p, "pass", "distance_m", c.pass.distance_m, 0, 130);
     range(r, p, "pass", "forward_m", c.pass.forward_m, -110, 110);
@@ -101,20 +102,22 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
 
     const YAML::Node d = r.child(root, "", "dribble", false);
     r.onlyKeys(d, "dribble", {"cone_deg", "look_ahead_m", "off_pitch_check_m", "opponents",
-                              "goal_angle_deg"});
+                              "goal_angle_deg", "safe_margin_cycles"});
     r.number(d, "dribble", "cone_deg", c.dribble.cone_deg, 1, 180);
     r.number(d, "dribble", "look_ahead_m", c.dribble.look_ahead_m, 1, 50);
     r.number(d, "dribble", "off_pitch_check_m", c.dribble.off_pitch_check_m, 0, 50);
+    r.integer(d, "dribble", "safe_margin_cycles", c.dribble.safe_margin_cycles, kNoMarginCheck, 50);
     range(r, d, "dribble", "opponents", c.dribble.opponents, 0, 11);
     range(r, d, "dribble", "goal_angle_deg", c.dribble.goal_angle_deg, 0, 180);
 
     const YAML::Node s = r.child(root, "", "shoot", false);
     r.onlyKeys(s, "shoot", {"max_distance_m", "cone_deg", "goal_x_m", "point_spacing_m",
-                            "opponents", "goalie_dy_m", "distance_m"});
+                            "opponents", "goalie_dy_m", "distance_m", "safe_margin_cycles"});
     r.number(s, "shoot", "max_distance_m", c.shoot.max_distance_m, 1, 130);
     r.number(s, "shoot", "cone_deg", c.shoot.cone_deg, 1, 180);
     r.number(s, "shoot", "goal_x_m", c.shoot.goal_x_m, 50, 60);
     r.number(s, "shoot", "point_spacing_m", c.shoot.point_spacing_m, 0.1, 3);
+    r.integer(s, "shoot", "safe_margin_cycles", c.shoot.safe_margin_cycles, kNoMarginCheck, 50);
     range(r, s, "shoot", "opponents", c.shoot.opponents, 0, 11);
     range(r, s, "shoot", "goalie_dy_m", c.shoot.goalie_dy_m, 0, 70);
     range(r, s, "shoot", "distance_m", c.shoot.distance_m, 0, 130);

@@ -19,6 +19,9 @@ struct Range {
     double max = 1.0;
 };
 
+// A safe_margin_cycles at or below this keeps every candidate (the thesis's candidate sets).
+inline constexpr int kNoMarginCheck = -100;
+
 struct PassConfig {
     int max_teammate_age_cycles = 10;  // "visible": seen within this many cycles
     double min_distance_m = 3.0;       // nearer receivers are not worth a pass
@@ -26,6 +29,7 @@ struct PassConfig {
     double clear_line_m = 1.0;         // no opponent this close to the line ball-receiver
     double cone_deg = 45.0;            // full opening of the cone counting opponents
     double cone_beyond_m = 2.0;        // the cone reaches this far beyond the receiver
+    int safe_margin_cycles = 2;        // the receiver reaches the ball this much before any opponent
     Range opponents{0.0, 2.0};
     Range distance_m{5.0, 35.0};
     Range forward_m{-20.0, 20.0};
@@ -35,6 +39,7 @@ struct DribbleConfig {
     double cone_deg = 45.0;
     double look_ahead_m = 10.0;        // the cone reaches a point this far away
     double off_pitch_check_m = 5.0;    // skip directions leaving the pitch within this (0: keep all)
+    int safe_margin_cycles = 1;        // the dribbler reaches the next kick this much before anyone
     Range opponents{0.0, 2.0};
     Range goal_angle_deg{0.0, 180.0};
 };
@@ -44,6 +49,7 @@ struct ShootConfig {
     double cone_deg = 15.0;
     double goal_x_m = 55.0;            // target points on the back of the goal
     double point_spacing_m = 2.0;
+    int safe_margin_cycles = 1;        // the ball crosses the line this much before anyone reaches it
     Range opponents{0.0, 2.0};
     Range goalie_dy_m{0.0, 8.0};
     Range distance_m{5.0, 35.0};

@@ -19,11 +19,15 @@ using test::muOf;
 using test::Scene;
 using core::Vec2;
 
-LearningConfig qConfig() {
+// The thesis's candidate sets (no intercept filter): the scenes below are about values and
+// updates, and keep the same candidates whatever the filter would say.
+LearningConfig thesisConfig(const char* algorithm = "phc") {
     LearningConfig c;
-    c.algorithm = "q";
+    c.algorithm = algorithm;
+    c.pass.safe_margin_cycles = c.dribble.safe_margin_cycles = c.shoot.safe_margin_cycles = kNoMarginCheck;
     return c;
 }
+LearningConfig qConfig() { return thesisConfig("q"); }
 
 std::unique_ptr<LearnedDecision> make(const LearningConfig& c) {
     auto d = LearnedDecision::create(c, 7);
@@ -441,8 +445,7 @@ TEST(LearnedDecision, RaisingAPassStateMakesPassTheChoiceThereOnly) {
         const int n = 40;
         for (int seed = 1; seed <= n; ++seed) {
             test::TempDir dir("decision");
-            LearningConfig c;
-            c.algorithm = algorithm;
+            LearningConfig c = thesisConfig(algorithm);
             c.seed = static_cast<unsigned>(seed);
             Scene there;
             freeForwardPassScene(there);
@@ -500,8 +503,7 @@ TEST(LearnedDecision, PdWolfSlopesFollowTheReceiverNotTheListOrder) {
         s.teammate(2, Vec2(20, 5));
         if (!reversed) s.teammate(3, Vec2(10, 25));
         test::TempDir dir("decision");
-        LearningConfig c;
-        c.algorithm = "pdwolf";
+        LearningConfig c = thesisConfig("pdwolf");
         auto d = favouring(Activity::Pass, c, dir);
         const BallDecision b = play(*d, s, 100);
         ASSERT_EQ(b.activity, Activity::Pass);

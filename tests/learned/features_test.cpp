@@ -33,6 +33,7 @@ TEST(LearnedFeatures, PassCandidatesAreVisibleFieldPlayersWithAClearLine) {
     s.teammate(8, Vec2(11, 6));              // 1.4 m: too near
     s.teammate(9, Vec2(55, 5));              // 45 m: too far
     PassConfig c;
+    c.safe_margin_cycles = kNoMarginCheck;  // the thesis's geometry alone
     std::vector<Candidate> out;
     passCandidates(s.view, c, out);
     ASSERT_EQ(out.size(), 2u);
@@ -51,6 +52,7 @@ TEST(LearnedFeatures, DribbleHasEightDirectionsFromMinusY) {
     Scene s;
     standard(s);
     DribbleConfig c;
+    c.safe_margin_cycles = kNoMarginCheck;  // the thesis's geometry alone
     std::vector<Candidate> out;
     dribbleCandidates(s.view, c, out);
     ASSERT_EQ(out.size(), 8u);
@@ -76,6 +78,7 @@ TEST(LearnedFeatures, DribbleSkipsDirectionsLeavingThePitch) {
     Scene s;
     s.at(Vec2(10, 31));  // 3 m from the touch line (y = 34)
     DribbleConfig c;
+    c.safe_margin_cycles = kNoMarginCheck;  // the thesis's geometry alone
     std::vector<Candidate> out;
     dribbleCandidates(s.view, c, out);
     // +y (90), +45 and +135 leave the pitch within 5 m (y = 34.5, 34.5 ... ): 5 remain.
@@ -92,6 +95,7 @@ TEST(LearnedFeatures, ShootPointsConesGoalieAndDistance) {
     s.opponent(Vec2(52, 3), true);  // their goalie: 14.04 deg up from the ball
     s.opponent(Vec2(47, -1));       // 8.13 deg down
     ShootConfig c;
+    c.safe_margin_cycles = kNoMarginCheck;  // the thesis's geometry alone
     std::vector<Candidate> out;
     shootCandidates(s.view, c, out);
     ASSERT_EQ(out.size(), 7u);
@@ -114,6 +118,7 @@ TEST(LearnedFeatures, NoShotFromTooFarAndUnseenGoalieAssumedCentral) {
     Scene s;
     s.at(Vec2(10, 5));  // 45.3 m from (55, 0)
     ShootConfig c;
+    c.safe_margin_cycles = kNoMarginCheck;  // the thesis's geometry alone
     std::vector<Candidate> out;
     shootCandidates(s.view, c, out);
     EXPECT_TRUE(out.empty());
@@ -121,6 +126,46 @@ TEST(LearnedFeatures, NoShotFromTooFarAndUnseenGoalieAssumedCentral) {
     shootCandidates(s.view, c, out);
     ASSERT_EQ(out.size(), 7u);
     EXPECT_DOUBLE_EQ(out[3].crisp[1], 4.0);  // y = 4, goalie assumed at y = 0
+}
+
+// The intercept-table filter: an opponent 4 m off the line (outside the 1 m clear line)
+// but fast enough to take the ball first removes the receiver; the goalie standing in the
+// shot's path removes the point; a dribble straight into an opponent is dropped.
+TEST(LearnedFeatures, InterceptFilterDropsOptionsAnOpponentReachesFirst) {
+    Scene s;
+    s.at(Vec2(0, 0));
+    s.teammate(2, Vec2(25, 0));
+    s.teammate(3, Vec2(0, 15));
+    s.opponent(Vec2(12, 4));
+    std::vector<Candidate> out;
+    PassConfig pass;
+    passCandidates(s.view, pass, out);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0].id, 3);
+    pass.safe_margin_cycles = kNoMarginCheck;
+    passCandidates(s.view, pass, out);
+    EXPECT_EQ(out.size(), 2u);
+
+    Scene d;
+    d.at(Vec2(0, 0));
+    d.opponent(Vec2(2.5, 0));
+    DribbleConfig dribble;
+    dribbleCandidates(d.view, dribble, out);
+    for (const Candidate& k : out) EXPECT_NE(k.id, 2) << "direction 0 deg runs into him";
+    EXPECT_FALSE(out.empty());
+}
+
+TEST(LearnedFeatures, InterceptFilterKeepsOnlyShotsTheGoalieCannotReach) {
+    Scene s;
+    s.at(Vec2(35, 0));
+    s.opponent(Vec2(51, 0), true);
+    std::vector<Candidate> out;
+    ShootConfig shoot;
+    shootCandidates(s.view, shoot, out);
+    for (const Candidate& k : out) EXPECT_GE(std::abs(k.id), 4) << "the goalie covers y = " << k.id;
+    shoot.safe_margin_cycles = kNoMarginCheck;
+    shootCandidates(s.view, shoot, out);
+    EXPECT_EQ(out.size(), 7u);
 }
 
 }  // namespace
