@@ -107,7 +107,7 @@ if ((!collect_only)); then
     for ((i = 0; i < n_series; i++)); do series_cmd "$i"; "${cmd[@]}" --print-jobs || exit 1; done >"$jobs_file"
     jobs=$(grep -c . "$jobs_file")
     njobs=$(awk '$1 == "--jobs" { print $2 }' RS=' ' <<<"${train[*]:-}")
-    [ -n "$njobs" ] || njobs=$(( $(nproc) / ${FUZZBALL_CORES_PER_GAME:-2} )); ((njobs >= 1)) || njobs=1
+    [ -n "$njobs" ] || njobs=$(( $(nproc) / ${FUZZBALL_CORES_PER_GAME:-1} )); ((njobs >= 1)) || njobs=1
     status=0
     if ((jobs)); then
       echo "experiment.sh: $jobs run(s) to play, $njobs at once"

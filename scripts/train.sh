@@ -26,7 +26,7 @@
 #   --port N    first UDP port block tried (3 ports); by default a free block is found at
 #               run time (locks in FUZZBALL_PORT_LOCK_DIR, default /tmp/fuzzball-ports).
 #   --jobs N    runs played at once on this machine (GNU parallel); default cores /
-#               FUZZBALL_CORES_PER_GAME (default 2, measured in docs/training.md).
+#               FUZZBALL_CORES_PER_GAME (default 1, measured in docs/training.md).
 #   --engine slurm  one `sbatch --array` job, one task per unfinished run; --partition,
 #               --time and every --sbatch OPTION go to sbatch; --wait waits for the tasks
 #               and then collects. OUT must be on a filesystem the nodes share.
@@ -48,7 +48,7 @@ runs=1 games=1 opponent_list=baseline algorithm=phc wss=off server_bin="" out="$
 seed=1 port="" kickoff_wait=30 timeout_s=3600 jobs="" engine=local partition="" time_limit=""
 mode=all only_run="" wait_slurm=0 name=""
 server_args=() sbatch_args=()
-cores_per_game=${FUZZBALL_CORES_PER_GAME:-2}
+cores_per_game=${FUZZBALL_CORES_PER_GAME:-1}
 while (($#)); do
   case "$1" in
     --runs) runs=${2:?--runs needs a number}; shift 2 ;;
