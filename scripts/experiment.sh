@@ -87,7 +87,8 @@ if ((!collect_only)); then
   # One campaign for the progress lines and the ETA of every series' games.
   export FUZZBALL_CAMPAIGN_DIR=$out FUZZBALL_CAMPAIGN_TOTAL=$total FUZZBALL_CAMPAIGN_START=$(date +%s)
   FUZZBALL_CAMPAIGN_DONE0=$(find "$out" -mindepth 4 -maxdepth 6 -type f -name games.csv -path '*/runs/r*/done/g*' | wc -l)
-  export FUZZBALL_CAMPAIGN_DONE0
+  FUZZBALL_PROGRESS_TTY=0; [ -t 2 ] && FUZZBALL_PROGRESS_TTY=1  # a bar after each game line
+  export FUZZBALL_CAMPAIGN_DONE0 FUZZBALL_PROGRESS_TTY
   echo "experiment.sh: campaign $campaign: ${series_names[*]} ($total games, $FUZZBALL_CAMPAIGN_DONE0 done before) -> $out"
 
   if [ "$engine" = slurm ]; then
