@@ -18,7 +18,7 @@ set -euo pipefail
 DIR=${FUZZBALL_SLURM_DIR:-/tmp/fuzzball-slurm-$(id -u)}
 PORT=${FUZZBALL_SLURM_PORT:-16817}
 CONF="$DIR/slurm.conf"
-usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "slurm_local.sh: $*" >&2; exit 1; }
 
 pid_alive() { [ -s "$1" ] && kill -0 "$(cat "$1")" 2>/dev/null; }
