@@ -14,6 +14,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev       # tests and benchmarks
   clang libclang-rt-14-dev                         # libFuzzer targets (fuzz/)
   gnuplot-nox                                      # PNG plots of results
+  parallel python3-yaml                            # training campaigns: local fan-out, campaign files
+  slurm-wlm munge                                  # --engine slurm, and its one-node test cluster
 )
 
 missing=()
