@@ -4,7 +4,8 @@
 // works without auto mode), plays for --seconds of wall time, then stops the players with
 // SIGTERM (their clean-exit path writes the stats) and prints, per player and overall:
 // CPU per cycle (mean, 99th percentile), Brain::decide time (mean, 99th percentile, max),
-// peak RSS. Figures only, nothing asserted.
+// peak RSS. Figures only, nothing asserted. --config TEAM.yaml runs our side with another
+// team configuration (e.g. the learned decision).
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <signal.h>
@@ -87,6 +88,7 @@ int main(int argc, char** argv) {
     std::string bin = fs::path(fs::canonical("/proc/self/exe")).parent_path().string();
     std::string server;
     std::string opponent = "self";
+    std::string config;  // our team's configuration (e.g. decision: learned); default: the shipped one
     double seconds = 30.0;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -94,9 +96,10 @@ int main(int argc, char** argv) {
         else if (a == "--server" && i + 1 < argc) server = argv[++i];
         else if (a == "--opponent" && i + 1 < argc) opponent = argv[++i];
         else if (a == "--bin" && i + 1 < argc) bin = argv[++i];
+        else if (a == "--config" && i + 1 < argc) config = argv[++i];
         else {
             std::cout << "usage: fuzzball-bench-agent [--seconds S] [--opponent self|baseline] "
-                         "[--server PATH] [--bin DIR]\n";
+                         "[--server PATH] [--bin DIR] [--config TEAM.yaml]\n";
             return a == "--help" ? 0 : 2;
         }
     }
@@ -121,6 +124,10 @@ int main(int argc, char** argv) {
         for (int i = 1; i <= 11; ++i) {
             std::vector<std::string> args = {bin + (i == 1 ? "/fuzzball-goalie" : "/fuzzball-player"),
                                              "-h", "127.0.0.1", "-p", P, "-t", team};
+            if (stats && !config.empty()) {
+                args.push_back("--config");
+                args.push_back(config);
+            }
             if (stats) {
                 args.push_back("--stats-file");
                 args.push_back((dir / (team + "_" + std::to_string(i) + ".json")).string());
