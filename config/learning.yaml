@@ -77,6 +77,10 @@ dribble:
   # Directions that leave the pitch within 5 m are not candidates (the ball would go out,
   # which the state variables cannot see); 0 keeps all 8.
   off_pitch_check_m: 5.0
+  # Only directions within this angle of the path to their goal: 100 keeps the 5 that do not
+  # go back (a backward "dribble" gave the ball away slowly: measured in docs/learning.md);
+  # 180 keeps all 8, the thesis's set.
+  max_goal_angle_deg: 100
   # Only directions whose 3 m dribble kick the dribbler reaches this many cycles before any
   # opponent; when no direction is safe all of them stay candidates. -100: no filter.
   safe_margin_cycles: 1

@@ -123,13 +123,15 @@ void dribbleCandidates(const skills::WorldView& w, const DribbleConfig& c,
             const Vec2 p = me + core::polar(c.off_pitch_check_m, dir);
             if (std::abs(p.x()) > hx || std::abs(p.y()) > hy) continue;
         }
+        const double goal_angle_deg = std::abs(core::rad2deg(core::normalizeAngle(dir - to_goal)));
+        if (goal_angle_deg > c.max_goal_angle_deg + 1e-9) continue;
         Candidate k;
         k.id = i;
         k.action = static_cast<std::size_t>(i);
         k.target = me + core::polar(c.look_ahead_m, dir);
         k.dir_rad = dir;
         k.crisp = {static_cast<double>(coneCount(w, me, k.target, core::deg2rad(c.cone_deg), 0.0)),
-                   std::abs(core::rad2deg(core::normalizeAngle(dir - to_goal))), 0.0};
+                   goal_angle_deg, 0.0};
         out.push_back(k);
     }
     // Only the directions the dribbler keeps; when none is, all of them stay candidates, so

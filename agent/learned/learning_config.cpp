@@ -102,11 +102,12 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
 
     const YAML::Node d = r.child(root, "", "dribble", false);
     r.onlyKeys(d, "dribble", {"cone_deg", "look_ahead_m", "off_pitch_check_m", "opponents",
-                              "goal_angle_deg", "safe_margin_cycles"});
+                              "goal_angle_deg", "safe_margin_cycles", "max_goal_angle_deg"});
     r.number(d, "dribble", "cone_deg", c.dribble.cone_deg, 1, 180);
     r.number(d, "dribble", "look_ahead_m", c.dribble.look_ahead_m, 1, 50);
     r.number(d, "dribble", "off_pitch_check_m", c.dribble.off_pitch_check_m, 0, 50);
     r.integer(d, "dribble", "safe_margin_cycles", c.dribble.safe_margin_cycles, kNoMarginCheck, 50);
+    r.number(d, "dribble", "max_goal_angle_deg", c.dribble.max_goal_angle_deg, 0, 180);
     range(r, d, "dribble", "opponents", c.dribble.opponents, 0, 11);
     range(r, d, "dribble", "goal_angle_deg", c.dribble.goal_angle_deg, 0, 180);
 

@@ -40,6 +40,7 @@ struct DribbleConfig {
     double look_ahead_m = 10.0;        // the cone reaches a point this far away
     double off_pitch_check_m = 5.0;    // skip directions leaving the pitch within this (0: keep all)
     int safe_margin_cycles = 1;        // the dribbler reaches the next kick this much before anyone
+    double max_goal_angle_deg = 100.0; // directions farther than this from the goal's are no dribble
     Range opponents{0.0, 2.0};
     Range goal_angle_deg{0.0, 180.0};
 };

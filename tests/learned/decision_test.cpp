@@ -25,6 +25,7 @@ LearningConfig thesisConfig(const char* algorithm = "phc") {
     LearningConfig c;
     c.algorithm = algorithm;
     c.pass.safe_margin_cycles = c.dribble.safe_margin_cycles = c.shoot.safe_margin_cycles = kNoMarginCheck;
+    c.dribble.max_goal_angle_deg = 180.0;
     return c;
 }
 LearningConfig qConfig() { return thesisConfig("q"); }
@@ -358,7 +359,7 @@ TEST(LearnedDecision, LearningOffKeepsVectorsButRecords) {
 TEST(LearnedDecision, PhcStepByHand) {
     Scene s;
     dribbleScene(s);
-    auto d = make(LearningConfig{});  // phc
+    auto d = make(thesisConfig());  // phc, all 8 directions
     const BallDecision b = play(*d, s, 100);
     ASSERT_EQ(b.activity, Activity::Dribble);
     const auto chosen = static_cast<std::size_t>(b.candidate);

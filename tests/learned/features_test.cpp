@@ -53,6 +53,7 @@ TEST(LearnedFeatures, DribbleHasEightDirectionsFromMinusY) {
     standard(s);
     DribbleConfig c;
     c.safe_margin_cycles = kNoMarginCheck;  // the thesis's geometry alone
+    c.max_goal_angle_deg = 180.0;
     std::vector<Candidate> out;
     dribbleCandidates(s.view, c, out);
     ASSERT_EQ(out.size(), 8u);
@@ -79,6 +80,7 @@ TEST(LearnedFeatures, DribbleSkipsDirectionsLeavingThePitch) {
     s.at(Vec2(10, 31));  // 3 m from the touch line (y = 34)
     DribbleConfig c;
     c.safe_margin_cycles = kNoMarginCheck;  // the thesis's geometry alone
+    c.max_goal_angle_deg = 180.0;
     std::vector<Candidate> out;
     dribbleCandidates(s.view, c, out);
     // +y (90), +45 and +135 leave the pitch within 5 m (y = 34.5, 34.5 ... ): 5 remain.
@@ -150,6 +152,7 @@ TEST(LearnedFeatures, InterceptFilterDropsOptionsAnOpponentReachesFirst) {
     d.at(Vec2(0, 0));
     d.opponent(Vec2(2.5, 0));
     DribbleConfig dribble;
+    dribble.max_goal_angle_deg = 180.0;  // the directions away from him are the safe ones
     dribbleCandidates(d.view, dribble, out);
     for (const Candidate& k : out) EXPECT_NE(k.id, 2) << "direction 0 deg runs into him";
     EXPECT_FALSE(out.empty());
@@ -166,6 +169,16 @@ TEST(LearnedFeatures, InterceptFilterKeepsOnlyShotsTheGoalieCannotReach) {
     shoot.safe_margin_cycles = kNoMarginCheck;
     shootCandidates(s.view, shoot, out);
     EXPECT_EQ(out.size(), 7u);
+}
+
+TEST(LearnedFeatures, DribbleKeepsOnlyDirectionsThatDoNotGoBack) {
+    Scene s;
+    s.at(Vec2(0, 0));  // their goal straight ahead (0 degrees)
+    std::vector<Candidate> out;
+    dribbleCandidates(s.view, DribbleConfig{}, out);
+    std::vector<int> ids;
+    for (const Candidate& k : out) ids.push_back(k.id);
+    EXPECT_EQ(ids, (std::vector<int>{0, 1, 2, 3, 4}));  // -90 .. +90 degrees
 }
 
 }  // namespace
