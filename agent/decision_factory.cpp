@@ -1,5 +1,5 @@
 // makeDecision: the one place that maps config/team.yaml's `decision:` to an implementation.
-// The learned decision (issue 5) adds its name here.
+// Every name listed by decisionNames() resolves here.
 #include "agent/baseline_decision.hpp"
 #include "agent/decision.hpp"
 #include "agent/learned/learned_factory.hpp"

@@ -1,5 +1,5 @@
 // What happened this cycle, as the decision layers need it: play-mode changes, referee
-// messages, goals, who controls the ball and our own kicks. The learned decision (issue 5)
+// messages, goals, who controls the ball and our own kicks. The learned decision
 // detects the outcome of a pass / dribble / shot from these (who touches the ball next, goal,
 // out of bounds) without looking at messages itself.
 #pragma once

@@ -7,7 +7,7 @@ learner:
   # Learning rate of the q-vector update q(k) += alpha * delta_t * mu_k(s,a) (eq. 2.6).
   # The update is stable only while alpha * sum_k mu_k^2 < 2; the largest sum is
   # 13.5 for 3 labels x 4 variables (fine) but 50 for 5 labels x 4 variables, where
-  # alpha 0.1 diverges: use alpha < 0.04 there (see README.md, "Tileworld").
+  # alpha 0.1 diverges: use alpha < 0.04 there (see docs/experiments.md, "Tileworld").
   alpha: 0.1
   # Discount of the next decision's best Q in the Bellman error (eq. 2.4).
   gamma: 0.3

@@ -238,7 +238,7 @@ void validateVectors(const AgentVectors& v, const std::string& source) {
 std::string formatVectors(const AgentVectors& v) {
     validateVectors(v, "(vectors to save)");
     std::string out;
-    out += "# Learned fuzzy-state-aggregation vectors of one agent; see README.md, section Vector files.\n";
+    out += "# Learned fuzzy-state-aggregation vectors of one agent; see docs/learning.md, section Vector files.\n";
     out += "format: ";
     out += kVectorFormat;
     out += "\nteam: " + yamlString(v.team) + "\n";

@@ -1,4 +1,4 @@
-# The learned pass / dribble / shoot decision (issue 5): part of fuzzball_agent, registered
+# The learned pass / dribble / shoot decision: part of fuzzball_agent, registered
 # in agent/decision_factory.cpp as "learned"; config/learning.yaml configures it.
 target_sources(fuzzball_agent PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/ball_features.cpp

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
                    "initial_q, selection); default: built-in values of config/learning_defaults.yaml");
     double alpha = 0.0;
     auto* alphaOption = app.add_option(
-        "--alpha", alpha, "Override the q learning rate alpha (e.g. 0.03 for 5 labels, see README)");
+        "--alpha", alpha, "Override the q learning rate alpha (e.g. 0.03 for 5 labels, see docs/experiments.md)");
     app.add_flag("--no-plot", noPlot, "Do not run gnuplot");
     std::string vectorsDir;
     int saveGames = 3;

@@ -1,7 +1,6 @@
 // The referee: an ordered list of rules (one small class per rule, as rcssserver's TimeRef,
 // BallStuckRef, FreeKickRef, TouchRef, CatchRef ...), sharing a memory of who touched the
-// ball. Rules act on the game only through GameControl. Issue 4 adds the remaining rules as
-// further Rule classes.
+// ball. Rules act on the game only through GameControl; a new rule is one more Rule class.
 #pragma once
 
 #include <memory>

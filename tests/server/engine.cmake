@@ -15,7 +15,7 @@ target_compile_definitions(fuzzball_server_tests PRIVATE
 gtest_discover_tests(fuzzball_server_tests TEST_PREFIX server_ DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600)
 
-# Referee, game flow, logs, monitor (issue 4): suites named game_*, referee_*, log_*,
+# Referee, game flow, logs, monitor: suites named game_*, referee_*, log_*,
 # monitor_* so that the discovered tests read server_game_..., server_referee_... .
 add_executable(fuzzball_referee_tests
   ${CMAKE_CURRENT_LIST_DIR}/scripted_match.cpp
