@@ -86,8 +86,8 @@ stamina:
   # the player and from our goal dashes at capacity_share times the power the capacity
   # affords for the rest of the game, but at least min_position_power.
   urgent_ball_dist_m: 20.0
-  capacity_share: 1.0
-  min_position_power: 30.0
+  capacity_share: 3.0
+  min_position_power: 60.0
 
 goalie:
   # Stand on the ball-goal line this far (m) in front of the goal line ...
