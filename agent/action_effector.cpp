@@ -42,12 +42,6 @@ void ActionEffector::add(const core::PlayerCommand& c) {
     }
 }
 
-void ActionEffector::apply(const skills::Action& a) {
-    if (a.body) setBody(*a.body);
-    if (a.neck) setNeck(*a.neck);
-    if (a.view) setView(*a.view);
-}
-
 bool ActionEffector::empty() const { return !body_ && !neck_ && !view_ && other_.empty(); }
 
 std::vector<core::PlayerCommand> ActionEffector::commands() const {

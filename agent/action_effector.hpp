@@ -24,8 +24,6 @@ public:
     void say(const std::string& text);
     // Any command, put in the right slot (body kinds through setBody).
     void add(const core::PlayerCommand& c);
-    // A skill's result: its body command (if the slot is free), neck and view.
-    void apply(const skills::Action& a);
 
     bool empty() const;
     // Body first, then neck, view and the rest, in the order they were added.

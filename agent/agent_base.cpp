@@ -10,8 +10,7 @@ namespace fuzzball::agent {
 namespace msg = core::msg;
 
 AgentBase::AgentBase(const AgentSetup& setup, const msg::InitReply& init)
-    : setup_(setup), side_(init.side.value_or(msg::Side::Left)), unum_(init.unum),
-      goalie_(false) {
+    : setup_(setup), side_(init.side.value_or(msg::Side::Left)), unum_(init.unum) {
     wm_.setTeamName(setup.team);
     wm_.onInit(init);
     events_.mode = last_mode_ = init.play_mode;

@@ -53,7 +53,6 @@ protected:
     // The team-frame offside line (nothing when the ball or the opponents are unknown).
     std::optional<double> offsideLine() const;
     // True if our last body command this cycle was a kick (set by commandsSent).
-    int lastKickTime() const { return events_.last_kick_time; }
 
 private:
     void buildView();
@@ -63,7 +62,6 @@ private:
     AgentSetup setup_;
     core::msg::Side side_;
     int unum_;
-    bool goalie_;
     wm::WorldModel wm_;
     skills::WorldView view_;
     GameEvents events_;

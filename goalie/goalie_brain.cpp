@@ -64,11 +64,6 @@ void GoalieBrain::act(agent::ActionEffector& out) {
     const skills::WorldView& w = view();
     const agent::PlaySituation s = situation();
     if (w.mode != last_mode_) {
-        if (s.kind == Situation::FreeKick && s.ours) {
-            // A free kick for us right after our catch: the ball is in our hands.
-            for (const auto& r : events().referee)
-                if (r.event == core::msg::RefereeEvent::GoalieCatchBall) catch_time_ = w.time;
-        }
         moves_done_ = 0;
         last_mode_ = w.mode;
     }

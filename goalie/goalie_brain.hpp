@@ -41,7 +41,6 @@ private:
     double catchReach() const;
     void lookAtBall(agent::ActionEffector& out, const std::optional<skills::BodyCommand>& body);
 
-    int catch_time_ = -1000;   // last successful catch (free kick for us began)
     int moves_done_ = 0;
     core::PlayMode last_mode_ = core::PlayMode::Null;
     bool teammate_touched_last_ = false;

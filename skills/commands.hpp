@@ -1,6 +1,5 @@
 // Builders of body and neck commands from internal units (radians) to the protocol's
-// (degrees), and the Action a skill returns: at most one body command plus neck and view.
-// Skills never send anything; the agent's ActionEffector queues what they return.
+// (degrees). Skills never send anything; the agent's ActionEffector queues what they return.
 #pragma once
 
 #include <optional>
@@ -31,12 +30,5 @@ inline BodyCommand moveCommand(const core::Vec2& p) { return core::cmd::Move{p.x
 inline core::cmd::TurnNeck neckCommand(double moment_rad) {
     return core::cmd::TurnNeck{core::rad2deg(moment_rad)};
 }
-
-// What one cycle's skills decided. body empty: no body command (the player drifts).
-struct Action {
-    std::optional<BodyCommand> body;
-    std::optional<core::cmd::TurnNeck> neck;
-    std::optional<core::cmd::ChangeView> view;
-};
 
 }  // namespace fuzzball::skills
