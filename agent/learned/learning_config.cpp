@@ -64,7 +64,7 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
     r.text(root, "", "algorithm", c.algorithm, learning::learnerNames());
     r.integer(root, "", "labels", c.labels, 2, 9);
     if (YAML::Node l = r.child(root, "", "learner", false); l.IsDefined()) {
-        if (l.IsMap() && l["initial_q"])
+        if (l.IsMap() && static_cast<const YAML::Node&>(l)["initial_q"])
             r.fail("learner.initial_q", "the decision sets q(k) per activity: use initial_return");
         try {
             c.learner = learning::learnerParamsFromYaml(l, path + ": learner");
