@@ -10,6 +10,8 @@
 #include <ctime>
 #include <fstream>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "agent/log.hpp"
 
@@ -38,12 +40,23 @@ public:
           deadline_(io_), signals_(io_, SIGINT, SIGTERM), log_(logger("net")) {}
 
     ClientExit run() {
-        if (!connect()) return setup_failed_ ? ClientExit::SetupFailed : ClientExit::NoServer;
+        // Armed before the handshake, which polls it: a signal during the init retries ends
+        // the client at once.
         signals_.async_wait([this](boost::system::error_code ec, int sig) {
             if (ec) return;
+            if (!brain_) {
+                log_->info("signal {} before the init reply: leaving", sig);
+                interrupted_ = true;
+                return;
+            }
             log_->info("signal {}: leaving the game", sig);
             finish(ShutdownReason::Signal);
         });
+        if (!connect()) {
+            if (interrupted_) return ClientExit::Finished;
+            return setup_failed_ ? ClientExit::SetupFailed : ClientExit::NoServer;
+        }
+        io_.restart();
         armSilence();
         receive();
         io_.run();
@@ -70,11 +83,18 @@ private:
         }
         socket_.non_blocking(true, ec);
         const std::string init = initCommand(opt_);
+        int wait_ms = std::max(1, opt_.init_first_wait_ms);
         for (int attempt = 0; attempt < std::max(1, opt_.init_attempts); ++attempt) {
+            if (attempt > 0) {
+                log_->info("no init reply from {}:{} within {} ms; sending init again ({}/{})",
+                           opt_.host, opt_.port, wait_ms, attempt + 1, opt_.init_attempts);
+                wait_ms = std::min(2 * wait_ms, std::max(wait_ms, opt_.init_max_wait_ms));
+            }
             sendTo(init, server_);
-            const auto until = Clock::now() + std::chrono::milliseconds(
-                                                   static_cast<int>(opt_.init_timeout_s * 1000));
+            const auto until = Clock::now() + std::chrono::milliseconds(wait_ms);
             while (Clock::now() < until) {
+                io_.poll();
+                if (interrupted_) return false;
                 udp::endpoint from;
                 const size_t n = socket_.receive_from(boost::asio::buffer(buf_), from, 0, ec);
                 if (ec == boost::asio::error::would_block || ec == boost::asio::error::try_again) {
@@ -83,9 +103,18 @@ private:
                     continue;
                 }
                 if (ec) continue;  // e.g. ICMP port unreachable: keep waiting until the timeout
-                const std::string_view text(buf_.data(), n);
+                std::string_view text(buf_.data(), n);
+                if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
+                    text = text.substr(0, nul);
                 auto parsed = core::parseServerMessage(text);
                 if (!parsed) continue;
+                const bool is_reply = std::holds_alternative<msg::InitReply>(*parsed) ||
+                                      std::holds_alternative<msg::ErrorReply>(*parsed);
+                if (!is_reply) {
+                    // Overtook the init reply (reordered on the way): kept for the brain.
+                    if (early_.size() < 64) early_.emplace_back(text);
+                    continue;
+                }
                 if (const auto* reply = std::get_if<msg::InitReply>(&*parsed)) {
                     peer_ = from;  // the server answers from this client's own port
                     brain_ = factory_(*reply);
@@ -95,6 +124,10 @@ private:
                         return false;
                     }
                     brain_->onMessage(*parsed);
+                    for (const std::string& e : early_) {
+                        if (auto m = core::parseServerMessage(e)) brain_->onMessage(*m);
+                    }
+                    early_.clear();
                     log_->info("{} connected to {}:{} as {} {}{}", opt_.team, opt_.host, opt_.port,
                                reply->side ? msg::sideText(*reply->side) : "?", reply->unum,
                                opt_.goalie ? " (goalie)" : "");
@@ -105,14 +138,23 @@ private:
                     return true;
                 }
                 if (const auto* err = std::get_if<msg::ErrorReply>(&*parsed)) {
+                    if (err->reason == "only_init_allowed_on_init_port") {
+                        // A real rcssserver 19 does not repeat a lost init reply: the slot it
+                        // gave us is taken and we cannot learn its number. A new process (new
+                        // address) gets a new slot; scripts/start.sh retries.
+                        log_->error("the init reply from {}:{} was lost and this server does not "
+                                    "repeat it (only_init_allowed_on_init_port); start the "
+                                    "player again", opt_.host, opt_.port);
+                        return false;
+                    }
                     log_->error("the server at {}:{} refused (init): {}", opt_.host, opt_.port,
                                 err->reason);
                     return false;
                 }
             }
         }
-        log_->error("no answer from a server at {}:{} (UDP) after {} attempts; is the server "
-                    "running on that host and port?",
+        log_->error("no answer from a server at {}:{} (UDP) after {} attempts of init; is the "
+                    "server running on that host and port?",
                     opt_.host, opt_.port, opt_.init_attempts);
         return false;
     }
@@ -142,12 +184,12 @@ private:
     }
 
     void armSilence() {
-        silence_.expires_after(
-            std::chrono::milliseconds(static_cast<int>(opt_.silence_timeout_s * 1000)));
+        silence_.expires_after(std::chrono::seconds(std::max(1, opt_.server_wait_seconds)));
         silence_.async_wait([this](boost::system::error_code ec) {
             if (ec || done_) return;
-            log_->error("the server at {}:{} has sent nothing for {} s: it has gone away; "
-                        "leaving", opt_.host, opt_.port, opt_.silence_timeout_s);
+            log_->error("the server at {}:{} has sent nothing for {} s (client.server_wait_seconds): "
+                        "it has gone away; saving and leaving",
+                        opt_.host, opt_.port, opt_.server_wait_seconds);
             exit_ = ClientExit::ServerSilent;
             finish(ShutdownReason::ServerSilent);
         });
@@ -165,6 +207,9 @@ private:
             return;
         }
         const core::ServerMessage& m = *parsed;
+        // A second init reply answers a repeated init whose first reply came late: we are
+        // connected already.
+        if (std::holds_alternative<msg::InitReply>(m)) return;
         if (const auto* e = std::get_if<msg::ErrorReply>(&m)) {
             if (stats_) ++stats_->errors;
             log_->warn("server error: {}", e->reason);
@@ -246,6 +291,8 @@ private:
     const ClientOptions& opt_;
     const BrainFactory& factory_;
     bool setup_failed_ = false;
+    bool interrupted_ = false;
+    std::vector<std::string> early_;  // datagrams that arrived before the init reply  // a signal came before the init reply
     ClientStats* stats_;
     boost::asio::io_context io_;
     udp::socket socket_;

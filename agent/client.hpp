@@ -4,9 +4,11 @@
 //   real time    a sense_body opens the cycle; decide when that cycle's see arrives or
 //                see_wait_ms after the sense_body, whichever comes first, so the commands
 //                reach the server well inside the 100 ms cycle; once per cycle.
-// (error ...) / (warning ...) replies are logged and never fatal. Silence longer than
-// silence_timeout_s ends the client with a clear message; SIGINT / SIGTERM end it cleanly.
-// Every exit path calls Brain::shutdown first (the learning layer saves there).
+// The init is sent again, with a growing wait, while no reply comes (a lost datagram).
+// (error ...) / (warning ...) replies are logged and never fatal. server_wait_seconds of
+// silence end the client with a clear message; SIGINT / SIGTERM end it cleanly, also while
+// it is still waiting for the init reply. Every exit path after the init calls
+// Brain::shutdown first (the learning layer saves there).
 #pragma once
 
 #include <cstdint>
@@ -26,9 +28,12 @@ struct ClientOptions {
     std::string team = "Fuzzball";
     int version = 19;
     bool goalie = false;
-    double silence_timeout_s = 10.0;
-    double init_timeout_s = 2.0;  // per attempt
-    int init_attempts = 3;
+    int server_wait_seconds = 5;  // silence before leaving (librcsc's server_wait_seconds)
+    // Init retries: the first wait for the reply, doubled after each unanswered attempt up to
+    // init_max_wait_ms: 300, 600, 1200, 2000, 2000, 2000 ms = 8.1 s before giving up.
+    int init_first_wait_ms = 300;
+    int init_max_wait_ms = 2000;
+    int init_attempts = 6;
     int see_wait_ms = 30;         // real-time mode: longest wait for the cycle's see
     std::string ready_file;       // written once the init reply arrived (for start.sh)
 };

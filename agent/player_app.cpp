@@ -99,7 +99,7 @@ int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory
     setLogLevel(debug ? spdlog::level::debug : spdlog::level::from_str(config->log_level));
     // Connection messages (connected / game over) are worth seeing at the default level.
     if (!debug && spdlog::get_level() > spdlog::level::info) logger("net")->set_level(spdlog::level::info);
-    opt.silence_timeout_s = config->silence_timeout_s;
+    opt.server_wait_seconds = config->server_wait_seconds;
     opt.see_wait_ms = config->see_wait_ms;
 
     AgentSetup setup;

@@ -24,8 +24,10 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.text(root, "", "log_level", c.log_level, {"trace", "debug", "info", "warn", "error", "off"});
 
     const YAML::Node client = r.child(root, "", "client", false);
-    r.onlyKeys(client, "client", {"silence_timeout_s", "see_wait_ms"});
-    r.number(client, "client", "silence_timeout_s", c.silence_timeout_s, 0.5, 3600.0);
+    r.onlyKeys(client, "client", {"server_wait_seconds", "see_wait_ms", "silence_timeout_s"});
+    if (client.IsMap() && client["silence_timeout_s"])
+        r.fail("client.silence_timeout_s", "renamed: use client.server_wait_seconds (whole seconds)");
+    r.integer(client, "client", "server_wait_seconds", c.server_wait_seconds, 1, 3600);
     r.integer(client, "client", "see_wait_ms", c.see_wait_ms, 0, 90);
 
     const YAML::Node roles = r.child(root, "", "roles", false);

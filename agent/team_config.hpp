@@ -49,7 +49,7 @@ struct TeamConfig {
     std::string decision = "baseline";
     std::string formation_file;  // absolute after loading
     std::string log_level = "warn";
-    double silence_timeout_s = 10.0;
+    int server_wait_seconds = 5;  // silence before the player leaves (librcsc's name)
     int see_wait_ms = 30;
     RoleParams roles;
     SetPlayParams set_plays;

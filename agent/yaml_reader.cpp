@@ -116,8 +116,17 @@ void YamlReader::text(const YAML::Node& parent, const std::string& path, const s
 
 void YamlReader::onlyKeys(const YAML::Node& map, const std::string& path,
                           const std::vector<std::string>& known) {
-    if (!map.IsDefined() || !map.IsMap()) return;
+    if (!map.IsDefined() || map.IsNull()) return;
+    if (!map.IsMap()) {
+        // e.g. "client: 5": without this its keys would silently keep their defaults.
+        fail(path.empty() ? "(top level)" : path, "expected a map of keys");
+        return;
+    }
     for (const auto& kv : map) {
+        if (!kv.first.IsScalar()) {
+            fail(path.empty() ? "(top level)" : path, "a key that is not a plain name");
+            continue;
+        }
         const std::string k = kv.first.as<std::string>();
         if (std::find(known.begin(), known.end(), k) == known.end())
             fail(joinKey(path, k), "unknown key");

@@ -16,8 +16,9 @@ formation: formation.yaml
 log_level: warn
 
 client:
-  # Leave the game when the server has said nothing for this long (seconds).
-  silence_timeout_s: 10
+  # Leave the game (saving the learned vectors first) when the server has said nothing for
+  # this many seconds, as librcsc's server_wait_seconds (default 5). 1..3600.
+  server_wait_seconds: 5
   # Real-time mode: after a sense_body, wait at most this long (ms) for the cycle's see
   # before deciding without it. The server steps every 100 ms.
   see_wait_ms: 30

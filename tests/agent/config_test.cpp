@@ -66,6 +66,44 @@ TEST(AgentConfig, ErrorsNameFileAndKey) {
     EXPECT_NE(m.find(path + ": typo_key: unknown key"), std::string::npos) << m;
 }
 
+TEST(AgentConfig, ServerWaitSecondsIsValidated) {
+    TempDir d;
+    d.write("formation.yaml", shipped("formation.yaml"));
+    auto shippedConfig = loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
+    ASSERT_TRUE(shippedConfig) << shippedConfig.error().message;
+    EXPECT_EQ(shippedConfig->server_wait_seconds, 5);  // librcsc's default
+    std::string team = shipped("team.yaml");
+    team.replace(team.find("server_wait_seconds: 5"), 22, "server_wait_seconds: 0");
+    const std::string path = d.write("team.yaml", team);
+    auto c = loadTeamConfig(path);
+    ASSERT_FALSE(c);
+    EXPECT_NE(c.error().message.find(path + ": client.server_wait_seconds: value 0 outside [1, 3600]"),
+              std::string::npos) << c.error().message;
+    // The old name is rejected with a pointer to the new one.
+    team.replace(team.find("server_wait_seconds: 0"), 22, "silence_timeout_s: 10");
+    auto old = loadTeamConfig(d.write("team.yaml", team));
+    ASSERT_FALSE(old);
+    EXPECT_NE(old.error().message.find("client.silence_timeout_s: renamed: use client.server_wait_seconds"),
+              std::string::npos) << old.error().message;
+}
+
+TEST(AgentConfig, ASectionThatIsNotAMapIsAnError) {
+    TempDir d;
+    d.write("formation.yaml", shipped("formation.yaml"));
+    std::string team = shipped("team.yaml");
+    const size_t from = team.find("client:");
+    const size_t to = team.find("roles:");
+    team.replace(from, to - from, "client: 5\n");
+    team += "? [complex, key]\n: 1\n";
+    const std::string path = d.write("team.yaml", team);
+    auto c = loadTeamConfig(path);
+    ASSERT_FALSE(c);
+    EXPECT_NE(c.error().message.find(path + ": client: expected a map of keys"), std::string::npos)
+        << c.error().message;
+    EXPECT_NE(c.error().message.find(path + ": (top level): a key that is not a plain name"),
+              std::string::npos) << c.error().message;
+}
+
 TEST(AgentConfig, FormationErrorsNameTheKey) {
     TempDir d;
     d.write("team.yaml", shipped("team.yaml"));
