@@ -13,15 +13,18 @@
 #   --log-dir DIR each player writes a per-cycle trace TEAM_NN.trace and its output there
 #   --debug       debug logging; --version V protocol version 15..19 (default 19)
 #
-# Works from any directory. Ctrl-C (or TERM) stops every process it started. Exits 1 with a
-# message when no server answers at HOST:PORT, otherwise when the players have left (time
-# over) with 0 if all of them ended normally.
+# Works from any directory. Ctrl-C (or TERM) stops every process it started: each saves its
+# learned vectors and leaves at once. A player that does not connect (its init or the reply
+# lost on the way) is started again, up to 3 times; one that still fails is left out and the
+# others play. Exits 1 with a message when no server answers at HOST:PORT (the goalie or two
+# players in a row cannot connect), otherwise when the players have left (time over) with 0
+# if all of them ended normally; each one that did not is named with its exit status.
 # FUZZBALL_BIN_DIR overrides the folder of the binaries (default: build/bin of this checkout).
 set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BIN=${FUZZBALL_BIN_DIR:-$ROOT/build/bin}
 
-usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
 
 host=localhost
 port=6000
@@ -65,59 +68,105 @@ if [ -n "$log_dir" ]; then
 fi
 run_dir=$(mktemp -d)
 
-pids=()
+pids=()    # connected players
+names=()   # their start index, for the messages
+starting=""  # the player being connected
 stop_all() {
-  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
-  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+  # Every process gets TERM at once (each saves and leaves by itself), then we wait for all.
+  for pid in "${pids[@]}" $starting; do kill -TERM "$pid" 2>/dev/null || true; done
+  for pid in "${pids[@]}" $starting; do wait "$pid" 2>/dev/null || true; done
   rm -rf "$run_dir"
 }
 on_signal() {
   trap - INT TERM
   echo "start.sh: stopping the team" >&2
   stop_all
-  exit 130
+  exit "$1"
 }
-trap on_signal INT TERM
+trap 'on_signal 130' INT
+trap 'on_signal 143' TERM
 
 # Starts one player and waits until it is connected (the server numbers players in
-# connection order, so this keeps uniform numbers in start order). $1 = index, rest = command.
+# connection order, so this keeps uniform numbers in start order); a player that does not
+# connect is started again, up to 3 times. $1 = index, rest = command. Returns 0 when
+# connected, 3 when the player cannot be built (retrying cannot help), 1 otherwise.
 start_one() {
   local i=$1; shift
-  local ready="$run_dir/ready_$i"
-  if [ -n "$log_dir" ]; then
-    "$@" -h "$host" -p "$port" -t "$team" --ready-file "$ready" "${extra[@]}" \
-      >>"$log_dir/${team}_$(printf '%02d' "$i").out" 2>&1 &
-  else
-    "$@" -h "$host" -p "$port" -t "$team" --ready-file "$ready" "${extra[@]}" &
-  fi
-  local pid=$!
-  pids+=("$pid")
-  for _ in $(seq 1 200); do
-    [ -s "$ready" ] && return 0
-    kill -0 "$pid" 2>/dev/null || break
-    sleep 0.05
+  local ready="$run_dir/ready_$i" attempt pid code
+  for attempt in 1 2 3; do
+    rm -f "$ready"
+    if [ -n "$log_dir" ]; then
+      "$@" -h "$host" -p "$port" -t "$team" --ready-file "$ready" "${extra[@]}" \
+        >>"$log_dir/${team}_$(printf '%02d' "$i").out" 2>&1 &
+    else
+      "$@" -h "$host" -p "$port" -t "$team" --ready-file "$ready" "${extra[@]}" &
+    fi
+    pid=$!
+    starting=$pid
+    for _ in $(seq 1 200); do  # 10 s; the player itself gives up after 8 s of init retries
+      if [ -s "$ready" ]; then
+        pids+=("$pid"); names+=("$i"); starting=""
+        return 0
+      fi
+      kill -0 "$pid" 2>/dev/null || break
+      sleep 0.05
+    done
+    kill -TERM "$pid" 2>/dev/null
+    code=0
+    wait "$pid" 2>/dev/null || code=$?
+    starting=""
+    ((code == 3)) && return 3
+    ((attempt < 3)) && echo "start.sh: player $i did not connect (exit status $code); starting it again" >&2
+    sleep 0.2
   done
-  wait "$pid" 2>/dev/null
   return 1
 }
 
-if ! start_one 1 "$BIN/fuzzball-goalie"; then
+code=0
+start_one 1 "$BIN/fuzzball-goalie" || code=$?
+if ((code == 3)); then
+  echo "start.sh: the goalie could not be set up (its message says why); stopping" >&2
+  stop_all
+  exit 1
+elif ((code != 0)); then
   echo "start.sh: no server answered at $host:$port (UDP); start the server first" >&2
   stop_all
   exit 1
 fi
+failed_in_row=0
+missing=0
 for i in $(seq 2 "$count"); do
-  if ! start_one "$i" "$BIN/fuzzball-player"; then
-    echo "start.sh: player $i could not connect to $host:$port (team full or server gone)" >&2
+  code=0
+  start_one "$i" "$BIN/fuzzball-player" || code=$?
+  if ((code == 0)); then
+    failed_in_row=0
+    continue
+  fi
+  if ((code == 3)); then
+    echo "start.sh: player $i could not be set up (its message says why); stopping the team" >&2
     stop_all
     exit 1
   fi
+  missing=$((missing + 1))
+  failed_in_row=$((failed_in_row + 1))
+  if ((failed_in_row >= 2)); then
+    echo "start.sh: players $((i - 1)) and $i could not connect to $host:$port (team full or server gone); stopping the team" >&2
+    stop_all
+    exit 1
+  fi
+  echo "start.sh: player $i could not connect to $host:$port after 3 attempts; the team plays without it" >&2
 done
-echo "start.sh: $count players of $team connected to $host:$port" >&2
+echo "start.sh: $((count - missing)) players of $team connected to $host:$port" >&2
 
 status=0
-for pid in "${pids[@]}"; do
-  wait "$pid" || status=1
+for k in "${!pids[@]}"; do
+  code=0
+  wait "${pids[$k]}" || code=$?
+  if ((code != 0)); then
+    echo "start.sh: player ${names[$k]} exited with status $code" >&2
+    status=1
+  fi
 done
+((missing == 0)) || status=1
 rm -rf "$run_dir"
 exit "$status"

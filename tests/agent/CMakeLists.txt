@@ -15,3 +15,10 @@ endif()
 add_test(NAME agent_strength_script
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/strength_script_test.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(agent_strength_script PROPERTIES TIMEOUT 600)
+# Reliability (`ctest -L reliability`): the server going away, SIGTERM to start.sh, and
+# real-time games through tools/lossy_relay at 10 % and 30 % loss each way.
+add_test(NAME agent_server_gone
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/server_gone_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+add_test(NAME agent_start_sigterm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/start_sigterm_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(agent_server_gone agent_start_sigterm PROPERTIES TIMEOUT 90 LABELS reliability)
