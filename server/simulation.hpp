@@ -55,6 +55,11 @@ public:
     bool connectPlayer(ClientId id, std::string_view text);
     bool connectTrainer(ClientId id, std::string_view text);
     bool connectOnlineCoach(ClientId id, std::string_view text);
+    // A datagram on the player port from the address of a connected player. A repeated
+    // (init TEAM ...) of that player's team (its reply was lost) gets the init reply and the
+    // parameter burst again on the client's own socket, and true; anything else false (the
+    // caller answers (error only_init_allowed_on_init_port), as rcssserver does).
+    bool repeatInit(ClientId id, std::string_view text);
     // A datagram on a registered client's own socket.
     void receive(ClientId id, std::string_view text);
     bool isClient(ClientId id) const { return clients_.count(id) != 0; }

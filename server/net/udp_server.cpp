@@ -68,8 +68,15 @@ void UdpServer::onListener(Listener& l, size_t n) {
         return;
     }
     const std::string_view text(l.buffer.data(), n);
-    if (by_endpoint_.count(l.from)) {
-        if (l.kind == PortKind::Player) sendRaw(l.socket, l.from, "(error only_init_allowed_on_init_port)");
+    if (auto known = by_endpoint_.find(l.from); known != by_endpoint_.end()) {
+        // A connected client on the port of first contact. A player's repeated init (its
+        // reply was lost) is answered again; anything else gets rcssserver's error. Both go
+        // out on the client's own socket, as rcssserver sends them.
+        if (l.kind != PortKind::Player) return;
+        if (sim_->repeatInit(known->second, text)) return;
+        auto c = clients_.find(known->second);
+        if (c != clients_.end())
+            sendRaw(c->second->socket, c->second->remote, "(error only_init_allowed_on_init_port)");
         return;
     }
     const ClientId id = next_id_++;

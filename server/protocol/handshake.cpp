@@ -132,6 +132,22 @@ bool Simulation::connectPlayer(ClientId id, std::string_view text) {
     return true;
 }
 
+bool Simulation::repeatInit(ClientId id, std::string_view text) {
+    auto it = clients_.find(id);
+    if (it == clients_.end() || it->second.kind != ClientKind::Player) return false;
+    auto doc = core::SexpDocument::parse(text);
+    if (!doc || doc->roots().empty() || !doc->roots()[0].isList()) return false;
+    const core::Sexp e = doc->roots()[0];
+    if (e.head() != "init" || e.size() < 2 || !e[1].isAtom()) return false;
+    const Player& p = world_.players[it->second.player];
+    if (e[1].text() != world_.teams[p.side > 0 ? 0 : 1].name) return false;
+    logRecv(clientName(it->second), text);
+    send(id, "(init " + std::string(1, p.sideChar()) + " " + std::to_string(p.unum) + " " +
+                 std::string(core::playModeName(world_.mode)) + ")");
+    sendInitBurst(id, it->second.version, true);
+    return true;
+}
+
 bool Simulation::reconnectPlayer(ClientId id, const core::Sexp& e) {
     World& w = world_;
     if (w.mode == PlayMode::PlayOn) {

@@ -1,7 +1,8 @@
 // Hostile traffic over real UDP sockets against an in-process server (synch mode): oversize
 // datagrams, binary garbage, unterminated and absurd commands, a flood, commands for another
 // player, trainer commands on the player port. Afterwards a well-behaved client must still
-// get its sensors every cycle and its dash must move it.
+// get its sensors every cycle and its dash must move it. A player whose init reply was lost
+// sends its init again and gets the same reply (and the parameters) again.
 #include <gtest/gtest.h>
 
 #include <boost/asio.hpp>
@@ -164,6 +165,43 @@ TEST(ServerReliability, HostileTrafficDoesNotDisturbAWellBehavedClient) {
     EXPECT_GT(net.stats().foreign, 0);
     EXPECT_TRUE(sim.world().players[0].enabled);
     EXPECT_EQ(sim.world().mode, core::PlayMode::PlayOn);
+}
+
+// The init reply can be lost on the way: the client's second (init ...) from the same
+// address is answered with the same reply from the client's own port, plus the parameter
+// burst, and no second player appears. Other datagrams on the init port from that address,
+// or an init for another team, still get rcssserver's error.
+TEST(ServerReliability, RepeatedInitGetsTheReplyAgain) {
+    SimulationOptions o;
+    o.write_logs = false;
+    o.sp.synch_mode = true;
+    asio::io_context io;
+    UdpServer net(io, "127.0.0.1", 0, 0, 0);
+    Simulation sim(o, net);
+    net.attach(&sim);
+    net.start();
+    SynchTimer timer(io, sim);
+    std::thread server([&] { timer.run(); });
+
+    asio::io_context cio;
+    TestClient a(cio, net.playerPort());
+    const udp::endpoint init_port(asio::ip::make_address("127.0.0.1"),
+                                  static_cast<unsigned short>(net.playerPort()));
+    a.send("(init Lossy (version 19) (goalie))");
+    ASSERT_EQ(a.waitFor("(init ").value_or(""), "(init l 1 before_kick_off)");
+    const udp::endpoint own = a.dest();
+    ASSERT_NE(own.port(), init_port.port());
+    a.sendTo("(init Lossy (version 19) (goalie))", init_port);
+    EXPECT_EQ(a.waitFor("(init ").value_or(""), "(init l 1 before_kick_off)");
+    EXPECT_EQ(a.dest(), own) << "the repeated reply must come from the client's own port";
+    EXPECT_TRUE(a.waitFor("(server_param "));
+    a.sendTo("(dash 100)", init_port);
+    EXPECT_EQ(a.waitFor("(error ").value_or(""), "(error only_init_allowed_on_init_port)");
+    a.sendTo("(init Other (version 19))", init_port);
+    EXPECT_EQ(a.waitFor("(error ").value_or(""), "(error only_init_allowed_on_init_port)");
+    timer.stop();
+    server.join();
+    EXPECT_EQ(sim.connectedPlayers(), 1);
 }
 
 }  // namespace
