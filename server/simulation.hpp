@@ -44,6 +44,8 @@ struct SimulationOptions {
 };
 
 class Simulation : private GameControl {
+    friend class PlayerCommandExecutor;  // protocol/player_commands.cpp: one handler per command
+
 public:
     Simulation(const SimulationOptions& options, Outbox& outbox);
     ~Simulation() override;

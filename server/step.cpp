@@ -32,9 +32,9 @@ void Simulation::step() {
         if (!p.enabled) continue;
         p.dashed = p.body.left_leg.active || p.body.right_leg.active;
         physics::applyLegs(p.body, sp, w.rng);
-        p.body_slot_used = p.legs_used = p.neck_slot_used = false;
         if (p.tackle_cycles > 0) --p.tackle_cycles;
         if (p.foul_cycles > 0) --p.foul_cycles;
+        p.slots.newCycle(p.tackle_cycles > 0 || p.foul_cycles > 0);
         if (p.arm_movable > 0) --p.arm_movable;
         if (p.arm_expires > 0 && --p.arm_expires == 0) p.arm_pointing = false;
     }

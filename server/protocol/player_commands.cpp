@@ -1,11 +1,13 @@
 // Execution of player commands with the per-cycle rules of reference 3.2 and the replies of
-// section 9 (silently ignored cases included).
+// section 9 (silently ignored cases included). Which commands may share a cycle is decided by
+// core::CommandSlots (the same rule the physics replay uses); each command has its handler.
 #include <algorithm>
 #include <cmath>
 
+#include "core/commands/command_slots.hpp"
 #include "core/field.hpp"
-#include "server/physics/physics.hpp"
 #include "server/log/rcg_writer.hpp"
+#include "server/physics/physics.hpp"
 #include "server/referee/penalty_rule.hpp"
 #include "server/sensors/body_sensor.hpp"
 #include "server/sensors/visual_sensor.hpp"
@@ -14,267 +16,312 @@
 namespace fuzzball::server {
 
 using core::PlayMode;
+using core::SlotCommand;
 namespace cmd = core::cmd;
 
 namespace {
-
-bool bodyBlocked(const Player& p) { return p.body_slot_used || p.tackle_cycles > 0 || p.foul_cycles > 0; }
 
 bool moveAllowed(PlayMode m) {
     return m == PlayMode::BeforeKickOff || m == PlayMode::AfterGoal_L || m == PlayMode::AfterGoal_R;
 }
 
+// A team named in attentionto / ear: "our", "opp", "l"/"left", "r"/"right" or a team name;
+// 0 when there is no such team.
+int teamSide(const World& w, const Player& p, const std::string& t) {
+    if (t == "our") return p.side;
+    if (t == "opp") return -p.side;
+    if (t == "l" || t == "left") return 1;
+    if (t == "r" || t == "right") return -1;
+    return w.sideOfTeam(t);
+}
+
 }  // namespace
 
-void Simulation::executePlayer(ClientId id, Player& p, const ClientInfo& info,
+// One handler per command (std::visit over core::PlayerCommand).
+class PlayerCommandExecutor {
+public:
+    PlayerCommandExecutor(Simulation& sim, ClientId id, Player& p)
+        : sim_(sim), w_(sim.world_), sp_(sim.world_.sp), id_(id), p_(p),
+          index_(World::index(p.side, p.unum)) {}
+
+    void operator()(const cmd::Dash& v) {
+        if (!p_.slots.tryTake(SlotCommand::Dash)) return;
+        ++p_.count.dash;
+        physics::setDash(p_.body, sp_, v.power, v.dir.value_or(0.0));
+    }
+
+    void operator()(const cmd::LegDash& v) {
+        // Each leg checks only its own slot; the dash is counted once per cycle.
+        const bool was_dashing = p_.slots.legBusy(true) || p_.slots.legBusy(false);
+        bool dashed = false;
+        if (v.left && p_.slots.tryTake(SlotCommand::LeftLegDash)) {
+            physics::setLegDash(p_.body.left_leg, sp_, v.left->power, v.left->dir);
+            dashed = true;
+        }
+        if (v.right && p_.slots.tryTake(SlotCommand::RightLegDash)) {
+            physics::setLegDash(p_.body.right_leg, sp_, v.right->power, v.right->dir);
+            dashed = true;
+        }
+        if (dashed && !was_dashing) ++p_.count.dash;
+    }
+
+    void operator()(const cmd::Turn& v) {
+        if (!p_.slots.tryTake(SlotCommand::Turn)) return;
+        ++p_.count.turn;
+        physics::turn(p_.body, sp_, v.moment, w_.rng);
+    }
+
+    void operator()(const cmd::TurnNeck& v) {
+        if (!p_.slots.tryTake(SlotCommand::TurnNeck)) return;
+        ++p_.count.turn_neck;
+        physics::turnNeck(p_.body, sp_, v.moment);
+    }
+
+    void operator()(const cmd::Kick& v);
+    void operator()(const cmd::LongKick&) { p_.slots.tryTake(SlotCommand::LongKick); }  // no effect in 19
+    void operator()(const cmd::Catch& v);
+    void operator()(const cmd::Move& v);
+    void operator()(const cmd::Tackle& v);
+    void operator()(const cmd::Say& v);
+    void operator()(const cmd::ChangeView& v);
+    void operator()(const cmd::ChangeFocus& v);
+    void operator()(const cmd::PointTo& v);
+    void operator()(const cmd::AttentionTo& v);
+    void operator()(const cmd::Ear& v);
+    void operator()(const cmd::Bye&);
+
+    void operator()(const cmd::SenseBody&) { send(senseBodyMessage(w_, p_)); }
+    void operator()(const cmd::Score&) {
+        const int our = p_.sideIndex();
+        send("(score " + std::to_string(w_.time) + " " + std::to_string(w_.teams[our].score) + " " +
+             std::to_string(w_.teams[1 - our].score) + ")");
+    }
+    void operator()(const cmd::Done&) { sim_.clients_[id_].done = true; }
+    void operator()(const cmd::SynchSee&) {
+        p_.synch_see = true;
+        send("(ok synch_see)");
+    }
+    void operator()(const cmd::GaussianSee&) {
+        p_.gaussian_see = true;
+        send("(ok gaussian_see)");
+    }
+    void operator()(const cmd::Compression& v) {
+        send(v.level == 0 ? "(ok compression 0)" : "(warning compression_unsupported)");
+    }
+    void operator()(const cmd::Clang& v) {
+        send("(ok clang (ver " + std::to_string(v.min) + " " + std::to_string(v.max) + "))");
+    }
+
+private:
+    void send(std::string_view msg) { sim_.send(id_, msg); }
+    bool goalieMoveWithBall(const cmd::Move& v);
+
+    Simulation& sim_;
+    World& w_;
+    const core::ServerParams& sp_;
+    const ClientId id_;
+    Player& p_;
+    const int index_;
+};
+
+void PlayerCommandExecutor::operator()(const cmd::Kick& v) {
+    if (!p_.slots.tryTake(SlotCommand::Kick)) return;
+    // Only kicks that reach the ball are counted (kick_power trial 6).
+    const bool held_by_me = w_.ball_holder == index_;
+    if (kickForbidden(w_.mode) || (w_.ball_holder >= 0 && !held_by_me)) {
+        p_.state |= kKickFault;
+        return;
+    }
+    if (held_by_me) w_.ball_holder = -1;
+    if (physics::kick(p_.body, w_.ball, sp_, v.power, v.dir, w_.rng) == physics::KickOutcome::Kicked) {
+        p_.state |= kKick;
+        ++p_.count.kick;
+        sim_.referee_.ballKicked(sim_, p_);
+        return;
+    }
+    p_.state |= kKickFault;
+    if (held_by_me) w_.ball_holder = index_;
+    sim_.referee_.kickAttempted(sim_, p_);
+}
+
+void PlayerCommandExecutor::operator()(const cmd::Catch& v) {
+    if (!p_.slots.tryTake(SlotCommand::Catch)) return;
+    const bool may_catch = w_.mode == PlayMode::PlayOn || isPenaltyMode(w_.mode);
+    if (!p_.goalie || !may_catch || p_.catch_ban > 0 || w_.ball_holder >= 0) {
+        p_.state |= kCatchFault;
+        return;
+    }
+    p_.catch_ban = sp_.catch_ban_cycle;
+    const auto outcome = physics::goalieCatch(p_.body, w_.ball, sp_, v.dir, w_.rng);
+    if (outcome != physics::CatchOutcome::Caught) {
+        p_.state |= kCatchFault;
+        if (outcome == physics::CatchOutcome::Missed) sim_.referee_.ballPunched(sim_, p_);
+        return;
+    }
+    // Only successful catches are counted (goalie_catch).
+    ++p_.count.catch_;
+    p_.state |= kCatch;
+    w_.ball_holder = index_;
+    w_.ball_just_caught = true;
+    p_.goalie_moves = 0;
+    sim_.referee_.ballCaught(sim_, p_);
+}
+
+// The goalie holding the ball in its free kick moves with it (at most goalie_max_moves times;
+// a refused move still takes the body slot and counts). false: not that case.
+bool PlayerCommandExecutor::goalieMoveWithBall(const cmd::Move& v) {
+    const bool holding = w_.ball_holder == index_ &&
+                         (w_.mode == PlayMode::FreeKick_L || w_.mode == PlayMode::FreeKick_R);
+    if (!holding) return false;
+    if (!p_.slots.tryTake(SlotCommand::Move)) return true;
+    ++p_.count.move;
+    if (sp_.goalie_max_moves >= 0 && p_.goalie_moves >= sp_.goalie_max_moves) {
+        send("(error too_many_moves)");
+        return true;
+    }
+    ++p_.goalie_moves;
+    p_.body.pos = core::Vec2(v.x * p_.side, v.y * p_.side);
+    p_.body.vel = core::Vec2::Zero();
+    w_.ball.pos = p_.body.pos + core::polar(p_.body.type->player_size + sp_.ball_size, p_.body.body);
+    w_.ball.vel = core::Vec2::Zero();
+    return true;
+}
+
+void PlayerCommandExecutor::operator()(const cmd::Move& v) {
+    if (goalieMoveWithBall(v)) return;
+    if (!moveAllowed(w_.mode) || !p_.slots.tryTake(SlotCommand::Move)) return;
+    ++p_.count.move;
+    if (w_.mode == PlayMode::BeforeKickOff && sp_.forbid_kick_off_offside &&
+        v.x >= -p_.body.type->player_size)
+        send("(warning moving_to_opponent_field)");
+    p_.body.pos = core::Vec2(v.x * p_.side, v.y * p_.side);
+    p_.body.vel = core::Vec2::Zero();
+    sim_.resolveTrainerOverlaps(index_);
+}
+
+void PlayerCommandExecutor::operator()(const cmd::Tackle& v) {
+    if (!p_.slots.tryTake(SlotCommand::Tackle)) return;
+    ++p_.count.tackle;
+    p_.tackle_cycles = sp_.tackle_cycles;
+    bool opponent_has_ball = false;
+    for (const Player& o : w_.players) {
+        if (o.enabled && o.side != p_.side &&
+            (w_.ball.pos - o.body.pos).norm() <= o.body.type->kickableArea(sp_))
+            opponent_has_ball = true;
+    }
+    const bool foul = v.foul.value_or(false) && opponent_has_ball;
+    const bool playable = !kickForbidden(w_.mode) || w_.mode == PlayMode::CatchFault_L ||
+                          w_.mode == PlayMode::CatchFault_R;
+    const auto r = physics::tackle(p_.body, w_.ball, sp_, v.power_or_dir, foul, playable, w_.rng);
+    if (r.success) {
+        p_.state |= kTackle;
+        if (playable) {
+            w_.ball_holder = -1;
+            sim_.referee_.ballKicked(sim_, p_);
+        }
+    } else {
+        p_.state |= kTackleFault;
+        if (playable) sim_.referee_.kickAttempted(sim_, p_);
+    }
+    // A successful intentional foul does not freeze the tackler (reference 3.3).
+    if (r.success && foul) p_.tackle_cycles = 0;
+    sim_.referee_.tackleTaken(sim_, p_, foul);
+}
+
+void PlayerCommandExecutor::operator()(const cmd::Say& v) {
+    if (static_cast<int>(v.message.size()) > sp_.say_msg_size) return;
+    ++p_.count.say;
+    sim_.audio_.playerSaid(index_, v.message);
+    if (sim_.rcg_ && w_.mode != PlayMode::BeforeKickOff && w_.mode != PlayMode::TimeOver)
+        sim_.rcg_->message(w_, 1, "((player " + w_.teams[p_.sideIndex()].name + " " +
+                                      std::to_string(p_.unum) + ") " + v.message + ")");
+    for (const auto& [cid, ci] : sim_.clients_)
+        if (ci.kind == ClientKind::Trainer && ci.ear)
+            sim_.send(cid, Audio::playerToTrainer(w_.time, w_, p_, v.message));
+}
+
+void PlayerCommandExecutor::operator()(const cmd::ChangeView& v) {
+    // v18+ clients are in synch-see mode: low quality is refused silently.
+    if (v.quality && *v.quality == cmd::ViewQuality::Low && p_.synch_see) return;
+    p_.view_width = v.width;
+    ++p_.count.change_view;
+    if (!v.quality) {
+        const double half = viewAngle(w_, p_) / 2.0;
+        p_.focus_dir = std::clamp(p_.focus_dir, -half, half);
+    }
+}
+
+void PlayerCommandExecutor::operator()(const cmd::ChangeFocus& v) {
+    const double half = viewAngle(w_, p_) / 2.0;
+    p_.focus_dist = std::clamp(p_.focus_dist + v.dist, 0.0, 40.0);
+    p_.focus_dir = std::clamp(core::normalizeAngle(p_.focus_dir + core::deg2rad(v.dir)), -half, half);
+    ++p_.count.change_focus;
+}
+
+void PlayerCommandExecutor::operator()(const cmd::PointTo& v) {
+    // rcssserver 19 keeps the current point until it expires (turn_neck_view).
+    if (v.off || p_.arm_movable > 0) return;
+    p_.arm_pointing = true;
+    p_.arm_target = p_.body.pos + core::polar(v.dist, p_.body.body + p_.body.neck + core::deg2rad(v.dir));
+    p_.arm_movable = sp_.point_to_ban;
+    p_.arm_expires = sp_.point_to_duration;
+    ++p_.count.pointto;
+}
+
+void PlayerCommandExecutor::operator()(const cmd::AttentionTo& v) {
+    if (v.off) {
+        p_.attention_side = 0;
+        p_.attention_unum = 0;
+        ++p_.count.attentionto;
+        return;
+    }
+    const int side = teamSide(w_, p_, v.team);
+    if (side == 0 || v.unum < 1 || v.unum > 11) {
+        send("(error illegal_command_form)");
+        return;
+    }
+    const Player& target = w_.player(side, v.unum);
+    if (&target == &p_ || !target.enabled) return;
+    p_.attention_side = side;
+    p_.attention_unum = v.unum;
+    ++p_.count.attentionto;
+}
+
+void PlayerCommandExecutor::operator()(const cmd::Ear& v) {
+    bool our = true, opp = true;
+    if (!v.team.empty()) {
+        const int side = teamSide(w_, p_, v.team);
+        if (side == 0) {
+            send("(error no team with name " + v.team + ")");
+            return;
+        }
+        our = side == p_.side;
+        opp = !our;
+    }
+    const bool complete = !v.partial || !*v.partial;
+    const bool partial = !v.partial || *v.partial;
+    if (our) {
+        if (complete) p_.ear_our_complete = v.on;
+        if (partial) p_.ear_our_partial = v.on;
+    }
+    if (opp) {
+        if (complete) p_.ear_opp_complete = v.on;
+        if (partial) p_.ear_opp_partial = v.on;
+    }
+}
+
+void PlayerCommandExecutor::operator()(const cmd::Bye&) {
+    p_.enabled = false;
+    p_.client = kNoClient;
+    p_.body.pos = parkingSpot(p_.side, p_.unum);
+    p_.body.vel = p_.body.accel = core::Vec2::Zero();
+    if (w_.ball_holder == index_) w_.ball_holder = -1;
+    sim_.clients_.erase(id_);
+}
+
+void Simulation::executePlayer(ClientId id, Player& p, const ClientInfo&,
                                const core::PlayerCommand& c) {
-    World& w = world_;
-    const core::ServerParams& sp = w.sp;
-    const int index = World::index(p.side, p.unum);
-    (void)info;
-    std::visit(
-        [&](const auto& v) {
-            using T = std::decay_t<decltype(v)>;
-            if constexpr (std::is_same_v<T, cmd::Dash>) {
-                if (bodyBlocked(p) || p.legs_used) return;
-                p.body_slot_used = p.legs_used = true;
-                ++p.count.dash;
-                physics::setDash(p.body, sp, v.power, v.dir.value_or(0.0));
-            } else if constexpr (std::is_same_v<T, cmd::LegDash>) {
-                // The leg form checks only the leg slots (reference 3.2 leg quirk).
-                if (p.legs_used || p.tackle_cycles > 0 || p.foul_cycles > 0) return;
-                p.legs_used = true;
-                ++p.count.dash;
-                if (v.left) physics::setLegDash(p.body.left_leg, sp, v.left->power, v.left->dir);
-                if (v.right) physics::setLegDash(p.body.right_leg, sp, v.right->power, v.right->dir);
-            } else if constexpr (std::is_same_v<T, cmd::Turn>) {
-                if (bodyBlocked(p)) return;
-                p.body_slot_used = true;
-                ++p.count.turn;
-                physics::turn(p.body, sp, v.moment, w.rng);
-            } else if constexpr (std::is_same_v<T, cmd::TurnNeck>) {
-                if (p.neck_slot_used) return;
-                p.neck_slot_used = true;
-                ++p.count.turn_neck;
-                physics::turnNeck(p.body, sp, v.moment);
-            } else if constexpr (std::is_same_v<T, cmd::Kick>) {
-                if (bodyBlocked(p)) return;
-                p.body_slot_used = true;
-                // Only kicks that reach the ball are counted (kick_power trial 6).
-                if (kickForbidden(w.mode)) {
-                    p.state |= kKickFault;
-                    return;
-                }
-                const bool held_by_me = w.ball_holder == index;
-                if (w.ball_holder >= 0 && !held_by_me) {
-                    p.state |= kKickFault;
-                    return;
-                }
-                if (held_by_me) w.ball_holder = -1;
-                if (physics::kick(p.body, w.ball, sp, v.power, v.dir, w.rng) ==
-                    physics::KickOutcome::Kicked) {
-                    p.state |= kKick;
-                    ++p.count.kick;
-                    referee_.ballKicked(*this, p);
-                } else {
-                    p.state |= kKickFault;
-                    if (held_by_me) w.ball_holder = index;
-                    referee_.kickAttempted(*this, p);
-                }
-            } else if constexpr (std::is_same_v<T, cmd::LongKick>) {
-                // parsed, no effect (rcssserver 19)
-            } else if constexpr (std::is_same_v<T, cmd::Catch>) {
-                if (!p.goalie) {
-                    p.state |= kCatchFault;
-                    return;
-                }
-                if (bodyBlocked(p)) return;
-                p.body_slot_used = true;
-                const bool may_catch = w.mode == PlayMode::PlayOn || isPenaltyMode(w.mode);
-                if (!may_catch || p.catch_ban > 0 || w.ball_holder >= 0) {
-                    p.state |= kCatchFault;
-                    return;
-                }
-                p.catch_ban = sp.catch_ban_cycle;
-                const auto outcome = physics::goalieCatch(p.body, w.ball, sp, v.dir, w.rng);
-                if (outcome == physics::CatchOutcome::Caught) {
-                    // Only successful catches are counted (goalie_catch).
-                    ++p.count.catch_;
-                    p.state |= kCatch;
-                    w.ball_holder = index;
-                    w.ball_just_caught = true;
-                    p.goalie_moves = 0;
-                    referee_.ballCaught(*this, p);
-                } else {
-                    p.state |= kCatchFault;
-                    if (outcome == physics::CatchOutcome::Missed) referee_.ballPunched(*this, p);
-                }
-            } else if constexpr (std::is_same_v<T, cmd::Move>) {
-                const bool holding = w.ball_holder == index &&
-                                     (w.mode == PlayMode::FreeKick_L || w.mode == PlayMode::FreeKick_R);
-                if (holding) {
-                    if (bodyBlocked(p)) return;
-                    ++p.count.move;
-                    if (p.goalie_moves >= sp.goalie_max_moves) {
-                        send(id, "(error too_many_moves)");
-                        return;
-                    }
-                    p.body_slot_used = true;
-                    ++p.goalie_moves;
-                    p.body.pos = core::Vec2(v.x * p.side, v.y * p.side);
-                    p.body.vel = core::Vec2::Zero();
-                    w.ball.pos = p.body.pos + core::polar(p.body.type->player_size + sp.ball_size, p.body.body);
-                    w.ball.vel = core::Vec2::Zero();
-                    return;
-                }
-                if (!moveAllowed(w.mode) || bodyBlocked(p)) return;
-                p.body_slot_used = true;
-                ++p.count.move;
-                if (w.mode == PlayMode::BeforeKickOff && sp.forbid_kick_off_offside &&
-                    v.x >= -p.body.type->player_size)
-                    send(id, "(warning moving_to_opponent_field)");
-                p.body.pos = core::Vec2(v.x * p.side, v.y * p.side);
-                p.body.vel = core::Vec2::Zero();
-                resolveTrainerOverlaps(index);
-            } else if constexpr (std::is_same_v<T, cmd::Tackle>) {
-                if (bodyBlocked(p)) return;
-                p.body_slot_used = true;
-                ++p.count.tackle;
-                p.tackle_cycles = sp.tackle_cycles;
-                bool opponent_has_ball = false;
-                for (const Player& o : w.players) {
-                    if (o.enabled && o.side != p.side &&
-                        (w.ball.pos - o.body.pos).norm() <= o.body.type->kickableArea(sp))
-                        opponent_has_ball = true;
-                }
-                const bool foul = v.foul.value_or(false) && opponent_has_ball;
-                const bool playable = !kickForbidden(w.mode) || w.mode == PlayMode::CatchFault_L ||
-                                      w.mode == PlayMode::CatchFault_R;
-                const auto r = physics::tackle(p.body, w.ball, sp, v.power_or_dir, foul, playable, w.rng);
-                if (r.success) {
-                    p.state |= kTackle;
-                    if (playable) {
-                        if (w.ball_holder >= 0) w.ball_holder = -1;
-                        referee_.ballKicked(*this, p);
-                    }
-                } else {
-                    p.state |= kTackleFault;
-                    if (playable) referee_.kickAttempted(*this, p);
-                }
-                // A successful intentional foul does not freeze the tackler (reference 3.3).
-                if (r.success && foul) p.tackle_cycles = 0;
-                referee_.tackleTaken(*this, p, foul);
-            } else if constexpr (std::is_same_v<T, cmd::Say>) {
-                if (static_cast<int>(v.message.size()) > sp.say_msg_size) return;
-                ++p.count.say;
-                audio_.playerSaid(index, v.message);
-                if (rcg_ && w.mode != PlayMode::BeforeKickOff && w.mode != PlayMode::TimeOver)
-                    rcg_->message(w, 1, "((player " + w.teams[p.sideIndex()].name + " " + std::to_string(p.unum) +
-                                            ") " + v.message + ")");
-                for (const auto& [cid, ci] : clients_)
-                    if (ci.kind == ClientKind::Trainer && ci.ear)
-                        send(cid, Audio::playerToTrainer(w.time, w, p, v.message));
-            } else if constexpr (std::is_same_v<T, cmd::ChangeView>) {
-                // v18+ clients are in synch-see mode: low quality is refused silently.
-                if (v.quality && *v.quality == cmd::ViewQuality::Low && p.synch_see) return;
-                p.view_width = v.width;
-                ++p.count.change_view;
-                if (!v.quality) {
-                    const double half = viewAngle(w, p) / 2.0;
-                    p.focus_dir = std::clamp(p.focus_dir, -half, half);
-                }
-            } else if constexpr (std::is_same_v<T, cmd::ChangeFocus>) {
-                const double half = viewAngle(w, p) / 2.0;
-                p.focus_dist = std::clamp(p.focus_dist + v.dist, 0.0, 40.0);
-                p.focus_dir = std::clamp(core::normalizeAngle(p.focus_dir + core::deg2rad(v.dir)), -half, half);
-                ++p.count.change_focus;
-            } else if constexpr (std::is_same_v<T, cmd::PointTo>) {
-                // rcssserver 19 keeps the current point until it expires (turn_neck_view).
-                if (v.off) return;
-                if (p.arm_movable > 0) return;
-                p.arm_pointing = true;
-                p.arm_target = p.body.pos + core::polar(v.dist, p.body.body + p.body.neck + core::deg2rad(v.dir));
-                p.arm_movable = sp.point_to_ban;
-                p.arm_expires = sp.point_to_duration;
-                ++p.count.pointto;
-            } else if constexpr (std::is_same_v<T, cmd::AttentionTo>) {
-                if (v.off) {
-                    p.attention_side = 0;
-                    p.attention_unum = 0;
-                    ++p.count.attentionto;
-                    return;
-                }
-                int side = 0;
-                const std::string& t = v.team;
-                if (t == "our") side = p.side;
-                else if (t == "opp") side = -p.side;
-                else if (t == "l" || t == "left") side = 1;
-                else if (t == "r" || t == "right") side = -1;
-                else side = w.sideOfTeam(t);
-                if (side == 0 || v.unum < 1 || v.unum > 11) {
-                    send(id, "(error illegal_command_form)");
-                    return;
-                }
-                const Player& target = w.player(side, v.unum);
-                if (&target == &p || !target.enabled) return;
-                p.attention_side = side;
-                p.attention_unum = v.unum;
-                ++p.count.attentionto;
-            } else if constexpr (std::is_same_v<T, cmd::SenseBody>) {
-                send(id, senseBodyMessage(w, p));
-            } else if constexpr (std::is_same_v<T, cmd::Score>) {
-                const int our = p.sideIndex();
-                send(id, "(score " + std::to_string(w.time) + " " + std::to_string(w.teams[our].score) +
-                             " " + std::to_string(w.teams[1 - our].score) + ")");
-            } else if constexpr (std::is_same_v<T, cmd::Bye>) {
-                p.enabled = false;
-                p.client = kNoClient;
-                p.body.pos = parkingSpot(p.side, p.unum);
-                p.body.vel = p.body.accel = core::Vec2::Zero();
-                if (w.ball_holder == index) w.ball_holder = -1;
-                clients_.erase(id);
-            } else if constexpr (std::is_same_v<T, cmd::Done>) {
-                clients_[id].done = true;
-            } else if constexpr (std::is_same_v<T, cmd::SynchSee>) {
-                p.synch_see = true;
-                send(id, "(ok synch_see)");
-            } else if constexpr (std::is_same_v<T, cmd::GaussianSee>) {
-                p.gaussian_see = true;
-                send(id, "(ok gaussian_see)");
-            } else if constexpr (std::is_same_v<T, cmd::Compression>) {
-                if (v.level == 0) send(id, "(ok compression 0)");
-                else send(id, "(warning compression_unsupported)");
-            } else if constexpr (std::is_same_v<T, cmd::Clang>) {
-                send(id, "(ok clang (ver " + std::to_string(v.min) + " " + std::to_string(v.max) + "))");
-            } else if constexpr (std::is_same_v<T, cmd::Ear>) {
-                bool our = true, opp = true;
-                if (!v.team.empty()) {
-                    int side = 0;
-                    if (v.team == "our") side = p.side;
-                    else if (v.team == "opp") side = -p.side;
-                    else if (v.team == "l" || v.team == "left") side = 1;
-                    else if (v.team == "r" || v.team == "right") side = -1;
-                    else side = w.sideOfTeam(v.team);
-                    if (side == 0) {
-                        send(id, "(error no team with name " + v.team + ")");
-                        return;
-                    }
-                    our = side == p.side;
-                    opp = !our;
-                }
-                const bool complete = !v.partial || !*v.partial;
-                const bool partial = !v.partial || *v.partial;
-                if (our) {
-                    if (complete) p.ear_our_complete = v.on;
-                    if (partial) p.ear_our_partial = v.on;
-                }
-                if (opp) {
-                    if (complete) p.ear_opp_complete = v.on;
-                    if (partial) p.ear_opp_partial = v.on;
-                }
-            }
-        },
-        c);
+    std::visit(PlayerCommandExecutor(*this, id, p), c);
 }
 
 }  // namespace fuzzball::server

@@ -49,6 +49,7 @@ void FoulRule::tackleTaken(GameControl& g, RefereeMemory&, const Player& tackler
         if ((w.ball.pos - o.body.pos).norm() > o.body.type->kickableArea(sp)) continue;
         if (intentional) {
             o.foul_cycles = sp.foul_cycles;
+            o.slots.lockBody();
             if (draw(w, tackler.body.type->foul_detect_probability))
                 card(g, World::index(tackler.side, tackler.unum));
         } else if (runsIntoTackle(tackler, o, w.ball.pos) && draw(w, kUnintentionalDetectProbability)) {

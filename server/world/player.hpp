@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/commands/command_slots.hpp"
 #include "core/commands/player_command.hpp"
 #include "server/physics/bodies.hpp"
 
@@ -45,9 +46,7 @@ struct Player {
     double focus_dir = 0.0;  // radians, relative to the head
 
     CommandCounts count;
-    bool body_slot_used = false;  // dash/turn/kick/tackle/catch/move this cycle
-    bool legs_used = false;       // leg slots (the leg form of dash checks only these)
-    bool neck_slot_used = false;
+    core::CommandSlots slots;  // which commands of this cycle may still take effect
     int tackle_cycles = 0;
     int foul_cycles = 0;
     int catch_ban = 0;

@@ -4,6 +4,7 @@
 # `ctest -R server_` selects the whole server suite.
 add_executable(fuzzball_server_tests
   ${CMAKE_CURRENT_LIST_DIR}/command_parser_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/command_slots_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simulation_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/reliability_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/synch_timer_test.cpp)

@@ -203,118 +203,115 @@ double ReplaySim::num(const core::Sexp& s, double fallback) {
 void ReplaySim::playerCommand(Player& p, const core::Sexp& c) {
     const std::string head(c.head());
     PlayerBody& b = p.body;
+    using core::SlotCommand;
     if (head == "dash") {
         if (c.size() >= 2 && c[1].isList()) {
-            // Leg form: only the leg slots are checked.
+            // Leg form: each leg checks only its own slot.
             for (size_t i = 1; i < c.size(); ++i) {
                 const core::Sexp leg = c[i];
                 const bool left = leg.head() == "l";
-                bool& busy = left ? p.left_leg_busy : p.right_leg_busy;
-                if (busy) continue;
+                if (!p.slots.tryTake(left ? SlotCommand::LeftLegDash : SlotCommand::RightLegDash)) continue;
                 setLegDash(left ? b.left_leg : b.right_leg, sp, num(leg[1]), num(leg[2]));
-                busy = true;
-                p.body_done = true;
             }
             return;
         }
-        if (p.body_done) return;
-        const double power = num(c[1]);
-        const double dir = c.size() >= 3 ? num(c[2]) : 0.0;
-        if (!p.left_leg_busy) setLegDash(b.left_leg, sp, power, dir);
-        if (!p.right_leg_busy) setLegDash(b.right_leg, sp, power, dir);
-        p.left_leg_busy = p.right_leg_busy = true;
-        p.body_done = true;
+        if (!p.slots.tryTake(SlotCommand::Dash)) return;
+        setDash(b, sp, num(c[1]), c.size() >= 3 ? num(c[2]) : 0.0);
         return;
     }
     if (head == "turn_neck") {
-        if (p.neck_done) return;
-        turnNeck(b, sp, num(c[1]));
-        p.neck_done = true;
+        if (p.slots.tryTake(SlotCommand::TurnNeck)) turnNeck(b, sp, num(c[1]));
         return;
     }
     if (head == "turn") {
-        if (p.body_done) return;
-        turn(b, sp, num(c[1]), rng);
-        p.left_leg_busy = p.right_leg_busy = true;
-        p.body_done = true;
+        if (p.slots.tryTake(SlotCommand::Turn)) turn(b, sp, num(c[1]), rng);
         return;
     }
     if (head == "kick") {
-        if (p.body_done) return;
-        p.body_done = true;
-        if (kickFaultMode(mode)) return;
-        if (bounds && ballKickable(b, ball, sp)) {
-            PlayerBody recorded = b;
-            recorded.type = &rec_types[static_cast<size_t>(b.type - types.data())];
-            ball_accel_budget += kickMaxRand(recorded, ball, rec.init.sp, num(c[1]));
-        }
-        if (kick(b, ball, sp, num(c[1]), num(c[2]), rng) == KickOutcome::Kicked) {
-            holder_released = true;
-        }
+        if (!p.slots.tryTake(SlotCommand::Kick) || kickFaultMode(mode)) return;
+        kickCommand(p, c);
         return;
     }
     if (head == "tackle") {
-        if (p.body_done) return;
-        p.left_leg_busy = p.right_leg_busy = true;
-        p.body_done = true;
-        p.tackle_cycles = sp.tackle_cycles;
-        bool foul = false;
-        if (c.size() >= 3) {
-            const auto flag = c[2].text();
-            foul = (flag == "on" || flag == "true") && anyOpponentKickable(p);
-        }
-        const double fail = tackleFailProbability(b, ball, sp, foul);
-        if (bounds && fail > 0.0 && fail < 1.0) p.random_outcome = true;
-        if (bounds && fail < 1.0) {
-            const double speed_rate =
-                0.5 + 0.5 * ball.vel.norm() / (sp.ball_speed_max * sp.ball_decay);
-            ball_accel_budget += rec_types[static_cast<size_t>(b.type - types.data())].kick_rand *
-                                 rec.init.sp.tackle_rand_factor *
-                                 ((0.5 + 0.5 * (1.0 - fail)) + speed_rate);
-        }
-        const TackleOutcome out =
-            tackle(b, ball, sp, num(c[1]), foul, !tackleFrozenBall(mode), rng);
-        if (out.success && foul && out.ball_pushed) p.tackle_cycles = 0;
-        if (out.ball_pushed) holder_released = true;
+        if (!p.slots.tryTake(SlotCommand::Tackle)) return;
+        tackleCommand(p, c);
         return;
     }
     if (head == "catch") {
-        if (p.body_done) return;
-        p.body_done = true;
-        if (!p.info.goalie || p.catch_ban > 0 || mode != "play_on") return;
-        p.catch_ban = sp.catch_ban_cycle;
-        if (bounds && (sp.catch_probability < 1.0 || b.type->catchable_area_l_stretch > 1.0)) {
-            p.random_outcome = true;  // may be a real draw: not judged
-        }
-        const CatchOutcome out = goalieCatch(b, ball, sp, num(c[1]), rng);
-        if (out == CatchOutcome::OutOfReach) return;
-        p.moves_since_catch = 0;
-        if (out == CatchOutcome::Caught) {
-            auto v = bodies();
-            resolveCollisions(v, ball, sp, mode == "play_on", nullptr, rng, nullptr, nullptr);
-        }
+        if (!p.slots.tryTake(SlotCommand::Catch)) return;
+        catchCommand(p, c);
         return;
     }
     if (head == "move") {
-        if (p.body_done) return;
-        const Vec2 target(num(c[1]) * b.side, num(c[2]) * b.side);
-        if (mode == "before_kick_off" || mode == "goal_l" || mode == "goal_r") {
-            b.pos = target;
-            auto v = bodies();
-            resolveCollisions(v, ball, sp, mode == "play_on", holder(), rng, nullptr, nullptr);
-        } else if (freeKickMode(mode) && holder() == &b) {
-            if (sp.goalie_max_moves < 0 || p.moves_since_catch < sp.goalie_max_moves) {
-                b.pos = target;
-                ++p.moves_since_catch;
-            }
-        } else {
-            return;  // not allowed: the body slot stays free
-        }
-        p.left_leg_busy = p.right_leg_busy = true;
-        p.body_done = true;
+        if (!p.slots.available(SlotCommand::Move)) return;
+        moveCommand(p, c);
         return;
     }
     // say, change_view, change_focus, pointto, attentionto, sense_body, score, ...: no physics.
+}
+
+void ReplaySim::kickCommand(Player& p, const core::Sexp& c) {
+    PlayerBody& b = p.body;
+    if (bounds && ballKickable(b, ball, sp)) {
+        PlayerBody recorded = b;
+        recorded.type = &rec_types[static_cast<size_t>(b.type - types.data())];
+        ball_accel_budget += kickMaxRand(recorded, ball, rec.init.sp, num(c[1]));
+    }
+    if (kick(b, ball, sp, num(c[1]), num(c[2]), rng) == KickOutcome::Kicked) holder_released = true;
+}
+
+void ReplaySim::tackleCommand(Player& p, const core::Sexp& c) {
+    PlayerBody& b = p.body;
+    p.tackle_cycles = sp.tackle_cycles;
+    bool foul = false;
+    if (c.size() >= 3) {
+        const auto flag = c[2].text();
+        foul = (flag == "on" || flag == "true") && anyOpponentKickable(p);
+    }
+    const double fail = tackleFailProbability(b, ball, sp, foul);
+    if (bounds && fail > 0.0 && fail < 1.0) p.random_outcome = true;
+    if (bounds && fail < 1.0) {
+        const double speed_rate = 0.5 + 0.5 * ball.vel.norm() / (sp.ball_speed_max * sp.ball_decay);
+        ball_accel_budget += rec_types[static_cast<size_t>(b.type - types.data())].kick_rand *
+                             rec.init.sp.tackle_rand_factor * ((0.5 + 0.5 * (1.0 - fail)) + speed_rate);
+    }
+    const TackleOutcome out = tackle(b, ball, sp, num(c[1]), foul, !tackleFrozenBall(mode), rng);
+    if (out.success && foul && out.ball_pushed) p.tackle_cycles = 0;
+    if (out.ball_pushed) holder_released = true;
+}
+
+void ReplaySim::catchCommand(Player& p, const core::Sexp& c) {
+    PlayerBody& b = p.body;
+    if (!p.info.goalie || p.catch_ban > 0 || mode != "play_on") return;
+    p.catch_ban = sp.catch_ban_cycle;
+    if (bounds && (sp.catch_probability < 1.0 || b.type->catchable_area_l_stretch > 1.0)) {
+        p.random_outcome = true;  // may be a real draw: not judged
+    }
+    const CatchOutcome out = goalieCatch(b, ball, sp, num(c[1]), rng);
+    if (out == CatchOutcome::OutOfReach) return;
+    p.moves_since_catch = 0;
+    if (out == CatchOutcome::Caught) {
+        auto v = bodies();
+        resolveCollisions(v, ball, sp, mode == "play_on", nullptr, rng, nullptr, nullptr);
+    }
+}
+
+void ReplaySim::moveCommand(Player& p, const core::Sexp& c) {
+    PlayerBody& b = p.body;
+    const Vec2 target(num(c[1]) * b.side, num(c[2]) * b.side);
+    if (mode == "before_kick_off" || mode == "goal_l" || mode == "goal_r") {
+        b.pos = target;
+        auto v = bodies();
+        resolveCollisions(v, ball, sp, mode == "play_on", holder(), rng, nullptr, nullptr);
+    } else if (freeKickMode(mode) && holder() == &b) {
+        if (sp.goalie_max_moves < 0 || p.moves_since_catch < sp.goalie_max_moves) {
+            b.pos = target;
+            ++p.moves_since_catch;
+        }
+    } else {
+        return;  // not allowed: the body slot stays free
+    }
+    p.slots.take(core::SlotCommand::Move);
 }
 
 void ReplaySim::computeBudgets() {
@@ -335,9 +332,7 @@ void ReplaySim::simulate() {
     for (auto& p : players) {
         applyLegs(p.body, sp, rng);
         if (p.tackle_cycles > 0) --p.tackle_cycles;
-        p.body_done = p.tackle_cycles > 0;
-        p.neck_done = false;
-        p.left_leg_busy = p.right_leg_busy = false;
+        p.slots.newCycle(p.tackle_cycles > 0);
     }
     if (bounds) computeBudgets();
     if (mode == "before_kick_off") {

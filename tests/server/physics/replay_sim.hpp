@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/commands/command_slots.hpp"
 #include "core/sexp.hpp"
 #include "server/physics/physics.hpp"
 #include "tests/server/physics/trace_data.hpp"
@@ -28,10 +29,7 @@ struct ReplaySim {
         int tackle_cycles = 0;
         int catch_ban = 0;
         int moves_since_catch = 0;
-        bool body_done = false;
-        bool left_leg_busy = false;
-        bool right_leg_busy = false;
-        bool neck_done = false;
+        core::CommandSlots slots;  // the server's rule of which commands share a cycle
         // Noise-bound mode: how far the recorded (noisy) result may lie from our noise-free one.
         double body_budget = 0.0;     // rad
         double pos_budget = 0.0;      // m
@@ -82,7 +80,11 @@ struct ReplaySim {
 
     static double num(const core::Sexp& s, double fallback = 0.0);
 
-    void playerCommand(Player& p, const core::Sexp& c);
+    void playerCommand(Player& p, const core::Sexp& c);  // the slot rule, then one of:
+    void kickCommand(Player& p, const core::Sexp& c);
+    void tackleCommand(Player& p, const core::Sexp& c);
+    void catchCommand(Player& p, const core::Sexp& c);
+    void moveCommand(Player& p, const core::Sexp& c);  // takes the slot only if allowed
 
     // ---- noise bounds ----
 
