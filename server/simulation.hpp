@@ -115,7 +115,11 @@ private:
     void sendToPlayers(std::string_view msg);
     void logRecv(const std::string& who, std::string_view text);
     std::string clientName(const ClientInfo& info) const;
-    void resolveTrainerOverlaps(int moved_player);
+    // Stadium::collisions (step.cpp); `holder`: the goalie holding the ball, or null.
+    void resolveAllCollisions(const PlayerBody* holder);
+    const PlayerBody* ballHolder() const {
+        return world_.ball_holder >= 0 ? &world_.players[world_.ball_holder].body : nullptr;
+    }
 
     World world_;
     Outbox& outbox_;

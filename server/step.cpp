@@ -23,6 +23,30 @@ void keepInPitchArea(core::Vec2& pos) {
 
 }  // namespace
 
+// rcssserver's Stadium::collisions: after the movement of a step, and at once after a trainer's
+// or a player's move (so a player put onto another pushes both apart).
+void Simulation::resolveAllCollisions(const PlayerBody* holder) {
+    World& w = world_;
+    std::vector<PlayerBody*> bodies;
+    std::vector<int> indices;
+    for (size_t i = 0; i < w.players.size(); ++i) {
+        if (!w.players[i].enabled) continue;
+        bodies.push_back(&w.players[i].body);
+        indices.push_back(static_cast<int>(i));
+    }
+    std::vector<physics::CollisionFlags> flags(bodies.size());
+    std::vector<int> touched;
+    physics::resolveCollisions(bodies, w.ball, w.sp, w.mode == PlayMode::PlayOn, holder, w.rng, &flags,
+                               &touched);
+    for (size_t k = 0; k < flags.size(); ++k) {
+        Player& p = w.players[indices[k]];
+        if (flags[k].ball) p.collided_ball = true;
+        if (flags[k].player) p.collided_player = true;
+    }
+    for (int k : touched)
+        if (k >= 0 && k < static_cast<int>(indices.size())) referee_.ballTouched(*this, w.players[indices[k]]);
+}
+
 void Simulation::step() {
     World& w = world_;
     const core::ServerParams& sp = w.sp;
@@ -42,33 +66,17 @@ void Simulation::step() {
     // 3. movement by play mode
     auto moveAll = [&]() {
         physics::moveBall(w.ball, sp, w.rng);
-        std::vector<PlayerBody*> bodies;
-        std::vector<int> indices;
-        for (size_t i = 0; i < w.players.size(); ++i) {
-            Player& p = w.players[i];
+        for (Player& p : w.players) {
             if (!p.enabled) continue;
             bool post = false;
             physics::movePlayer(p.body, sp, w.rng, &post);
             if (post) p.collided_post = true;
             keepInPitchArea(p.body.pos);
-            bodies.push_back(&p.body);
-            indices.push_back(static_cast<int>(i));
         }
-        std::vector<physics::CollisionFlags> flags(bodies.size());
-        std::vector<int> touched;
         const PlayerBody* holder =
             w.ball_holder >= 0 && !w.ball_just_caught ? &w.players[w.ball_holder].body : nullptr;
         w.ball_just_caught = false;
-        physics::resolveCollisions(bodies, w.ball, sp, w.mode == PlayMode::PlayOn, holder, w.rng,
-                                   &flags, &touched);
-        for (size_t k = 0; k < flags.size(); ++k) {
-            Player& p = w.players[indices[k]];
-            if (flags[k].ball) p.collided_ball = true;
-            if (flags[k].player) p.collided_player = true;
-        }
-        for (int k : touched)
-            if (k >= 0 && k < static_cast<int>(indices.size()))
-                referee_.ballTouched(*this, w.players[indices[k]]);
+        resolveAllCollisions(holder);
         if (w.ball_holder >= 0) {
             PlayerBody& g = w.players[w.ball_holder].body;
             w.ball.pos = g.pos + core::polar(g.type->player_size + sp.ball_size, g.body);

@@ -38,27 +38,50 @@ Vec2 reflectAlong(const Vec2& v, const Vec2& axis) {
     return core::rotate(local, th);
 }
 
-// First point where the segment begin->end enters the circle. A segment that starts on the
-// circle and leaves it (or only touches it) does not count.
-bool firstHit(const Vec2& begin, const Vec2& end, const Post& post, Vec2* hit) {
-    if (begin == end) return false;
-    const Vec2 d = end - begin;
-    const Vec2 f = begin - post.center;
-    if (d.norm() < f.norm() - post.radius) return false;  // cannot reach the circle
-    const double a = d.squaredNorm();
-    const double half_b = f.dot(d);
-    const double disc = half_b * half_b - a * (f.squaredNorm() - post.radius * post.radius);
+// p inside the bounding box of begin and end (borders included). For an axis-parallel step the
+// box is flat, so a hit point computed a rounding error off the line is not "between": the
+// server then misses the post in the sweep and resolves the overlap in the next step instead.
+bool between(const Vec2& p, Vec2 begin, Vec2 end) {
+    if (begin.x() > end.x()) std::swap(begin, end);
+    if (p.x() < begin.x() || p.x() > end.x()) return false;
+    return begin.y() < end.y() ? begin.y() <= p.y() && p.y() <= end.y()
+                               : begin.y() >= p.y() && p.y() >= end.y();
+}
+
+// The nearer point where the segment begin->end meets the circle, computed as the server does:
+// the two crossings of the infinite line with the circle (relative to its centre), kept when
+// between() the end points. A segment that starts on the circle and leaves it (or only touches
+// it) does not count.
+bool firstHit(const Vec2& begin_abs, const Vec2& end_abs, const Post& post, Vec2* hit) {
+    if (begin_abs == end_abs) return false;
+    if ((begin_abs - end_abs).norm() < (begin_abs - post.center).norm() - post.radius)
+        return false;  // cannot reach the circle
+    const Vec2 b = begin_abs - post.center, e = end_abs - post.center;
+    const double dx = e.x() - b.x(), dy = e.y() - b.y();
+    const double dr2 = dx * dx + dy * dy;
+    const double det = b.x() * e.y() - e.x() * b.y();
+    double disc = post.radius * post.radius * dr2 - det * det;
     if (disc <= 0.0) return false;  // misses or is tangent
-    const double root = std::sqrt(disc);
-    const double t1 = (-half_b - root) / a;
-    const double t2 = (-half_b + root) / a;
-    const bool in1 = t1 >= 0.0 && t1 <= 1.0;
-    const bool in2 = t2 >= 0.0 && t2 <= 1.0;
+    disc = std::sqrt(disc);
+    const double x1 = (det * dy + dx * disc) / dr2, x2 = (det * dy - dx * disc) / dr2;
+    const double y1 = (-det * dx + std::abs(dy) * disc) / dr2, y2 = (-det * dx - std::abs(dy) * disc) / dr2;
+    Vec2 first = dy < 0.0 ? Vec2(x2, y1) : Vec2(x1, y1);
+    Vec2 second = dy < 0.0 ? Vec2(x1, y2) : Vec2(x2, y2);
+    const bool in1 = between(first, b, e), in2 = between(second, b, e);
     if (!in1 && !in2) return false;
-    const double t = in1 ? t1 : t2;
-    const bool other_in = in1 ? in2 : false;
-    if (t == 0.0 && !other_in) return false;
-    *hit = begin + t * d;
+    Vec2 inter;
+    bool other_in = false;
+    if (!in1) {
+        inter = second;
+    } else if (!in2) {
+        inter = first;
+    } else {
+        const bool first_nearer = (b - first).norm() < (b - second).norm();
+        inter = first_nearer ? first : second;
+        other_in = true;
+    }
+    if (inter == b && !other_in) return false;  // tangent and moving away
+    *hit = inter + post.center;
     return true;
 }
 

@@ -46,6 +46,10 @@ PostStep integrate(Vec2& vel, Vec2& accel, const Vec2& pos, const Limits& lim, c
         const double wx = speed * (wind.vector.x() + uniform(rng, -wind.rand, wind.rand)) / scale;
         const double wy = speed * (wind.vector.y() + uniform(rng, -wind.rand, wind.rand)) / scale;
         vel += Vec2(wx, wy);
+    } else {
+        // The server adds a zero wind vector: a -0.0 left by the noise turns into +0.0, which
+        // decides directions printed as 180 or -180 (sense_body speed after a collision).
+        vel += Vec2(0.0, 0.0);
     }
     return stepWithPosts(pos, vel, lim.size, sp, rng);
 }

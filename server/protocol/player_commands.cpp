@@ -196,7 +196,7 @@ void PlayerCommandExecutor::operator()(const cmd::Move& v) {
         send("(warning moving_to_opponent_field)");
     p_.body.pos = core::Vec2(v.x * p_.side, v.y * p_.side);
     p_.body.vel = core::Vec2::Zero();
-    sim_.resolveTrainerOverlaps(index_);
+    sim_.resolveAllCollisions(sim_.ballHolder());
 }
 
 void PlayerCommandExecutor::operator()(const cmd::Tackle& v) {

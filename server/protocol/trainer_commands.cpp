@@ -26,33 +26,6 @@ void Simulation::changePlayerType(Player& p, int type) {
     }
 }
 
-void Simulation::resolveTrainerOverlaps(int moved) {
-    World& w = world_;
-    Player& p = w.players[moved];
-    const double pr = p.body.type->player_size;
-    // Against the ball: the player is pushed away from it.
-    {
-        const core::Vec2 rel = p.body.pos - w.ball.pos;
-        const double min = pr + w.sp.ball_size;
-        const double d = rel.norm();
-        if (d < min && w.ball_holder != moved) {
-            const double dir = d < core::kEps ? 0.0 : core::angleOf(rel);
-            p.body.pos = w.ball.pos + core::polar(min + core::kEps, dir);
-            referee_.ballTouched(*this, p);
-        }
-    }
-    for (Player& o : w.players) {
-        if (!o.enabled || &o == &p) continue;
-        const core::Vec2 rel = p.body.pos - o.body.pos;
-        const double min = pr + o.body.type->player_size;
-        const double d = rel.norm();
-        if (d < min) {
-            const double dir = d < core::kEps ? 0.0 : core::angleOf(rel);
-            p.body.pos = o.body.pos + core::polar(min + core::kEps, dir);
-        }
-    }
-}
-
 void Simulation::trainerMovePlayer(ClientId id, const tr::MovePlayer& m) {
     World& w = world_;
     const int side = w.sideOfTeam(m.team);
@@ -66,10 +39,9 @@ void Simulation::trainerMovePlayer(ClientId id, const tr::MovePlayer& m) {
         p.body.body = core::normalizeAngle(core::deg2rad(*m.dir));
         p.body.body_pending = p.body.body;
     }
+    // Without a velocity the player keeps his own (Stadium::movePlayer).
     if (m.vx && m.vy) p.body.vel = core::Vec2(*m.vx, *m.vy);
-    else p.body.vel = core::Vec2::Zero();
-    p.body.accel = core::Vec2::Zero();
-    resolveTrainerOverlaps(World::index(side, m.unum));
+    resolveAllCollisions(ballHolder());
     send(id, "(ok move)");
 }
 

@@ -16,33 +16,34 @@ namespace {
 
 constexpr double kEdgeEps = 1.0e-5;  // players end just outside the cleared circle
 
-// The point of the circle (center, r) nearest to `p`; a random point when p is the center.
-core::Vec2 nearestOnCircle(World& w, const core::Vec2& center, double r, const core::Vec2& p) {
-    const core::Vec2 rel = p - center;
-    const double d = rel.norm();
-    const double dir = d < core::kEps
-                           ? std::uniform_real_distribution<double>(-core::kPi, core::kPi)(w.rng)
-                           : core::angleOf(rel);
-    return center + core::polar(r, dir);
+// The point of the circle (center, r) nearest to `p` (rcssserver's CArea::nearestEdge: the
+// offset scaled to r, so a player straight beside the centre keeps his coordinate exactly; at
+// the centre itself the direction (1, 1)).
+core::Vec2 nearestOnCircle(const core::Vec2& center, double r, const core::Vec2& p) {
+    core::Vec2 rel = p - center;
+    if (rel.x() == 0.0 && rel.y() == 0.0) rel = core::Vec2(1.0e-10, 1.0e-10);
+    return center + rel * (r / std::max(rel.norm(), 1.0e-10));
 }
 
 }  // namespace
 
-void clearPlayersFromPoint(World& w, int side, const core::Vec2& center, double radius,
-                           bool keep_on_goal_line) {
+void placePlayersAfterOffside(World& w, int offender, const core::Vec2& offside_pos) {
+    constexpr double kSpotRadius = 2.5;  // fixed in rcssserver 19, not offside_active_area_size
+    // The offenders' side of the offside line, the pitch's width (rcssserver's RArea with its
+    // own rounding of centre and size).
+    const double cx = -offender * f::kLength / 4.0 + offside_pos.x() / 2.0;
+    const double sx = f::kHalfLength + offender * offside_pos.x();
+    const double left = cx - sx * 0.5, right = cx + sx * 0.5;
     for (Player& p : w.players) {
-        if (!p.enabled || (side != 0 && p.side != side)) continue;
-        if (w.ball_holder >= 0 && &w.players[w.ball_holder] == &p) continue;
-        const double r = radius + p.body.type->player_size;
-        core::Vec2 rel = p.body.pos - center;
-        const double d = rel.norm();
-        if (d >= r) continue;
-        if (keep_on_goal_line && std::abs(p.body.pos.x()) >= f::kHalfLength) continue;
-        core::Vec2 np = nearestOnCircle(w, center, r, p.body.pos);
-        if (keep_on_goal_line) {
-            np.x() = std::clamp(np.x(), -f::kHalfLength, f::kHalfLength);
-        }
-        p.body.pos = np;
+        if (!p.enabled || p.side != offender) continue;
+        core::Vec2& pos = p.body.pos;
+        if ((pos - offside_pos).norm() <= kSpotRadius) pos = nearestOnCircle(offside_pos, kSpotRadius, pos);
+        const bool inside = pos.x() >= left && pos.x() <= right && pos.y() >= -f::kHalfWidth &&
+                            pos.y() <= f::kHalfWidth;
+        if (inside) continue;
+        const double edge = std::abs(pos.x() - left) < std::abs(pos.x() - right) ? left : right;
+        pos = core::Vec2(edge - offender * w.sp.offside_kick_margin,
+                         std::clamp(pos.y(), -f::kHalfWidth, f::kHalfWidth));
     }
 }
 
@@ -70,7 +71,7 @@ void clearPlayersFromBall(World& w, int side) {
             if (indirect && std::abs(p.body.pos.x()) >= f::kHalfLength) continue;
             const double r = clear + p.body.type->player_size;
             if ((p.body.pos - ball).norm() >= r) continue;
-            core::Vec2 np = nearestOnCircle(w, ball, r + kEdgeEps, p.body.pos);
+            core::Vec2 np = nearestOnCircle(ball, r + kEdgeEps, p.body.pos);
             if (ball_at_corner && std::abs(np.x()) > f::kHalfLength && std::abs(np.y()) > f::kHalfWidth)
                 np = mirror(np);
             if (indirect && std::abs(np.x()) > f::kHalfLength) {
@@ -91,7 +92,8 @@ void clearPlayersFromBall(World& w, int side) {
                 np.y() = np.y() < 0.0 ? -max_y : max_y;
             }
             if (std::abs(np.x()) > max_x || std::abs(np.y()) > max_y) np = mirror(np);
-            p.body.pos = np;
+            p.body.pos = np;  // placed: at rest
+            p.body.vel = p.body.accel = core::Vec2::Zero();
             moved = true;
         }
         if (!moved) break;
@@ -117,7 +119,7 @@ void placePlayersInTheirField(World& w) {
         }
         if (p.side != w.kick_off_side) {
             const double r = f::kCenterCircleRadius + size;
-            if (p.body.pos.norm() < r) p.body.pos = nearestOnCircle(w, core::Vec2::Zero(), r, p.body.pos);
+            if (p.body.pos.norm() < r) p.body.pos = nearestOnCircle(core::Vec2::Zero(), r, p.body.pos);
         }
     }
 }

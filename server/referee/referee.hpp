@@ -35,6 +35,7 @@ struct RefereeMemory {
     int last_kick_unum = 0;
     bool opponent_touched_since_kick = false;
     int mode_cycles = 0;      // steps since the current play mode started
+    core::Vec2 offside_pos{0.0, 0.0};  // the offender's spot (offside line x, his y) of the last call
 };
 
 class Rule {
@@ -77,9 +78,6 @@ private:
 };
 
 // ---- placement helpers shared by the rules (referee/placement.cpp) ----
-// Moves players of `side` (0: both) closer than `radius` to `center` onto that circle.
-void clearPlayersFromPoint(World& w, int side, const core::Vec2& center, double radius,
-                           bool keep_on_goal_line);
 // The ball where a drop ball puts it: out of both penalty areas.
 core::Vec2 dropBallPosition(const core::Vec2& ball);
 bool inPenaltyArea(int side, const core::Vec2& pos, double margin);
@@ -90,9 +88,13 @@ void placePlayersInField(World& w);
 void placePlayersInTheirField(World& w);
 // rcssserver's clearPlayersFromBall: players of `side` (0: both) closer than the mode's
 // clear distance (9.15 m, 5.5 m for back passes / fouls in the penalty area) to the ball are
-// moved onto that circle, kept inside the pitch margin, defenders may stay on the goal line
-// for indirect kicks.
+// moved onto that circle (at rest), kept inside the pitch margin, defenders may stay on the
+// goal line for indirect kicks. Also in the last 5 cycles of every infringement wait.
 void clearPlayersFromBall(World& w, int side);
+// rcssserver's placement in every cycle of an offside wait: players of the offending side
+// within 2.5 m of where the offender stood go onto that circle, those beyond the offside line
+// (or off the pitch's width) to offside_kick_margin behind it; velocities stay.
+void placePlayersAfterOffside(World& w, int offender, const core::Vec2& offside_pos);
 // Sets the ball still at `pos` and remembers the side that takes the next kick.
 void placeBall(World& w, int kick_off_side, const core::Vec2& pos);
 core::Vec2 truncateToPitch(const core::Vec2& pos);

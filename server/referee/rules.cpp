@@ -116,7 +116,7 @@ void OffsideRule::markCandidates(const World& w, const Player& kicker) {
     }
 }
 
-void OffsideRule::callOffside(GameControl& g, const Candidate& c) {
+void OffsideRule::callOffside(GameControl& g, RefereeMemory& m, const Candidate& c) {
     World& w = g.gameWorld();
     const int offender = w.players[c.index].side;
     // The free kick spot: to the goal-area corner inside a goal area, else 1 m into the field.
@@ -128,37 +128,29 @@ void OffsideRule::callOffside(GameControl& g, const Candidate& c) {
         spot.x() = std::clamp(spot.x(), -f::kHalfLength + 1.0, f::kHalfLength - 1.0);
         spot.y() = std::clamp(spot.y(), -f::kHalfWidth + 1.0, f::kHalfWidth - 1.0);
     }
-    const std::vector<Candidate> offenders = candidates_;
     candidates_.clear();
     w.ball_holder = -1;
     placeBall(w, -offender, spot);
     g.changePlayMode(sided(PlayMode::OffSide_L, offender));
-    for (const Candidate& o : offenders) {
-        Player& p = w.players[o.index];
-        if (!p.enabled) continue;
-        core::Vec2& pos = p.body.pos;
-        if (pos.x() * offender > spot.x() * offender) pos.x() = spot.x() - offender * w.sp.offside_kick_margin;
-        const double r = w.sp.offside_active_area_size + p.body.type->player_size;
-        const core::Vec2 rel = pos - spot;
-        if (rel.norm() < r) pos = spot + core::polar(r, rel.norm() < core::kEps ? (offender > 0 ? core::kPi : 0.0) : core::angleOf(rel));
-        p.body.vel = core::Vec2::Zero();
-    }
+    // The players are placed in every cycle of the wait (InfringementRule), around the
+    // offender's own spot, not the free-kick spot.
+    m.offside_pos = c.spot;
 }
 
-bool OffsideRule::judge(GameControl& g, const Player& p) {
+bool OffsideRule::judge(GameControl& g, RefereeMemory& m, const Player& p) {
     const World& w = g.gameWorld();
     if (!w.sp.use_offside || w.mode != PlayMode::PlayOn) return false;
     const int index = World::index(p.side, p.unum);
     for (const Candidate& c : candidates_) {
         if (c.index != index) continue;
-        callOffside(g, c);
+        callOffside(g, m, c);
         return true;
     }
     return false;
 }
 
-void OffsideRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) {
-    if (judge(g, p)) return;
+void OffsideRule::ballKicked(GameControl& g, RefereeMemory& m, const Player& p) {
+    if (judge(g, m, p)) return;
     const World& w = g.gameWorld();
     const int index = World::index(p.side, p.unum);
     // Two kicks in one cycle: nobody knows who played it, no candidates.
@@ -175,13 +167,13 @@ void OffsideRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) {
     markCandidates(w, p);
 }
 
-void OffsideRule::kickAttempted(GameControl& g, RefereeMemory&, const Player& p) {
+void OffsideRule::kickAttempted(GameControl& g, RefereeMemory& m, const Player& p) {
     const World& w = g.gameWorld();
-    if ((w.ball.pos - p.body.pos).norm() <= w.sp.offside_active_area_size) judge(g, p);
+    if ((w.ball.pos - p.body.pos).norm() <= w.sp.offside_active_area_size) judge(g, m, p);
 }
 
-void OffsideRule::ballTouched(GameControl& g, RefereeMemory&, const Player& p) {
-    if (judge(g, p)) return;
+void OffsideRule::ballTouched(GameControl& g, RefereeMemory& m, const Player& p) {
+    if (judge(g, m, p)) return;
     const World& w = g.gameWorld();
     if (w.mode == PlayMode::PlayOn) markCandidates(w, p);
 }
@@ -324,15 +316,12 @@ void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
     // A foul in the offender's own penalty area gives an indirect free kick (FoulRef).
     const bool foul_in_area = (mode == PlayMode::FoulCharge_L || mode == PlayMode::FoulCharge_R) &&
                               inPenaltyArea(offender, w.ball.pos, w.sp.ball_size);
-    if (m.mode_cycles > kInfringementWait) {
+    // rcssserver's order in every wait: clear the ball's surroundings in the last cycles,
+    // place the offside offenders, then the free kick.
+    if (m.mode_cycles > kInfringementWait - 5) clearPlayersFromBall(w, offender);
+    if (mode == PlayMode::OffSide_L || mode == PlayMode::OffSide_R) placePlayersAfterOffside(w, offender, m.offside_pos);
+    if (m.mode_cycles > kInfringementWait)
         g.changePlayMode(sided(back_pass || foul_in_area ? PlayMode::IndFreeKick_L : PlayMode::FreeKick_L, -offender));
-        return;
-    }
-    if (m.mode_cycles > kInfringementWait - 5) {
-        const bool small = (back_pass && inPenaltyArea(offender, w.ball.pos, 0.0)) || foul_in_area;
-        clearPlayersFromPoint(w, offender, w.ball.pos,
-                              small ? f::kGoalAreaLength : w.sp.offside_kick_margin, true);
-    }
 }
 
 // ---- CatchRule -----------------------------------------------------------------------

@@ -45,9 +45,9 @@ private:
         core::Vec2 spot;  // (offside line x, his y) when the ball was played
     };
     // Calls offside if `p` is a candidate; true when called.
-    bool judge(GameControl& g, const Player& p);
+    bool judge(GameControl& g, RefereeMemory& m, const Player& p);
     void markCandidates(const World& w, const Player& kicker);
-    void callOffside(GameControl& g, const Candidate& c);
+    void callOffside(GameControl& g, RefereeMemory& m, const Candidate& c);
     std::vector<Candidate> candidates_;
     int last_kick_time_ = -1;
     int last_kicker_ = -1;

@@ -375,7 +375,8 @@ TEST(referee_FreeKickFault, CompoundKickAndOtherTouchAreAllowed) {
 
 // Offside (reference 5.8): TeamA 2 plays the ball at the centre while TeamA 3 stands beyond
 // TeamB's second-last player (x = 20): TeamA 3 becomes a candidate at (20, 2). When he plays
-// the ball -> offside_l for 30 cycles, TeamA 3 moved behind the spot, then free_kick_r at it.
+// the ball -> offside_l for 30 cycles, TeamA 3 moved behind the spot, then free_kick_r at it
+// (the placement itself is checked against rcssserver by the offside_placement recording).
 TEST(referee_Offside, CandidatePlaysTheBall) {
     Scenario s;
     s.trainer("(change_mode play_on)");
@@ -394,9 +395,12 @@ TEST(referee_Offside, CandidatePlaysTheBall) {
     EXPECT_NEAR(s.world().ball.pos.x(), 20.0, 1e-9);
     EXPECT_NEAR(s.world().ball.pos.y(), 2.0, 1e-9);
     EXPECT_EQ(s.world().ball.vel.norm(), 0.0);
-    // In front of the spot: moved back by offside_kick_margin.
+    // Beyond the spot: moved back by offside_kick_margin, by the referee in the step (and in
+    // every step of the wait), not at the call.
+    EXPECT_NEAR(s.left(3).body.pos.x(), 30.0, 1e-9);
+    s.cycle();
     EXPECT_NEAR(s.left(3).body.pos.x(), 20.0 - 9.15, 1e-9);
-    s.cycle(30);
+    s.cycle(29);
     EXPECT_EQ(s.world().mode, PlayMode::OffSide_L);
     for (int u = 1; u <= 3; ++u)
         EXPECT_GE((s.left(u).body.pos - s.world().ball.pos).norm(), 9.15 + 0.3 - 1e-6) << u;
