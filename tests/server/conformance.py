@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Conformance of fuzzball-server with recordings of the real rcssserver 19.
 
-Replays scenarios of ../shared/rcss-traces through a server binary with rcsstrace (over UDP,
+Replays scenarios of ../shared/rcss-traces and of the repository's own recordings
+(tests/data/rcss-traces, made with the same tool) through a server binary with rcsstrace (over UDP,
 exactly the recorded round sequence) and compares, cycle by cycle,
   * truth.jsonl (noise-off scenarios): ball / player positions and velocities (1e-3),
     body / neck (0.1 deg), stamina (1), effort / recovery / capacity (1e-4), play mode;
@@ -18,7 +19,9 @@ exactly the recorded round sequence) and compares, cycle by cycle,
     with --seed (default 1), so a noisy run gives the same result every time.
 Prints a table and exits 1 if a scenario fails; without the recordings it exits 77 (CTest:
 skipped), or 1 when the environment says CI (CI=true), where a missing folder must not pass.
-The folder: --shared, else FUZZBALL_SHARED_DIR, else ../shared beside the source tree.
+The folder: --shared, else FUZZBALL_SHARED_DIR, else ../shared beside the source tree (it also
+holds rcsstrace, so the repository's recordings need it too). A scenario name is looked up in
+../shared/rcss-traces first, then in tests/data/rcss-traces.
 
   conformance.py --server BIN [--shared DIR] [--port BASE] [--out DIR] [--seed N] [SCENARIO ...]
 """
@@ -32,6 +35,18 @@ import sys
 import tempfile
 
 SKIP = 77
+REPO_TRACES = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'data', 'rcss-traces')
+
+
+def trace_dirs(shared):
+    return [os.path.normpath(os.path.join(shared, 'rcss-traces')), os.path.normpath(REPO_TRACES)]
+
+
+def scenario_dir(shared, name):
+    for d in trace_dirs(shared):
+        if os.path.isfile(os.path.join(d, name, 'scenario.json')):
+            return os.path.join(d, name)
+    raise SystemExit('scenario %s not found in %s' % (name, ' or '.join(trace_dirs(shared))))
 
 
 def running_in_ci():
@@ -480,7 +495,7 @@ def free_port_triple(start):
 
 
 def run(args, scn_name, rcsstrace, base_port):
-    scn_dir = os.path.join(args.shared, 'rcss-traces', scn_name)
+    scn_dir = scenario_dir(args.shared, scn_name)
     scn = json.load(open(os.path.join(scn_dir, 'scenario.json')))
     rmeta = json.load(open(os.path.join(scn_dir, 'meta.json')))
     out = os.path.join(args.out, scn_name)
@@ -557,22 +572,23 @@ def main():
         return SKIP
     if a.out is None:
         a.out = tempfile.mkdtemp(prefix='fuzzball-conformance-')
-    names = a.scenarios or sorted(d for d in os.listdir(traces)
-                                  if os.path.isfile(os.path.join(traces, d, 'scenario.json')))
+    names = a.scenarios or sorted(set(d for t in trace_dirs(a.shared) if os.path.isdir(t)
+                                      for d in os.listdir(t)
+                                      if os.path.isfile(os.path.join(t, d, 'scenario.json'))))
     rcsstrace = load_rcsstrace(a.shared)
     if a.seed >= 0:
         a.server = seeded_server(a.server, a.seed, a.out)
     results = []
     for i, n in enumerate(names):
         results.append(run(a, n, rcsstrace, free_port_triple(a.port + 10 * i)))
-    hdr = '%-15s %6s %9s %9s %7s %8s %8s %8s %8s %5s %6s  %s' % (
+    hdr = '%-17s %6s %9s %9s %7s %8s %8s %8s %8s %5s %6s  %s' % (
         'scenario', 'cycles', 'pos', 'vel', 'angle', 'stamina', 'effort', 'recov', 'capacity', 'pm', 'msgbad', 'result')
     print(hdr)
     for r in results:
         w = r['worst'].v
         def f(k, fmt='%.2g'):
             return (fmt % w[k]) if k in w else '-'
-        print('%-15s %6d %9s %9s %7s %8s %8s %8s %8s %5s %6d  %s' % (
+        print('%-17s %6d %9s %9s %7s %8s %8s %8s %8s %5s %6d  %s' % (
             r['name'], r['cycles'], f('pos'), f('vel'), f('angle'), f('stamina'), f('effort'),
             f('recovery'), f('capacity'), f('playmode', '%d'), r['msg_bad'],
             ('FAIL' if r['failed'] else 'pass') + (' (noisy: message structure)' if r['noisy'] else '')))

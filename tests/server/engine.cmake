@@ -41,8 +41,10 @@ if(NOT Python3_Interpreter_FOUND)
   message(FATAL_ERROR "Python 3 not found: it runs the server conformance tests "
                       "(tests/server/conformance.py); install it, e.g. with scripts/setup.sh")
 endif()
+# ../shared/rcss-traces, then the repository's own recordings (tests/data/rcss-traces).
 set(_scenarios dash_straight dash_variants goalie_catch kick_power noisy_long noisy_play
-    noisy_walk stamina_long tackle turn_inertia turn_neck_view)
+    noisy_walk stamina_long tackle turn_inertia turn_neck_view
+    player_collisions post_collision referee_sequence offside_placement)
 set(_port 17100)
 foreach(scn ${_scenarios})
   add_test(NAME server_conformance_${scn}

@@ -1,0 +1,226 @@
+#!/usr/bin/env python3
+"""Writes the scenario.json of the recordings kept in this folder (see README.md).
+
+    python3 tests/data/rcss-traces/make_scenarios.py        # rewrites */scenario.json
+
+Each scenario is a list of trials; a trial is a step number, the trainer's set-up at that step
+and the players' commands at later steps (relative to the trial's step).
+"""
+import json
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TEAMS = {'l': 'TeamL', 'r': 'TeamR'}
+
+
+def pmove(side, unum, x, y, body=0, vx=0, vy=0):
+    return '(move (player %s %d) %g %g %g %g %g)' % (TEAMS[side], unum, x, y, body, vx, vy)
+
+
+def bmove(x, y, vx=0, vy=0):
+    return '(move (ball) %g %g 0 %g %g)' % (x, y, vx, vy)
+
+
+def player(pid, goalie=False):
+    return {'id': pid, 'side': pid[0], 'unum': int(pid[1:]), 'goalie': goalie}
+
+
+def scenario(name, description, players, steps, trials, setup_trainer):
+    commands = {'trainer': {}}
+    for p in players:
+        commands[p['id']] = {}
+    for k0, trainer, cmds in trials:
+        if trainer:
+            commands['trainer'].setdefault(str(k0), []).extend(trainer)
+        for pid, table in cmds.items():
+            for dk, cs in table.items():
+                k = k0 + dk
+                assert 0 <= k < steps, (name, k)
+                commands[pid].setdefault(str(k), []).extend(cs)
+    return {
+        'name': name, 'description': description, 'noise': 'off', 'version': 19,
+        'teams': TEAMS, 'players': players, 'truth_player': players[0]['id'],
+        'trainer': {'ear': False},
+        'setup': {'trainer': ['(change_mode play_on)'] + setup_trainer, 'players': {}},
+        'start': [], 'steps': steps,
+        'commands': {k: v for k, v in commands.items() if v},
+    }
+
+
+def repeat(cmd, first, last):
+    return {k: [cmd] for k in range(first, last + 1)}
+
+
+# ---- player-player collisions -------------------------------------------------------------
+
+PARK = {('l', 2): (-30, 30), ('r', 1): (30, 30)}
+
+
+def park(*keep):
+    return [pmove(s, u, x, y) for (s, u), (x, y) in PARK.items() if (s, u) not in keep]
+
+
+def collisions():
+    trials = [
+        # head-on from rest, both dashing: end positions 0.14 m apart after the first step
+        (0, [bmove(0, -30), pmove('l', 1, -10, -20, 0), pmove('r', 1, -8.7, -19.9, 180)] + park(('r', 1)),
+         {'l1': repeat('(dash 100)', 0, 5), 'r1': repeat('(dash 100)', 0, 5)}),
+        # head-on with trainer speeds 1.0, 0.2 m apart sideways, no dash
+        (20, [bmove(10, -30), pmove('l', 1, 0, -20, 0, 1.0, 0), pmove('r', 1, 2.5, -19.8, 180, -1.0, 0)]
+         + park(('r', 1)), {}),
+        # at right angles: l1 running down (+y) into r1 standing beside its path
+        (40, [bmove(20, -30), pmove('l', 1, 10, -20, 90, 0, 0.8), pmove('r', 1, 10.3, -19, 0)]
+         + park(('r', 1)), {}),
+        # at 45 degrees, dashing from rest into a standing opponent
+        (60, [bmove(30, -30), pmove('l', 1, 20, -20, 45), pmove('r', 1, 22, -18.1, 0)] + park(('r', 1)),
+         {'l1': repeat('(dash 100)', 0, 7)}),
+        # into a teammate from behind, both dashing the same way (100 and 30)
+        (80, [bmove(-10, 30), pmove('l', 1, -20, 0, 0), pmove('l', 2, -18.5, 0.1, 0)] + park(('l', 2)),
+         {'l1': repeat('(dash 100)', 0, 7), 'l2': repeat('(dash 30)', 0, 7)}),
+        # glancing: 0.57 m apart at the end of the first step
+        (100, [bmove(0, 30), pmove('l', 1, -5, 10, 0, 0.9, 0), pmove('r', 1, -4, 10.4, 180, -0.5, 0)]
+         + park(('r', 1)), {}),
+        # three players meeting (several resolution passes)
+        (120, [bmove(10, 30), pmove('l', 1, 5, 10, 0, 0.8, 0), pmove('r', 1, 6.2, 10.05, 180, -0.6, 0),
+               pmove('l', 2, 5.7, 10.5, -90, 0, -0.5)], {}),
+        # diagonal head-on at nearly full speed, then both keep dashing into each other
+        (140, [bmove(20, 30), pmove('l', 1, 15, 10, 30, 0.9, 0.52), pmove('r', 1, 17, 11.3, -150, -0.9, -0.52)]
+         + park(('r', 1)),
+         {'l1': repeat('(dash 100)', 1, 6), 'r1': repeat('(dash 100)', 1, 6)}),
+        # a slow one: dash 20 from rest into a player 0.7 m ahead
+        (160, [bmove(30, 30), pmove('l', 1, -20, -10, 0), pmove('r', 1, -19.3, -10.2, 0)] + park(('r', 1)),
+         {'l1': repeat('(dash 20)', 0, 9)}),
+        # the trainer puts r1 0.34 m from l1 (both are pushed apart at once, velocities * -0.1),
+        # then l1 dashes on
+        (180, [bmove(-30, -30), pmove('l', 1, 0, 20, 0, 0.5, 0), pmove('r', 1, 0.34, 20.05, 180, -0.4, 0)]
+         + park(('r', 1)), {'l1': repeat('(dash 60)', 1, 4)}),
+        # a trainer move without a velocity keeps the player's own (x y, and x y body)
+        (190, [bmove(-20, -30), pmove('l', 1, 0, 25, 0, 0.8, 0), pmove('r', 1, 30, 30, 180)],
+         {}),
+        (191, ['(move (player TeamL 1) 5 25)'], {}),
+        (193, ['(move (player TeamL 1) 10 25 90)'], {}),
+        # the trainer puts l1 onto the ball in play_on: both pushed apart
+        (200, [bmove(10, 28), pmove('l', 1, 10.2, 28.05, 0)], {}),
+    ]
+    return scenario(
+        'player_collisions',
+        'Player-player collisions, noise off, one trial every 20 steps (trainer set-up at the '
+        'trial step, dashes from the same step): head-on from rest dashing (l1 vs r1); head-on at '
+        'trainer speed 1.0 with a 0.2 m offset; at right angles (0.8 m/cycle into a standing player); '
+        'at 45 degrees dashing from rest; into a teammate from behind (dash 100 vs 30); glancing '
+        '(0.57 m apart after one step); three players meeting; diagonal head-on near full speed, '
+        'both dashing on; dash 20 into a player 0.7 m ahead; the trainer placing r1 0.34 m from a '
+        'moving l1 (both pushed apart at once, velocities reversed); trainer moves without a '
+        'velocity (x y, x y body) of a moving player; the trainer placing l1 onto the ball. The '
+        'ball is moved out of the way every trial (no ball-stuck drop).',
+        [player('l1'), player('l2'), player('r1')], 215, trials,
+        [bmove(0, -30), pmove('l', 1, -10, -20, 0), pmove('l', 2, -30, 30), pmove('r', 1, 30, 30, 180)])
+
+
+# ---- player-post collisions ---------------------------------------------------------------
+
+def posts():
+    trials = [
+        # straight into the right team's upper post (52.5, -7.01) from 2 m
+        (0, [bmove(0, 20), pmove('l', 1, 50.5, -7.01, 0), pmove('r', 1, -30, 30, 180)],
+         {'l1': repeat('(dash 100)', 0, 7)}),
+        # at 60 degrees toward the lower post
+        (20, [bmove(5, 20), pmove('l', 1, 51.5, 5.3, 60)], {'l1': repeat('(dash 100)', 0, 7)}),
+        # trainer speed 1.0 passing 0.25 m beside the post centre
+        (40, [bmove(10, 20), pmove('l', 1, 50.5, 7.26, 0, 1.0, 0)], {}),
+        # from behind the goal line back into the field, into the post
+        (60, [bmove(15, 20), pmove('l', 1, 55, -7.0, 180)], {'l1': repeat('(dash 100)', 0, 9)}),
+        # the right team's player into the left team's post (-52.5, 7.01), sideways offset 0.1
+        (80, [bmove(20, 20), pmove('l', 1, 30, 30, 0), pmove('r', 1, -50.5, 7.11, 180)],
+         {'r1': repeat('(dash 100)', 0, 7)}),
+    ]
+    return scenario(
+        'post_collision',
+        'Player-goal-post collisions, noise off, one trial every 20 steps: l1 dashes straight into '
+        'the post at (52.5,-7.01) from 2 m; at 60 degrees into (52.5,7.01); passes at trainer speed '
+        '1.0 0.25 m beside the post centre; dashes from behind the goal line into the post; r1 '
+        'dashes into (-52.5,7.01) with a 0.1 m offset.',
+        [player('l1'), player('r1')], 100, trials,
+        [bmove(0, 20), pmove('l', 1, 50.5, -7.01, 0), pmove('r', 1, -30, 30, 180)])
+
+
+# ---- referee: kick-in, goal kick, goal and kick-off, offside and its free kick ------------
+
+def referee():
+    trials = [
+        # kick-in: l1 kicks over the lower touch line; r2 is moved beside the ball and kicks it in
+        (0, [bmove(0, 30), pmove('l', 1, -0.5, 30, 90), pmove('l', 2, -20, 0), pmove('l', 3, -30, -10),
+             pmove('r', 1, 50, 0, 180), pmove('r', 2, 20, 0, 180), pmove('r', 3, 25, -10, 180)],
+         {'l1': {1: ['(kick 40 0)']}}),
+        (15, [pmove('r', 2, 0, 34.6, -90)], {'r2': {1: ['(kick 40 0)']}}),
+        # goal line: l1 kicks over the right goal line beside the goal -> goal_kick_r, taken by the
+        # goalie r1 (moved beside the goal-area corner), play_on once the ball leaves the area
+        (30, [bmove(45, 20), pmove('l', 1, 44.5, 20, 0), pmove('r', 2, 20, 0, 180)],
+         {'l1': {1: ['(kick 60 0)']}}),
+        (45, [pmove('r', 1, 47.6, 9.16, 180)], {'r1': {1: ['(kick 100 0)']}}),
+        # goal: l1 shoots into the right goal -> goal_l (50 cycles), kick_off_r, r2 kicks off
+        (70, [bmove(40, 0), pmove('l', 1, 39.5, 0, 0), pmove('r', 1, 48, -15, 180)],
+         {'l1': {1: ['(kick 100 0)']}}),
+        (135, [pmove('r', 2, 0.5, 0, 180)], {'r2': {1: ['(kick 30 0)']}}),
+        # offside: l2 stands beyond the second-last defender (r2); l1's pass reaches it
+        (150, [bmove(20, 0), pmove('l', 1, 19.5, 0, 0), pmove('l', 2, 35, 3, 180), pmove('l', 3, 0, 20),
+               pmove('r', 1, 50, 0, 180), pmove('r', 2, 30, -5, 180), pmove('r', 3, 10, -20, 180)],
+         {'l1': {1: ['(kick 60 11)']}, 'l2': repeat('(kick 50 180)', 2, 14)}),
+        # the free kick at the offside spot (30, 3), taken by r2
+        (200, [pmove('r', 2, 30.6, 3, 180)], {'r2': {1: ['(kick 40 0)']}}),
+        # corner: r3 kicks over its own goal line beside the goal -> corner_kick_l, l1 takes it
+        (215, [bmove(45, -20), pmove('r', 3, 44.5, -20, 0), pmove('l', 1, 30, -25, 0)],
+         {'r3': {1: ['(kick 60 0)']}}),
+        (230, [pmove('l', 1, 51.5, -33.6, 90)], {'l1': {1: ['(kick 50 60)']}}),
+    ]
+    return scenario(
+        'referee_sequence',
+        'Referee decisions, noise off, three players a side (r1 the goalie): l1 kicks over the '
+        'touch line (kick_in_r), r2 kicks it in; l1 kicks over the right goal line beside the goal '
+        '(goal_kick_r), the goalie kicks it out of the penalty area (play_on); l1 scores (goal_l, '
+        '50 stopped cycles, kick_off_r with the players placed), r2 kicks off; l2 beyond the '
+        'second-last defender receives l1\'s pass (offside_l, 30 stopped cycles in which the '
+        'offenders are moved back, free_kick_r), r2 takes the free kick; r3 kicks over its own '
+        'goal line (corner_kick_l), l1 takes the corner.',
+        [player('l1'), player('l2'), player('l3'), player('r1', True), player('r2'), player('r3')],
+        245, trials, [bmove(0, 30), pmove('l', 1, -0.5, 30, 90)])
+
+
+def offside():
+    trials = [
+        # l1 passes to l2 (beyond the line x = 30 of the second-last defender r2); offside spot
+        # (30, 3). l5 is a second candidate within 2.5 m of the spot, l4 a teammate behind the
+        # line within 2.5 m of it, l3 a candidate far from it who keeps running forward (moved
+        # back every cycle of the wait), l2 is given a speed; r3 stands inside the circle.
+        (0, [bmove(29.5, 1.2), pmove('l', 1, 29, 1.2, 0), pmove('l', 2, 33, 3, 180),
+             pmove('l', 3, 31, 12, 0, 0.5, 0), pmove('l', 4, 29.2, 4.5, 0), pmove('l', 5, 31, 4, 0),
+             pmove('r', 1, 50, 0, 180), pmove('r', 2, 30, -5, 180), pmove('r', 3, 31, 1.5, 180)],
+         {'l1': {1: ['(kick 30 27)']}, 'l2': repeat('(kick 20 0)', 2, 10),
+          'l3': repeat('(dash 100)', 2, 45), 'l5': repeat('(dash 40 90)', 2, 45)}),
+        (50, [pmove('r', 2, 31.6, 3, 180)], {'r2': {1: ['(kick 40 0)']}}),
+    ]
+    return scenario(
+        'offside_placement',
+        'Offside and the placement during the 30-cycle wait, noise off: l1 passes to l2, who '
+        'stands beyond the second-last defender (offside line x = 30, spot (30, 3)); l2 plays it '
+        '(offside_l). l5, a second candidate 1.4 m from the spot, l4, a teammate behind the '
+        'line 1.7 m from it, l3, a candidate far from it who keeps dashing forward, and r3, an '
+        'opponent inside the 2.5 m circle, show where rcssserver moves whom in every cycle of the '
+        'wait; then free_kick_r, taken by r2 (moved beside the ball).',
+        [player('l1'), player('l2'), player('l3'), player('l4'), player('l5'), player('r1', True),
+         player('r2'), player('r3')],
+        70, trials, [bmove(29.5, 1.2), pmove('l', 1, 29, 1.2, 0)])
+
+
+def main():
+    for scn in (collisions(), posts(), referee(), offside()):
+        d = os.path.join(HERE, scn['name'])
+        os.makedirs(d, exist_ok=True)
+        with open(os.path.join(d, 'scenario.json'), 'w') as f:
+            json.dump(scn, f, indent=1)
+            f.write('\n')
+        print('wrote', os.path.join(d, 'scenario.json'))
+
+
+if __name__ == '__main__':
+    main()
