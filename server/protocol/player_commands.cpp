@@ -223,8 +223,10 @@ void PlayerCommandExecutor::operator()(const cmd::Tackle& v) {
         p_.state |= kTackleFault;
         if (playable) sim_.referee_.kickAttempted(sim_, p_);
     }
-    // A successful intentional foul does not freeze the tackler (reference 3.3).
-    if (r.success && foul) p_.tackle_cycles = 0;
+    if (!r.success || !playable) return;
+    // A successful intentional foul does not freeze the tackler (reference 3.3); only such a
+    // tackle is judged for fouls (rcssserver's tackleTaken).
+    if (foul) p_.tackle_cycles = 0;
     sim_.referee_.tackleTaken(sim_, p_, foul);
 }
 

@@ -5,15 +5,14 @@
 #include <random>
 #include <string>
 
+#include "core/field.hpp"
+#include "server/referee/penalty_rule.hpp"
+
 namespace fuzzball::server {
 
 using core::PlayMode;
 
 namespace {
-
-// The same chance of detection as rcssserver uses for unintentional fouls.
-constexpr double kUnintentionalDetectProbability = 0.5;
-constexpr double kHalfPi = 1.57079632679489661923;
 
 bool draw(World& w, double probability) {
     if (probability >= 1.0) return true;
@@ -21,57 +20,97 @@ bool draw(World& w, double probability) {
     return std::uniform_real_distribution<double>(0.0, 1.0)(w.rng) < probability;
 }
 
-// An opponent running into the tackle: he dashed this cycle, stands in front of the tackler
-// on his way to the ball, within both players' sizes of that line, and faces the ball's way.
+// An opponent running into the tackle: he dashed this cycle or the last, is no farther from
+// the tackler than the ball, stands in front of him on his way to the ball within both
+// players' sizes of that line, and faces the ball's way.
 bool runsIntoTackle(const Player& tackler, const Player& o, const core::Vec2& ball) {
     const bool dashed = o.body.left_leg.active || o.body.right_leg.active || o.dashed;
     if (!dashed) return false;
     const core::Vec2 to_ball = ball - tackler.body.pos;
-    const double len = to_ball.norm();
-    if (len < core::kEps) return false;
-    const core::Vec2 u = to_ball / len;
-    const core::Vec2 r = o.body.pos - tackler.body.pos;
-    const double along = r.dot(u);
-    const double across = std::abs(u.x() * r.y() - u.y() * r.x());
-    if (along <= 0.0 || across > tackler.body.type->player_size + o.body.type->player_size) return false;
-    return std::abs(core::normalizeAngle(o.body.body - core::angleOf(u))) < kHalfPi;
+    const core::Vec2 rel_abs = o.body.pos - tackler.body.pos;
+    if (rel_abs.squaredNorm() > to_ball.squaredNorm()) return false;
+    const double ball_angle = to_ball.x() == 0.0 && to_ball.y() == 0.0 ? 0.0 : core::angleOf(to_ball);
+    const core::Vec2 rel = core::rotate(rel_abs, -ball_angle);
+    if (rel.x() < 0.0 || std::abs(rel.y()) > o.body.type->player_size + tackler.body.type->player_size)
+        return false;
+    return std::abs(core::normalizeAngle(o.body.body - ball_angle)) <= core::kPi * 0.5;
+}
+
+// Out of both goal areas along x (rcssserver's moveOutOfGoalArea).
+core::Vec2 moveOutOfGoalAreas(core::Vec2 pos) {
+    namespace f = core::field;
+    const double gx = f::kHalfLength - f::kGoalAreaLength;
+    if (std::abs(pos.y()) <= f::kGoalAreaHalfWidth) {
+        if (pos.x() <= -gx) pos.x() = -gx + core::kEps;
+        if (pos.x() >= gx) pos.x() = gx - core::kEps;
+    }
+    return pos;
 }
 
 }  // namespace
 
 void FoulRule::tackleTaken(GameControl& g, RefereeMemory&, const Player& tackler, bool intentional) {
     World& w = g.gameWorld();
-    if (isStoppedMode(w.mode) || w.mode == PlayMode::BeforeKickOff || w.mode == PlayMode::TimeOver) return;
+    if (isPenaltyMode(w.mode)) return;
     const core::ServerParams& sp = w.sp;
-    for (size_t i = 0; i < w.players.size(); ++i) {
-        Player& o = w.players[i];
+    const double detect = tackler.body.type->foul_detect_probability;
+    bool charge = false, yellow = false, red = false;
+    for (Player& o : w.players) {
         if (!o.enabled || o.side == tackler.side) continue;
         if ((w.ball.pos - o.body.pos).norm() > o.body.type->kickableArea(sp)) continue;
+        bool seen = false;
         if (intentional) {
             o.foul_cycles = sp.foul_cycles;
             o.slots.lockBody();
-            if (draw(w, tackler.body.type->foul_detect_probability))
-                card(g, World::index(tackler.side, tackler.unum));
-        } else if (runsIntoTackle(tackler, o, w.ball.pos) && draw(w, kUnintentionalDetectProbability)) {
-            g.changePlayMode(tackler.side > 0 ? PlayMode::FoulCharge_L : PlayMode::FoulCharge_R);
-            return;
+            seen = draw(w, detect);
+            charge |= seen;
         }
-        if (!tackler.enabled) return;  // sent off
+        if (!runsIntoTackle(tackler, o, w.ball.pos)) continue;
+        if (intentional) {
+            if (!seen) continue;
+            yellow = true;
+            if (draw(w, sp.red_card_probability)) {
+                yellow = false;
+                red = true;
+            }
+        } else if (draw(w, detect)) {
+            charge = true;
+            if (draw(w, sp.red_card_probability)) yellow = true;
+        }
     }
+    if (!charge && !yellow && !red) return;
+    const int index = World::index(tackler.side, tackler.unum);
+    callFoul(g, index);
+    if (red) redCard(g, index);
+    else if (yellow) yellowCard(g, index);
 }
 
-void FoulRule::card(GameControl& g, int index) {
+void FoulRule::callFoul(GameControl& g, int index) {
     World& w = g.gameWorld();
-    Player& p = w.players[static_cast<size_t>(index)];
-    const std::string who = std::string(1, p.sideChar()) + "_" + std::to_string(p.unum);
-    const bool red = (p.state & kYellowCard) || draw(w, w.sp.red_card_probability);
-    if (!red) {
-        p.state |= kYellowCard;
-        g.refereeSay("yellow_card_" + who);
+    const Player& tackler = w.players[static_cast<size_t>(index)];
+    // The free kick is taken where the tackler stood, inside the pitch, out of the goal areas
+    // and out of the fouled side's penalty area; in the tackler's own area it is indirect.
+    const core::Vec2 spot = moveOutOfPenaltyArea(-tackler.side, moveOutOfGoalAreas(truncateToPitch(tackler.body.pos)));
+    w.ball_holder = -1;
+    placeBall(w, -tackler.side, spot);
+    g.changePlayMode(tackler.side > 0 ? PlayMode::FoulCharge_L : PlayMode::FoulCharge_R);
+}
+
+void FoulRule::yellowCard(GameControl& g, int index) {
+    Player& p = g.gameWorld().players[static_cast<size_t>(index)];
+    g.refereeSay("yellow_card_" + std::string(1, p.sideChar()) + "_" + std::to_string(p.unum));
+    if (p.state & kYellowCard) {
+        redCard(g, index);  // the second yellow
         return;
     }
-    p.state |= kRedCard;
-    g.refereeSay("red_card_" + who);
+    p.state |= kYellowCard;
+}
+
+void FoulRule::redCard(GameControl& g, int index) {
+    World& w = g.gameWorld();
+    Player& p = w.players[static_cast<size_t>(index)];
+    g.refereeSay("red_card_" + std::string(1, p.sideChar()) + "_" + std::to_string(p.unum));
+    p.state = (p.state & ~static_cast<uint32_t>(kYellowCard)) | kRedCard;
     // Sent off: disabled and parked as after (bye); the connection stays so that a
     // reconnect is refused with red_carded_player.
     p.enabled = false;

@@ -22,10 +22,13 @@ void body(MessageBuilder& m, const World& w) {
         m.ch(')');
         m.num(p.body.pos.x()).num(p.body.pos.y()).num(p.body.vel.x()).num(p.body.vel.y());
         m.integer(irint(core::rad2deg(p.body.body))).integer(irint(core::rad2deg(p.body.neck)));
-        if (p.arm_pointing && p.arm_expires > 0)
-            m.integer(irint(core::rad2deg(core::angleOf(p.arm_target - p.body.pos))));
+        const bool pointing = p.arm_pointing && p.arm_expires > 0;
+        if (pointing) m.integer(irint(core::rad2deg(core::angleOf(p.arm_target - p.body.pos))));
         if (p.tackle_cycles > 0) m.raw(" t");
         else if (p.state & (kKick | kKickFault)) m.raw(" k");
+        else if (p.foul_cycles > 0 && !pointing) m.raw(" f");  // rcssserver omits it when pointing
+        if (p.state & kRedCard) m.raw(" r");
+        else if (p.state & kYellowCard) m.raw(" y");
         m.ch(')');
     }
     m.ch(')');

@@ -513,38 +513,73 @@ SimulationOptions foulOptions(double detect) {
     return o;
 }
 
-TEST(referee_Foul, IntentionalFoulDetectedGivesAYellowCard) {
+// A seen intentional foul on a player who did not run into the tackle: the victim is
+// charged, the game stops with foul_charge_l and the ball at the tackler; no card.
+TEST(referee_Foul, IntentionalFoulSeenIsAFoulChargeWithoutACard) {
     Scenario s(foulOptions(1.0));
     setUpFoul(s);
     s.player(leftId(3), "(tackle 0 on)");
     EXPECT_EQ(s.right(2).foul_cycles, 5);
-    EXPECT_TRUE(s.heardMessage(rightId(3), "yellow_card_l_3"));
-    EXPECT_TRUE(s.left(3).state & kYellowCard);
-    EXPECT_FALSE(s.left(3).state & kRedCard);
-    EXPECT_TRUE(s.left(3).enabled);
-    EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+    ASSERT_EQ(s.world().mode, PlayMode::FoulCharge_L);
+    EXPECT_TRUE(s.heardMessage(rightId(3), "foul_charge_l"));
+    EXPECT_FALSE(s.left(3).state & (kYellowCard | kRedCard));
+    EXPECT_NEAR(s.world().ball.pos.x(), 11.2, 1e-9);
+    EXPECT_NEAR(s.world().ball.pos.y(), 0.0, 1e-9);
     // The charged victim is frozen: his dash is ignored.
     const int dashes = s.right(2).count.dash;
     s.player(rightId(2), "(dash 100)");
     EXPECT_EQ(s.right(2).count.dash, dashes);
 }
 
+// TeamA 3 at (9, 0) facing +x, TeamB 2 between him and the ball at (10.3, 0), facing it and
+// dashing: he runs into the tackle.
+void setUpRunIntoTackle(Scenario& s) {
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (player TeamA 3) 9 0 0 0 0)");
+    s.trainer("(move (player TeamB 2) 9.7 0 0 0 0)");
+    s.trainer("(move (ball) 10.3 0)");
+    s.player(rightId(2), "(dash 50)");
+}
+
+TEST(referee_Foul, IntentionalFoulIntoADashingPlayerGivesAYellowCard) {
+    Scenario s(foulOptions(1.0));
+    setUpFoul(s);
+    setUpRunIntoTackle(s);
+    s.player(leftId(3), "(tackle 0 on)");
+    EXPECT_TRUE(s.heardMessage(rightId(3), "foul_charge_l"));
+    EXPECT_TRUE(s.heardMessage(rightId(3), "yellow_card_l_3"));
+    EXPECT_TRUE(s.left(3).state & kYellowCard);
+    EXPECT_TRUE(s.left(3).enabled);
+    EXPECT_EQ(s.world().mode, PlayMode::FoulCharge_L);
+}
+
 TEST(referee_Foul, SecondYellowIsRedAndRemovesThePlayer) {
     Scenario s(foulOptions(1.0));
     setUpFoul(s);
+    setUpRunIntoTackle(s);
     s.player(leftId(3), "(tackle 0 on)");
     ASSERT_TRUE(s.heardMessage(rightId(3), "yellow_card_l_3"));
     // A successful intentional foul does not freeze the tackler.
     EXPECT_EQ(s.left(3).tackle_cycles, 0);
-    s.cycle();
-    s.trainer("(move (player TeamB 2) 10 0 0 0 0)");
-    s.trainer("(move (player TeamA 3) 11.2 0 180 0 0)");
-    s.trainer("(move (ball) 10.5 0)");
+    // The charged victim cannot dash for foul_cycles (5) cycles: then the same again.
+    s.cycle(6);
+    setUpRunIntoTackle(s);
     s.player(leftId(3), "(tackle 0 on)");
     EXPECT_TRUE(s.heardMessage(rightId(3), "red_card_l_3"));
     EXPECT_TRUE(s.left(3).state & kRedCard);
+    EXPECT_FALSE(s.left(3).state & kYellowCard);
     EXPECT_FALSE(s.left(3).enabled);
     EXPECT_LT((s.left(3).body.pos - parkingSpot(1, 3)).norm(), 1e-9);
+}
+
+// Only a successful tackle is judged: one that cannot reach the ball charges nobody.
+TEST(referee_Foul, FailedTackleIsNotJudged) {
+    Scenario s(foulOptions(1.0));
+    setUpFoul(s);
+    s.trainer("(move (player TeamA 3) 13 0 180 0 0)");  // 2.5 m from the ball: beyond tackle_dist
+    s.player(leftId(3), "(tackle 0 on)");
+    EXPECT_EQ(s.right(2).foul_cycles, 0);
+    EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
 }
 
 TEST(referee_Foul, UndetectedFoulStillChargesTheVictim) {
@@ -559,7 +594,8 @@ TEST(referee_Foul, UndetectedFoulStillChargesTheVictim) {
 }
 
 // Without "on" nobody is charged; with an opponent dashing into the tackle from in front the
-// referee sees an unintentional foul half the time: foul_charge_l, then a free kick for TeamB.
+// referee sees an unintentional foul with the tackler's foul_detect_probability (0.5):
+// foul_charge_l with the ball at the tackler, then a free kick for TeamB.
 TEST(referee_Foul, UnintentionalFoulGivesFoulChargeThenFreeKick) {
     int called = 0;
     for (unsigned seed = 1; seed <= 16; ++seed) {
@@ -582,6 +618,7 @@ TEST(referee_Foul, UnintentionalFoulGivesFoulChargeThenFreeKick) {
         ++called;
         ASSERT_EQ(s.world().mode, PlayMode::FoulCharge_L);
         EXPECT_TRUE(s.heardMessage(rightId(3), "foul_charge_l"));
+        EXPECT_NEAR(s.world().ball.pos.x(), 9.0, 1e-9);
         s.cycle(30);
         EXPECT_EQ(s.world().mode, PlayMode::FoulCharge_L);
         s.cycle();

@@ -212,8 +212,42 @@ def offside():
         70, trials, [bmove(29.5, 1.2), pmove('l', 1, 29, 1.2, 0)])
 
 
+def fouls():
+    def trial(k0, x, y, tackle, r1_dashes):
+        # At the tackle l1 is at (x, y) facing +x, the ball 0.75 m ahead, r1 between them
+        # (kickable, facing the ball's way); r1 dashes (dash 5) in the set-up step and the tackle
+        # step if asked. l1 arrives with a speed (0, 0.1): the ball placed at the tackler is then
+        # not exactly on him in the step (the server would separate them in a random direction).
+        setup = ['(change_mode play_on)', bmove(x + 0.75, y), pmove('l', 1, x, y - 0.25, 0, 0, 0.25),
+                 pmove('r', 1, x + 0.5, y + 0.45, 0)]
+        cmds = {'l1': {1: [tackle]}}
+        if r1_dashes:
+            cmds['r1'] = {0: ['(dash 5)'], 1: ['(dash 5)']}
+        return (k0, setup, cmds)
+    trials = [
+        trial(0, 0, 0, '(tackle 0)', True),          # unintentional, seen: foul_charge_l
+        trial(45, 10, 10, '(tackle 0 on)', True),    # intentional into a dashing player: yellow
+        trial(90, -10, -10, '(tackle 0 on)', False), # intentional, no dash: foul, no card
+        trial(135, -45, 10, '(tackle 0)', True),     # in l1's own penalty area: indirect free kick
+    ]
+    scn = scenario(
+        'tackle_fouls',
+        'Tackle fouls as rcssserver 19 judges them, noise off, server::foul_detect_probability=1 '
+        '(every foul seen; red_card_probability stays 0): l1 tackles a ball 0.75 m ahead with r1 '
+        'between them, r1 having the ball kickable and facing its way. Trials every 45 steps: '
+        'an unintentional tackle while r1 dashes (foul_charge_l, ball at the tackler, free_kick_r '
+        'after 30 cycles); an intentional one (tackle 0 on) while r1 dashes (foul charge on r1, '
+        'yellow card); an intentional one on a standing r1 (foul, no card); an unintentional one '
+        'in l1\'s own penalty area (indirect_free_kick_r). A second yellow (red card) is not '
+        'recorded: the sent-off player gets no more (think), which stops the recorder.',
+        [player('l1'), player('r1')], 180, trials,
+        [bmove(0.75, 0), pmove('l', 1, 0, 0, 0), pmove('r', 1, 0.5, 0.45, 0)])
+    scn['server_params'] = {'server::foul_detect_probability': 1}
+    return scn
+
+
 def main():
-    for scn in (collisions(), posts(), referee(), offside()):
+    for scn in (collisions(), posts(), referee(), offside(), fouls()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
