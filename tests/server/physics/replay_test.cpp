@@ -17,7 +17,16 @@ const char* const kScenarios[] = {"dash_straight",  "dash_variants", "turn_inert
                                   "turn_neck_view", "kick_power",    "stamina_long",
                                   "tackle",         "goalie_catch"};
 
+// The repository's own recordings (tests/data/rcss-traces, see its README) that are pure
+// physics: collisions between players, and with the ball after trainer moves (one trial every
+// 20 steps, so no free run). post_collision is left to the end-to-end conformance test: whether
+// an axis-parallel step meets a post depends on rounding errors of the exact coordinates, which
+// the 6-digit truth does not keep.
+const char* const kRepoScenarios[] = {"player_collisions"};
+
 std::optional<Recording> load(const std::string& name, std::string* error) {
+    for (const char* repo : kRepoScenarios)
+        if (name == repo) return loadRecording(FUZZBALL_SOURCE_DIR "/tests/data/rcss-traces/" + name, error);
     auto dir = tracesDir();
     if (!dir) return std::nullopt;
     return loadRecording(*dir + "/" + name, error);
@@ -57,6 +66,8 @@ TEST_P(ServerPhysicsOneStep, MatchesTruth) {
 
 INSTANTIATE_TEST_SUITE_P(Recordings, ServerPhysicsOneStep, ::testing::ValuesIn(kScenarios),
                          [](const auto& info) { return std::string(info.param); });
+INSTANTIATE_TEST_SUITE_P(RepoRecordings, ServerPhysicsOneStep, ::testing::ValuesIn(kRepoScenarios),
+                         [](const auto& info) { return std::string(info.param); });
 
 class ServerPhysicsFreeRun : public ::testing::TestWithParam<const char*> {};
 
@@ -83,6 +94,7 @@ TEST_P(ServerPhysicsFreeRun, StaysWithinToleranceWithoutResync) {
 
 INSTANTIATE_TEST_SUITE_P(Recordings, ServerPhysicsFreeRun, ::testing::ValuesIn(kScenarios),
                          [](const auto& info) { return std::string(info.param); });
+
 
 const char* const kNoisyScenarios[] = {"noisy_walk", "noisy_play", "noisy_long"};
 
@@ -133,7 +145,7 @@ struct TableRow {
 const TableRow kDocumentedTable[] = {
     {"dash_straight", 70, 0}, {"dash_variants", 163, 0}, {"turn_inertia", 48, 0},
     {"turn_neck_view", 62, 0}, {"kick_power", 294, 0}, {"stamina_long", 400, 0},
-    {"tackle", 176, 0},        {"goalie_catch", 155, 22},
+    {"tackle", 176, 0},        {"goalie_catch", 155, 22}, {"player_collisions", 215, 0},
 };
 
 TEST(ServerPhysicsConformance, TableAsDocumented) {
