@@ -30,10 +30,11 @@ struct ClientOptions {
     bool goalie = false;
     int server_wait_seconds = 5;  // silence before leaving (librcsc's server_wait_seconds)
     // Init retries: the first wait for the reply, doubled after each unanswered attempt up to
-    // init_max_wait_ms: 300, 600, 1200, 2000, 2000, 2000 ms = 8.1 s before giving up.
+    // init_max_wait_ms: 300, 600, 1200, then 2000 ms: 8 attempts = 12.1 s before giving up
+    // (at 30 % loss each way all 8 fail with probability 0.51^8 = 0.5 %).
     int init_first_wait_ms = 300;
     int init_max_wait_ms = 2000;
-    int init_attempts = 6;
+    int init_attempts = 8;
     int see_wait_ms = 30;         // real-time mode: longest wait for the cycle's see
     std::string ready_file;       // written once the init reply arrived (for start.sh)
 };

@@ -14,11 +14,12 @@
 #   --debug       debug logging; --version V protocol version 15..19 (default 19)
 #
 # Works from any directory. Ctrl-C (or TERM) stops every process it started: each saves its
-# learned vectors and leaves at once. A player that does not connect (its init or the reply
-# lost on the way) is started again, up to 3 times; one that still fails is left out and the
-# others play. Exits 1 with a message when no server answers at HOST:PORT (the goalie or two
-# players in a row cannot connect), otherwise when the players have left (time over) with 0
-# if all of them ended normally; each one that did not is named with its exit status.
+# learned vectors and leaves at once. Each player sends its init again while no reply comes
+# (12 s); a field player that still does not connect is started again, up to 3 times, and
+# one that still fails is left out while the others play. Exits 1 with a message when no
+# server answers at HOST:PORT (the goalie, or two players in a row, cannot connect),
+# otherwise when the players have left (time over) with 0 if all of them ended normally;
+# each one that did not is named with its exit status.
 # FUZZBALL_BIN_DIR overrides the folder of the binaries (default: build/bin of this checkout).
 set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -88,12 +89,13 @@ trap 'on_signal 143' TERM
 
 # Starts one player and waits until it is connected (the server numbers players in
 # connection order, so this keeps uniform numbers in start order); a player that does not
-# connect is started again, up to 3 times. $1 = index, rest = command. Returns 0 when
-# connected, 3 when the player cannot be built (retrying cannot help), 1 otherwise.
+# connect is started again, up to $2 times in all. $1 = index, $2 = attempts, rest = command.
+# Returns 0 when connected, 3 when the player cannot be built (retrying cannot help), 1
+# otherwise.
 start_one() {
-  local i=$1; shift
+  local i=$1 attempts=$2; shift 2
   local ready="$run_dir/ready_$i" attempt pid code
-  for attempt in 1 2 3; do
+  for ((attempt = 1; attempt <= attempts; attempt++)); do
     rm -f "$ready"
     if [ -n "$log_dir" ]; then
       "$@" -h "$host" -p "$port" -t "$team" --ready-file "$ready" "${extra[@]}" \
@@ -103,7 +105,7 @@ start_one() {
     fi
     pid=$!
     starting=$pid
-    for _ in $(seq 1 200); do  # 10 s; the player itself gives up after 8 s of init retries
+    for _ in $(seq 1 300); do  # 15 s; the player itself gives up after 12 s of init retries
       if [ -s "$ready" ]; then
         pids+=("$pid"); names+=("$i"); starting=""
         return 0
@@ -116,14 +118,14 @@ start_one() {
     wait "$pid" 2>/dev/null || code=$?
     starting=""
     ((code == 3)) && return 3
-    ((attempt < 3)) && echo "start.sh: player $i did not connect (exit status $code); starting it again" >&2
+    ((attempt < attempts)) && echo "start.sh: player $i did not connect (exit status $code); starting it again" >&2
     sleep 0.2
   done
   return 1
 }
 
 code=0
-start_one 1 "$BIN/fuzzball-goalie" || code=$?
+start_one 1 1 "$BIN/fuzzball-goalie" || code=$?  # its failure means: no server
 if ((code == 3)); then
   echo "start.sh: the goalie could not be set up (its message says why); stopping" >&2
   stop_all
@@ -137,7 +139,7 @@ failed_in_row=0
 missing=0
 for i in $(seq 2 "$count"); do
   code=0
-  start_one "$i" "$BIN/fuzzball-player" || code=$?
+  start_one "$i" 3 "$BIN/fuzzball-player" || code=$?
   if ((code == 0)); then
     failed_in_row=0
     continue
@@ -154,7 +156,7 @@ for i in $(seq 2 "$count"); do
     stop_all
     exit 1
   fi
-  echo "start.sh: player $i could not connect to $host:$port after 3 attempts; the team plays without it" >&2
+  echo "start.sh: player $i could not connect to $host:$port in 3 attempts; the team plays without it" >&2
 done
 echo "start.sh: $((count - missing)) players of $team connected to $host:$port" >&2
 

@@ -21,4 +21,11 @@ add_test(NAME agent_server_gone
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/server_gone_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 add_test(NAME agent_start_sigterm
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/start_sigterm_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+add_test(NAME agent_lossy_game_10
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lossy_game_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 0.1 win 30)
+add_test(NAME agent_lossy_game_30
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lossy_game_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 0.3 finish 10)
 set_tests_properties(agent_server_gone agent_start_sigterm PROPERTIES TIMEOUT 90 LABELS reliability)
+# Real time: alone on the machine, or a loaded CPU makes the players miss cycles.
+set_tests_properties(agent_lossy_game_10 agent_lossy_game_30 PROPERTIES TIMEOUT 150
+                     LABELS reliability RUN_SERIAL TRUE)
