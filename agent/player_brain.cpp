@@ -9,6 +9,7 @@
 #include "skills/body_ball.hpp"
 #include "skills/body_intercept.hpp"
 #include "skills/body_move.hpp"
+#include "skills/body_tackle.hpp"
 #include "skills/neck_view.hpp"
 
 namespace fuzzball::agent {
@@ -113,6 +114,7 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
         return ballAction(ctx);
     }
     committed_.reset();
+    if (auto t = contestBall(w)) return t;
     const ChaseJudgement j = judgeChase(w, config().roles, chasing_);
     bool chase = j.chase && !just_took;
     // Views differ (noise, teammates out of sight): the chasers announce their intercept
@@ -133,6 +135,16 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
     const bool ball_ours = ctx.events.owner == BallOwner::Self ||
                            ctx.events.owner == BallOwner::Teammate;
     return position(ball_ours);
+}
+
+std::optional<skills::BodyCommand> PlayerBrain::contestBall(const skills::WorldView& w) {
+    // An opponent plays the ball before we can: knock it away if the tackle is likely to hit.
+    const wm::InterceptTable& table = w.intercepts();
+    if (table.opponentCycles() > 1 || table.opponentCycles() > table.selfCycles()) return std::nullopt;
+    const auto plan = skills::planTackle(w, config().tackle.min_probability);
+    if (!plan) return std::nullopt;
+    setActivity("tackle");
+    return plan->command;
 }
 
 std::optional<skills::BodyCommand> PlayerBrain::ballAction(DecisionContext& ctx) {

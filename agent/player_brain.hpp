@@ -26,6 +26,8 @@ protected:
 
 private:
     std::optional<skills::BodyCommand> openPlay(DecisionContext& ctx);
+    // Without the ball: tackle a ball an opponent plays before us (nothing if not worth it).
+    std::optional<skills::BodyCommand> contestBall(const skills::WorldView& w);
     std::optional<skills::BodyCommand> ballAction(DecisionContext& ctx);
     std::optional<skills::BodyCommand> execute(const BallDecision& d);
     std::optional<skills::BodyCommand> position(bool ball_ours);

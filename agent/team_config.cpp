@@ -17,7 +17,7 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     TeamConfig c;
     c.file = path;
     r.onlyKeys(root, "", {"decision", "formation", "log_level", "client", "roles", "set_plays",
-                          "baseline", "stamina", "goalie"});
+                          "baseline", "stamina", "goalie", "tackle"});
     r.text(root, "", "decision", c.decision, decisionNames(), true);
     std::string formation = "formation.yaml";
     r.text(root, "", "formation", formation, {}, true);
@@ -43,6 +43,10 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.number(sp, "set_plays", "clearance_m", c.set_plays.clearance_m, 9.15, 30.0);
     if (c.set_plays.taker_wait_cycles >= c.set_plays.taker_timeout_cycles)
         r.fail("set_plays.taker_wait_cycles", "must be below set_plays.taker_timeout_cycles");
+
+    const YAML::Node tk = r.child(root, "", "tackle", false);
+    r.onlyKeys(tk, "tackle", {"min_probability"});
+    r.number(tk, "tackle", "min_probability", c.tackle.min_probability, 0.0, 1.01);
 
     const YAML::Node b = r.child(root, "", "baseline", false);
     r.onlyKeys(b, "baseline", {"shoot_distance_m", "pass_min_m", "pass_max_m", "pass_back_m",

@@ -24,6 +24,12 @@ struct SetPlayParams {
     double clearance_m = 9.65;       // distance kept from the ball in their set plays
 };
 
+// Tackling a ball that an opponent is about to play (a successful tackle pushes the ball up
+// to 2.7 m/cycle but freezes the tackler for 10 cycles).
+struct TackleParams {
+    double min_probability = 0.8;  // tackle only when it succeeds at least this often
+};
+
 struct GoalieParams {
     double line_depth_m = 1.5;        // stand this far in front of the goal line on the ball line
     double max_advance_m = 12.0;      // never further out than this along the ball-goal line
@@ -53,6 +59,7 @@ struct TeamConfig {
     int see_wait_ms = 30;
     RoleParams roles;
     SetPlayParams set_plays;
+    TackleParams tackle;
     BaselineParams baseline;
     GoalieParams goalie;
     StaminaParams stamina;

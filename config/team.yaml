@@ -42,6 +42,15 @@ set_plays:
   # Distance kept from the ball during the opponents' set plays (rule: 9.15 m).
   clearance_m: 9.65
 
+tackle:
+  # Without the ball, a player tackles a ball an opponent reaches first (or already holds)
+  # when the tackle succeeds at least this often: 1 - (x/tackle_dist)^6 - (y/tackle_width)^6
+  # for the ball at (x, y) in the body frame. A tackle pushes the ball at up to 2.7 m/cycle
+  # (toward their goal, never toward ours) and freezes the tackler for 10 cycles, hit or
+  # miss. Never with an opponent in the line to the ball (an unintentional foul). Above 1:
+  # never tackle.
+  min_probability: 0.6
+
 baseline:
   # Shoot from closer than this (m) to the centre of their goal, at the goal point the
   # opponents (their goalie above all) reach last, if the ball crosses the line at least

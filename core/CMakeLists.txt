@@ -5,6 +5,7 @@ add_library(fuzzball_core STATIC
   params.cpp
   play_mode.cpp
   sexp.cpp
+  tackle_rule.cpp
 )
 target_include_directories(fuzzball_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fuzzball_core PUBLIC Eigen3::Eigen)

@@ -6,6 +6,7 @@ add_library(fuzzball_skills STATIC
   body_intercept.cpp
   body_kick.cpp
   body_model.cpp
+  body_tackle.cpp
   body_move.cpp
   neck_view.cpp
   world_view.cpp

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/tackle_rule.hpp"
 #include "server/physics/bound.hpp"
 #include "server/physics/physics.hpp"
 #include "server/physics/random.hpp"
@@ -120,12 +121,7 @@ KickOutcome kick(const PlayerBody& p, BallBody& ball, const core::ServerParams& 
 
 double tackleFailProbability(const PlayerBody& p, const BallBody& ball,
                              const core::ServerParams& sp, bool foul) {
-    const Vec2 p2b = core::rotate(ball.pos - p.pos, -p.body);
-    const double dist = p2b.x() > 0.0 ? sp.tackle_dist : sp.tackle_back_dist;
-    if (std::fabs(dist) <= 1.0e-5) return 1.0;
-    const double e = foul ? sp.foul_exponent : sp.tackle_exponent;
-    return std::pow(std::fabs(p2b.x()) / dist, e) +
-           std::pow(std::fabs(p2b.y()) / sp.tackle_width, e);
+    return core::tackleFailProbability(core::rotate(ball.pos - p.pos, -p.body), sp, foul);
 }
 
 TackleOutcome tackle(const PlayerBody& p, BallBody& ball, const core::ServerParams& sp,
@@ -140,12 +136,7 @@ TackleOutcome tackle(const PlayerBody& p, BallBody& ball, const core::ServerPara
     out.success = bernoulli(rng, 1.0 - out.fail_probability);
     if (!out.success || !ball_playable) return out;
 
-    const double angle = momentRad(sp, dir_deg);
-    double eff = (sp.max_back_tackle_power + (sp.max_tackle_power - sp.max_back_tackle_power) *
-                                                 (1.0 - std::fabs(angle) / kPi)) *
-                 sp.tackle_power_rate;
-    eff *= 1.0 - 0.5 * (std::fabs(core::angleOf(p2b)) / kPi);
-    Vec2 accel = core::polar(eff, angle + p.body);
+    Vec2 accel = core::tackleAccel(p2b, p.body, momentRad(sp, dir_deg), sp);
 
     const double pos_rate = 0.5 + 0.5 * (1.0 - out.fail_probability);
     const double power_rate = 1.0;  // the v12+ model always uses full rate

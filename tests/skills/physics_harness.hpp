@@ -94,6 +94,9 @@ public:
                 ++kicks;
             else
                 ++kick_faults;
+        } else if (const auto* t = std::get_if<core::cmd::Tackle>(&c)) {
+            if (phys::tackle(p, ball, sp, t->power_or_dir, t->foul.value_or(false), true, rng_).success)
+                ++tackles;
         }
     }
     void neck(const core::cmd::TurnNeck& n, size_t i = 0) {
@@ -127,6 +130,7 @@ public:
     core::PlayerType opp_type;
     int kicks = 0;
     int kick_faults = 0;
+    int tackles = 0;  // successful ones
     int ball_collisions = 0;
     bool last_ball_collision = false;
 
