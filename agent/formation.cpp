@@ -106,7 +106,12 @@ core::Result<Formation> loadFormation(const std::string& path) {
     r.number(pos, "positioning", "mark_zone_margin_m", f.mark_zone_margin_m, 0.0, 30.0);
     r.number(pos, "positioning", "spacing_m", f.spacing_m, 0.0, 20.0);
     const YAML::Node def = r.child(root, "", "defence");
-    r.onlyKeys(def, "defence", {"line_behind_ball_m", "line_min_x", "line_max_x"});
+    r.onlyKeys(def, "defence", {"line_behind_ball_m", "line_min_x", "line_max_x",
+                                "midfield_behind_ball_m", "forward_ahead_of_ball_m",
+                                "tight_mark_goal_dist_m"});
+    r.number(def, "defence", "tight_mark_goal_dist_m", f.tight_mark_goal_dist_m, 0.0, 120.0);
+    r.number(def, "defence", "midfield_behind_ball_m", f.midfield_behind_ball_m, -30.0, 60.0);
+    r.number(def, "defence", "forward_ahead_of_ball_m", f.forward_ahead_of_ball_m, -30.0, 100.0);
     r.number(def, "defence", "line_behind_ball_m", f.line_behind_ball_m, 0.0, 60.0);
     r.number(def, "defence", "line_min_x", f.line_min_x, -52.0, 0.0);
     r.number(def, "defence", "line_max_x", f.line_max_x, -52.0, 52.0);
@@ -164,13 +169,19 @@ PositionTarget positionTarget(const Formation& f, const PositioningFlc& flc,
     p.y() = std::clamp(p.y(), z.centre.y() - z.half_width, z.centre.y() + z.half_width);
 
     if (!ball_ours) {
-        // Defenders hold one line; the marked opponent (one marker each) pulls the target to
-        // him, defenders never stepping out of the line to do it.
+        // Defenders hold one line and the rest defend behind the ball; the marked opponent
+        // (one marker each) pulls the target to him, a defender leaving the line only for an
+        // opponent near our goal.
         const double line = std::clamp(ball.x() - f.line_behind_ball_m, f.line_min_x, f.line_max_x);
         if (slot.role == Role::Defender) p.x() = line;
+        if (slot.role == Role::Midfielder) p.x() = std::min(p.x(), ball.x() - f.midfield_behind_ball_m);
+        if (slot.role == Role::Forward) p.x() = std::min(p.x(), ball.x() + f.forward_ahead_of_ball_m);
+        p.x() = std::max(p.x(), f.line_min_x);
         if (const auto mark = assignedMark(f, w)) {
-            p = markPoint(f, w.opponents[*mark].pos, ball);
-            if (slot.role == Role::Defender) p.x() = std::min(p.x(), line);
+            const Vec2 opp = w.opponents[*mark].pos;
+            p = markPoint(f, opp, ball);
+            const bool tight = (opp - skills::WorldView::ourGoal()).norm() < f.tight_mark_goal_dist_m;
+            if (slot.role == Role::Defender && !tight) p.x() = std::min(p.x(), line);
             out.covering = true;
         }
     }

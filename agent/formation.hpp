@@ -54,6 +54,13 @@ struct Formation {
     double line_behind_ball_m = 14.0;
     double line_min_x = -44.0;
     double line_max_x = -8.0;
+    // The ball not ours: midfielders stay at least this far goal-side of the ball (x), and
+    // forwards no further than this ahead of it, so the team defends as one block.
+    double midfield_behind_ball_m = 3.0;
+    // A defender marks an opponent this near our goal (m) tightly, out of the line if need be:
+    // a shooter there must never be free.
+    double tight_mark_goal_dist_m = 25.0;
+    double forward_ahead_of_ball_m = 15.0;
     std::array<FormationSlot, 12> slots{};  // by unum (index 0 unused)
 
     const FormationSlot& slot(int unum) const { return slots[std::clamp(unum, 1, 11)]; }

@@ -53,10 +53,19 @@ positioning:
 defence:
   # The defenders' line while the ball is not ours: the ball's x minus line_behind_ball_m,
   # kept between line_min_x and line_max_x (team frame). All defenders stand on it (an
-  # offside trap for attackers in front of it); a marking defender never steps out of it.
+  # offside trap for attackers in front of it); a marking defender steps out of it only for
+  # an opponent within tight_mark_goal_dist_m of our goal.
   line_behind_ball_m: 14.0
-  line_min_x: -44.0
+  line_min_x: -40.0
   line_max_x: -8.0
+  # The rest of the team defends as one block with them: midfielders at least
+  # midfield_behind_ball_m goal-side of the ball's x, forwards at most forward_ahead_of_ball_m
+  # ahead of it (and nobody deeper than line_min_x).
+  midfield_behind_ball_m: 3.0
+  # An opponent nearer our goal than this (m) is marked tightly: his marker leaves the line
+  # for him (a free shooter there scores).
+  tight_mark_goal_dist_m: 25.0
+  forward_ahead_of_ball_m: 15.0
 
 # Field players 2..11 (1 is the goalie, positioned by goalie/). role: defender | midfielder |
 # forward. zone: centre (x, y) and half sizes; the FLC target is clamped to the zone.
@@ -84,11 +93,11 @@ players:
     kickoff: {x: -15.0, y: -20.0}
   7:
     role: midfielder
-    zone: {x: -12.0, y: -6.0, half_length: 18.0, half_width: 10.0}
+    zone: {x: -12.0, y: -6.0, half_length: 22.0, half_width: 10.0}
     kickoff: {x: -16.0, y: -6.0}
   8:
     role: midfielder
-    zone: {x: -12.0, y: 6.0, half_length: 18.0, half_width: 10.0}
+    zone: {x: -12.0, y: 6.0, half_length: 22.0, half_width: 10.0}
     kickoff: {x: -16.0, y: 6.0}
   9:
     role: midfielder

@@ -2,6 +2,8 @@
 // ball's x (and the agent's), memberships, and the formation's positioning rule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "agent/formation.hpp"
 #include "agent/positioning_flc.hpp"
 #include "agent/team_config.hpp"
@@ -104,6 +106,57 @@ TEST(AgentFormation, TargetFollowsTheBallAndCoversAnOpponentInTheZone) {
     w.ball.pos = core::Vec2(40.0, 0.0);
     const PositionTarget fwd = positionTarget(f, flc, w, 20.0, true);
     EXPECT_LE(fwd.point.x(), 20.0 - f.onside_margin_m + 1e-9);
+}
+
+// The ball not ours: midfielders behind the ball and forwards near it (one block), the
+// defenders on their line, except the marker of an opponent near our goal, who leaves it.
+TEST(AgentFormation, DefendsAsOneBlockAndMarksNearGoalTightly) {
+    auto cfg = loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
+    ASSERT_TRUE(cfg) << cfg.error().message;
+    const Formation& f = cfg->formation;
+    const PositioningFlc flc = f.flc();
+    core::ServerParams sp;
+    core::PlayerType t = core::defaultPlayerType(sp);
+    skills::WorldView w;
+    w.sp = &sp;
+    w.self_type = &t;
+    w.ball.known = true;
+    w.ball.pos = core::Vec2(-20.0, 0.0);
+    for (int unum : {6, 7, 8, 9}) {
+        w.unum = unum;
+        w.self.pos = f.slot(unum).zone.centre;
+        const PositionTarget p = positionTarget(f, flc, w, std::nullopt, false);
+        EXPECT_LE(p.point.x(), w.ball.pos.x() - f.midfield_behind_ball_m + 1e-9) << unum;
+        EXPECT_GE(p.point.x(), f.line_min_x - 1e-9) << unum;
+    }
+    for (int unum : {10, 11}) {
+        w.unum = unum;
+        w.self.pos = f.slot(unum).zone.centre;
+        const PositionTarget p = positionTarget(f, flc, w, std::nullopt, false);
+        EXPECT_LE(p.point.x(), w.ball.pos.x() + f.forward_ahead_of_ball_m + 1e-9) << unum;
+    }
+    // Defender 3 and an opponent in his zone just in front of the line.
+    w.unum = 3;
+    w.self.pos = f.slot(3).zone.centre;
+    w.ball.pos = core::Vec2(-22.0, -5.0);
+    const double line = std::clamp(w.ball.pos.x() - f.line_behind_ball_m, f.line_min_x, f.line_max_x);
+    wm::PlayerState opp;
+    opp.side = core::msg::Side::Right;
+    opp.age_cycles = 0;
+    opp.pos = core::Vec2(line + 4.0, -20.0);  // far from our goal: the line holds
+    ASSERT_GT((opp.pos - skills::WorldView::ourGoal()).norm(), f.tight_mark_goal_dist_m);
+    w.opponents = {opp};
+    w.self.pos = core::Vec2(line, -18.0);
+    PositionTarget p = positionTarget(f, flc, w, std::nullopt, false);
+    EXPECT_LE(p.point.x(), line + 1e-9);
+    opp.pos = core::Vec2(-30.0, -4.0);  // 23 m from our goal: marked goal-side, off the line
+    ASSERT_GT(opp.pos.x() - f.cover_distance_m, line);
+    w.opponents = {opp};
+    w.self.pos = core::Vec2(line, -4.0);
+    p = positionTarget(f, flc, w, std::nullopt, false);
+    EXPECT_TRUE(p.covering);
+    EXPECT_GT(p.point.x(), line + 1.0);
+    EXPECT_NEAR((p.point - opp.pos).norm(), f.cover_distance_m, 1e-9);
 }
 
 }  // namespace
