@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "skills/ball_options.hpp"
 #include "skills/body_ball.hpp"
 #include "skills/body_kick.hpp"
 #include "skills/body_model.hpp"
@@ -57,20 +58,12 @@ bool SetPlays::isTaker(const skills::WorldView& w, const GameEvents& e) const {
 BallDecision SetPlays::setPlayKick(const skills::WorldView& w) const {
     BallDecision d;
     const Vec2 me = w.ball.pos;
-    const wm::PlayerState* best = nullptr;
-    for (const auto& t : w.teammates) {
-        if (t.goalie || t.age_cycles > 10) continue;
-        const double dist = (t.pos - me).norm();
-        if (dist < 5.0 || dist > 30.0) continue;
-        const double v0 = std::min(w.params().ball_speed_max,
-                                   skills::firstSpeedFor(dist, skills::kPassEndSpeed, w.params().ball_decay));
-        if (!skills::lineIsClear(w, me, t.pos, v0)) continue;
-        if (!best || t.pos.x() > best->pos.x()) best = &t;
-    }
-    if (best) {
+    // The same pass judgement as in open play (receiver before every opponent), any direction.
+    if (const auto pass = skills::bestPass(w, config_.baseline.options, false)) {
         d.activity = Activity::Pass;
-        d.target = best->pos;
-        d.candidate = best->unum;
+        d.target = pass->target;
+        d.candidate = pass->unum;
+        d.end_speed = pass->end_speed;
         return d;
     }
     // Nobody open: a long kick forward, toward the middle.
@@ -99,7 +92,7 @@ std::optional<skills::BodyCommand> SetPlays::take(const skills::WorldView& w, co
         return std::nullopt;  // wait at the ball
     }
     std::optional<skills::KickPlan> plan =
-        k.activity == Activity::Pass ? skills::pass(w, k.target)
+        k.activity == Activity::Pass ? skills::pass(w, k.target, k.end_speed)
                                      : skills::planKick(w, k.target, w.params().ball_speed_max);
     if (!plan) plan = skills::planKick(w, k.target, 1.5);
     if (!plan) return std::nullopt;

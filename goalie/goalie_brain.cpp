@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "agent/set_plays.hpp"
+#include "skills/ball_options.hpp"
 #include "skills/body_ball.hpp"
 #include "skills/body_intercept.hpp"
 #include "skills/body_kick.hpp"
@@ -236,19 +237,11 @@ std::optional<skills::BodyCommand> GoalieBrain::kickOut(bool after_catch) {
         return skills::moveCommand(Vec2(-field::kHalfLength + 12.0, up <= down ? -10.0 : 10.0));
     }
     if (waited < wait && waited < 80) return skills::turnToPoint(w, Vec2(0.0, w.self.pos.y()), 0.3);
-    // A pass to the most forward open teammate that is far enough to leave the area.
-    const wm::PlayerState* best = nullptr;
-    for (const auto& t : w.teammates) {
-        if (t.age_cycles > 15) continue;
-        const double dist = (t.pos - w.ball.pos).norm();
-        if (dist < 12.0 || dist > 35.0 || t.pos.x() < -36.0) continue;
-        const double v0 = std::min(w.params().ball_speed_max,
-                                   skills::firstSpeedFor(dist, 1.2, w.params().ball_decay));
-        if (!skills::lineIsClear(w, w.ball.pos, t.pos, v0)) continue;
-        if (!best || t.pos.x() > best->pos.x()) best = &t;
-    }
-    if (best) {
-        if (auto p = skills::pass(w, best->pos, 1.2)) return p->command;
+    // The open-play pass judgement (receiver before every opponent), to a teammate out of
+    // the area; else a clearance.
+    const auto pass = skills::bestPass(w, config().baseline.options, false);
+    if (pass && pass->target.x() > -36.0 && (pass->target - w.ball.pos).norm() >= 12.0) {
+        if (auto p = skills::pass(w, pass->target, pass->end_speed)) return p->command;
     }
     if (auto p = skills::clearBall(w)) return p->command;
     return skills::planKick(w, Vec2(0.0, w.ball.pos.y() < 0 ? -25.0 : 25.0), w.params().ball_speed_max)

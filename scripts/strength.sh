@@ -6,7 +6,8 @@
 # play, our goalie's save rate on shots on target and the lowest stamina. One CSV row per game.
 #
 #   scripts/strength.sh --opponent baseline|'COMMAND' [--games N] [--server PATH] [--seed N]
-#                       [--bin-dir DIR] [--out DIR] [--port N] [--timeout S] [--no-heatmap]
+#                       [--bin-dir DIR] [--config FILE] [--out DIR] [--port N] [--timeout S]
+#                       [--no-heatmap]
 #                       [server::NAME=VALUE ...]
 #
 #   --opponent  baseline: the scripted team; 'COMMAND': a team's start script, run with
@@ -15,16 +16,18 @@
 #   --games     games to play (default 5); --seed N: game i gets seed N+i (fuzzball-server only)
 #   --server    another rcssserver-compatible binary (default: BIN/fuzzball-server)
 #   --bin-dir   where our binaries are (default build/bin); the team starts with scripts/start.sh
+#   --config    our team's configuration (default: config/team.yaml), as start.sh --config
 #   --out       folder for game logs, the CSV (games.csv) and heat maps (default out/strength)
 #   server::... options for the server, e.g. server::half_time=20 for short test games.
 # Prints a progress line with an ETA after every game and the summary at the end.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
 
 opponent=baseline games=5 server_bin="" seed="" port=6000 timeout_s=1800 heatmap=1
 bin_dir="$ROOT/build/bin" out_dir="$ROOT/out/strength"
 server_args=()
+team_config=""
 while (($#)); do
   case "$1" in
     --opponent) opponent=${2:?--opponent needs a value}; shift 2 ;;
@@ -32,6 +35,7 @@ while (($#)); do
     --server) server_bin=${2:?--server needs a path}; shift 2 ;;
     --seed) seed=${2:?--seed needs a number}; shift 2 ;;
     --bin-dir) bin_dir=${2:?--bin-dir needs a folder}; shift 2 ;;
+    --config) team_config=${2:?--config needs a file}; shift 2 ;;
     --out) out_dir=${2:?--out needs a folder}; shift 2 ;;
     --port) port=${2:?--port needs a number}; shift 2 ;;
     --timeout) timeout_s=${2:?--timeout needs seconds}; shift 2 ;;
@@ -43,6 +47,10 @@ while (($#)); do
 done
 [[ "$games" =~ ^[1-9][0-9]*$ ]] || { echo "strength.sh: --games must be >= 1" >&2; exit 2; }
 bin_dir=$(cd "$bin_dir" && pwd)
+if [ -n "$team_config" ]; then
+  [ -f "$team_config" ] || { echo "strength.sh: config file '$team_config' not found" >&2; exit 2; }
+  team_config=$(cd "$(dirname "$team_config")" && pwd)/$(basename "$team_config")
+fi
 default_server="$bin_dir/fuzzball-server"
 [ -n "$server_bin" ] || server_bin="$default_server"
 for b in "$server_bin" "$bin_dir/fuzzball-rcg-stats" "$bin_dir/fuzzball-player"; do
@@ -80,7 +88,7 @@ play_game() {
   for _ in $(seq 1 100); do udp_busy "$port" && break; sleep 0.05; done
   udp_busy "$port" || { cat "$dir/server.out" >&2; echo "strength.sh: no server on $port" >&2; return 1; }
   FUZZBALL_BIN_DIR="$bin_dir" setsid nice -n 10 "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$port" \
-    -t Fuzzball >"$dir/fuzzball.out" 2>&1 &
+    -t Fuzzball ${team_config:+--config "$team_config"} >"$dir/fuzzball.out" 2>&1 &
   group_pids+=("$!")
   sleep 0.5
   if [ "$opponent" = baseline ]; then
