@@ -85,14 +85,16 @@ int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory
         return 1;
     }
     if (config_path.empty()) config_path = defaultTeamConfigPath(argc > 0 ? argv[0] : nullptr);
+    // A configuration that cannot be used is a setup failure (3), like a bad vector file:
+    // starting the player again cannot help (scripts/start.sh stops the team on it).
     if (config_path.empty()) {
         std::cerr << "cannot find config/team.yaml; pass --config FILE\n";
-        return 1;
+        return 3;
     }
     auto config = loadTeamConfig(config_path);
     if (!config) {
         std::cerr << "bad team configuration:\n" << config.error().message << "\n";
-        return 1;
+        return 3;
     }
     config->learning_mode = learning_mode;
     config->vectors_dir = vectors_dir;
