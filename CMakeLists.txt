@@ -30,6 +30,29 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(FUZZBALL_WERROR)
   add_compile_options(-Werror)
 endif()
+# -DFUZZBALL_SANITIZE=address,undefined: every target (libraries, programs, tests) built and
+# linked with those sanitizers; any UndefinedBehaviorSanitizer report aborts the program.
+set(FUZZBALL_SANITIZE "" CACHE STRING
+    "Comma-separated sanitizers for every target: address, undefined, leak, thread (empty: none)")
+if(FUZZBALL_SANITIZE)
+  string(REPLACE "," ";" fuzzball_sanitizers "${FUZZBALL_SANITIZE}")
+  foreach(s ${fuzzball_sanitizers})
+    if(NOT s MATCHES "^(address|undefined|leak|thread)$")
+      message(FATAL_ERROR "FUZZBALL_SANITIZE: unknown sanitizer '${s}' in '${FUZZBALL_SANITIZE}' "
+                          "(known: address, undefined, leak, thread)")
+    endif()
+  endforeach()
+  if("thread" IN_LIST fuzzball_sanitizers AND
+     ("address" IN_LIST fuzzball_sanitizers OR "leak" IN_LIST fuzzball_sanitizers))
+    message(FATAL_ERROR "FUZZBALL_SANITIZE: thread cannot be combined with address or leak "
+                        "('${FUZZBALL_SANITIZE}')")
+  endif()
+  add_compile_options(-fsanitize=${FUZZBALL_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${FUZZBALL_SANITIZE})
+  if("undefined" IN_LIST fuzzball_sanitizers)
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
 
 # Third-party parts, all from Debian packages (scripts/setup.sh installs them).
 find_package(Threads REQUIRED)
