@@ -26,8 +26,31 @@ bool YamlReader::load(YAML::Node& root) {
     return true;
 }
 
+namespace {
+
+// Keys and values come from the file: a control character in them (a NUL, a newline in a
+// quoted key) is shown escaped, so that every error stays one line starting with the file.
+std::string printable(const std::string& s) {
+    std::string out;
+    for (unsigned char c : s) {
+        if (c == '\n') out += "\\n";
+        else if (c == '\t') out += "\\t";
+        else if (c < 0x20 || c == 0x7f) {
+            static const char* hex = "0123456789abcdef";
+            out += "\\x";
+            out += hex[c >> 4];
+            out += hex[c & 15];
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
 void YamlReader::fail(const std::string& path, const std::string& message) {
-    errors_.push_back(file_ + ": " + path + ": " + message);
+    errors_.push_back(file_ + ": " + printable(path) + ": " + printable(message));
 }
 
 YAML::Node YamlReader::child(const YAML::Node& parent, const std::string& path,

@@ -3,6 +3,7 @@
 #   OUT/messages/  every distinct message the server sent (RECV lines of the client logs)
 #   OUT/sexp/      the same plus every distinct command the clients sent (SEND lines)
 #   OUT/rcg/       a sample of game-log lines (show / playmode / team / msg)
+#   OUT/config/    team.yaml seeds for team_config_fuzz (from config/, not the traces)
 #   OUT/messages.dict  a libFuzzer dictionary of protocol words
 # Usage: fuzz/make_corpus.sh [SHARED_DIR] [OUT_DIR]
 #   SHARED_DIR defaults to $FUZZBALL_SHARED_DIR or <repo>/../shared, OUT_DIR to build-fuzz/corpus.
@@ -82,5 +83,17 @@ cat > "$out/messages.dict" <<'DICT'
 " nan"
 " 0x9"
 DICT
-echo "corpus: $(ls "$out/messages" | wc -l) messages, $(ls "$out/sexp" | wc -l) sexp seeds," \
+# Seeds of team_config_fuzz: the shipped team.yaml and a few edits of it.
+mkdir -p "$out/config"
+cp "$repo/config/team.yaml" "$out/config/team.yaml"
+sed 's/^decision: .*/decision: learned/' "$repo/config/team.yaml" >"$out/config/learned.yaml"
+grep -v '^ *#' "$repo/config/team.yaml" | grep -v '^$' >"$out/config/bare.yaml"
+printf 'client: {server_wait_seconds: 2, see_wait_ms: 10}\nroles: {tie_margin_cycles: 0.5}\n' \
+  >"$out/config/flow.yaml"
+# Its dictionary: every key of team.yaml and a few YAML tokens.
+{ grep -o '^ *[a-z_]*:' "$repo/config/team.yaml" | tr -d ' ' | sort -u | sed 's/.*/"&"/'
+  printf '%s\n' '"- "' '"{"' '"}"' '"["' '"]"' '"? "' '"&a "' '"*a"' '"!!str "' '"~"' '".inf"' \
+    '"1e999"' '"0x10"' '"\n  "' '"learned"' '"baseline"'; } >"$out/config.dict"
+
+echo "corpus: $(ls "$out/config" | wc -l) configs, $(ls "$out/messages" | wc -l) messages, $(ls "$out/sexp" | wc -l) sexp seeds," \
      "$(ls "$out/rcg" | wc -l) rcg lines in $out"

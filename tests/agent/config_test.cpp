@@ -104,6 +104,17 @@ TEST(AgentConfig, ASectionThatIsNotAMapIsAnError) {
               std::string::npos) << c.error().message;
 }
 
+// Found by fuzz/team_config_fuzz.cpp: a key with a newline or NUL in it made an error of two
+// lines, the second without the file name.
+TEST(AgentConfig, ControlCharactersInKeysAreEscaped) {
+    TempDir d;
+    d.write("formation.yaml", shipped("formation.yaml"));
+    const std::string path = d.write("team.yaml", shipped("team.yaml") + "\"bad\\nkey\\0\": 1\n");
+    auto c = loadTeamConfig(path);
+    ASSERT_FALSE(c);
+    EXPECT_EQ(c.error().message, path + ": bad\\nkey\\x00: unknown key");
+}
+
 TEST(AgentConfig, FormationErrorsNameTheKey) {
     TempDir d;
     d.write("team.yaml", shipped("team.yaml"));
