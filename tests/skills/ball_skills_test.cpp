@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "skills/body_ball.hpp"
 #include "skills/body_intercept.hpp"
+#include "skills/body_move.hpp"
 #include "skills/neck_view.hpp"
 #include "tests/skills/physics_harness.hpp"
 
@@ -35,9 +37,11 @@ TEST(SkillsBall, PassArrivesCatchable) {
         }
         h.step();
     }
-    EXPECT_LT(best, 1.0);
-    EXPECT_GT(speed, 0.4);
-    EXPECT_LT(speed, 1.4);  // a receiver stops that without trouble
+    // It reaches the receiver (0.1 m measured) with the end speed the skill aims at
+    // (kPassEndSpeed, 0.9 m/cycle; 0.906 measured), within a cycle's decay either way.
+    std::printf("pass to 19.3 m: closest %.3f m at %.3f m/cycle\n", best, speed);
+    EXPECT_LT(best, 0.3);
+    EXPECT_NEAR(speed, skills::kPassEndSpeed, 0.06);
 }
 
 TEST(SkillsBall, ShootIsFastAndOnTarget) {
@@ -69,17 +73,30 @@ TEST(SkillsBall, DribbleKeepsTheBallAndMovesForward) {
         h.step();
         if (c > 5) max_sep = std::max(max_sep, (h.ball.pos - h.player().pos).norm());
     }
-    EXPECT_GT(h.player().pos.x(), -20.0 + 25.0);  // about half the running speed or better
-    EXPECT_LT(std::abs(h.ball.pos.y()), 4.0);
-    EXPECT_LT(max_sep, 6.0);  // never lost the ball
+    std::printf("dribble 60 cycles: %.2f m forward, widest gap %.2f m, ball y %.2f\n",
+                h.player().pos.x() + 20.0, max_sep, h.ball.pos.y());
+    // 39 m measured: well over half the top speed (1.05 m/cycle) with the ball.
+    EXPECT_GT(h.player().pos.x(), -20.0 + 32.0);
+    EXPECT_LT(std::abs(h.ball.pos.y()), 2.0);
+    // Never lost the ball: each kick sends it 3 m ahead of where he is and he catches up, the
+    // gap at most 1.4 m measured; 2 m allowed.
+    EXPECT_LT(max_sep, 2.0);
     EXPECT_EQ(h.ball_collisions, 0);
 }
 
+// The opponent runs past right in front of the holder (from 4 m to his left to 4 m to his
+// right, 1 m ahead): the holder has to move the ball round himself, away from him, as he
+// passes. (The skill takes the opponent where he is now, not where he will be: one pressing
+// into the holder every cycle reaches the ball, which this test does not ask for.)
 TEST(SkillsBall, HoldKeepsTheBallAwayFromAnOpponent) {
     PhysicsHarness h(true, 4);
     h.addPlayer(Vec2(0.0, 0.0), 0.0);
-    h.addPlayer(Vec2(1.6, 0.4), core::kPi, true);  // an opponent right in front
+    const double path_x = 1.0;  // 0.4 m beyond the ball
+    h.addPlayer(Vec2(path_x, 4.0), -core::kPi / 2, true);
     h.ball.pos = Vec2(0.6, 0.2);
+    skills::GoToOptions run;
+    run.dist_tolerance_m = 0.0;
+    run.stop_at_target = false;
     int kickable = 0;
     double min_opp = 1e9;
     for (int c = 0; c < 30; ++c) {
@@ -87,11 +104,15 @@ TEST(SkillsBall, HoldKeepsTheBallAwayFromAnOpponent) {
         if (w.ballKickable()) ++kickable;
         auto cmd = skills::holdBall(w, Vec2(52.5, 0.0));
         if (cmd) h.command(*cmd);
+        if (auto o = skills::goToPoint(h.view(1), Vec2(path_x, -40.0), run)) h.command(*o, 1);
         h.step();
-        if (c > 2) min_opp = std::min(min_opp, (h.ball.pos - h.player(1).pos).norm());
+        min_opp = std::min(min_opp, (h.ball.pos - h.player(1).pos).norm());
     }
+    std::printf("hold vs an opponent running past: kickable %d/30, nearest %.2f m, opponent at y %.1f\n",
+                kickable, min_opp, h.player(1).pos.y());
+    EXPECT_LT(h.player(1).pos.y(), -4.0);  // he really ran past
     EXPECT_GE(kickable, 28);
-    EXPECT_GT(min_opp, 1.3);  // out of the opponent's kickable area after the first move
+    EXPECT_GT(min_opp, h.opp_type.kickableArea(h.sp) + 0.1);  // never within his reach
 }
 
 TEST(SkillsBall, ClearGoesFarAndAwayFromOpponents) {

@@ -1,4 +1,5 @@
-// Body_KickToPoint against the server's physics: accuracy from 20 m with the noise off, the
+// Body_KickToPoint against the server's physics: accuracy from 20 m with the noise off (the
+// error measured is 2 mm; 5 cm allowed), the
 // multi-step kick for targets behind the kicker, and never a kick into the kicker's own body.
 #include <gtest/gtest.h>
 
@@ -43,7 +44,7 @@ KickRun kickAndRoll(PhysicsHarness& h, const Vec2& target, double end_speed) {
     return r;
 }
 
-TEST(SkillsKick, LandsWithinOneMetreFromTwentyMetresNoiseOff) {
+TEST(SkillsKick, LandsWithinFiveCentimetresFromTwentyMetresNoiseOff) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> ang(-core::kPi, core::kPi);
     double worst = 0.0;
@@ -61,11 +62,11 @@ TEST(SkillsKick, LandsWithinOneMetreFromTwentyMetresNoiseOff) {
         if (r.kicks > 1) ++multi;
         const double err = (r.rest - target).norm();
         worst = std::max(worst, err);
-        EXPECT_LT(err, 1.0) << "trial " << trial << " kicks " << r.kicks;
+        EXPECT_LT(err, 0.05) << "trial " << trial << " kicks " << r.kicks;
         EXPECT_EQ(h.ball_collisions, 0) << "trial " << trial;
     }
-    // Random body/target directions need multi-step kicks now and then.
-    EXPECT_GT(multi, 0);
+    // Random body/target directions need multi-step kicks now and then (14 of the 40).
+    EXPECT_GE(multi, 8);
     std::printf("kick to 20 m, 40 trials: worst error %.3f m, %d multi-step\n", worst, multi);
 }
 
@@ -122,7 +123,9 @@ TEST(SkillsKick, MultiStepNeverKicksTheBallIntoTheKicker) {
         if (kicks > 1) ++multi;
         EXPECT_EQ(h.kick_faults, 0) << "trial " << trial;
     }
-    EXPECT_GT(multi, 50);
+    // Nearly every such kick takes several steps (188 of 200 measured): the check above ran.
+    std::printf("kick behind the kicker, 200 trials: %d multi-step\n", multi);
+    EXPECT_GE(multi, 170);
 }
 
 TEST(SkillsKick, OneKickWhenTheRateAllows) {

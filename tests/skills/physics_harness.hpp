@@ -135,7 +135,7 @@ public:
     bool last_ball_collision = false;
 
 private:
-    std::mt19937 rng_;
+    phys::Rng rng_;  // the server's generator type
     std::vector<server::PlayerBody> players_;
     int time_ = 0;
 };
