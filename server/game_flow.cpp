@@ -63,6 +63,7 @@ void Simulation::kickOff() {
     w.ball_holder = -1;
     placeBall(w, left ? 1 : -1, core::Vec2::Zero());
     if (left && w.time == 0) assignPlayerTypes();
+    if (auto log = spdlog::get("server")) log->info("Kick-off at time {}", w.time);
     changePlayMode(left ? PlayMode::KickOff_L : PlayMode::KickOff_R);
 }
 

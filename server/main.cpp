@@ -29,6 +29,11 @@ void printHelp() {
         "  --seed N            seed of the game's random generator (default: current time);\n"
         "                      with the same seed and inputs a game is reproducible\n"
         "  --bind ADDRESS      address to listen on (default 0.0.0.0)\n"
+        "  --wait-for-players N  synch mode: before the first step, send nothing until N\n"
+        "                      players are connected (at most --wait-for-players-s, default 15),\n"
+        "                      then step without pauses: a seeded game does not depend on\n"
+        "                      when each player connected (docs/server.md)\n"
+        "  --wait-for-players-s S  the longest wait for them, in seconds\n"
         "  --help              this text\n\n"
         "Ports: server::port (players, 6000), server::coach_port (trainer, 6001),\n"
         "server::olcoach_port (online coaches, 6002). Synchronous mode: server::synch_mode=1.\n\n"
@@ -55,11 +60,31 @@ int main(int argc, char** argv) {
     server::SimulationOptions opt;
     bool seed_given = false;
     std::string bind = "0.0.0.0";
+    server::StartHold hold;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--help" || a == "-h") {
             printHelp();
             return 0;
+        }
+        if (a == "--wait-for-players" || a == "--wait-for-players-s") {
+            int v = -1;
+            try {
+                size_t used = 0;
+                if (i + 1 < argc) v = std::stoi(argv[i + 1], &used);
+                if (i + 1 >= argc || used != std::string(argv[i + 1]).size()) v = -1;
+            } catch (const std::exception&) {
+                v = -1;
+            }
+            if (v < 0 || (a == "--wait-for-players" && v > 22)) {
+                std::cerr << "fuzzball-server: " << a << " needs a number"
+                          << (a == "--wait-for-players" ? " of players (0..22)" : " of seconds") << '\n';
+                return 2;
+            }
+            ++i;
+            if (a == "--wait-for-players") hold.players = v;
+            else hold.limit = std::chrono::seconds(v);
+            continue;
         }
         if (a == "--seed" || a == "--bind") {
             if (i + 1 >= argc) {
@@ -111,12 +136,14 @@ int main(int argc, char** argv) {
         std::cerr << "fuzzball-server: cannot open the UDP ports: " << e.what() << '\n';
         return 1;
     }
+    // Synch mode: the players' datagrams of a cycle are executed in player order.
+    opt.order_commands = opt.sp.synch_mode;
     server::Simulation sim(opt, *net);
     net->attach(&sim);
     net->start();
 
     std::unique_ptr<server::Timer> timer;
-    if (opt.sp.synch_mode) timer = std::make_unique<server::SynchTimer>(io, sim);
+    if (opt.sp.synch_mode) timer = std::make_unique<server::SynchTimer>(io, sim, hold);
     else timer = std::make_unique<server::RealTimeTimer>(io, sim);
 
     boost::asio::signal_set signals(io, SIGINT, SIGTERM);

@@ -19,7 +19,8 @@ namespace fuzzball::server {
 using core::PlayMode;
 
 Simulation::Simulation(const SimulationOptions& options, Outbox& outbox)
-    : world_(options.sp, options.pp, options.seed), outbox_(outbox) {
+    : world_(options.sp, options.pp, options.seed), outbox_(outbox),
+      order_commands_(options.order_commands) {
     kick_off_wait_ = std::max(0, world_.sp.kick_off_wait);
     connect_wait_ = std::max(0, world_.sp.connect_wait);
     game_over_wait_ = world_.sp.game_over_wait;
@@ -135,23 +136,22 @@ void Simulation::receive(ClientId id, std::string_view text) {
     auto it = clients_.find(id);
     if (it == clients_.end()) return;
     ClientInfo& info = it->second;
-    logRecv(clientName(info), text);
-    const bool terminated = !text.empty() && text.find('\0') != std::string_view::npos;
     if (info.kind == ClientKind::Player) {
         if (info.player < 0) return;
-        const double version = info.version;
-        const core::ParsedCommands parsed = core::parsePlayerCommands(text);
-        for (const core::PlayerCommand& c : parsed.commands) {
-            Player& p = world_.players[info.player];
-            if (!p.enabled || p.client != id) return;  // (bye) ended the session
-            executePlayer(id, p, info, c);
+        core::ParsedCommands parsed = core::parsePlayerCommands(text);
+        if (!order_commands_) {
+            executeDatagram(id, text, parsed);
+            return;
         }
-        if (!clients_.count(id)) return;
-        if (parsed.error) send(id, "(error illegal_command_form)");
-        if (!terminated && version >= 8.0)
-            send(id, "(warning message_not_null_terminated)");
+        // The synch timer steps once everyone is done; a player who leaves is done too.
+        for (const core::PlayerCommand& c : parsed.commands)
+            if (std::holds_alternative<core::cmd::Done>(c) || std::holds_alternative<core::cmd::Bye>(c))
+                info.done = true;
+        held_.push_back(HeldDatagram{info.player, id, std::string(text), std::move(parsed)});
         return;
     }
+    releaseHeld();  // the other clients' datagrams keep their place among the players'
+    logRecv(clientName(info), text);
     if (info.kind == ClientKind::Monitor) {
         receiveMonitor(id, text);
         return;
@@ -164,6 +164,32 @@ void Simulation::receive(ClientId id, std::string_view text) {
         return;
     }
     receiveOnlineCoach(id, info, text);
+}
+
+void Simulation::executeDatagram(ClientId id, std::string_view text, const core::ParsedCommands& parsed) {
+    auto it = clients_.find(id);
+    if (it == clients_.end() || it->second.player < 0) return;
+    ClientInfo& info = it->second;
+    logRecv(clientName(info), text);
+    const bool terminated = !text.empty() && text.find('\0') != std::string_view::npos;
+    const double version = info.version;
+    for (const core::PlayerCommand& c : parsed.commands) {
+        Player& p = world_.players[info.player];
+        if (!p.enabled || p.client != id) return;  // (bye) ended the session
+        executePlayer(id, p, info, c);
+    }
+    if (!clients_.count(id)) return;
+    if (parsed.error) send(id, "(error illegal_command_form)");
+    if (!terminated && version >= 8.0) send(id, "(warning message_not_null_terminated)");
+}
+
+void Simulation::releaseHeld() {
+    if (held_.empty()) return;
+    std::vector<HeldDatagram> held;
+    held.swap(held_);
+    std::stable_sort(held.begin(), held.end(),
+                     [](const HeldDatagram& a, const HeldDatagram& b) { return a.player < b.player; });
+    for (const HeldDatagram& h : held) executeDatagram(h.id, h.text, h.parsed);
 }
 
 // Online coach: (done), (say ...) freeform (heard by the players as
@@ -221,7 +247,7 @@ void Simulation::sendSensors() {
         send(p.client, senseBodyMessage(w, p));
         if (p.side > 0 ? w.sp.fullstate_l : w.sp.fullstate_r) send(p.client, fullstateMessage(w, p));
     }
-    audio_.deliver(w, w.rng, [&](int li, const std::string& msg) {
+    audio_.deliver(w, [&](int li, const std::string& msg) {
         const Player& l = w.players[li];
         if (l.client != kNoClient) send(l.client, msg);
     });
@@ -229,7 +255,8 @@ void Simulation::sendSensors() {
         if (!p.enabled || p.client == kNoClient) continue;
         if (++p.see_counter >= seeInterval(p)) {
             p.see_counter = 0;
-            send(p.client, seeMessage(w, p, w.rng));
+            physics::Rng rng = w.noise(Noise::See, World::index(p.side, p.unum));
+            send(p.client, seeMessage(w, p, rng));
         }
     }
     for (const auto& [id, c] : clients_)
@@ -251,6 +278,11 @@ void Simulation::sendThink() {
             c.done = true;
         }
     }
+}
+
+void Simulation::sendKeepAlive() {
+    for (const Player& p : world_.players)
+        if (p.enabled && p.client != kNoClient && p.synch_see) send(p.client, "(ok synch_see)");
 }
 
 bool Simulation::allDone() const {

@@ -41,6 +41,12 @@ struct SimulationOptions {
     unsigned seed = 0;
     bool write_logs = true;  // game_logging / text_logging as in sp, else none
     std::time_t start_time = 0;  // names the logs; 0: now
+    // The players' datagrams of a think phase are executed when it ends (before the step, or
+    // before a trainer's, coach's or monitor's datagram or a connection), in player order (l 1..11,
+    // then r 1..11), each player's in arrival order; replies go out then. rcssserver executes
+    // each on arrival, so the order in which 22 processes happen to answer decides who kicks
+    // first and which say is heard. fuzzball-server sets it in synch mode.
+    bool order_commands = false;
 };
 
 class Simulation : private GameControl {
@@ -62,7 +68,8 @@ public:
     // parameter burst again on the client's own socket, and true; anything else false (the
     // caller answers (error only_init_allowed_on_init_port), as rcssserver does).
     bool repeatInit(ClientId id, std::string_view text);
-    // A datagram on a registered client's own socket.
+    // A datagram on a registered client's own socket (a player's is held until the end of the
+    // think phase with SimulationOptions::order_commands; its (done) or (bye) counts at once).
     void receive(ClientId id, std::string_view text);
     bool isClient(ClientId id) const { return clients_.count(id) != 0; }
 
@@ -71,6 +78,10 @@ public:
     void sendSensors();  // sense_body, fullstate, hear, synch see, see_global
     void sendThink();    // synch mode: (think) to everyone who must answer
     bool allDone() const;
+    // While the synch timer waits for the players before the first step (StartHold): the
+    // connected synch-see players get their (ok synch_see) again, which changes nothing for
+    // them, so that a player does not take the silence for a server gone away.
+    void sendKeepAlive();
     void finish();       // final log lines, close files
     // auto_mode: game_over_wait cycles after time_over the game is over and the server
     // should exit (reference 5.2); the timers stop then.
@@ -112,11 +123,16 @@ private:
     void assignPlayerTypes();
 
     void send(ClientId id, std::string_view msg) { outbox_.send(id, msg); }
+    // A player's datagram: log it, execute its commands, reply.
+    void executeDatagram(ClientId id, std::string_view text, const core::ParsedCommands& parsed);
+    // order_commands: executes the held datagrams in player order.
+    void releaseHeld();
     void sendToPlayers(std::string_view msg);
     void logRecv(const std::string& who, std::string_view text);
     std::string clientName(const ClientInfo& info) const;
-    // Stadium::collisions (step.cpp); `holder`: the goalie holding the ball, or null.
-    void resolveAllCollisions(const PlayerBody* holder);
+    // Stadium::collisions (step.cpp); `holder`: the goalie holding the ball, or null. `mover`
+    // (a player index after his move, else -1) and `sub` key its random stream.
+    void resolveAllCollisions(const PlayerBody* holder, int mover = -1, int sub = 0);
     const PlayerBody* ballHolder() const {
         return world_.ball_holder >= 0 ? &world_.players[world_.ball_holder].body : nullptr;
     }
@@ -133,6 +149,14 @@ private:
     int kick_off_wait_ = 0;
     int connect_wait_ = 0;
     int game_over_wait_ = 0;
+    struct HeldDatagram {
+        int player;  // World::players index: the execution order
+        ClientId id;
+        std::string text;
+        core::ParsedCommands parsed;
+    };
+    bool order_commands_ = false;
+    std::vector<HeldDatagram> held_;
 };
 
 }  // namespace fuzzball::server

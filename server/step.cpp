@@ -25,7 +25,7 @@ void keepInPitchArea(core::Vec2& pos) {
 
 // rcssserver's Stadium::collisions: after the movement of a step, and at once after a trainer's
 // or a player's move (so a player put onto another pushes both apart).
-void Simulation::resolveAllCollisions(const PlayerBody* holder) {
+void Simulation::resolveAllCollisions(const PlayerBody* holder, int mover, int sub) {
     World& w = world_;
     std::vector<PlayerBody*> bodies;
     std::vector<int> indices;
@@ -36,7 +36,8 @@ void Simulation::resolveAllCollisions(const PlayerBody* holder) {
     }
     std::vector<physics::CollisionFlags> flags(bodies.size());
     std::vector<int> touched;
-    physics::resolveCollisions(bodies, w.ball, w.sp, w.mode == PlayMode::PlayOn, holder, w.rng, &flags,
+    physics::Rng rng = w.noise(Noise::Collisions, mover, sub);
+    physics::resolveCollisions(bodies, w.ball, w.sp, w.mode == PlayMode::PlayOn, holder, rng, &flags,
                                &touched);
     for (size_t k = 0; k < flags.size(); ++k) {
         Player& p = w.players[indices[k]];
@@ -48,14 +49,18 @@ void Simulation::resolveAllCollisions(const PlayerBody* holder) {
 }
 
 void Simulation::step() {
+    releaseHeld();  // the think phase is over
     World& w = world_;
     const core::ServerParams& sp = w.sp;
+    ++w.steps;
+    w.trainer_moves = 0;
 
     // 1. dash effects, per-cycle command slots, arm ageing
     for (Player& p : w.players) {
         if (!p.enabled) continue;
         p.dashed = p.body.left_leg.active || p.body.right_leg.active;
-        physics::applyLegs(p.body, sp, w.rng);
+        physics::Rng rng = w.noise(Noise::Legs, World::index(p.side, p.unum));
+        physics::applyLegs(p.body, sp, rng);
         if (p.tackle_cycles > 0) --p.tackle_cycles;
         if (p.foul_cycles > 0) --p.foul_cycles;
         p.slots.newCycle(p.tackle_cycles > 0 || p.foul_cycles > 0);
@@ -65,11 +70,13 @@ void Simulation::step() {
 
     // 3. movement by play mode
     auto moveAll = [&]() {
-        physics::moveBall(w.ball, sp, w.rng);
+        physics::Rng ball_rng = w.noise(Noise::MoveBall);
+        physics::moveBall(w.ball, sp, ball_rng);
         for (Player& p : w.players) {
             if (!p.enabled) continue;
             bool post = false;
-            physics::movePlayer(p.body, sp, w.rng, &post);
+            physics::Rng rng = w.noise(Noise::MovePlayer, World::index(p.side, p.unum));
+            physics::movePlayer(p.body, sp, rng, &post);
             if (post) p.collided_post = true;
             keepInPitchArea(p.body.pos);
         }

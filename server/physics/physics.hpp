@@ -22,10 +22,12 @@
 #include <vector>
 
 #include "server/physics/bodies.hpp"
+#include "server/physics/random.hpp"
 
 namespace fuzzball::server::physics {
 
-using Rng = std::mt19937;  // rcssserver uses std::mt19937 for game noise
+// Rng (random.hpp): rcssserver draws game noise from one std::mt19937; fuzzball-server from
+// keyed streams, so that the order of events inside a cycle does not change a draw.
 
 // ---- commands (effects written when the command is parsed) -----------------------------
 

@@ -36,6 +36,7 @@ void Simulation::sendInitBurst(ClientId id, double version, bool player) {
 }
 
 bool Simulation::connectPlayer(ClientId id, std::string_view text) {
+    releaseHeld();
     auto doc = core::SexpDocument::parse(text);
     if (!doc || doc->roots().empty() || !doc->roots()[0].isList()) {
         send(id, "(error unknown_command)");
@@ -133,6 +134,7 @@ bool Simulation::connectPlayer(ClientId id, std::string_view text) {
 }
 
 bool Simulation::repeatInit(ClientId id, std::string_view text) {
+    releaseHeld();
     auto it = clients_.find(id);
     if (it == clients_.end() || it->second.kind != ClientKind::Player) return false;
     auto doc = core::SexpDocument::parse(text);
@@ -201,6 +203,7 @@ bool Simulation::connectMonitor(ClientId id, const core::Sexp& e) {
 }
 
 bool Simulation::connectTrainer(ClientId id, std::string_view text) {
+    releaseHeld();
     const core::ParsedTrainerCommands parsed = core::parseTrainerCommands(text);
     if (parsed.error || parsed.commands.size() != 1 ||
         !std::holds_alternative<core::trainer::Init>(parsed.commands[0])) {
@@ -230,6 +233,7 @@ bool Simulation::connectTrainer(ClientId id, std::string_view text) {
 }
 
 bool Simulation::connectOnlineCoach(ClientId id, std::string_view text) {
+    releaseHeld();
     auto doc = core::SexpDocument::parse(text);
     if (!doc || doc->roots().empty() || doc->roots()[0].head() != "init" ||
         doc->roots()[0].size() < 2 || !doc->roots()[0][1].isAtom()) {

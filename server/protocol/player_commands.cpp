@@ -68,7 +68,8 @@ public:
     void operator()(const cmd::Turn& v) {
         if (!p_.slots.tryTake(SlotCommand::Turn)) return;
         ++p_.count.turn;
-        physics::turn(p_.body, sp_, v.moment, w_.rng);
+        physics::Rng rng = w_.noise(Noise::Turn, index_);
+        physics::turn(p_.body, sp_, v.moment, rng);
     }
 
     void operator()(const cmd::TurnNeck& v) {
@@ -133,7 +134,8 @@ void PlayerCommandExecutor::operator()(const cmd::Kick& v) {
         return;
     }
     if (held_by_me) w_.ball_holder = -1;
-    if (physics::kick(p_.body, w_.ball, sp_, v.power, v.dir, w_.rng) == physics::KickOutcome::Kicked) {
+    physics::Rng rng = w_.noise(Noise::Kick, index_);
+    if (physics::kick(p_.body, w_.ball, sp_, v.power, v.dir, rng) == physics::KickOutcome::Kicked) {
         p_.state |= kKick;
         ++p_.count.kick;
         sim_.referee_.ballKicked(sim_, p_);
@@ -152,7 +154,8 @@ void PlayerCommandExecutor::operator()(const cmd::Catch& v) {
         return;
     }
     p_.catch_ban = sp_.catch_ban_cycle;
-    const auto outcome = physics::goalieCatch(p_.body, w_.ball, sp_, v.dir, w_.rng);
+    physics::Rng rng = w_.noise(Noise::Catch, index_);
+    const auto outcome = physics::goalieCatch(p_.body, w_.ball, sp_, v.dir, rng);
     if (outcome != physics::CatchOutcome::Caught) {
         p_.state |= kCatchFault;
         if (outcome == physics::CatchOutcome::Missed) sim_.referee_.ballPunched(sim_, p_);
@@ -196,7 +199,7 @@ void PlayerCommandExecutor::operator()(const cmd::Move& v) {
         send("(warning moving_to_opponent_field)");
     p_.body.pos = core::Vec2(v.x * p_.side, v.y * p_.side);
     p_.body.vel = core::Vec2::Zero();
-    sim_.resolveAllCollisions(sim_.ballHolder());
+    sim_.resolveAllCollisions(sim_.ballHolder(), index_);
 }
 
 void PlayerCommandExecutor::operator()(const cmd::Tackle& v) {
@@ -212,7 +215,8 @@ void PlayerCommandExecutor::operator()(const cmd::Tackle& v) {
     const bool foul = v.foul.value_or(false) && opponent_has_ball;
     const bool playable = !kickForbidden(w_.mode) || w_.mode == PlayMode::CatchFault_L ||
                           w_.mode == PlayMode::CatchFault_R;
-    const auto r = physics::tackle(p_.body, w_.ball, sp_, v.power_or_dir, foul, playable, w_.rng);
+    physics::Rng rng = w_.noise(Noise::Tackle, index_);
+    const auto r = physics::tackle(p_.body, w_.ball, sp_, v.power_or_dir, foul, playable, rng);
     if (r.success) {
         p_.state |= kTackle;
         if (playable) {

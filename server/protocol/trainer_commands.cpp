@@ -41,7 +41,7 @@ void Simulation::trainerMovePlayer(ClientId id, const tr::MovePlayer& m) {
     }
     // Without a velocity the player keeps his own (Stadium::movePlayer).
     if (m.vx && m.vy) p.body.vel = core::Vec2(*m.vx, *m.vy);
-    resolveAllCollisions(ballHolder());
+    resolveAllCollisions(ballHolder(), -1, ++w.trainer_moves);
     send(id, "(ok move)");
 }
 

@@ -14,10 +14,10 @@ using core::PlayMode;
 
 namespace {
 
-bool draw(World& w, double probability) {
+bool draw(physics::Rng& rng, double probability) {
     if (probability >= 1.0) return true;
     if (!(probability > 0.0)) return false;
-    return std::uniform_real_distribution<double>(0.0, 1.0)(w.rng) < probability;
+    return std::uniform_real_distribution<double>(0.0, 1.0)(rng) < probability;
 }
 
 // An opponent running into the tackle: he dashed this cycle or the last, is no farther from
@@ -55,6 +55,7 @@ void FoulRule::tackleTaken(GameControl& g, RefereeMemory&, const Player& tackler
     const core::ServerParams& sp = w.sp;
     const double detect = tackler.body.type->foul_detect_probability;
     bool charge = false, yellow = false, red = false;
+    physics::Rng rng = w.noise(Noise::Foul, World::index(tackler.side, tackler.unum));
     for (Player& o : w.players) {
         if (!o.enabled || o.side == tackler.side) continue;
         if ((w.ball.pos - o.body.pos).norm() > o.body.type->kickableArea(sp)) continue;
@@ -62,20 +63,20 @@ void FoulRule::tackleTaken(GameControl& g, RefereeMemory&, const Player& tackler
         if (intentional) {
             o.foul_cycles = sp.foul_cycles;
             o.slots.lockBody();
-            seen = draw(w, detect);
+            seen = draw(rng, detect);
             charge |= seen;
         }
         if (!runsIntoTackle(tackler, o, w.ball.pos)) continue;
         if (intentional) {
             if (!seen) continue;
             yellow = true;
-            if (draw(w, sp.red_card_probability)) {
+            if (draw(rng, sp.red_card_probability)) {
                 yellow = false;
                 red = true;
             }
-        } else if (draw(w, detect)) {
+        } else if (draw(rng, detect)) {
             charge = true;
-            if (draw(w, sp.red_card_probability)) yellow = true;
+            if (draw(rng, sp.red_card_probability)) yellow = true;
         }
     }
     if (!charge && !yellow && !red) return;

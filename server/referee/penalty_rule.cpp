@@ -58,11 +58,12 @@ void PenaltyRule::start(GameControl& g) {
         w.teams[0].score != w.teams[1].score || !over)
         return;
     std::uniform_real_distribution<double> coin(0.0, 1.0);
-    field_side_ = coin(w.rng) < 0.5 ? 1 : -1;
+    physics::Rng rng = w.noise(Noise::Penalty, -1, 0);
+    field_side_ = coin(rng) < 0.5 ? 1 : -1;
     w.ball_holder = -1;
     g.refereeSay(field_side_ > 0 ? "penalty_onfield_l" : "penalty_onfield_r");
     // nextKick() switches sides first, so this is the opposite of the first taker.
-    taker_side_ = coin(w.rng) < 0.5 ? 1 : -1;
+    taker_side_ = coin(rng) < 0.5 ? 1 : -1;
     // The keeper defending the penalty goal starts near it.
     for (Player& p : w.players)
         if (p.enabled && p.goalie && p.side == -field_side_)
@@ -239,7 +240,8 @@ void PenaltyRule::checkResult(GameControl& g) {
     const int l = w.teams[0].pen_score, r = w.teams[1].pen_score;
     if (kicks_ > 2 * (sp.pen_max_extra_kicks + sp.pen_nr_kicks)) {
         if (sp.pen_random_winner) {
-            const bool left = std::uniform_real_distribution<double>(0.0, 1.0)(w.rng) < 0.5;
+            physics::Rng rng = w.noise(Noise::Penalty, -1, 1);
+            const bool left = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < 0.5;
             g.refereeSay(left ? "penalty_winner_l" : "penalty_winner_r");
             w.teams[left ? 0 : 1].pen_won = true;
         } else {

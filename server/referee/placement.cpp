@@ -105,6 +105,7 @@ void placePlayersInTheirField(World& w) {
     const bool kick_off_offside = w.sp.forbid_kick_off_offside && kick_off;
     std::uniform_real_distribution<double> half_x(0.0, f::kHalfLength);
     std::uniform_real_distribution<double> any_y(-f::kHalfWidth, f::kHalfWidth);
+    physics::Rng rng = w.noise(Noise::Placement);
     for (Player& p : w.players) {
         if (!p.enabled) continue;
         const double size = p.body.type->player_size;
@@ -112,8 +113,8 @@ void placePlayersInTheirField(World& w) {
             if (kick_off_offside) {
                 p.body.pos.x() = -p.side * size;
             } else {
-                const double x = half_x(w.rng);
-                const double y = any_y(w.rng);
+                const double x = half_x(rng);
+                const double y = any_y(rng);
                 p.body.pos = core::Vec2(-p.side * x, y);
             }
         }

@@ -1,6 +1,7 @@
 // Hear message delivery; see audio.hpp.
 #include "server/sensors/audio.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/geometry.hpp"
@@ -21,7 +22,7 @@ std::string Audio::playerToTrainer(int time, const World& w, const Player& speak
            "\" " + std::to_string(speaker.unum) + ") \"" + std::string(msg) + "\")";
 }
 
-void Audio::deliver(const World& w, std::mt19937& rng,
+void Audio::deliver(const World& w,
                     const std::function<void(int, const std::string&)>& send) {
     const std::string t = std::to_string(w.time);
     for (const std::string& c : coach_) {
@@ -51,6 +52,9 @@ void Audio::deliver(const World& w, std::mt19937& rng,
                 if (l.attention_side == sp.side && l.attention_unum == sp.unum) return s;
             }
             if (v.size() == 1) return v[0];
+            // By speaker, so the order in which the says came does not matter.
+            std::sort(v.begin(), v.end(), [](const Said* a, const Said* b) { return a->speaker < b->speaker; });
+            physics::Rng rng = w.noise(Noise::Hear, static_cast<int>(li), &v == &ours ? 0 : 1);
             return v[std::uniform_int_distribution<size_t>(0, v.size() - 1)(rng)];
         };
         auto emit = [&](const Said* s, bool our) {

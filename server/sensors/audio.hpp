@@ -19,7 +19,7 @@ public:
     void trainerSaid(std::string message) { coach_.push_back(std::move(message)); }
 
     // Delivers everything queued since the last call. `send(listener_index, text)`.
-    void deliver(const World& w, std::mt19937& rng,
+    void deliver(const World& w,
                  const std::function<void(int, const std::string&)>& send);
 
     static std::string refereeToPlayer(int time, std::string_view msg);

@@ -19,7 +19,7 @@ namespace {
 long long irint(double v) { return static_cast<long long>(std::rint(v)); }
 
 // decide(p): true with probability p (always for p >= 1, never for p <= 0).
-bool decide(double p, std::mt19937& rng) {
+bool decide(double p, physics::Rng& rng) {
     if (p >= 1.0) return true;
     if (p <= 0.0 || std::isnan(p)) return false;
     return std::bernoulli_distribution(p)(rng);
@@ -30,7 +30,7 @@ double logQuantize(double x, double step) { return std::exp(quantize(std::log(x 
 struct Observer {
     const World& w;
     const Player& self;
-    std::mt19937& rng;
+    physics::Rng& rng;
     double head;  // body + neck
     Vec2 focus;
     double half_va;
@@ -105,7 +105,7 @@ int seeInterval(const Player& p) {
     }
 }
 
-std::string seeMessage(const World& w, const Player& self, std::mt19937& rng) {
+std::string seeMessage(const World& w, const Player& self, physics::Rng& rng) {
     const double head = self.body.body + self.body.neck;
     Observer o{w, self, rng, head,
                self.body.pos + core::polar(self.focus_dist, head + self.focus_dir),

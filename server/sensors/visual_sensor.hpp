@@ -10,7 +10,7 @@
 
 namespace fuzzball::server {
 
-std::string seeMessage(const World& w, const Player& self, std::mt19937& rng);
+std::string seeMessage(const World& w, const Player& self, physics::Rng& rng);
 // View angle (radians) of a player in synch-see mode.
 double viewAngle(const World& w, const Player& p);
 // Cycles between two see messages in synch-see mode (1/2/3).

@@ -25,9 +25,34 @@ void RealTimeTimer::run() {
     }
 }
 
+void SynchTimer::waitForPlayers() {
+    auto logger = spdlog::get("server");
+    const auto begin = Clock::now();
+    const auto until = begin + hold_.limit;
+    auto keep_alive = begin + std::chrono::seconds(1);
+    while (!stop_ && sim_.connectedPlayers() < hold_.players && Clock::now() < until) {
+        io_.restart();
+        io_.run_one_until(std::min(until, keep_alive));
+        if (Clock::now() >= keep_alive) {
+            sim_.sendKeepAlive();
+            keep_alive += std::chrono::seconds(1);
+        }
+    }
+    started_full_ = sim_.connectedPlayers() >= hold_.players;
+    const long ms = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - begin).count();
+    if (!logger) return;
+    if (started_full_)
+        logger->info("{} players connected after {} ms: the game starts", sim_.connectedPlayers(), ms);
+    else if (!stop_)
+        logger->warn("only {} of {} players connected within {} ms: stepping without them (what "
+                     "happens before kick-off now depends on when the others connect)",
+                     sim_.connectedPlayers(), hold_.players, ms);
+}
+
 void SynchTimer::run() {
     int missed = 0;
     auto logger = spdlog::get("server");
+    if (hold_.players > 0) waitForPlayers();
     while (!stop_) {
         sim_.step();
         if (sim_.gameOver()) break;
@@ -37,7 +62,9 @@ void SynchTimer::run() {
         const auto start = Clock::now();
         const auto deadline = start + kMissTimeout;
         // At time 0 rcssserver sleeps 50 ms per cycle, so connecting clients get time.
-        const auto min_end = sim_.world().time == 0 ? start + std::chrono::milliseconds(50) : start;
+        // With everyone connected by the start hold there is no one to wait for.
+        const bool pause = sim_.world().time == 0 && !started_full_;
+        const auto min_end = pause ? start + std::chrono::milliseconds(50) : start;
         io_.restart();
         io_.poll();
         while (!stop_ && (!sim_.allDone() || Clock::now() < min_end) && Clock::now() < deadline) {
@@ -53,6 +80,8 @@ void SynchTimer::run() {
                 break;
             }
         } else {
+            if (!sim_.allDone() && started_full_ && logger)
+                logger->warn("Someone missed a cycle before kick-off (step {})", sim_.world().steps);
             missed = 0;
         }
     }

@@ -34,6 +34,16 @@ private:
     Simulation& sim_;
 };
 
+// Synch mode, before the first step: with players > 0 the timer neither steps nor sends
+// anything but a keep-alive (Simulation::sendKeepAlive, every second) until that many players
+// are connected (or `limit` has passed), so that what a player is told before kick-off does
+// not depend on when it connected; once they are all there, the steps before kick-off run as
+// fast as the clients answer (no 50 ms pause per step).
+struct StartHold {
+    int players = 0;
+    std::chrono::milliseconds limit{15000};  // connect_wait's 300 steps of 50 ms
+};
+
 // Synch mode: step, sensors, (think), then wait for every (done) or 1250 ms; after 20
 // incomplete cycles in a row the server shuts down.
 class SynchTimer : public Timer {
@@ -41,13 +51,20 @@ public:
     static constexpr std::chrono::milliseconds kMissTimeout{1250};
     static constexpr int kMaxMissed = 20;
 
-    SynchTimer(boost::asio::io_context& io, Simulation& sim) : io_(io), sim_(sim) {}
+    SynchTimer(boost::asio::io_context& io, Simulation& sim, StartHold hold = {})
+        : io_(io), sim_(sim), hold_(hold) {}
     void run() override;
     long cycles() const { return cycles_; }
+    // StartHold: whether every player it waited for was connected at the first step.
+    bool startedFull() const { return started_full_; }
 
 private:
+    void waitForPlayers();
+
     boost::asio::io_context& io_;
     Simulation& sim_;
+    StartHold hold_;
+    bool started_full_ = false;
     long cycles_ = 0;
 };
 

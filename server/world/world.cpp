@@ -7,10 +7,10 @@ namespace fuzzball::server {
 
 using core::PlayMode;
 
-World::World(const core::ServerParams& s, const core::PlayerParams& p, unsigned seed)
-    : sp(s), pp(p), rng(seed) {
+World::World(const core::ServerParams& s, const core::PlayerParams& p, unsigned game_seed)
+    : sp(s), pp(p), seed(game_seed) {
     // player::random_seed < 0 takes the server seed, as rcssserver does with its clock seed.
-    const unsigned type_seed = pp.random_seed >= 0 ? static_cast<unsigned>(pp.random_seed) : seed;
+    const unsigned type_seed = pp.random_seed >= 0 ? static_cast<unsigned>(pp.random_seed) : game_seed;
     types = physics::generatePlayerTypes(sp, pp, type_seed);
     if (pp.random_seed < 0) pp.random_seed = static_cast<int>(type_seed & 0x7fffffff);
     for (int si = 0; si < 2; ++si) {

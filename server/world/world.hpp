@@ -1,17 +1,19 @@
 // The state of one simulated game: parameters, player types, 22 player slots, the ball,
-// clock, play mode, teams and the game's random generator (seeded from --seed). Plain data
+// clock, play mode, teams and the game's random streams (keyed by --seed, noise.hpp). Plain data
 // owned by a Simulation; several worlds may live in one process.
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "core/params.hpp"
 #include "core/play_mode.hpp"
 #include "server/physics/bodies.hpp"
+#include "server/physics/random.hpp"
+#include "server/world/noise.hpp"
 #include "server/world/player.hpp"
 
 namespace fuzzball::server {
@@ -34,7 +36,11 @@ struct World {
     int stoppage = 0;
     core::PlayMode mode = core::PlayMode::BeforeKickOff;
     std::array<Team, 2> teams;
-    std::mt19937 rng;
+    unsigned seed = 0;
+    // Steps since the start (Simulation::step counts them): with the seed, the key of every
+    // random draw made in that step or in the think phase after it.
+    std::uint64_t steps = 0;
+    int trainer_moves = 0;  // trainer moves in this think phase (their collisions' sub key)
     int ball_holder = -1;  // index of the goalie holding the ball, or -1
     // The side taking the current or next kick-off / set play (+1, -1; 0 after a drop ball):
     // the other side is kept 9.15 m away (rcssserver's kick-off side, left at start).
@@ -47,6 +53,16 @@ struct World {
     // Bodies point into `types`: a world stays where it was built.
     World(const World&) = delete;
     World& operator=(const World&) = delete;
+
+    // The random stream for `purpose` concerning `object` (a player index, or -1) in the
+    // current step: the same key gives the same numbers, whatever was drawn before.
+    physics::Rng noise(Noise purpose, int object = -1, int sub = 0) const {
+        using physics::Rng;
+        std::uint64_t k = Rng::mix(seed + 0x6a09e667f3bcc909ull);
+        k = Rng::mix(k ^ steps);
+        k = Rng::mix(k ^ (static_cast<std::uint64_t>(purpose) << 32 | static_cast<std::uint32_t>(object + 1)));
+        return Rng(Rng::mix(k ^ static_cast<std::uint64_t>(sub)));
+    }
 
     static int index(int side, int unum) { return (side > 0 ? 0 : 11) + unum - 1; }
     Player& player(int side, int unum) { return players[index(side, unum)]; }
