@@ -93,7 +93,7 @@ printf 'client: {server_wait_seconds: 2, see_wait_ms: 10}\nroles: {tie_margin_cy
 # Its dictionary: every key of team.yaml and a few YAML tokens.
 { grep -o '^ *[a-z_]*:' "$repo/config/team.yaml" | tr -d ' ' | sort -u | sed 's/.*/"&"/'
   printf '%s\n' '"- "' '"{"' '"}"' '"["' '"]"' '"? "' '"&a "' '"*a"' '"!!str "' '"~"' '".inf"' \
-    '"1e999"' '"0x10"' '"\n  "' '"learned"' '"baseline"'; } >"$out/config.dict"
+    '"1e999"' '"0x10"' '"\x0a  "' '"learned"' '"baseline"'; } >"$out/config.dict"
 
 echo "corpus: $(ls "$out/config" | wc -l) configs, $(ls "$out/messages" | wc -l) messages, $(ls "$out/sexp" | wc -l) sexp seeds," \
      "$(ls "$out/rcg" | wc -l) rcg lines in $out"
