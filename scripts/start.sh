@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Starts the Fuzzball team against a running rcssserver-compatible server: the goalie first,
-# then the field players (as helios-base's start.sh does).
+# then the ten field players at once (each takes the role of the number the server gives it).
 #
 #   scripts/start.sh [-h HOST] [-p PORT] [-t TEAM] [-n N] [--config FILE]
 #                    [--log-dir DIR] [--debug] [--version V]
@@ -17,7 +17,7 @@
 # learned vectors and leaves at once. Each player sends its init again while no reply comes
 # (12 s); a field player that still does not connect is started again, up to 3 times, and
 # one that still fails is left out while the others play. Exits 1 with a message when no
-# server answers at HOST:PORT (the goalie, or two players in a row, cannot connect),
+# server answers at HOST:PORT (the goalie, or two field players, cannot connect),
 # otherwise when the players have left (time over) with 0 if all of them ended normally;
 # each one that did not is named with its exit status.
 # FUZZBALL_BIN_DIR overrides the folder of the binaries (default: build/bin of this checkout).
@@ -71,7 +71,7 @@ run_dir=$(mktemp -d)
 
 pids=()    # connected players
 names=()   # their start index, for the messages
-starting=""  # the player being connected
+starting=""  # the players being connected
 stop_all() {
   # Every process gets TERM at once (each saves and leaves by itself), then we wait for all.
   for pid in "${pids[@]}" $starting; do kill -TERM "$pid" 2>/dev/null || true; done
@@ -87,77 +87,94 @@ on_signal() {
 trap 'on_signal 130' INT
 trap 'on_signal 143' TERM
 
-# Starts one player and waits until it is connected (the server numbers players in
-# connection order, so this keeps uniform numbers in start order); a player that does not
-# connect is started again, up to $2 times in all. $1 = index, $2 = attempts, rest = command.
-# Returns 0 when connected, 3 when the player cannot be built (retrying cannot help), 1
-# otherwise.
-start_one() {
-  local i=$1 attempts=$2; shift 2
-  local ready="$run_dir/ready_$i" attempt pid code
-  for ((attempt = 1; attempt <= attempts; attempt++)); do
-    rm -f "$ready"
-    if [ -n "$log_dir" ]; then
-      "$@" -h "$host" -p "$port" -t "$team" --ready-file "$ready" "${extra[@]}" \
-        >>"$log_dir/${team}_$(printf '%02d' "$i").out" 2>&1 &
-    else
-      "$@" -h "$host" -p "$port" -t "$team" --ready-file "$ready" "${extra[@]}" &
-    fi
-    pid=$!
-    starting=$pid
-    for _ in $(seq 1 300); do  # 15 s; the player itself gives up after 12 s of init retries
-      if [ -s "$ready" ]; then
-        pids+=("$pid"); names+=("$i"); starting=""
-        return 0
+# Starts player $1 (rest = command) in the background; its pid goes to launched[$1].
+declare -A launched=() began=() tries=()
+launch() {
+  local i=$1; shift
+  rm -f "$run_dir/ready_$i"
+  if [ -n "$log_dir" ]; then
+    "$@" -h "$host" -p "$port" -t "$team" --ready-file "$run_dir/ready_$i" "${extra[@]}" \
+      >>"$log_dir/${team}_$(printf '%02d' "$i").out" 2>&1 &
+  else
+    "$@" -h "$host" -p "$port" -t "$team" --ready-file "$run_dir/ready_$i" "${extra[@]}" &
+  fi
+  launched[$i]=$!
+  began[$i]=$SECONDS
+  tries[$i]=$(( ${tries[$i]:-0} + 1 ))
+  starting+=" $!"
+}
+unstarting() { starting=$(tr ' ' '\n' <<<"$starting" | grep -vx "$1" | tr '\n' ' '); }
+
+# Connects the players $3.. (start indices) with command $2, all at once: the server numbers
+# each team's players in the order their inits arrive, and every field player takes the role
+# of the number it gets, so only the goalie (which must be 1) is connected before the others.
+# A player that does not connect within 15 s (it gives up itself after 12 s of init retries)
+# is started again, up to $1 attempts in all. Sets failed (indices that never connected) and
+# returns 3 when a player cannot be built (retrying cannot help).
+failed=()
+connect_all() {
+  local attempts=$1 cmd=$2; shift 2
+  local i pid code waiting=("$@")
+  failed=()
+  for i in "${waiting[@]}"; do launch "$i" "$cmd"; done
+  while ((${#waiting[@]})); do
+    local still=()
+    for i in "${waiting[@]}"; do
+      pid=${launched[$i]}
+      if [ -s "$run_dir/ready_$i" ]; then
+        pids+=("$pid"); names+=("$i"); unstarting "$pid"
+        continue
       fi
-      kill -0 "$pid" 2>/dev/null || break
-      sleep 0.05
+      if kill -0 "$pid" 2>/dev/null && ((SECONDS - ${began[$i]} < 15)); then
+        still+=("$i"); continue
+      fi
+      kill -TERM "$pid" 2>/dev/null
+      code=0
+      wait "$pid" 2>/dev/null || code=$?
+      unstarting "$pid"
+      ((code == 3)) && { failed+=("$i"); return 3; }
+      if ((${tries[$i]} < attempts)); then
+        echo "start.sh: player $i did not connect (exit status $code); starting it again" >&2
+        launch "$i" "$cmd"; still+=("$i")
+      else
+        failed+=("$i")
+      fi
     done
-    kill -TERM "$pid" 2>/dev/null
-    code=0
-    wait "$pid" 2>/dev/null || code=$?
-    starting=""
-    ((code == 3)) && return 3
-    ((attempt < attempts)) && echo "start.sh: player $i did not connect (exit status $code); starting it again" >&2
-    sleep 0.2
+    waiting=("${still[@]}")
+    ((${#waiting[@]})) && sleep 0.02
   done
-  return 1
+  return 0
 }
 
 code=0
-start_one 1 1 "$BIN/fuzzball-goalie" || code=$?  # its failure means: no server
+connect_all 1 "$BIN/fuzzball-goalie" 1 || code=$?  # its failure means: no server
 if ((code == 3)); then
   echo "start.sh: the goalie could not be set up (its message says why); stopping" >&2
   stop_all
   exit 1
-elif ((code != 0)); then
+elif ((${#failed[@]})); then
   echo "start.sh: no server answered at $host:$port (UDP); start the server first" >&2
   stop_all
   exit 1
 fi
-failed_in_row=0
 missing=0
-for i in $(seq 2 "$count"); do
+if ((count > 1)); then
   code=0
-  start_one "$i" 3 "$BIN/fuzzball-player" || code=$?
-  if ((code == 0)); then
-    failed_in_row=0
-    continue
-  fi
+  connect_all 3 "$BIN/fuzzball-player" $(seq 2 "$count") || code=$?
   if ((code == 3)); then
-    echo "start.sh: player $i could not be set up (its message says why); stopping the team" >&2
+    echo "start.sh: player ${failed[-1]} could not be set up (its message says why); stopping the team" >&2
     stop_all
     exit 1
   fi
-  missing=$((missing + 1))
-  failed_in_row=$((failed_in_row + 1))
-  if ((failed_in_row >= 2)); then
-    echo "start.sh: players $((i - 1)) and $i could not connect to $host:$port (team full or server gone); stopping the team" >&2
+  missing=${#failed[@]}
+  if ((missing >= 2)); then
+    echo "start.sh: players ${failed[*]} could not connect to $host:$port (team full or server gone); stopping the team" >&2
     stop_all
     exit 1
+  elif ((missing == 1)); then
+    echo "start.sh: player ${failed[0]} could not connect to $host:$port in 3 attempts; the team plays without it" >&2
   fi
-  echo "start.sh: player $i could not connect to $host:$port in 3 attempts; the team plays without it" >&2
-done
+fi
 echo "start.sh: $((count - missing)) players of $team connected to $host:$port" >&2
 
 status=0

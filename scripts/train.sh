@@ -261,11 +261,17 @@ play_on_port() {
               server::synch_mode=true server::auto_mode=true server::game_logging=true
               server::game_log_dir="$gdir" server::game_log_dated=false server::text_logging=false
               server::nr_extra_halfs=0 server::penalty_shoot_outs=false "${server_args[@]}")
-  ((own_server)) && { args+=(--seed $((seed + 1000 * r + g))); echo $((seed + 1000 * r + g)) >"$gdir/seed"; }
+  local game_seed=$((seed + 1000 * r + g))
+  echo "$game_seed" >"$gdir/seed"
+  # fuzzball-server: the game's seed, and nothing sent before all 22 players are connected
+  # (what a player is told before kick-off must not depend on when it connected).
+  ((own_server)) && args+=(--seed "$game_seed" --wait-for-players 22)
+  # The players' random draws (the learned decision's ties) come from the game's seed too.
+  sed -e "s/^seed: .*/seed: $game_seed/" "$out/config/learning.yaml" >"$gdir/learning.yaml"
   (cd "$gdir" && exec setsid setpriv --pdeathsig TERM "$server_bin" "${args[@]}" >"$gdir/server.out" 2>&1) &
   local server_pid=$!
   pids=("$server_pid")
-  for _ in $(seq 1 100); do port_busy "$p" && break; kill -0 "$server_pid" 2>/dev/null || break; sleep 0.05; done
+  for _ in $(seq 1 500); do port_busy "$p" && break; kill -0 "$server_pid" 2>/dev/null || break; sleep 0.01; done
   if ! port_busy "$p"; then
     stop_all
     grep -qi 'address already in use\|bind' "$gdir/server.out" && return 3
@@ -273,16 +279,16 @@ play_on_port() {
   fi
 
   FUZZBALL_LEARNING=on FUZZBALL_VECTORS_DIR="$vec" FUZZBALL_DECISIONS_DIR="$gdir/decisions" \
-    FUZZBALL_LEARNING_CONFIG="$out/config/learning.yaml" \
+    FUZZBALL_LEARNING_CONFIG="$gdir/learning.yaml" \
     spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Fuzzball --config "$out/config/team.yaml" \
     >"$gdir/ours.out" 2>&1 &
   pids+=("$!")
   # The first team to connect plays on the left: wait for our goalie, so that the sides
   # do not depend on the machine's load.
-  for _ in $(seq 1 200); do
+  for _ in $(seq 1 1000); do
     grep -q 'connected to .* as [lr] 1 ' "$gdir/ours.out" 2>/dev/null && break
     kill -0 "${pids[1]}" 2>/dev/null || break
-    sleep 0.05
+    sleep 0.01
   done
   case "$opp" in
     baseline)
@@ -292,17 +298,19 @@ play_on_port() {
       mkdir -p "$gdir/opponent_vectors"
       cp "$vec"/player_*.yaml "$gdir/opponent_vectors/" 2>/dev/null || true
       FUZZBALL_LEARNING=off FUZZBALL_VECTORS_DIR="$gdir/opponent_vectors" FUZZBALL_DECISIONS_DIR="" \
-        FUZZBALL_LEARNING_CONFIG="$out/config/learning.yaml" \
+        FUZZBALL_LEARNING_CONFIG="$gdir/learning.yaml" \
         spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Self --config "$out/config/team.yaml" \
         >"$gdir/theirs.out" 2>&1 & ;;
     *) spawn bash -c "$opp -h 127.0.0.1 -p $p" >"$gdir/theirs.out" 2>&1 & ;;
   esac
   pids+=("$!")
   local -A exited=()
-  local start=$SECONDS t=0 i pid code
+  local start=$SECONDS t=0 i pid code polls=0
   local who=("" "the Fuzzball team" "the opponent ($opp)") logs=("" "$gdir/ours.out" "$gdir/theirs.out")
   while kill -0 "$server_pid" 2>/dev/null; do
-    sleep 0.5
+    # Polled often, so that the next game starts soon after this one ends; the game log is
+    # read only until the kick-off, and then every 2 s.
+    sleep 0.05; polls=$((polls + 1))
     # A team that fails (a refused vector file, no connection, a crash) stops the training.
     for i in 1 2; do
       pid=${pids[$i]}
@@ -313,7 +321,7 @@ play_on_port() {
         team_failed "${who[$i]}" "${logs[$i]}" "$code" "$src"; stop_all; return 1
       fi
     done
-    t=$(game_time "$gdir"); t=${t:-0}
+    if ((t == 0 && polls % 5 == 0)) || ((polls % 40 == 0)); then t=$(game_time "$gdir"); t=${t:-0}; fi
     if ((t == 0 && SECONDS - start >= kickoff_wait)); then
       echo "train.sh: run $r game $g: no kick-off within $kickoff_wait s (game time still 0) on $server_bin; logs in $gdir" >&2
       stop_all; return 1
@@ -329,7 +337,7 @@ play_on_port() {
   for i in 1 2; do
     pid=${pids[$i]}
     [ -n "${exited[$i]:-}" ] && continue
-    for _ in $(seq 1 100); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    for _ in $(seq 1 500); do kill -0 "$pid" 2>/dev/null || break; sleep 0.02; done
     kill -0 "$pid" 2>/dev/null && continue
     code=0; wait "$pid" || code=$?
     ((code == 0 || i == 2)) || { team_failed "${who[$i]}" "${logs[$i]}" "$code" "$src"; stop_all; return 1; }

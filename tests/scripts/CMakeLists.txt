@@ -9,3 +9,13 @@ add_test(NAME scripts_slurm_campaign
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_campaign_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(scripts_campaign_spec PROPERTIES TIMEOUT 60)
 set_tests_properties(scripts_train_resume scripts_slurm_campaign PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# Determinism (docs/training.md): a seeded game over UDP twice, against the scripted baseline
+# and against ourselves; a seeded campaign with --jobs 1 and --jobs 2.
+foreach(opp baseline self)
+  add_test(NAME scripts_determinism_${opp}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin ${opp})
+endforeach()
+add_test(NAME scripts_train_determinism
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_determinism_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(scripts_determinism_baseline scripts_determinism_self scripts_train_determinism
+  PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
