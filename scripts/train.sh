@@ -33,14 +33,15 @@
 #   --collect   (re)builds the CSVs and plots from the finished games and says which runs
 #               are incomplete (and, for Slurm, which tasks still run).
 #   server::NAME=VALUE go to the server, e.g. server::half_time=60 for short games. Games
-#               have no extra time and no penalty shoot-out unless given here.
+#               have no extra time and no penalty shoot-out unless given here, and kick off
+#               20 cycles after all 22 players are connected (server::kick_off_wait=20).
 # Exits 0 when every game was played (or submitted), 1 on errors (a game that does not kick
 # off within --kickoff-wait or end within --timeout, a team that fails), 2 on bad arguments.
 # FUZZBALL_BIN_DIR overrides the binaries' folder (then nothing is built).
 set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 SELF="$ROOT/scripts/train.sh"
-usage() { sed -n '2,39p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,40p' "$0" | sed 's/^# \{0,1\}//'; }
 die() { echo "train.sh: $*" >&2; exit 1; }
 bad() { echo "train.sh: $*" >&2; exit 2; }
 
@@ -260,7 +261,8 @@ play_on_port() {
   local args=(server::port="$p" server::coach_port=$((p + 1)) server::olcoach_port=$((p + 2))
               server::synch_mode=true server::auto_mode=true server::game_logging=true
               server::game_log_dir="$gdir" server::game_log_dated=false server::text_logging=false
-              server::nr_extra_halfs=0 server::penalty_shoot_outs=false "${server_args[@]}")
+              server::nr_extra_halfs=0 server::penalty_shoot_outs=false server::kick_off_wait=20
+              "${server_args[@]}")
   local game_seed=$((seed + 1000 * r + g))
   echo "$game_seed" >"$gdir/seed"
   # fuzzball-server: the game's seed, and nothing sent before all 22 players are connected
@@ -355,9 +357,9 @@ play_on_port() {
 # Game $g's results into $1 (a folder): decisions.csv (rows "run,game,..."), games.csv (one row).
 summarise_game() {
   local dest=$1 ours=$2 theirs=$3 wall=$4 f share
-  for f in "$gdir"/decisions/player_*.csv; do
-    [ -f "$f" ] && tail -n +2 "$f" | sed "s/^/$r,$g,/"
-  done >"$dest/decisions.csv"
+  # One awk for all players' files (forks are slow on a loaded machine; this is between games).
+  local files=("$gdir"/decisions/player_*.csv)
+  if [ -f "${files[0]}" ]; then awk -v p="$r,$g," 'FNR > 1 { print p $0 }' "${files[@]}"; fi >"$dest/decisions.csv"
   share=$(cat "$gdir"/decisions/player_*.possession 2>/dev/null |
           awk '{ if ($1 + $2 > 0) { s += $1 / ($1 + $2); n++ } } END { if (n) printf "%.4f", s / n; else printf "" }')
   awk -F, -v r="$r" -v g="$g" -v ours="$ours" -v theirs="$theirs" -v share="$share" -v wall="$wall" '
