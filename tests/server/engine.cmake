@@ -22,6 +22,7 @@ add_executable(fuzzball_referee_tests
   ${CMAKE_CURRENT_LIST_DIR}/scripted_match.cpp
   ${CMAKE_CURRENT_LIST_DIR}/game_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/log_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/determinism_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/referee_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/monitor_test.cpp)
 target_include_directories(fuzzball_referee_tests PRIVATE ${PROJECT_SOURCE_DIR})

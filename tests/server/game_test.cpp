@@ -107,9 +107,15 @@ TEST(game_FullMatch, SixThousandCyclesWithScriptedSides) {
     EXPECT_EQ(log->play_modes.front().time, 1);
     EXPECT_EQ(log->play_modes.back().mode, core::PlayMode::TimeOver);
     bool second_half = false;
-    for (const auto& pm : log->play_modes)
-        if (pm.mode == core::PlayMode::KickOff_R && pm.time == 3001) second_half = true;
-    EXPECT_TRUE(second_half) << "no kick_off_r at the start of the second half";
+    std::string around;
+    for (const auto& pm : log->play_modes) {
+        // The mode in force at 3001 (a late goal may have made it kick_off_r already, and an
+        // unchanged mode is not logged again).
+        if (pm.time <= 3001) second_half = pm.mode == core::PlayMode::KickOff_R;
+        if (pm.time >= 2950 && pm.time <= 3050)
+            around += " " + std::to_string(pm.time) + ":" + std::string(core::playModeName(pm.mode));
+    }
+    EXPECT_TRUE(second_half) << "no kick_off_r at the start of the second half; play modes around it:" << around;
     ASSERT_FALSE(log->messages.empty());
     EXPECT_NE(log->messages.back().text.find("(result "), std::string::npos);
     EXPECT_NE(log->messages.back().text.find(result), std::string::npos);

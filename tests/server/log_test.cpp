@@ -219,6 +219,8 @@ TEST(log_Rcg, CompressedLogsAndRenaming) {
     o.sp.text_log_dated = false;
     o.sp.game_log_compression = 6;
     o.sp.text_log_compression = 6;
+    o.sp.nr_extra_halfs = 0;  // a level game ends at time over: no penalty score in the name
+    o.sp.penalty_shoot_outs = false;
     std::string path, text;
     {
         testing::ScriptedMatch match(o, "TeamL", "TeamR");

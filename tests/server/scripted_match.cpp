@@ -1,6 +1,8 @@
 // See scripted_match.hpp.
 #include "tests/server/scripted_match.hpp"
 
+#include <algorithm>
+
 #include "core/messages/server_message.hpp"
 
 namespace fuzzball::server::testing {
@@ -69,7 +71,10 @@ bool ScriptedMatch::cycle() {
                 answers.emplace_back(id, p->decide() + "(done)");
         }
     }
+    if (shuffle_) std::shuffle(answers.begin(), answers.end(), order_rng_);
     for (auto& [id, text] : answers) deliver(id, text);
+    if (auto it = injected_.find(steps_); it != injected_.end())
+        for (auto& [id, text] : it->second) deliver(id, text);
     return true;
 }
 

@@ -2,11 +2,13 @@
 // tools/scripted_team, connected through an in-memory outbox instead of UDP, in synch mode.
 // Every message a client gets is parsed and fed to its player; each (think) is answered with
 // the player's commands and (done) in a fixed client order, so a game is a pure function of
-// the options and the seed (the determinism tests rely on that).
+// the options and the seed (the determinism tests rely on that). shuffleAnswers(n) delivers
+// them in an order drawn from n instead, as 22 processes answering over UDP would.
 #pragma once
 
 #include <map>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,13 @@ public:
     bool connectTrainer();
     void trainer(const std::string& command);
     int steps() const { return steps_; }
+    // The answers of each cycle in a random order drawn from `seed` (0: client order).
+    void shuffleAnswers(unsigned seed) {
+        shuffle_ = seed != 0;
+        order_rng_.seed(seed);
+    }
+    // An extra datagram from player `id` (1..22) delivered after the answers of step `step`.
+    void inject(int step, int id, const std::string& text) { injected_[step].emplace_back(id, text); }
 
     void send(ClientId client, std::string_view message) override;
 
@@ -49,6 +58,9 @@ private:
     bool keep_ = false;
     static constexpr ClientId kTrainer = 100;  // above the 22 player ids
     int steps_ = 0;
+    bool shuffle_ = false;
+    std::mt19937 order_rng_;
+    std::map<int, std::vector<std::pair<ClientId, std::string>>> injected_;
 };
 
 }  // namespace fuzzball::server::testing
