@@ -79,14 +79,21 @@ TEST(AgentFormation, TargetFollowsTheBallAndCoversAnOpponentInTheZone) {
     w.unum = 7;
     w.self.pos = f.slot(7).zone.centre;
     w.ball.known = true;
-    double prev = -1e9;
+    double prev = -1e9, first = 0.0;
+    int forward_steps = 0;
     for (double bx = -50.0; bx <= 50.0; bx += 5.0) {
         w.ball.pos = core::Vec2(bx, 0.0);
         const PositionTarget p = positionTarget(f, flc, w, std::nullopt, true);
-        EXPECT_GE(p.point.x(), prev - 1e-9);  // forward as the ball goes upfield
+        EXPECT_GE(p.point.x(), prev - 1e-9);  // never back as the ball goes upfield
         EXPECT_TRUE(f.slot(7).zone.contains(p.point));
+        if (bx == -50.0) first = p.point.x();
+        else if (p.point.x() > prev + 1e-6) ++forward_steps;
         prev = p.point.x();
     }
+    // ... and really forward (13.2 m from ball x -50 to +50 measured), step by step, not in
+    // one jump.
+    EXPECT_GT(prev - first, 10.0) << "from " << first << " to " << prev;
+    EXPECT_GE(forward_steps, 8);
     // An opponent enters the zone while the ball is theirs: stand goal-side of him.
     wm::PlayerState opp;
     opp.side = core::msg::Side::Right;

@@ -132,6 +132,32 @@ TEST_F(WorldFixture, BaselineDribblesTowardTheGoalOtherwise) {
     EXPECT_GT(b.target.x(), w.self.pos.x());
 }
 
+// Step 3 of the baseline: pressed (an opponent within pressed_m of the ball) in our third
+// with no safe pass -> clear, upfield. The same spot unpressed dribbles, and so does the same
+// pressure beyond own_area_clear_x.
+TEST_F(WorldFixture, BaselineClearsWhenPressedInOurThird) {
+    BaselineDecision d(config.baseline);
+    GameEvents e;
+    const double pressed = config.baseline.pressed_m;
+    ASSERT_LT(-30.0, config.baseline.own_area_clear_x);
+    w.self.pos = Vec2(-30.0, 10.0);
+    w.self.body_rad = 0.0;
+    w.ball.pos = Vec2(-29.5, 10.0);
+    // The presser beside the ball, off the dribble's way.
+    w.opponents.push_back(player(core::msg::Side::Right, 9, w.ball.pos + Vec2(0.0, -(pressed - 1.0))));
+    const BallDecision b = d.decide({w, e});
+    EXPECT_EQ(b.activity, Activity::Clear);
+    EXPECT_GT(b.target.x(), w.self.pos.x() + 10.0);
+    // Unpressed: the opponent twice as far.
+    w.opponents[0].pos = w.ball.pos + Vec2(0.0, -(pressed + 4.0));
+    EXPECT_EQ(d.decide({w, e}).activity, Activity::Dribble);
+    // Pressed, but in midfield: no clearing.
+    w.self.pos = Vec2(-5.0, 10.0);
+    w.ball.pos = Vec2(-4.5, 10.0);
+    w.opponents[0].pos = w.ball.pos + Vec2(0.0, -(pressed - 1.0));
+    EXPECT_NE(d.decide({w, e}).activity, Activity::Clear);
+}
+
 TEST_F(WorldFixture, OneChaserWhenViewsAgree) {
     // Three players around a ball; each judges from its own seat with the same positions.
     const Vec2 ball(0.0, 0.0);

@@ -3,6 +3,8 @@
 // hear, the score and the placement of ball and players.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
@@ -25,10 +27,12 @@ ClientId rightId(int unum) { return 20 + unum; }
 
 class Scenario {
 public:
-    explicit Scenario(SimulationOptions o = options()) : sim_(o, out_), timer_(sim_) {
+    // Three players a side (number 1 the goalie); `with_right_team` false: TeamA alone.
+    explicit Scenario(SimulationOptions o = options(), bool with_right_team = true)
+        : sim_(o, out_), timer_(sim_) {
         for (int u = 1; u <= 3; ++u)
             sim_.connectPlayer(leftId(u), std::string("(init TeamA (version 19)") + (u == 1 ? " (goalie))" : ")"));
-        for (int u = 1; u <= 3; ++u)
+        for (int u = 1; u <= 3 && with_right_team; ++u)
             sim_.connectPlayer(rightId(u), std::string("(init TeamB (version 19)") + (u == 1 ? " (goalie))" : ")"));
         sim_.connectTrainer(kTrainer, "(init (version 19))");
         out_.got.clear();
@@ -213,8 +217,7 @@ TEST(referee_Time, HalfTimeSecondHalfAndTimeOver) {
     EXPECT_EQ(s.world().time, 20);  // nothing moves after time_over
 }
 
-// A drawn game goes to extra time (time_extended) and with a team missing ends with
-// time_up_without_a_team.
+// A drawn game goes to extra time (time_extended); extra halves alternate the kick-off.
 TEST(referee_Time, DrawGoesToExtraTime) {
     SimulationOptions o = Scenario::options();
     o.sp.half_time = 1;
@@ -228,9 +231,60 @@ TEST(referee_Time, DrawGoesToExtraTime) {
     s.cycle(10);
     EXPECT_EQ(s.world().time, 20);
     EXPECT_TRUE(s.heardMessage(leftId(1), "time_extended"));
+    EXPECT_FALSE(s.heardMessage(leftId(1), "time_up"));
     EXPECT_EQ(s.world().mode, PlayMode::BeforeKickOff);
     s.trainer("(start)");
     EXPECT_EQ(s.world().mode, PlayMode::KickOff_L);  // extra halves alternate, starting left
+}
+
+// Once normal time is over, a game with a team missing ends at once with
+// time_up_without_a_team, drawn or not and extra halves or not.
+TEST(referee_Time, NormalTimeOverWithATeamMissingEndsTheGame) {
+    SimulationOptions o = Scenario::options();
+    o.sp.half_time = 1;
+    o.sp.extra_half_time = 1;
+    Scenario s(o, false);
+    s.trainer("(start)");
+    s.trainer("(change_mode play_on)");
+    s.cycle(10);
+    ASSERT_TRUE(s.heardMessage(leftId(1), "half_time"));
+    EXPECT_FALSE(s.heardMessage(leftId(1), "time_up_without_a_team"));  // not at half time
+    s.trainer("(start)");
+    s.trainer("(change_mode play_on)");
+    for (int i = 0; i < 30 && s.world().mode != PlayMode::TimeOver; ++i) s.cycle();
+    EXPECT_EQ(s.world().mode, PlayMode::TimeOver);
+    EXPECT_EQ(s.world().time, 20);
+    EXPECT_TRUE(s.heardMessage(leftId(1), "time_up_without_a_team"));
+    EXPECT_FALSE(s.heardMessage(leftId(1), "time_extended"));
+}
+
+// golden_goal: the first goal of extra time ends the game at once (no after-goal kick-off);
+// without it the same goal is an ordinary goal.
+TEST(referee_Time, GoldenGoalEndsExtraTime) {
+    for (const bool golden : {true, false}) {
+        SCOPED_TRACE(golden ? "golden_goal=1" : "golden_goal=0");
+        SimulationOptions o = Scenario::options();
+        o.sp.half_time = 1;
+        o.sp.extra_half_time = 1;
+        o.sp.golden_goal = golden;
+        Scenario s(o);
+        s.trainer("(start)");
+        s.trainer("(change_mode play_on)");
+        s.cycle(10);
+        s.trainer("(start)");
+        s.trainer("(change_mode play_on)");
+        s.cycle(10);
+        ASSERT_TRUE(s.heardMessage(leftId(1), "time_extended"));
+        s.trainer("(start)");
+        s.trainer("(change_mode play_on)");
+        s.cycle(2);
+        s.trainer("(move (ball) 51 0 0 2 0)");
+        s.cycle();
+        EXPECT_TRUE(s.heardMessage(leftId(1), "goal_l_1"));
+        EXPECT_EQ(s.world().teams[0].score, 1);
+        EXPECT_EQ(s.world().time, 23);
+        EXPECT_EQ(s.world().mode, golden ? PlayMode::TimeOver : PlayMode::AfterGoal_L);
+    }
 }
 
 // auto_mode: with fewer than 22 players the kick-off comes after connect_wait cycles.
@@ -276,8 +330,16 @@ TEST(referee_DropBall, OutOfThePenaltyArea) {
     EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
 }
 
+// The ball held by the goalie: player_size + ball_size in front of him, at rest.
+void expectBallHeldBy(const Player& g, const World& w) {
+    const core::Vec2 want = g.body.pos + core::polar(0.3 + 0.085, g.body.body);
+    EXPECT_NEAR((w.ball.pos - want).norm(), 0.0, 1e-6) << w.ball.pos.transpose();
+    EXPECT_EQ(w.ball.vel.norm(), 0.0);
+}
+
 // The goalie catches a shot in his area: goalie_catch_ball_l, free_kick_l, the ball follows
-// him; a catch outside the area is a catch fault -> free_kick_r after 30 cycles.
+// him when he moves (goalie_max_moves) and turns; a catch outside the area is a catch fault
+// -> free_kick_r after 30 cycles.
 TEST(referee_Catch, FreeKickThenCatchFault) {
     Scenario s;
     s.trainer("(change_mode play_on)");
@@ -290,7 +352,19 @@ TEST(referee_Catch, FreeKickThenCatchFault) {
     EXPECT_TRUE(s.heardMessage(rightId(2), "goalie_catch_ball_l"));
     EXPECT_TRUE(s.heardMessage(rightId(2), "free_kick_l"));
     s.cycle(3);
-    EXPECT_NEAR((s.world().ball.pos - s.left(1).body.pos).norm(), 0.3 + 0.085, 1e-6);
+    expectBallHeldBy(s.left(1), s.world());
+    // He moves with the ball to (-45, 10), then turns: the ball stays in front of him.
+    s.player(leftId(1), "(move -45 10)");
+    s.cycle();
+    EXPECT_NEAR((s.left(1).body.pos - core::Vec2(-45.0, 10.0)).norm(), 0.0, 1e-9);
+    expectBallHeldBy(s.left(1), s.world());
+    const double body_before = s.left(1).body.body;
+    s.player(leftId(1), "(turn 90)");
+    s.cycle();
+    EXPECT_GT(std::abs(core::normalizeAngle(s.left(1).body.body - body_before)), core::deg2rad(30.0));
+    expectBallHeldBy(s.left(1), s.world());
+    EXPECT_GT(s.world().ball.pos.y(), 10.0 + 0.2);  // turned toward +y: the ball went with him
+    EXPECT_EQ(s.world().mode, PlayMode::FreeKick_L);
     // Outside the area.
     s.trainer("(change_mode play_on)");
     s.trainer("(move (player TeamA 1) -30 0 0 0 0)");
@@ -303,6 +377,35 @@ TEST(referee_Catch, FreeKickThenCatchFault) {
     for (int i = 0; i < 40 && s.world().mode == PlayMode::CatchFault_L; ++i) s.cycle();
     EXPECT_EQ(s.world().mode, PlayMode::FreeKick_R);
     EXPECT_EQ(s.world().time, t + 1);  // the clock stood still during the fault
+}
+
+// Every accepted catch starts a ban of catch_ban_cycle (5) cycles: a catch within it is
+// refused (the ball in reach stays loose), one after it succeeds.
+TEST(referee_Catch, CatchBanRefusesACatchForFiveCycles) {
+    Scenario s;
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (player TeamA 1) -48 0 0 0 0)");
+    s.trainer("(move (ball) -40 0)");
+    s.player(leftId(1), "(catch 0)");  // accepted, but the ball is 8 m away: missed
+    EXPECT_TRUE(s.left(1).state & kCatchFault);
+    EXPECT_EQ(s.left(1).catch_ban, 5);
+    int refused = 0;
+    for (int c = 1; c <= 10; ++c) {
+        s.cycle();
+        if (s.left(1).catch_ban == 0) break;  // the ban is over: the next attempt counts
+        s.trainer("(move (ball) -47.2 0)");  // at rest in the middle of the catchable area
+        s.player(leftId(1), "(catch 0)");
+        ASSERT_EQ(s.world().mode, PlayMode::PlayOn) << "caught " << c << " cycles after the first attempt";
+        EXPECT_EQ(s.world().ball_holder, -1) << c;
+        ++refused;
+    }
+    EXPECT_EQ(refused, 4);  // cycles 1..4 of the ban
+    ASSERT_EQ(s.left(1).catch_ban, 0);
+    s.cycle();
+    s.trainer("(move (ball) -47.2 0)");
+    s.player(leftId(1), "(catch 0)");
+    EXPECT_EQ(s.world().mode, PlayMode::FreeKick_L);
+    EXPECT_TRUE(s.heardMessage(rightId(2), "goalie_catch_ball_l"));
 }
 
 // Free-kick fault (reference 5.4; verified on rcssserver 19): the kick-off taker kicks, dashes
@@ -492,6 +595,62 @@ TEST(referee_BackPass, PunchedCatch) {
     EXPECT_NEAR(s.world().ball.pos.x(), -(52.5 - 5.5), 1e-9);
 }
 
+// A goal straight from an indirect free kick does not count (reference 5.5): TeamA's kick
+// into TeamB's goal is a goal kick for TeamB. A direct free kick from the same spot is a goal,
+// and so is the indirect one once another player touched the ball on its way.
+TEST(referee_IndirectFreeKick, NoGoalStraightFromIt) {
+    enum class Kick { Direct, Indirect, IndirectTouched };
+    for (const Kick k : {Kick::Direct, Kick::Indirect, Kick::IndirectTouched}) {
+        SCOPED_TRACE(static_cast<int>(k));
+        Scenario s;
+        s.trainer("(move (player TeamB 1) 50 30 0 0 0)");  // their goalie out of the way
+        // Far from the ball's way, but deep enough that TeamA 3 is not offside.
+        s.trainer("(move (player TeamB 2) 49 30 0 0 0)");
+        s.trainer("(move (player TeamB 3) 49 -30 0 0 0)");
+        s.trainer("(move (player TeamA 2) 39.4 0 0 0 0)");
+        s.trainer("(move (player TeamA 3) 47 -3 0 0 0)");
+        s.trainer(k == Kick::Direct ? "(change_mode free_kick_l)" : "(change_mode indirect_free_kick_l)");
+        s.trainer("(move (ball) 40 0)");
+        s.player(leftId(2), "(kick 100 0)");
+        ASSERT_EQ(s.world().mode, PlayMode::PlayOn);
+        if (k == Kick::IndirectTouched) {
+            s.cycle();
+            // TeamA 3 plays it on toward the goal.
+            const core::Vec2 b = s.world().ball.pos;
+            s.trainer("(move (player TeamA 3) " + std::to_string(b.x() - 0.5) + " " +
+                      std::to_string(b.y()) + " 0 0 0)");
+            s.player(leftId(3), "(kick 100 0)");
+        }
+        for (int i = 0; i < 20 && s.world().mode == PlayMode::PlayOn; ++i) s.cycle();
+        if (k == Kick::Indirect) {
+            EXPECT_EQ(s.world().mode, PlayMode::GoalKick_R);
+            EXPECT_EQ(s.world().teams[0].score, 0);
+            EXPECT_FALSE(s.heardMessage(leftId(2), "goal_l_1"));
+        } else {
+            EXPECT_EQ(s.world().mode, PlayMode::AfterGoal_L);
+            EXPECT_EQ(s.world().teams[0].score, 1);
+            EXPECT_TRUE(s.heardMessage(leftId(2), "goal_l_1"));
+        }
+    }
+}
+
+// A set play not taken within drop_ball_time cycles: drop_ball, then play_on at once.
+TEST(referee_DropBall, SetPlayNotTakenInTime) {
+    SimulationOptions o = Scenario::options();
+    o.sp.drop_ball_time = 8;
+    Scenario s(o);
+    s.trainer("(move (ball) 10 10)");
+    s.trainer("(change_mode free_kick_l)");
+    s.cycle(7);
+    EXPECT_EQ(s.world().mode, PlayMode::FreeKick_L);
+    EXPECT_FALSE(s.heardMessage(leftId(2), "drop_ball"));
+    s.cycle();
+    EXPECT_TRUE(s.heardMessage(leftId(2), "drop_ball"));
+    EXPECT_TRUE(s.heardMessage(rightId(2), "play_on"));
+    EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+    EXPECT_NEAR((s.world().ball.pos - core::Vec2(10.0, 10.0)).norm(), 0.0, 1e-9);
+}
+
 // ---- fouls and cards (reference 5.7) ----
 
 // Play on with TeamB 2 at (10, 0) holding the ball at (10.5, 0) and TeamA 3 behind the ball
@@ -595,10 +754,12 @@ TEST(referee_Foul, UndetectedFoulStillChargesTheVictim) {
 
 // Without "on" nobody is charged; with an opponent dashing into the tackle from in front the
 // referee sees an unintentional foul with the tackler's foul_detect_probability (0.5):
-// foul_charge_l with the ball at the tackler, then a free kick for TeamB.
+// foul_charge_l with the ball at the tackler, then a free kick for TeamB. Over 200 seeds the
+// share of successful tackles called must be 0.5 within four standard deviations (a rule that
+// always or never calls, or calls with 0.25 or 0.75, fails).
 TEST(referee_Foul, UnintentionalFoulGivesFoulChargeThenFreeKick) {
-    int called = 0;
-    for (unsigned seed = 1; seed <= 16; ++seed) {
+    int called = 0, tackled = 0;
+    for (unsigned seed = 1; seed <= 200; ++seed) {
         SimulationOptions o = Scenario::options();
         o.seed = seed;
         Scenario s(o);
@@ -614,9 +775,14 @@ TEST(referee_Foul, UnintentionalFoulGivesFoulChargeThenFreeKick) {
         s.player(rightId(2), "(dash 50)");
         s.player(leftId(3), "(tackle 0)");
         EXPECT_EQ(s.right(2).foul_cycles, 0);
+        if (!(s.left(3).state & kTackle)) {  // a failed tackle is not judged
+            EXPECT_EQ(s.world().mode, PlayMode::PlayOn) << "seed " << seed;
+            continue;
+        }
+        ++tackled;
         if (s.world().mode == PlayMode::PlayOn) continue;
         ++called;
-        ASSERT_EQ(s.world().mode, PlayMode::FoulCharge_L);
+        ASSERT_EQ(s.world().mode, PlayMode::FoulCharge_L) << "seed " << seed;
         EXPECT_TRUE(s.heardMessage(rightId(3), "foul_charge_l"));
         EXPECT_NEAR(s.world().ball.pos.x(), 9.0, 1e-9);
         s.cycle(30);
@@ -625,8 +791,10 @@ TEST(referee_Foul, UnintentionalFoulGivesFoulChargeThenFreeKick) {
         EXPECT_EQ(s.world().mode, PlayMode::FreeKick_R);
         EXPECT_TRUE(s.heardMessage(leftId(2), "free_kick_r"));
     }
-    EXPECT_GT(called, 0);
-    EXPECT_LT(called, 16);
+    std::printf("unintentional foul: %d of %d successful tackles called\n", called, tackled);
+    ASSERT_GE(tackled, 150);  // the tackle from 1.3 m succeeds most of the time
+    const double sigma = std::sqrt(tackled * 0.5 * 0.5);
+    EXPECT_NEAR(called, tackled * 0.5, 4.0 * sigma);
 }
 
 }  // namespace

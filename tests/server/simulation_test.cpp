@@ -141,32 +141,55 @@ TEST(ServerSimulation, MalformedCommandAfterGoodOnesAndNullTermination) {
     EXPECT_EQ(m[1], "(warning message_not_null_terminated)");
 }
 
-// Two instances with the same seed and inputs produce the same messages; a third with
-// another seed generates other heterogeneous types (player::random_seed < 0).
-TEST(ServerSimulation, InstancesAreIndependentAndReproducible) {
-    auto run = [](unsigned seed, int random_seed) {
-        Recorder out;
+// Two instances with the same seed and inputs produce the same messages, also when they run
+// interleaved cycle by cycle with a third (another seed) in the same process: nothing is
+// shared between instances. The third generates other heterogeneous types
+// (player::random_seed < 0) and other noise.
+class NoisyRun {
+public:
+    explicit NoisyRun(unsigned seed) : sim_(options(seed), out_), timer_(sim_) {
+        sim_.connectPlayer(1, "(init TeamA (version 19))");
+        sim_.connectTrainer(2, "(init (version 19))");
+        sim_.receive(2, "(change_mode play_on)");
+        for (auto& m : out_.take(1)) all_.push_back(m);
+    }
+    static SimulationOptions options(unsigned seed) {
         SimulationOptions o = noiseOff();
         o.seed = seed;
-        o.pp.random_seed = random_seed;
+        o.pp.random_seed = -1;
         o.sp.player_rand = 0.1;
         o.sp.fullstate_l = false;
-        Simulation sim(o, out);
-        sim.connectPlayer(1, "(init TeamA (version 19))");
-        sim.connectTrainer(2, "(init (version 19))");
-        sim.receive(2, "(change_mode play_on)");
-        SteppedTimer timer(sim);
-        std::vector<std::string> all;
-        for (int i = 0; i < 30; ++i) {
-            sim.receive(1, i % 3 ? "(dash 100)" : "(turn 40)");
-            timer.cycle();
-            for (auto& s : out.take(1)) all.push_back(s);
-        }
-        return all;
-    };
-    const auto a = run(5, -1), b = run(5, -1), c = run(6, -1);
-    EXPECT_EQ(a, b);
-    EXPECT_NE(a, c);
+        return o;
+    }
+    void cycle(int i) {
+        sim_.receive(1, i % 3 ? "(dash 100)" : "(turn 40)");
+        timer_.cycle();
+        for (auto& m : out_.take(1)) all_.push_back(m);
+    }
+    const std::vector<std::string>& messages() const { return all_; }
+
+private:
+    Recorder out_;
+    Simulation sim_;
+    SteppedTimer timer_;
+    std::vector<std::string> all_;
+};
+
+TEST(ServerSimulation, InstancesAreIndependentAndReproducible) {
+    constexpr int kCycles = 30;
+    NoisyRun alone(5);
+    for (int i = 0; i < kCycles; ++i) alone.cycle(i);
+    // a and b (same seed) and c (another) alive together, stepped in turn.
+    NoisyRun a(5), b(5), c(6);
+    for (int i = 0; i < kCycles; ++i) {
+        a.cycle(i);
+        c.cycle(i);
+        b.cycle(i);
+    }
+    ASSERT_GT(alone.messages().size(), static_cast<size_t>(kCycles));
+    EXPECT_EQ(a.messages(), alone.messages());
+    EXPECT_EQ(b.messages(), alone.messages());
+    EXPECT_NE(c.messages(), alone.messages());
 }
 
 TEST(ServerSimulation, RefereeDropsAStuckBall) {

@@ -1,0 +1,147 @@
+// The player client runtime (agent/client.cpp) against a fake server on loopback UDP: the
+// init handshake through the per-client port, one decision per (think) answered with
+// (done), (error ...) and (warning ...) replies counted and never fatal, time_over ending
+// the client with (bye) and Brain::shutdown.
+#include <gtest/gtest.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <future>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agent/client.hpp"
+
+namespace fuzzball::agent {
+namespace {
+
+// A UDP socket on 127.0.0.1 with an ephemeral port and a receive timeout.
+class UdpSocket {
+public:
+    UdpSocket() {
+        fd_ = socket(AF_INET, SOCK_DGRAM, 0);
+        sockaddr_in a{};
+        a.sin_family = AF_INET;
+        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        a.sin_port = 0;
+        ok_ = fd_ >= 0 && bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+        socklen_t len = sizeof a;
+        ok_ = ok_ && getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len) == 0;
+        port_ = ntohs(a.sin_port);
+        timeval tv{5, 0};
+        setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    }
+    ~UdpSocket() {
+        if (fd_ >= 0) close(fd_);
+    }
+    bool ok() const { return ok_; }
+    int port() const { return port_; }
+    // The next datagram (and who sent it), or nothing after the timeout.
+    std::optional<std::string> receive(sockaddr_in* from) {
+        char buf[8192];
+        socklen_t len = sizeof *from;
+        const ssize_t n = recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(from), &len);
+        if (n < 0) return std::nullopt;
+        return std::string(buf, static_cast<size_t>(n));
+    }
+    void send(const std::string& m, const sockaddr_in& to) {
+        const std::string d = m + std::string(1, '\0');
+        sendto(fd_, d.data(), d.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+    }
+
+private:
+    int fd_ = -1;
+    int port_ = 0;
+    bool ok_ = false;
+};
+
+// Counts what the runtime hands it; turns once per decision.
+struct StubBrain : Brain {
+    int* messages;
+    int* decisions;
+    std::optional<ShutdownReason>* reason;
+    void onMessage(const core::ServerMessage&) override { ++*messages; }
+    void decide(ActionEffector& out) override {
+        ++*decisions;
+        out.setBody(core::cmd::Turn{10.0});
+    }
+    void commandsSent(const std::vector<core::PlayerCommand>&) override {}
+    void shutdown(ShutdownReason r) override { *reason = r; }
+};
+
+bool endsWith(const std::string& s, const std::string& tail) {
+    std::string t = s;
+    while (!t.empty() && t.back() == '\0') t.pop_back();
+    return t.size() >= tail.size() && t.compare(t.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+TEST(AgentClient, ErrorAndWarningRepliesAreNotFatal) {
+    UdpSocket init_port, peer;  // the server's init port and its port for this client
+    ASSERT_TRUE(init_port.ok() && peer.ok());
+    // The fake server: what it received from the client after the init, in order.
+    auto server = std::async(std::launch::async, [&]() {
+        std::vector<std::string> got;
+        sockaddr_in client{};
+        const auto init = init_port.receive(&client);
+        if (!init || init->rfind("(init ", 0) != 0) return got;
+        peer.send("(init l 2 before_kick_off)", client);
+        const std::vector<std::string> script = {
+            "(think)",
+            "(error unknown_command)",
+            "(think)",
+            "(warning message_not_null_terminated)",
+            "(think)",
+            "(error illegal_command_form)",
+            "(warning no_such_team_or_already_have_coach)",
+            "(think)",
+        };
+        for (const auto& m : script) {
+            peer.send(m, client);
+            if (m != "(think)") continue;
+            sockaddr_in from{};
+            const auto reply = peer.receive(&from);
+            got.push_back(reply.value_or("<nothing>"));
+        }
+        peer.send("(hear 0 referee time_over)", client);
+        sockaddr_in from{};
+        got.push_back(peer.receive(&from).value_or("<nothing>"));
+        return got;
+    });
+
+    ClientOptions o;
+    o.port = init_port.port();
+    o.server_wait_seconds = 3;
+    int messages = 0, decisions = 0;
+    std::optional<ShutdownReason> reason;
+    ClientStats stats;
+    const ClientExit exit = runClient(
+        o,
+        [&](const core::msg::InitReply&) {
+            auto b = std::make_unique<StubBrain>();
+            b->messages = &messages;
+            b->decisions = &decisions;
+            b->reason = &reason;
+            return b;
+        },
+        &stats);
+    const std::vector<std::string> got = server.get();
+
+    EXPECT_EQ(exit, ClientExit::Finished);
+    ASSERT_EQ(got.size(), 5u);
+    for (size_t i = 0; i < 4; ++i)
+        EXPECT_TRUE(endsWith(got[i], "(turn 10)(done)")) << "answer to think " << i << ": " << got[i];
+    EXPECT_TRUE(endsWith(got[4], "(bye)")) << got[4];
+    EXPECT_EQ(decisions, 4);
+    EXPECT_EQ(stats.errors, 2);
+    EXPECT_EQ(stats.warnings, 2);
+    // Every message reached the brain: the init reply, 4 thinks, 4 replies, the hear.
+    EXPECT_EQ(messages, 10);
+    ASSERT_TRUE(reason);
+    EXPECT_EQ(*reason, ShutdownReason::TimeOver);
+}
+
+}  // namespace
+}  // namespace fuzzball::agent
