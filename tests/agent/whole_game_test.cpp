@@ -3,7 +3,8 @@
 // server::half_time=60. Checks: the game reaches time over without a crash or a stall, every
 // process ends normally, no player is left behind, our set plays never run into the
 // referee's drop ball, two of our players do not chase the ball together for long, and
-// against the baseline we score. Skipped (with a message) when fuzzball-server is not built.
+// against the baseline we win by three goals or more. Skipped (with a message) when
+// fuzzball-server is not built.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/socket.h>
@@ -33,6 +34,8 @@ using core::PlayMode;
 const std::string kBin = std::string(FUZZBALL_BINARY_DIR) + "/bin";
 const std::string kSource = FUZZBALL_SOURCE_DIR;
 constexpr int kHalfTime = 60;  // seconds of game time: 600 cycles per half
+// Goals by which we must beat the scripted baseline in those 1200 cycles.
+constexpr int kBaselineMargin = 3;
 
 pid_t spawn(const std::vector<std::string>& args, const std::string& out,
             const std::vector<std::string>& env = {}) {
@@ -304,9 +307,12 @@ TEST_F(WholeGame, OursAgainstTheScriptedBaseline) {
     play("baseline");
     if (HasFatalFailure()) return;
     checkGame({{"Fuzzball", "ours"}});
+    // A win by a margin: in these 1200 cycles the team scores about 5 and concedes none.
     const auto& t = outcome_.log.teams.back();
-    EXPECT_GT(t.left == "Fuzzball" ? t.left_score : t.right_score, 0)
-        << "we scored no goal against the baseline";
+    const bool left = t.left == "Fuzzball";
+    const int ours = left ? t.left_score : t.right_score, theirs = left ? t.right_score : t.left_score;
+    EXPECT_GE(ours - theirs, kBaselineMargin)
+        << "against the baseline we won only " << ours << " - " << theirs;
 }
 
 TEST_F(WholeGame, OursAgainstOurselves) {
