@@ -49,10 +49,13 @@ ChaseJudgement judgeChase(const skills::WorldView& w, const RoleParams& p, bool 
             j.best_other_score = score;
             j.best_other_unum = t.unum;
         }
-        if (score < j.self_score - p.tie_margin_cycles) beaten = true;
+        bool better = false;
+        if (score < j.self_score - p.tie_margin_cycles) better = true;
         else if (std::abs(score - j.self_score) <= p.tie_margin_cycles && t.unum > 0 &&
                  t.unum < w.unum && !chasing_now)
-            beaten = true;
+            better = true;
+        if (better) ++j.better_teammates;
+        beaten = beaten || better;
     }
     j.chase = !beaten;
     return j;

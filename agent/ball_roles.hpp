@@ -20,6 +20,7 @@ struct ChaseJudgement {
     double best_other_score = 1e9;
     int best_other_unum = 0;
     int self_cycles = 0;
+    int better_teammates = 0;  // teammates whose score beats ours (0 when we chase)
 };
 
 ChaseJudgement judgeChase(const skills::WorldView& w, const RoleParams& p, bool chasing_now);

@@ -116,11 +116,12 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
     committed_.reset();
     if (auto t = contestBall(w)) return t;
     const ChaseJudgement j = judgeChase(w, config().roles, chasing_);
-    bool chase = j.chase && !just_took;
+    const bool second = !j.chase && secondPresser(w, j);
+    bool chase = (j.chase || second) && !just_took;
     // Views differ (noise, teammates out of sight): the chasers announce their intercept
     // cycles, and the one that hears a better claim gives way (ties to the lower number).
     const Claim claim = heardClaim();
-    if (chase && claim.unum > 0) {
+    if (chase && !second && claim.unum > 0) {
         const double tie = config().roles.tie_margin_cycles;
         if (claim.cycles + tie < j.self_cycles ||
             (std::abs(claim.cycles - j.self_cycles) <= tie && claim.unum < w.unum))
@@ -135,6 +136,12 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
     const bool ball_ours = ctx.events.owner == BallOwner::Self ||
                            ctx.events.owner == BallOwner::Teammate;
     return position(ball_ours);
+}
+
+bool PlayerBrain::secondPresser(const skills::WorldView& w, const ChaseJudgement& j) const {
+    const double near_goal = config().roles.second_presser_goal_dist_m;
+    return j.better_teammates == 1 && w.intercepts().opponentCycles() <= 1 &&
+           (w.ball.pos - skills::WorldView::ourGoal()).norm() < near_goal;
 }
 
 std::optional<skills::BodyCommand> PlayerBrain::contestBall(const skills::WorldView& w) {
@@ -153,7 +160,10 @@ std::optional<skills::BodyCommand> PlayerBrain::ballAction(DecisionContext& ctx)
     if (committed_ && w.time - committed_time_ <= 3) {
         if (auto c = execute(*committed_)) return c;
     }
-    const BallDecision d = decision_->decide(ctx);
+    const bool contested = w.intercepts().opponentCycles() == 0;
+    const BallDecision d = contested && w.ball.pos.x() < config().roles.contested_clear_x
+                               ? clearDecision(w)
+                               : decision_->decide(ctx);
     setActivity(std::string("kick_") + std::string(activityName(d.activity)));
     auto cmd = execute(d);
     // Only a kick that is really sent starts a possession; a turn or a dash towards the
@@ -169,6 +179,13 @@ std::optional<skills::BodyCommand> PlayerBrain::ballAction(DecisionContext& ctx)
     }
     if (kicks) decision_->executed(d, ctx);
     return cmd;
+}
+
+BallDecision PlayerBrain::clearDecision(const skills::WorldView& w) {
+    BallDecision d;
+    d.activity = Activity::Clear;
+    d.target = w.ball.pos + Vec2(30.0, 0.0);
+    return d;
 }
 
 std::optional<skills::BodyCommand> PlayerBrain::execute(const BallDecision& d) {

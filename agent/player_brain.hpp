@@ -8,6 +8,7 @@
 #include <string>
 
 #include "agent/agent_base.hpp"
+#include "agent/ball_roles.hpp"
 #include "agent/positioning_flc.hpp"
 #include "agent/set_plays.hpp"
 
@@ -28,8 +29,11 @@ private:
     std::optional<skills::BodyCommand> openPlay(DecisionContext& ctx);
     // Without the ball: tackle a ball an opponent plays before us (nothing if not worth it).
     std::optional<skills::BodyCommand> contestBall(const skills::WorldView& w);
+    // The second best chaser presses too: an opponent controls the ball near our goal.
+    bool secondPresser(const skills::WorldView& w, const ChaseJudgement& j) const;
     std::optional<skills::BodyCommand> ballAction(DecisionContext& ctx);
     std::optional<skills::BodyCommand> execute(const BallDecision& d);
+    static BallDecision clearDecision(const skills::WorldView& w);
     std::optional<skills::BodyCommand> position(bool ball_ours);
     std::optional<skills::BodyCommand> searchBall();
 

@@ -16,6 +16,10 @@ struct RoleParams {
     double tie_margin_cycles = 1.0;             // within this, the lower unum goes
     double keep_bonus_cycles = 1.5;             // the current chaser keeps going unless beaten by this
     int max_teammate_age_cycles = 15;           // older teammate estimates do not compete
+    // An opponent controls the ball this near our goal (m): the second best chaser presses too.
+    double second_presser_goal_dist_m = 30.0;
+    // With the ball kickable for an opponent too, behind this x we clear it at once.
+    double contested_clear_x = 0.0;
 };
 
 struct SetPlayParams {

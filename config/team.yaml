@@ -33,6 +33,12 @@ roles:
   keep_bonus_cycles: 1.5
   # Teammates not seen for this many cycles do not compete for the ball.
   max_teammate_age_cycles: 15
+  # With an opponent controlling the ball (he reaches it within a cycle) nearer our goal
+  # than this (m), the second best scorer presses him too (0: one chaser only).
+  second_presser_goal_dist_m: 30.0
+  # The ball kickable for us and for an opponent at once, behind this x (team frame): clear
+  # it at once (both kicks count, and a dribble there is lost); -52.5: never.
+  contested_clear_x: 0.0
 
 set_plays:
   # Cycles the taker waits at the ball before playing it, so teammates reach their spots.

@@ -155,6 +155,37 @@ TEST_F(WorldFixture, OneChaserWhenViewsAgree) {
     (void)ball;
 }
 
+// The ranking behind the second presser: with the same view everywhere, the players beaten
+// by exactly one teammate are exactly one, and the chaser is beaten by none.
+TEST_F(WorldFixture, OneSecondPresserWhenViewsAgree) {
+    const std::vector<std::pair<int, Vec2>> team = {{2, Vec2(-30.0, -8.0)}, {3, Vec2(-36.0, -2.0)},
+                                                    {4, Vec2(-36.0, 6.0)}, {7, Vec2(-20.0, 0.0)}};
+    for (double by : {-6.0, 0.0, 4.0}) {
+        int chasers = 0, seconds = 0;
+        for (const auto& [unum, pos] : team) {
+            skills::WorldView v = w;
+            v.unum = unum;
+            v.self.pos = pos;
+            v.self.body_rad = 0.0;
+            v.ball.pos = Vec2(-28.0, by);
+            v.teammates.clear();
+            for (const auto& [u2, p2] : team) {
+                if (u2 == unum) continue;
+                v.teammates.push_back(player(core::msg::Side::Left, u2, p2));
+                v.teammates.back().body_rad = 0.0;  // seen as self sees itself
+            }
+            const ChaseJudgement j = judgeChase(v, config.roles, false);
+            if (j.chase) {
+                ++chasers;
+                EXPECT_EQ(j.better_teammates, 0);
+            }
+            if (j.better_teammates == 1) ++seconds;
+        }
+        EXPECT_EQ(chasers, 1) << "ball y " << by;
+        EXPECT_EQ(seconds, 1) << "ball y " << by;
+    }
+}
+
 TEST_F(WorldFixture, PositionValuePrefersNearAndFacing) {
     const Vec2 ball(10.0, 0.0);
     EXPECT_GT(positionValue(Vec2(8.0, 0.0), 0.0, ball), positionValue(Vec2(8.0, 0.0), core::kPi, ball));
