@@ -89,7 +89,8 @@ play_game() {
   udp_busy "$port" || { cat "$dir/server.out" >&2; echo "strength.sh: no server on $port" >&2; return 1; }
   FUZZBALL_BIN_DIR="$bin_dir" setsid nice -n 10 "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$port" \
     -t Fuzzball ${team_config:+--config "$team_config"} >"$dir/fuzzball.out" 2>&1 &
-  group_pids+=("$!")
+  local team_pid=$!
+  group_pids+=("$team_pid")
   sleep 0.5
   if [ "$opponent" = baseline ]; then
     setsid nice -n 10 "$bin_dir/fuzzball-scripted-team" -h 127.0.0.1 -p "$port" -t Baseline \
@@ -101,7 +102,15 @@ play_game() {
   group_pids+=("$!")
   local waited=0
   while kill -0 "$server_pid" 2>/dev/null && ((waited < timeout_s)); do sleep 1; waited=$((waited + 1)); done
+  # A team that stopped with an error (players that could not connect) made the game void.
+  local team_rc=0
+  if ! kill -0 "$team_pid" 2>/dev/null; then wait "$team_pid" || team_rc=$?; fi
   stop_groups
+  if ((team_rc != 0)); then
+    tail -n 5 "$dir/fuzzball.out" >&2
+    echo "strength.sh: our team stopped early (start.sh exit $team_rc) in $dir: the game does not count" >&2
+    return 1
+  fi
   ((waited < timeout_s)) || { echo "strength.sh: game in $dir timed out" >&2; return 1; }
   local rcg
   rcg=$(ls -t "$dir"/*.rcg "$dir"/*.rcg.gz 2>/dev/null | head -n 1 || true)
