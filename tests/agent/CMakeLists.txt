@@ -6,6 +6,11 @@ fuzzball_add_gtest(agent_config_test SOURCES config_test.cpp LIBS fuzzball_agent
 fuzzball_add_gtest(agent_set_plays_test SOURCES set_plays_test.cpp LIBS fuzzball_agent)
 # The client runtime against a fake UDP server on loopback.
 fuzzball_add_gtest(agent_client_test SOURCES client_test.cpp LIBS fuzzball_agent)
+# The chase claims heard by say, on the in-process server.
+if(TARGET fuzzball_server)
+  fuzzball_add_gtest(agent_chase_claim_test SOURCES chase_claim_test.cpp
+    LIBS fuzzball_agent fuzzball_server)
+endif()
 # Whole games from the built binaries (skipped when fuzzball-server is not built).
 fuzzball_add_gtest(agent_game_test SOURCES whole_game_test.cpp LIBS fuzzball_core)
 if(TARGET fuzzball-server)

@@ -1,0 +1,73 @@
+// The chase claims heard by say (agent/player_brain.cpp): a chaser announces "c<cycles>",
+// and a player who hears a teammate's better claim gives way. On the in-process
+// fuzzball-server: our PlayerBrain (number 7) alone near a loose ball runs to it; the same
+// with a far teammate (a scripted number 6) saying "c0" every cycle, he leaves it.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "agent/decision.hpp"
+#include "agent/player_brain.hpp"
+#include "agent/team_config.hpp"
+#include "tests/agent/inprocess_game.hpp"
+
+namespace fuzzball {
+namespace {
+
+// The nearest our number 7 came to the ball in 25 cycles of play_on.
+double nearestApproach(bool teammate_claims) {
+    auto config = agent::loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
+    EXPECT_TRUE(config) << (config ? "" : config.error().message);
+    server::SimulationOptions opt;
+    opt.sp.coach = true;
+    opt.sp.synch_mode = true;
+    opt.sp.drop_ball_time = 1000;
+    opt.sp.player_rand = 0.0;
+    opt.sp.ball_rand = 0.0;
+    opt.sp.kick_rand = 0.0;
+    opt.write_logs = false;
+    opt.seed = 3;
+    test::InProcessGame game(opt);
+    int claimer = -1;
+    for (int u = 1; u <= 6; ++u) claimer = game.addScripted("Fuzzball", u == 1);
+    agent::AgentSetup setup;
+    setup.config = *config;
+    setup.team = "Fuzzball";
+    const int me = game.addPlayer("Fuzzball", false, [&](const core::msg::InitReply& init) {
+        auto d = agent::makeDecision("baseline", setup.config, init.unum);
+        EXPECT_TRUE(d);
+        return std::make_unique<agent::PlayerBrain>(setup, init, std::move(*d));
+    });
+    EXPECT_GT(me, 0);
+    EXPECT_TRUE(game.addTrainer());
+    game.trainer("(start)");
+    for (int c = 0; c < 3; ++c) game.cycle();
+    game.trainer("(change_mode play_on)");
+    // Teammates 1-6 far from the ball, out of the chase; the ball loose 8 m from number 7.
+    for (int u = 1; u <= 6; ++u)
+        game.trainer("(move (player Fuzzball " + std::to_string(u) + ") -45 " +
+                     std::to_string(-30 + 5 * u) + " 0)");
+    game.trainer("(move (player Fuzzball 7) -18 0 0)");
+    game.trainer("(move (ball) -10 0)");
+    const server::World& w = game.world();
+    double nearest = 1e9;
+    for (int c = 0; c < 25; ++c) {
+        if (teammate_claims) game.scripted(claimer, "(say \"c0\")");
+        game.cycle();
+        nearest = std::min(nearest, (w.players[6].body.pos - w.ball.pos).norm());
+    }
+    return nearest;
+}
+
+TEST(AgentChaseClaim, AHeardBetterClaimMakesHimGiveWay) {
+    const double alone = nearestApproach(false);
+    const double claimed = nearestApproach(true);
+    std::printf("number 7 came within %.2f m of the ball alone, %.2f m with a teammate's claim\n",
+                alone, claimed);
+    EXPECT_LT(alone, 1.5);  // he chased and reached it
+    EXPECT_GT(claimed, 4.0);  // he gave way at once
+}
+
+}  // namespace
+}  // namespace fuzzball
