@@ -47,7 +47,7 @@ core::msg::SeeMessage serverSee(const Vec2& pos, double body_rad, double neck_ra
     me.body.pos = pos;
     me.body.body = body_rad;
     me.body.neck = neck_rad;
-    std::mt19937 rng(1);  // only the probabilistic change fields use it
+    server::physics::Rng rng(1);  // only the probabilistic change fields use it
     return parseSee(server::seeMessage(w, me, rng));
 }
 
@@ -161,7 +161,7 @@ TEST(worldmodel_ObservationModel, InverseQuantisationContainsTheTruth) {
         me.enabled = true;
         me.body.pos = Vec2(core::field::kHalfLength - d, 0.0);
         w.ball.pos = me.body.pos + Vec2(d, 0.0);
-        std::mt19937 rng(1);
+        server::physics::Rng rng(1);
         const auto see = parseSee(server::seeMessage(w, me, rng));
         const int goal = core::field::landmarkIndex("g r");
         for (const auto& l : see.landmarks) {
