@@ -66,16 +66,25 @@ TEST(AgentFlc, MembershipsSumToOneWithInterlockedLabels) {
     EXPECT_NEAR(m[1], 0.5, 1e-12);
 }
 
-TEST(AgentFormation, TargetFollowsTheBallAndCoversAnOpponentInTheZone) {
-    auto cfg = loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
-    ASSERT_TRUE(cfg) << cfg.error().message;
-    const Formation& f = cfg->formation;
-    const PositioningFlc flc = f.flc();
+// The shipped formation and a bare view of one player (the ball known, no one else seen).
+class AgentFormation : public ::testing::Test {
+protected:
+    void SetUp() override {
+        auto cfg = loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
+        ASSERT_TRUE(cfg) << cfg.error().message;
+        f = cfg->formation;
+        t = core::defaultPlayerType(sp);
+        w.sp = &sp;
+        w.self_type = &t;
+    }
+    Formation f;
     core::ServerParams sp;
-    core::PlayerType t = core::defaultPlayerType(sp);
+    core::PlayerType t;
     skills::WorldView w;
-    w.sp = &sp;
-    w.self_type = &t;
+};
+
+TEST_F(AgentFormation, TargetFollowsTheBallAndCoversAnOpponentInTheZone) {
+    const PositioningFlc flc = f.flc();
     w.unum = 7;
     w.self.pos = f.slot(7).zone.centre;
     w.ball.known = true;
@@ -117,16 +126,8 @@ TEST(AgentFormation, TargetFollowsTheBallAndCoversAnOpponentInTheZone) {
 
 // The ball not ours: midfielders behind the ball and forwards near it (one block), the
 // defenders on their line, except the marker of an opponent near our goal, who leaves it.
-TEST(AgentFormation, DefendsAsOneBlockAndMarksNearGoalTightly) {
-    auto cfg = loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
-    ASSERT_TRUE(cfg) << cfg.error().message;
-    const Formation& f = cfg->formation;
+TEST_F(AgentFormation, DefendsAsOneBlockAndMarksNearGoalTightly) {
     const PositioningFlc flc = f.flc();
-    core::ServerParams sp;
-    core::PlayerType t = core::defaultPlayerType(sp);
-    skills::WorldView w;
-    w.sp = &sp;
-    w.self_type = &t;
     w.ball.known = true;
     w.ball.pos = core::Vec2(-20.0, 0.0);
     for (int unum : {6, 7, 8, 9}) {
