@@ -1,7 +1,8 @@
 # Fuzzball: RoboCup Soccer Simulation 2D team and research platform.
 # One library per folder; dependencies point one way:
 #   server -> core;  worldmodel -> core;  skills -> worldmodel;  learning -> (nothing soccer);
-#   agent / goalie -> skills, worldmodel, learning.  The agent never links the server.
+#   agent / goalie -> skills, worldmodel, learning;  coach -> agent (its client runtime).
+#   The agent never links the server.
 cmake_minimum_required(VERSION 3.20)
 project(Fuzzball VERSION 0.1.0 LANGUAGES CXX)
 
@@ -83,7 +84,7 @@ function(fuzzball_add_gtest name)
 endfunction()
 
 # Layers, bottom-up. A folder joins the build once it has a CMakeLists.txt.
-foreach(layer core server worldmodel skills learning agent goalie)
+foreach(layer core server worldmodel skills learning agent goalie coach)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
@@ -108,7 +109,7 @@ endforeach()
 include(GNUInstallDirs)
 set(FUZZBALL_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/fuzzball)
 
-set(fuzzball_programs fuzzball-server fuzzball-player fuzzball-goalie fuzzball-scripted-team
+set(fuzzball_programs fuzzball-server fuzzball-player fuzzball-goalie fuzzball-coach fuzzball-scripted-team
     fuzzball_wss fuzzball_tileworld fuzzball-wm-replay fuzzball-rcg-stats)
 foreach(program ${fuzzball_programs})
   if(TARGET ${program})

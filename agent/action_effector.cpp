@@ -64,6 +64,7 @@ void ActionEffector::clear() {
     neck_.reset();
     view_.reset();
     other_.clear();
+    alone_.clear();
 }
 
 }  // namespace fuzzball::agent

@@ -24,8 +24,12 @@ public:
     void say(const std::string& text);
     // Any command, put in the right slot (body kinds through setBody).
     void add(const core::PlayerCommand& c);
+    // A command outside the player's set (the online coach's change_player_type) sent in a
+    // datagram of its own, before the others: rcssserver reads one command per coach datagram.
+    void addAlone(std::string text) { alone_.push_back(std::move(text)); }
+    const std::vector<std::string>& aloneDatagrams() const { return alone_; }
 
-    bool empty() const;
+    bool empty() const;  // no player command (addAlone's texts aside)
     // Body first, then neck, view and the rest, in the order they were added.
     std::vector<core::PlayerCommand> commands() const;
     std::string datagram() const;
@@ -39,6 +43,7 @@ private:
     std::optional<core::cmd::TurnNeck> neck_;
     std::optional<core::cmd::ChangeView> view_;
     std::vector<core::PlayerCommand> other_;
+    std::vector<std::string> alone_;
 };
 
 }  // namespace fuzzball::agent

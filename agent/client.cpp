@@ -135,6 +135,7 @@ private:
                     writeReadyFile(*reply);
                     socket_.non_blocking(false, ec);
                     if (opt_.version < 18) sendToPeer("(synch_see)");
+                    for (const std::string& command : opt_.after_init) sendToPeer(command);
                     return true;
                 }
                 if (const auto* err = std::get_if<msg::ErrorReply>(&*parsed)) {
@@ -235,6 +236,8 @@ private:
                     if (ec || done_ || !pending_time_) return;
                     decideAndSend(false);
                 });
+            } else if (opt_.decide_on_see_global && std::holds_alternative<msg::SeeGlobalMessage>(m)) {
+                decideAndSend(false);
             } else if (const auto* see = std::get_if<msg::SeeMessage>(&m)) {
                 if (pending_time_ && *pending_time_ == see->time) {
                     deadline_.cancel();
@@ -254,6 +257,7 @@ private:
         const uint64_t t0 = threadCpuNs();
         if (!time_over_) brain_->decide(effector_);
         const uint64_t t1 = threadCpuNs();
+        for (const std::string& alone : effector_.aloneDatagrams()) sendToPeer(alone);
         std::string out = effector_.datagram();
         if (with_done) out += "(done)";
         if (!out.empty()) sendToPeer(out);

@@ -37,6 +37,11 @@ struct ClientOptions {
     int init_attempts = 8;
     int see_wait_ms = 30;         // real-time mode: longest wait for the cycle's see
     std::string ready_file;       // written once the init reply arrived (for start.sh)
+    // Sent right after the init reply, one datagram each (the online coach's "(eye on)").
+    std::vector<std::string> after_init;
+    // Real-time mode: a see_global opens the cycle (the online coach with eye on gets no
+    // sense_body); decide at once.
+    bool decide_on_see_global = false;
 };
 
 // Per-cycle costs, measured by the runtime for the benchmark.

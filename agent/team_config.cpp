@@ -17,7 +17,8 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     TeamConfig c;
     c.file = path;
     r.onlyKeys(root, "", {"decision", "formation", "log_level", "client", "roles", "set_plays",
-                          "baseline", "stamina", "goalie", "tackle"});
+                          "baseline", "stamina", "goalie", "tackle", "coach"});
+    // coach: read and validated by fuzzball-coach (coach/coach_config.cpp).
     r.text(root, "", "decision", c.decision, decisionNames(), true);
     std::string formation = "formation.yaml";
     r.text(root, "", "formation", formation, {}, true);

@@ -120,3 +120,32 @@ goalie:
   # No catch within this many cycles of the goalie's own kick while nobody else touched the
   # ball (a weak kick out would be caught again and again); it clears the ball instead.
   no_recatch_cycles: 10
+
+coach:
+  # fuzzball-coach (the online coach) gives every player a heterogeneous type before the
+  # first kick-off. Each role rates the types the server offers: every metric below is
+  # rescaled to 0..1 over those types (the worst 0, the best 1) and weighted, and the roles
+  # choose in pick_order, each player the best-rated type still free (at most pt_max players
+  # of a type; after the first kick-off at most subs_max changes, never in play_on).
+  # The goalie keeps the default type 0 (and no field player gets it): true / false (then
+  # he keeps the type the server gives him).
+  goalie_keeps_default: true
+  # A defender or midfielder whose formation zone centre (config/formation.yaml) is at
+  # least this far (m) from the long axis plays "wide" (the flanks run most). 0..34.
+  wide_min_abs_y_m: 15.0
+  # Cycles to wait for all eleven players before assigning those who are there (the rest
+  # get their types when they appear). 0..6000.
+  team_wait_cycles: 30
+  # The order in which the roles choose (each of forward, wide, midfielder, defender once).
+  pick_order: [forward, wide, midfielder, defender]
+  # Weights (0..100, at least one above 0 per role) of the metrics:
+  #   speed:   real top speed, min(player_speed_max,
+  #            max_dash_power * dash_power_rate * effort_max / (1 - player_decay))
+  #   stamina: the speed the type holds for ever, dashing with the stamina it recovers each
+  #            cycle: the same with stamina_inc_max in place of max_dash_power
+  #   kick:    kickable_margin (a larger kickable area)
+  roles:
+    forward: {speed: 1.0, stamina: 0.3, kick: 0.2}
+    wide: {speed: 1.0, stamina: 0.5, kick: 0.0}
+    midfielder: {speed: 0.3, stamina: 1.0, kick: 0.1}
+    defender: {speed: 0.6, stamina: 0.4, kick: 0.0}

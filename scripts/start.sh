@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Starts the Fuzzball team against a running rcssserver-compatible server: the goalie first,
-# then the ten field players at once (each takes the role of the number the server gives it).
+# then the ten field players at once (each takes the role of the number the server gives it),
+# then the online coach (fuzzball-coach: heterogeneous player types by role, before kick-off).
 #
 #   scripts/start.sh [-h HOST] [-p PORT] [-t TEAM] [-n N] [--config FILE]
-#                    [--log-dir DIR] [--debug] [--version V]
+#                    [--log-dir DIR] [--debug] [--version V] [--coach-port P] [--no-coach]
 #
 #   -h HOST       server host (default localhost)
 #   -p PORT       server player port (default 6000)
@@ -12,6 +13,8 @@
 #   --config FILE team configuration (default config/team.yaml)
 #   --log-dir DIR each player writes a per-cycle trace TEAM_NN.trace and its output there
 #   --debug       debug logging; --version V protocol version 15..19 (default 19)
+#   --coach-port P the server's online-coach port (default $FUZZBALL_OLCOACH_PORT, else
+#                 PORT+2 as rcssserver's olcoach_port); --no-coach: play without the coach
 #
 # Works from any directory. Ctrl-C (or TERM) stops every process it started: each saves its
 # learned vectors and leaves at once. Each player sends its init again while no reply comes
@@ -19,13 +22,14 @@
 # one that still fails is left out while the others play. Exits 1 with a message when no
 # server answers at HOST:PORT (the goalie, or two field players, cannot connect),
 # otherwise when the players have left (time over) with 0 if all of them ended normally;
-# each one that did not is named with its exit status.
+# each one that did not is named with its exit status. A coach that cannot connect is left
+# out too (exit 1 at the end); one with a bad configuration stops the team.
 # FUZZBALL_BIN_DIR overrides the folder of the binaries (default: build/bin of this checkout).
 set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BIN=${FUZZBALL_BIN_DIR:-$ROOT/build/bin}
 
-usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; }
 
 host=localhost
 port=6000
@@ -33,6 +37,9 @@ team=Fuzzball
 count=11
 config=""
 log_dir=""
+coach=1
+coach_port=""
+debug=0
 extra=()
 while (($#)); do
   case "$1" in
@@ -42,7 +49,9 @@ while (($#)); do
     -n) count=${2:?-n needs a number}; shift 2 ;;
     --config) config=${2:?--config needs a file}; shift 2 ;;
     --log-dir) log_dir=${2:?--log-dir needs a folder}; shift 2 ;;
-    --debug) extra+=(--debug); shift ;;
+    --debug) extra+=(--debug); debug=1; shift ;;
+    --coach-port) coach_port=${2:?--coach-port needs a port}; shift 2 ;;
+    --no-coach) coach=0; shift ;;
     --version) extra+=(--version "${2:?--version needs a number}"); shift 2 ;;
     --help) usage; exit 0 ;;
     *) echo "start.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -52,7 +61,10 @@ if ! [[ "$count" =~ ^[0-9]+$ ]] || ((count < 1 || count > 11)); then
   echo "start.sh: -n must be 1..11" >&2
   exit 2
 fi
-for b in fuzzball-goalie fuzzball-player; do
+coach_port=${coach_port:-${FUZZBALL_OLCOACH_PORT:-$((port + 2))}}
+binaries=(fuzzball-goalie fuzzball-player)
+((coach)) && binaries+=(fuzzball-coach)
+for b in "${binaries[@]}"; do
   if [ ! -x "$BIN/$b" ]; then
     echo "start.sh: $BIN/$b not found; build first (scripts/setup.sh)" >&2
     exit 2
@@ -146,6 +158,33 @@ connect_all() {
   return 0
 }
 
+# Starts the online coach once the team is on the field (the server refuses a coach for a
+# team it does not know) and waits up to 15 s for it to connect (it gives up itself after
+# 12 s of init retries). Returns 0 when connected, else its exit status (3: bad config).
+start_coach() {
+  local args=(-h "$host" -p "$coach_port" -t "$team" --ready-file "$run_dir/ready_coach")
+  [ -n "$config" ] && args+=(--config "$config")
+  ((debug)) && args+=(--debug)
+  if [ -n "$log_dir" ]; then
+    "$BIN/fuzzball-coach" "${args[@]}" >>"$log_dir/${team}_coach.out" 2>&1 &
+  else
+    "$BIN/fuzzball-coach" "${args[@]}" &
+  fi
+  local pid=$! began=$SECONDS code=0
+  starting+=" $pid"
+  while ! [ -s "$run_dir/ready_coach" ]; do
+    if ! kill -0 "$pid" 2>/dev/null || ((SECONDS - began >= 15)); then
+      kill -TERM "$pid" 2>/dev/null
+      wait "$pid" 2>/dev/null || code=$?
+      unstarting "$pid"
+      return $((code == 0 ? 1 : code))
+    fi
+    sleep 0.02
+  done
+  pids+=("$pid"); names+=("coach"); unstarting "$pid"
+  return 0
+}
+
 code=0
 connect_all 1 "$BIN/fuzzball-goalie" 1 || code=$?  # its failure means: no server
 if ((code == 3)); then
@@ -176,13 +215,29 @@ if ((count > 1)); then
   fi
 fi
 echo "start.sh: $((count - missing)) players of $team connected to $host:$port" >&2
+if ((coach)); then
+  code=0
+  start_coach || code=$?
+  if ((code == 3)); then
+    echo "start.sh: the coach could not be set up (its message says why); stopping the team" >&2
+    stop_all
+    exit 1
+  elif ((code != 0)); then
+    echo "start.sh: the coach could not connect to $host:$coach_port (exit status $code); the team plays without it" >&2
+    missing=$((missing + 1))
+  fi
+fi
 
 status=0
 for k in "${!pids[@]}"; do
   code=0
   wait "${pids[$k]}" || code=$?
   if ((code != 0)); then
-    echo "start.sh: player ${names[$k]} exited with status $code" >&2
+    if [ "${names[$k]}" = coach ]; then
+      echo "start.sh: the coach exited with status $code" >&2
+    else
+      echo "start.sh: player ${names[$k]} exited with status $code" >&2
+    fi
     status=1
   fi
 done
