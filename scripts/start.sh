@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Starts the Fuzzball team against a running rcssserver-compatible server: the goalie first,
 # then the ten field players at once (each takes the role of the number the server gives it),
-# then the online coach (fuzzball-coach: heterogeneous player types by role, before kick-off).
+# with the online coach (fuzzball-coach: heterogeneous player types by role, before kick-off).
 #
 #   scripts/start.sh [-h HOST] [-p PORT] [-t TEAM] [-n N] [--config FILE]
 #                    [--log-dir DIR] [--debug] [--version V] [--coach-port P] [--no-coach]
@@ -158,10 +158,14 @@ connect_all() {
   return 0
 }
 
-# Starts the online coach once the team is on the field (the server refuses a coach for a
-# team it does not know) and waits up to 15 s for it to connect (it gives up itself after
-# 12 s of init retries). Returns 0 when connected, else its exit status (3: bad config).
-start_coach() {
+# The online coach starts once the goalie is on the field (the server refuses a coach for a
+# team it does not know), so that it is there before the kick-off; it waits for the field
+# players itself. await_coach waits until 15 s after its start for it to connect (it gives
+# up itself after 12 s of init retries): 0 when connected, else its exit status (3: bad
+# config).
+coach_pid=""
+coach_began=0
+launch_coach() {
   local args=(-h "$host" -p "$coach_port" -t "$team" --ready-file "$run_dir/ready_coach")
   [ -n "$config" ] && args+=(--config "$config")
   ((debug)) && args+=(--debug)
@@ -170,18 +174,22 @@ start_coach() {
   else
     "$BIN/fuzzball-coach" "${args[@]}" &
   fi
-  local pid=$! began=$SECONDS code=0
-  starting+=" $pid"
+  coach_pid=$!
+  coach_began=$SECONDS
+  starting+=" $coach_pid"
+}
+await_coach() {
+  local code=0
   while ! [ -s "$run_dir/ready_coach" ]; do
-    if ! kill -0 "$pid" 2>/dev/null || ((SECONDS - began >= 15)); then
-      kill -TERM "$pid" 2>/dev/null
-      wait "$pid" 2>/dev/null || code=$?
-      unstarting "$pid"
+    if ! kill -0 "$coach_pid" 2>/dev/null || ((SECONDS - coach_began >= 15)); then
+      kill -TERM "$coach_pid" 2>/dev/null
+      wait "$coach_pid" 2>/dev/null || code=$?
+      unstarting "$coach_pid"
       return $((code == 0 ? 1 : code))
     fi
     sleep 0.02
   done
-  pids+=("$pid"); names+=("coach"); unstarting "$pid"
+  pids+=("$coach_pid"); names+=("coach"); unstarting "$coach_pid"
   return 0
 }
 
@@ -196,6 +204,7 @@ elif ((${#failed[@]})); then
   stop_all
   exit 1
 fi
+((coach)) && launch_coach
 missing=0
 if ((count > 1)); then
   code=0
@@ -217,7 +226,7 @@ fi
 echo "start.sh: $((count - missing)) players of $team connected to $host:$port" >&2
 if ((coach)); then
   code=0
-  start_coach || code=$?
+  await_coach || code=$?
   if ((code == 3)); then
     echo "start.sh: the coach could not be set up (its message says why); stopping the team" >&2
     stop_all
