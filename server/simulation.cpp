@@ -106,8 +106,12 @@ void Simulation::changePlayMode(PlayMode mode) {
 void Simulation::refereeSay(std::string_view message) {
     const std::string to_player = Audio::refereeToPlayer(world_.time, message);
     sendToPlayers(to_player);
-    for (const auto& [id, c] : clients_)
+    for (const auto& [id, c] : clients_) {
         if (c.kind == ClientKind::Trainer && c.ear) send(id, Audio::refereeToTrainer(world_.time, message));
+        // Online coaches hear the referee as the players do (rcssserver: at once, in the
+        // players' form); the coach leaves on time_over.
+        if (c.kind == ClientKind::OnlineCoach) send(id, to_player);
+    }
     const std::string logged = "(referee " + std::string(message) + ")";
     if (rcl_) rcl_->line(world_, logged);
     if (rcg_ && world_.mode != PlayMode::BeforeKickOff && world_.mode != PlayMode::TimeOver)
