@@ -58,13 +58,15 @@ bool CoachBrain::typesComplete() const {
     return pp_.player_types > 0;
 }
 
-// Everyone there, or waited long enough for the rest; never in play_on (the server refuses).
+// Everyone there, or no newcomer for team_wait_cycles (the rest are not coming soon);
+// never in play_on (the server refuses).
 bool CoachBrain::readyToAssign() {
+    if (present_.size() != present_seen_) present_seen_ = present_.size(), waited_cycles_ = 0;
     if (!typesComplete() || mode_ == core::PlayMode::PlayOn) return false;
     bool pending = false;
     for (const auto& [unum, goalie] : present_) pending = pending || !assigned_.count(unum);
     if (!pending) return false;
-    if (present_.size() >= 11 || assigned_.size() > 0) return true;
+    if (present_.size() >= 11) return true;
     return ++waited_cycles_ > config_.coach.team_wait_cycles;
 }
 

@@ -54,7 +54,8 @@ private:
     bool kicked_off_ = false;          // time > 0: substitutions count against subs_max
     int subs_after_kickoff_ = 0;
     core::PlayMode mode_ = core::PlayMode::BeforeKickOff;
-    int waited_cycles_ = 0;
+    int waited_cycles_ = 0;           // cycles since the last newcomer
+    size_t present_seen_ = 0;
 };
 
 }  // namespace fuzzball::coach

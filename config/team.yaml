@@ -133,8 +133,8 @@ coach:
   # A defender or midfielder whose formation zone centre (config/formation.yaml) is at
   # least this far (m) from the long axis plays "wide" (the flanks run most). 0..34.
   wide_min_abs_y_m: 15.0
-  # Cycles to wait for all eleven players before assigning those who are there (the rest
-  # get their types when they appear). 0..6000.
+  # With fewer than eleven players on the field, assign those who are there once no one
+  # new has come for this many cycles (later ones get their types when they appear). 0..6000.
   team_wait_cycles: 30
   # The order in which the roles choose (each of forward, wide, midfielder, defender once).
   pick_order: [forward, wide, midfielder, defender]
