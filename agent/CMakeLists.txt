@@ -4,6 +4,7 @@
 add_library(fuzzball_agent STATIC
   action_effector.cpp
   agent_base.cpp
+  ball_fallback.cpp
   ball_roles.cpp
   baseline_decision.cpp
   client.cpp

@@ -1,6 +1,8 @@
 // See baseline_decision.hpp.
 #include "agent/baseline_decision.hpp"
 
+#include "agent/ball_fallback.hpp"
+
 #include <cmath>
 
 namespace fuzzball::agent {
@@ -23,8 +25,7 @@ BallDecision BaselineDecision::decide(const DecisionContext& ctx) {
     const core::Vec2 me = w.self.pos;
     const skills::OptionParams& o = p_.options;
     BallDecision d;
-    const wm::PlayerState* near_opp = w.nearestOpponent(w.ball.pos);
-    const bool pressed = near_opp && (near_opp->pos - w.ball.pos).norm() < p_.pressed_m;
+    const bool pressed = isPressed(w, p_.pressed_m);
 
     // 1. Shoot at the goal point the opponents (their goalie above all) reach last.
     if ((skills::WorldView::theirGoal() - me).norm() < p_.shoot_distance_m) {
@@ -40,11 +41,7 @@ BallDecision BaselineDecision::decide(const DecisionContext& ctx) {
         if (pressed || pass->target.x() > me.x() + p_.pass_gain_m) return passDecision(*pass);
     }
     // 3. Pressed in our third with no safe pass: clear.
-    if (pressed && me.x() < p_.own_area_clear_x) {
-        d.activity = Activity::Clear;
-        d.target = me + core::Vec2(30.0, 0.0);
-        return d;
-    }
+    if (pressed && me.x() < p_.own_area_clear_x) return clearDecision(w);
     // 4. Dribble where the dribbler keeps the ball.
     if (const auto drib = skills::bestDribble(w, o)) {
         d.activity = Activity::Dribble;
@@ -52,14 +49,7 @@ BallDecision BaselineDecision::decide(const DecisionContext& ctx) {
         return d;
     }
     // 5. Nothing safe: clear from our half, else keep the ball away from the opponent.
-    if (me.x() < 0.0) {
-        d.activity = Activity::Clear;
-        d.target = me + core::Vec2(30.0, 0.0);
-        return d;
-    }
-    d.activity = Activity::Hold;
-    d.target = skills::WorldView::theirGoal();
-    return d;
+    return nothingSafeDecision(w);
 }
 
 }  // namespace fuzzball::agent

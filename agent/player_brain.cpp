@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <variant>
 
+#include "agent/ball_fallback.hpp"
 #include "agent/ball_roles.hpp"
 #include "agent/formation.hpp"
 #include "skills/body_ball.hpp"
@@ -179,13 +180,6 @@ std::optional<skills::BodyCommand> PlayerBrain::ballAction(DecisionContext& ctx)
     }
     if (kicks) decision_->executed(d, ctx);
     return cmd;
-}
-
-BallDecision PlayerBrain::clearDecision(const skills::WorldView& w) {
-    BallDecision d;
-    d.activity = Activity::Clear;
-    d.target = w.ball.pos + Vec2(30.0, 0.0);
-    return d;
 }
 
 std::optional<skills::BodyCommand> PlayerBrain::execute(const BallDecision& d) {

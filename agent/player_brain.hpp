@@ -33,7 +33,6 @@ private:
     bool secondPresser(const skills::WorldView& w, const ChaseJudgement& j) const;
     std::optional<skills::BodyCommand> ballAction(DecisionContext& ctx);
     std::optional<skills::BodyCommand> execute(const BallDecision& d);
-    static BallDecision clearDecision(const skills::WorldView& w);
     std::optional<skills::BodyCommand> position(bool ball_ours);
     std::optional<skills::BodyCommand> searchBall();
 

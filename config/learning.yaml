@@ -61,6 +61,12 @@ pass:
   # ball at least this many cycles before the fastest opponent (2 = what the if-else decision
   # asks). -100 keeps every receiver on a clear line (the thesis's candidate set).
   safe_margin_cycles: 2
+  # true: the candidate for a receiver is the better of the pass to him and the through pass
+  # ahead of him (how far ahead and how fast: team.yaml's baseline section, the if-else
+  # decision's evaluator); false: only the pass to him (the thesis). Through passes lost 28%
+  # of the learned team's passes against 15% without (docs/learning.md). Never to a receiver
+  # beyond the offside line. The state variables describe the pass's target.
+  through_passes: false
   # Opponents in the cone: labels at 0 / 1 / 2 (two or more is "many").
   opponents: [0, 2]
   # Distance to the teammate: labels at 5 (short), 20 (medium), 35 m (long); passes are
@@ -82,8 +88,12 @@ dribble:
   # 180 keeps all 8, the thesis's set.
   max_goal_angle_deg: 100
   # Only directions whose 3 m dribble kick the dribbler reaches this many cycles before any
-  # opponent; when no direction is safe all of them stay candidates. -100: no filter.
+  # opponent. -100: no filter.
   safe_margin_cycles: 1
+  # When no direction is safe: true offers all of them (the thesis: the player learns from
+  # their losses); false offers none, and with no safe pass or shot either the player clears
+  # the ball in our half or holds it, as the if-else decision does.
+  unsafe_when_none_safe: false
   # Opponents in the cone: 0 / 1 / 2 or more.
   opponents: [0, 2]
   # Angle between the direction and the path to the goal: labels at 0 (straight at it),

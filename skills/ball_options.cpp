@@ -24,12 +24,24 @@ double passValue(const WorldView& w, const PassOption& o) {
     return gain + 0.5 * goal_near + std::min(o.margin_cycles, 6) * 0.5;
 }
 
+// A pass the receiver misses rolls on: one that would then cross our goal line between the
+// posts (with a 1 m margin) before it stops is never played, however safe its receiver.
+bool missedPassScores(const WorldView& w, const Vec2& target, double first_speed) {
+    const Vec2 from = w.ball.pos;
+    const Vec2 u = (target - from) / std::max((target - from).norm(), 1e-9);
+    if (u.x() > -1e-6) return false;
+    const double to_line = (-core::field::kHalfLength - from.x()) / u.x();
+    const double rolls = first_speed / (1.0 - w.params().ball_decay);
+    return to_line <= rolls && std::abs(from.y() + to_line * u.y()) < w.params().goal_width / 2.0 + 1.0;
+}
+
 std::optional<PassOption> judgePass(const WorldView& w, const OptionParams& p, size_t index,
                                     const Vec2& target, double end_speed, bool through) {
     const double dist = (target - w.ball.pos).norm();
     if (dist < p.pass_min_m || dist > p.pass_max_m || !onPitch(target, 1.5)) return std::nullopt;
     const double v0 = std::min(w.params().ball_speed_max,
                                firstSpeedFor(dist, end_speed, w.params().ball_decay));
+    if (missedPassScores(w, target, v0)) return std::nullopt;
     const PassReach r = passReach(w, w.ball.pos, target, v0, static_cast<int>(index));
     if (r.receiver_cycles + p.pass_safety_cycles > r.opponent_cycles) return std::nullopt;
     PassOption o;
@@ -44,24 +56,33 @@ std::optional<PassOption> judgePass(const WorldView& w, const OptionParams& p, s
 
 }  // namespace
 
+std::optional<PassOption> bestPassTo(const WorldView& w, const OptionParams& p, size_t index) {
+    const wm::PlayerState& t = w.teammates[index];
+    if (t.goalie || t.unum == 1 || t.age_cycles > p.max_teammate_age) return std::nullopt;
+    if (t.pos.x() > w.offside_x.value_or(core::field::kHalfLength)) return std::nullopt;
+    std::optional<PassOption> best;
+    double best_value = -1e9;
+    const Vec2 ahead = t.pos + Vec2(p.through_lead_m, 0.0);
+    for (const auto& o : {judgePass(w, p, index, t.pos, p.pass_end_speed, false),
+                          p.through_passes ? judgePass(w, p, index, ahead, p.through_end_speed, true)
+                                           : std::nullopt}) {
+        if (o && passValue(w, *o) > best_value) {
+            best_value = passValue(w, *o);
+            best = o;
+        }
+    }
+    return best;
+}
+
 std::optional<PassOption> bestPass(const WorldView& w, const OptionParams& p, bool forward_only) {
     std::optional<PassOption> best;
     double best_value = -1e9;
-    const double offside = w.offside_x.value_or(core::field::kHalfLength);
     for (size_t i = 0; i < w.teammates.size(); ++i) {
-        const wm::PlayerState& t = w.teammates[i];
-        if (t.goalie || t.unum == 1 || t.age_cycles > p.max_teammate_age) continue;
-        if (t.pos.x() > offside) continue;  // would be offside
-        if (forward_only && t.pos.x() < w.ball.pos.x() - p.pass_back_m) continue;
-        const Vec2 ahead = t.pos + Vec2(p.through_lead_m, 0.0);
-        for (const auto& o : {judgePass(w, p, i, t.pos, p.pass_end_speed, false),
-                              judgePass(w, p, i, ahead, p.through_end_speed, true)}) {
-            if (!o) continue;
-            const double v = passValue(w, *o);
-            if (v > best_value) {
-                best_value = v;
-                best = o;
-            }
+        if (forward_only && w.teammates[i].pos.x() < w.ball.pos.x() - p.pass_back_m) continue;
+        const auto o = bestPassTo(w, p, i);
+        if (o && passValue(w, *o) > best_value) {
+            best_value = passValue(w, *o);
+            best = o;
         }
     }
     return best;

@@ -16,6 +16,7 @@ struct OptionParams {
     double pass_back_m = 5.0;         // a forward pass goes no further back than this
     int max_teammate_age = 10;        // only teammates seen within this many cycles
     int pass_safety_cycles = 2;       // the receiver is first by at least this many cycles
+    bool through_passes = true;       // also judge the pass ahead of the receiver
     double through_lead_m = 6.0;      // a through pass aims this far ahead of the receiver
     double pass_end_speed = 0.9;      // arrival speed of a pass (m/cycle)
     double through_end_speed = 1.4;   // of a through pass: it rolls on for the receiver
@@ -35,6 +36,9 @@ struct PassOption {
 // The safe pass that gains the most ground (nothing when none is safe). `forward_only`: no
 // receiver behind us by more than pass_back_m. Never to our goalie.
 std::optional<PassOption> bestPass(const WorldView& w, const OptionParams& p, bool forward_only);
+// The better safe pass to teammate `index`: to him or through, ahead of him. Nothing when
+// neither is safe, or he is our goalie, unseen for too long or beyond the offside line.
+std::optional<PassOption> bestPassTo(const WorldView& w, const OptionParams& p, size_t index);
 
 struct ShotOption {
     Vec2 point{0.0, 0.0};

@@ -52,19 +52,15 @@ bool clearLine(const skills::WorldView& w, const Vec2& from, const Vec2& to, dou
 // The intercept table of the kick each candidate would make: the receiver (pass), the goal
 // line (shot) or the dribbler (dribble) must be first by the configured margin, so the learner
 // chooses among options that can work, as the if-else decision does.
-bool passIsSafe(const skills::WorldView& w, std::size_t receiver, const PassConfig& c) {
-    if (c.safe_margin_cycles <= kNoMarginCheck) return true;
-    const Vec2 to = w.teammates[receiver].pos;
-    const double v0 = std::min(w.params().ball_speed_max,
-                               skills::firstSpeedFor((to - w.ball.pos).norm(), skills::kPassEndSpeed,
-                                                     w.params().ball_decay));
-    const skills::PassReach r = skills::passReach(w, w.ball.pos, to, v0, static_cast<int>(receiver));
-    return r.receiver_cycles + c.safe_margin_cycles <= r.opponent_cycles;
-}
-
+// Judged where the shot crosses the goal line (0.5 m inside the goal, as the if-else shot):
+// the points are on the back of the goal, which nobody has to reach.
 bool shotIsSafe(const skills::WorldView& w, const Vec2& point, const ShootConfig& c) {
     if (c.safe_margin_cycles <= kNoMarginCheck) return true;
-    const skills::PassReach r = skills::passReach(w, w.ball.pos, point, w.params().ball_speed_max, -1);
+    const Vec2 ball = w.ball.pos;
+    const double line_x = core::field::kHalfLength + 0.5;
+    const double t = point.x() > line_x && ball.x() < line_x ? (line_x - ball.x()) / (point.x() - ball.x()) : 1.0;
+    const Vec2 crossing = ball + t * (point - ball);
+    const skills::PassReach r = skills::passReach(w, ball, crossing, w.params().ball_speed_max, -1);
     return r.ball_cycles < wm::InterceptTable::kNever &&
            r.opponent_cycles - r.ball_cycles >= c.safe_margin_cycles;
 }
@@ -86,27 +82,40 @@ bool dribbleIsSafe(const skills::WorldView& w, double dir, const DribbleConfig& 
     return t.opponentCycles() - roll_cycles >= c.safe_margin_cycles;
 }
 
-void passCandidates(const skills::WorldView& w, const PassConfig& c, std::vector<Candidate>& out) {
+// The team's pass evaluator with this activity's distances, age cut-off and safety margin:
+// each receiver's candidate is the better of the pass to him and the through pass ahead of
+// him, and none beyond the offside line.
+skills::OptionParams passParams(const PassConfig& c, const skills::OptionParams& team) {
+    skills::OptionParams o = team;
+    o.pass_min_m = c.min_distance_m;
+    o.pass_max_m = c.max_distance_m;
+    o.max_teammate_age = c.max_teammate_age_cycles;
+    o.pass_safety_cycles = c.safe_margin_cycles;
+    o.through_passes = c.through_passes;
+    return o;
+}
+
+void passCandidates(const skills::WorldView& w, const PassConfig& c, const skills::OptionParams& team,
+                    std::vector<Candidate>& out) {
     out.clear();
     const Vec2 ball = w.ball.pos;
+    const skills::OptionParams o = passParams(c, team);
     for (std::size_t ti = 0; ti < w.teammates.size(); ++ti) {
         const wm::PlayerState& t = w.teammates[ti];
         // The goalie starts first (scripts/start.sh), so unum 1 is ours even when the see
         // did not carry the goalie marker.
-        if (t.goalie || t.unum <= 1 || t.unum > 1 + kPassActions ||
-            t.age_cycles > c.max_teammate_age_cycles)
-            continue;
-        const double dist = (t.pos - ball).norm();
-        if (dist < c.min_distance_m || dist > c.max_distance_m) continue;
-        if (!clearLine(w, ball, t.pos, c.clear_line_m) || !passIsSafe(w, ti, c)) continue;
+        if (t.unum <= 1 || t.unum > 1 + kPassActions) continue;
+        const auto pass = skills::bestPassTo(w, o, ti);
+        if (!pass || !clearLine(w, ball, pass->target, c.clear_line_m)) continue;
         Candidate k;
         k.id = t.unum;
         k.action = static_cast<std::size_t>(t.unum - 2);
-        k.target = t.pos;
-        k.dir_rad = core::angleOf(t.pos - ball);
-        k.crisp = {static_cast<double>(coneCount(w, ball, t.pos, core::deg2rad(c.cone_deg),
+        k.target = pass->target;
+        k.end_speed = pass->end_speed;
+        k.dir_rad = core::angleOf(pass->target - ball);
+        k.crisp = {static_cast<double>(coneCount(w, ball, pass->target, core::deg2rad(c.cone_deg),
                                                  c.cone_beyond_m)),
-                   dist, t.pos.x() - w.self.pos.x()};
+                   (pass->target - ball).norm(), pass->target.x() - w.self.pos.x()};
         out.push_back(k);
     }
 }
@@ -134,11 +143,10 @@ void dribbleCandidates(const skills::WorldView& w, const DribbleConfig& c,
                    goal_angle_deg, 0.0};
         out.push_back(k);
     }
-    // Only the directions the dribbler keeps; when none is, all of them stay candidates, so
-    // the player still has a choice to learn from.
+    // Only the directions the dribbler keeps; when none is, all or none stay candidates.
     const auto unsafe = [&](const Candidate& k) { return !dribbleIsSafe(w, k.dir_rad, c); };
     const auto kept = std::count_if(out.begin(), out.end(), [&](const Candidate& k) { return !unsafe(k); });
-    if (kept > 0) out.erase(std::remove_if(out.begin(), out.end(), unsafe), out.end());
+    if (kept > 0 || !c.unsafe_when_none_safe) out.erase(std::remove_if(out.begin(), out.end(), unsafe), out.end());
 }
 
 void shootCandidates(const skills::WorldView& w, const ShootConfig& c, std::vector<Candidate>& out) {

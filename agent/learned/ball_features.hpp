@@ -1,7 +1,8 @@
 // The candidates of each activity and the crisp state variables that describe them
 // (thesis 3.5.2), computed from the team-frame WorldView:
-//   pass    each visible teammate (not the goalie) with a clear line: opponents in a
-//           45-degree cone to him, distance to him, his x minus ours;
+//   pass    each visible teammate (not the goalie) whose pass (to him, or through ahead of
+//           him) the team's evaluator finds safe, on a clear line: opponents in a 45-degree
+//           cone to the target, distance to it, its x minus ours;
 //   dribble 8 directions 45 degrees apart starting with -y: opponents in a 45-degree cone
 //           to the point 10 m away, angle between the direction and the path to the goal;
 //   shoot   7 points on the back of the goal (y = 0, 2, -2, 4, -4, 6, -6): opponents in a
@@ -27,6 +28,7 @@ struct Candidate {
     std::size_t action = 0; // which of the activity's |A| actions: pass unum - 2, else the index
     core::Vec2 target{0.0, 0.0};
     double dir_rad = 0.0;   // direction from the ball to the target
+    double end_speed = -1;  // pass: arrival speed the evaluator chose (< 0: the skill's)
     std::array<double, 3> crisp{0.0, 0.0, 0.0};  // the state variables, in the order above
 };
 
@@ -43,7 +45,8 @@ int coneCount(const skills::WorldView& w, const core::Vec2& from, const core::Ve
 bool clearLine(const skills::WorldView& w, const core::Vec2& from, const core::Vec2& to,
                double clearance_m);
 
-void passCandidates(const skills::WorldView& w, const PassConfig& c, std::vector<Candidate>& out);
+void passCandidates(const skills::WorldView& w, const PassConfig& c, const skills::OptionParams& team,
+                    std::vector<Candidate>& out);
 void dribbleCandidates(const skills::WorldView& w, const DribbleConfig& c,
                        std::vector<Candidate>& out);
 void shootCandidates(const skills::WorldView& w, const ShootConfig& c, std::vector<Candidate>& out);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "agent/ball_fallback.hpp"
 #include "agent/log.hpp"
 #include "core/field.hpp"
 #include "learning/learner_factory.hpp"
@@ -145,7 +146,7 @@ bool LearnedDecision::save(bool game_over) {
 }
 
 void LearnedDecision::buildCandidates(const skills::WorldView& w) {
-    passCandidates(w, config_.pass, models_[0].candidates);
+    passCandidates(w, config_.pass, config_.team.options, models_[0].candidates);
     dribbleCandidates(w, config_.dribble, models_[1].candidates);
     shootCandidates(w, config_.shoot, models_[2].candidates);
     for (Model& m : models_) {
@@ -182,19 +183,22 @@ BallDecision LearnedDecision::decide(const DecisionContext& ctx) {
     buildCandidates(w);
     if (pending_.active) resolve(Outcome::Self, maxNextQ(), w.ball.pos.x());
 
-    const std::optional<Choice> choice = chooseActivity();
+    // Pressed in our third with no safe pass, or with no safe option at all: clear or hold,
+    // as the if-else decision does. Not a learned choice, so no possession starts.
+    const bool must_clear = models_[0].set.empty() && w.ball.pos.x() < config_.team.own_area_clear_x &&
+                            isPressed(w, config_.team.pressed_m);
+    const std::optional<Choice> choice = must_clear ? std::nullopt : chooseActivity();
     BallDecision d;
-    if (!choice) {  // nothing to choose from (cannot happen on the pitch): keep the ball
-        d.activity = Activity::Hold;
-        d.target = skills::WorldView::theirGoal();
+    if (!choice) {
         staged_.active = false;
-        return d;
+        return must_clear ? clearDecision(w) : nothingSafeDecision(w);
     }
     Model& m = models_[choice->model];
     const Candidate& c = m.candidates[choice->index];
     d.activity = m.activity;
     d.candidate = c.id;
     d.target = c.target;
+    d.end_speed = c.end_speed;
     d.value = choice->value;
 
     staged_.active = true;

@@ -20,6 +20,7 @@ core::Result<std::unique_ptr<Decision>> makeLearnedDecision(const TeamConfig& co
     if (!config.vectors_dir.empty()) {
         e->vectors_dir = std::filesystem::absolute(config.vectors_dir).lexically_normal().string();
     }
+    e->team = config.baseline;
     auto d = learned::LearnedDecision::create(*e, unum);
     if (!d) return d.error();
     logger("agent")->debug("learned decision for {}: {} ({}), vectors {}", unum, e->algorithm,

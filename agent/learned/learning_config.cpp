@@ -86,7 +86,7 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
     const YAML::Node p = r.child(root, "", "pass", false);
     r.onlyKeys(p, "pass", {"max_teammate_age_cycles", "min_distance_m", "max_distance_m",
                            "clear_line_m", "cone_deg", "cone_beyond_m", "opponents", "distance_m",
-                           "forward_m", "safe_margin_cycles"});
+                           "forward_m", "safe_margin_cycles", "through_passes"});
     r.integer(p, "pass", "max_teammate_age_cycles", c.pass.max_teammate_age_cycles, 0, 1000);
     r.number(p, "pass", "min_distance_m", c.pass.min_distance_m, 0, 120);
     r.number(p, "pass", "max_distance_m", c.pass.max_distance_m, 0, 120);
@@ -94,6 +94,7 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
     r.number(p, "pass", "cone_deg", c.pass.cone_deg, 1, 180);
     r.number(p, "pass", "cone_beyond_m", c.pass.cone_beyond_m, 0, 50);
     r.integer(p, "pass", "safe_margin_cycles", c.pass.safe_margin_cycles, kNoMarginCheck, 50);
+    r.boolean(p, "pass", "through_passes", c.pass.through_passes);
     range(r, p, "pass", "opponents", c.pass.opponents, 0, 11);
     range(r, p, "pass", "distance_m", c.pass.distance_m, 0, 130);
     range(r, p, "pass", "forward_m", c.pass.forward_m, -110, 110);
@@ -102,12 +103,14 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
 
     const YAML::Node d = r.child(root, "", "dribble", false);
     r.onlyKeys(d, "dribble", {"cone_deg", "look_ahead_m", "off_pitch_check_m", "opponents",
-                              "goal_angle_deg", "safe_margin_cycles", "max_goal_angle_deg"});
+                              "goal_angle_deg", "safe_margin_cycles", "max_goal_angle_deg",
+                              "unsafe_when_none_safe"});
     r.number(d, "dribble", "cone_deg", c.dribble.cone_deg, 1, 180);
     r.number(d, "dribble", "look_ahead_m", c.dribble.look_ahead_m, 1, 50);
     r.number(d, "dribble", "off_pitch_check_m", c.dribble.off_pitch_check_m, 0, 50);
     r.integer(d, "dribble", "safe_margin_cycles", c.dribble.safe_margin_cycles, kNoMarginCheck, 50);
     r.number(d, "dribble", "max_goal_angle_deg", c.dribble.max_goal_angle_deg, 0, 180);
+    r.boolean(d, "dribble", "unsafe_when_none_safe", c.dribble.unsafe_when_none_safe);
     range(r, d, "dribble", "opponents", c.dribble.opponents, 0, 11);
     range(r, d, "dribble", "goal_angle_deg", c.dribble.goal_angle_deg, 0, 180);
 

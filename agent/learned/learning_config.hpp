@@ -10,6 +10,7 @@
 
 #include "core/result.hpp"
 #include "learning/learner_params.hpp"
+#include "agent/baseline_decision.hpp"
 
 namespace fuzzball::agent::learned {
 
@@ -30,6 +31,7 @@ struct PassConfig {
     double cone_deg = 45.0;            // full opening of the cone counting opponents
     double cone_beyond_m = 2.0;        // the cone reaches this far beyond the receiver
     int safe_margin_cycles = 2;        // the receiver reaches the ball this much before any opponent
+    bool through_passes = false;       // also the pass ahead of him, when it is the better one
     Range opponents{0.0, 2.0};
     Range distance_m{5.0, 35.0};
     Range forward_m{-20.0, 20.0};
@@ -41,6 +43,7 @@ struct DribbleConfig {
     double off_pitch_check_m = 5.0;    // skip directions leaving the pitch within this (0: keep all)
     int safe_margin_cycles = 1;        // the dribbler reaches the next kick this much before anyone
     double max_goal_angle_deg = 100.0; // directions farther than this from the goal's are no dribble
+    bool unsafe_when_none_safe = false; // no safe direction: offer all (true) or none (false)
     Range opponents{0.0, 2.0};
     Range goal_angle_deg{0.0, 180.0};
 };
@@ -85,6 +88,9 @@ struct LearningConfig {
     DribbleConfig dribble;
     ShootConfig shoot;
     RewardConfig rewards;
+    // team.yaml's baseline section, not read from learning.yaml: how a pass is played and
+    // judged (one pass evaluator for both decisions), and when a pressed player clears.
+    BaselineParams team;
 };
 
 // Reads and validates a learning.yaml; relative folders are taken from the file's folder.

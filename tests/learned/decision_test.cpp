@@ -26,6 +26,7 @@ LearningConfig thesisConfig(const char* algorithm = "phc") {
     c.algorithm = algorithm;
     c.pass.safe_margin_cycles = c.dribble.safe_margin_cycles = c.shoot.safe_margin_cycles = kNoMarginCheck;
     c.dribble.max_goal_angle_deg = 180.0;
+    c.pass.through_passes = false;  // passes to the teammate: the thesis's set, states worked by hand
     return c;
 }
 LearningConfig qConfig() { return thesisConfig("q"); }
@@ -474,7 +475,9 @@ TEST(LearnedDecision, ADisappointingPassIsNotChosenAgain) {
     test::TempDir dir("decision");
     Scene s;
     freeForwardPassScene(s);
-    auto d = withPassState21(LearningConfig{}, dir, 1.0);  // phc; pass Q = 21 here
+    LearningConfig c;  // phc with the shipped filters
+    c.pass.through_passes = false;  // the pass goes to the teammate, whose state is worked out
+    auto d = withPassState21(c, dir, 1.0);  // pass Q = 21 here
     const BallDecision first = play(*d, s, 100);
     ASSERT_EQ(first.activity, Activity::Pass);
     s.time(110);
@@ -491,6 +494,28 @@ TEST(LearnedDecision, ADisappointingPassIsNotChosenAgain) {
     const double q_pass = 21.0 + 0.1 * (10.0 - 21.0) * 5.0;  // 15.5
     const std::vector<double> mu = muOf({labels3(0, 0, 2), labels3(20, 5, 35), labels3(20, -20, 20)});
     EXPECT_NEAR(test::dot(d->learner(Activity::Pass).vectors().q, mu), q_pass, 1e-9);
+}
+
+// Pressed in our third (team.yaml: an opponent within 4 m, behind x = -17.5) with no safe
+// pass, the player clears, as the if-else decision does, and no learned possession starts;
+// with the opponent 10 m away it dribbles, a learned choice.
+TEST(LearnedDecision, PressedInOurThirdWithNoSafePassClears) {
+    for (double opponent_m : {2.5, 10.0}) {
+        Scene s;
+        s.at(Vec2(-30, 0));
+        s.opponent(Vec2(-30, opponent_m));
+        LearningConfig c = LearningConfig{};
+        c.learning = false;
+        auto d = make(c);
+        const BallDecision b = play(*d, s, 100);
+        if (opponent_m < 4.0) {
+            EXPECT_EQ(b.activity, Activity::Clear);
+            EXPECT_FALSE(d->pending());
+        } else {
+            EXPECT_EQ(b.activity, Activity::Dribble);
+            EXPECT_TRUE(d->pending());
+        }
+    }
 }
 
 // PD-WoLF keeps its slopes per domain action: a pass to teammate u is action u - 2 whatever

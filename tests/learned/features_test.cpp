@@ -34,8 +34,9 @@ TEST(LearnedFeatures, PassCandidatesAreVisibleFieldPlayersWithAClearLine) {
     s.teammate(9, Vec2(55, 5));              // 45 m: too far
     PassConfig c;
     c.safe_margin_cycles = kNoMarginCheck;  // the thesis's geometry alone
+    c.through_passes = false;
     std::vector<Candidate> out;
-    passCandidates(s.view, c, out);
+    passCandidates(s.view, c, skills::OptionParams{}, out);
     ASSERT_EQ(out.size(), 2u);
     EXPECT_EQ(out[0].id, 2);
     EXPECT_DOUBLE_EQ(out[0].crisp[0], 1.0);
@@ -46,6 +47,67 @@ TEST(LearnedFeatures, PassCandidatesAreVisibleFieldPlayersWithAClearLine) {
     EXPECT_DOUBLE_EQ(out[1].crisp[1], 20.0);
     EXPECT_DOUBLE_EQ(out[1].crisp[2], 0.0);
     EXPECT_EQ(out[0].target, Vec2(20, 5));
+}
+
+// The team's pass evaluator: with nobody near, the through pass 6 m ahead of the receiver
+// (team default through_lead_m) gains more ground than the pass to him and is the candidate,
+// arriving at the through speed; a receiver beyond the offside line is none.
+TEST(LearnedFeatures, PassCandidateIsTheEvaluatorsBestPassAndNeverOffside) {
+    Scene s;
+    s.at(Vec2(0, 0));
+    s.opponent(Vec2(-30, 30));
+    s.teammate(2, Vec2(20, 0));
+    s.teammate(3, Vec2(30, 10));  // beyond the offside line at x = 25
+    s.view.offside_x = 25.0;
+    const skills::OptionParams team;
+    PassConfig through;
+    through.through_passes = true;
+    std::vector<Candidate> out;
+    passCandidates(s.view, through, team, out);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0].id, 2);
+    EXPECT_EQ(out[0].target, Vec2(20.0 + team.through_lead_m, 0));
+    EXPECT_DOUBLE_EQ(out[0].end_speed, team.through_end_speed);
+    EXPECT_DOUBLE_EQ(out[0].crisp[1], 20.0 + team.through_lead_m);  // distance to the target
+
+    PassConfig plain;
+    plain.through_passes = false;
+    passCandidates(s.view, plain, team, out);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0].target, Vec2(20, 0));
+    EXPECT_DOUBLE_EQ(out[0].end_speed, team.pass_end_speed);
+}
+
+// A pass back toward our goal that, missed, would roll over our goal line between the posts
+// is never offered (the ball rolls 15 m beyond the receiver at the 0.9 m/cycle arrival
+// speed); the same distance square across the pitch is.
+TEST(LearnedFeatures, NoPassThatRollsIntoOurGoalWhenMissed) {
+    Scene s;
+    s.at(Vec2(-35, 0));
+    s.opponent(Vec2(20, 30));
+    s.teammate(2, Vec2(-45, 0));   // 10 m back, straight at our goal 17.5 m away
+    s.teammate(3, Vec2(-35, 12));  // 12 m square
+    s.teammate(4, Vec2(-45, 25));  // back, but the line misses the goal by far
+    std::vector<Candidate> out;
+    passCandidates(s.view, PassConfig{}, skills::OptionParams{}, out);
+    std::vector<int> ids;
+    for (const Candidate& k : out) ids.push_back(k.id);
+    EXPECT_EQ(ids, (std::vector<int>{3, 4}));
+}
+
+// With no safe direction the dribble offers nothing (the player then clears or holds), or,
+// as in the thesis, every direction.
+TEST(LearnedFeatures, NoSafeDribbleOffersNoneOrAll) {
+    Scene s;
+    s.at(Vec2(0, 0));
+    for (int i = 0; i < 8; ++i) s.opponent(core::polar(1.2, core::deg2rad(45.0 * i)));
+    std::vector<Candidate> out;
+    DribbleConfig c;
+    dribbleCandidates(s.view, c, out);
+    EXPECT_TRUE(out.empty());
+    c.unsafe_when_none_safe = true;
+    dribbleCandidates(s.view, c, out);
+    EXPECT_EQ(out.size(), 5u);  // the five directions that do not go back
 }
 
 TEST(LearnedFeatures, DribbleHasEightDirectionsFromMinusY) {
@@ -141,11 +203,11 @@ TEST(LearnedFeatures, InterceptFilterDropsOptionsAnOpponentReachesFirst) {
     s.opponent(Vec2(12, 4));
     std::vector<Candidate> out;
     PassConfig pass;
-    passCandidates(s.view, pass, out);
+    passCandidates(s.view, pass, skills::OptionParams{}, out);
     ASSERT_EQ(out.size(), 1u);
     EXPECT_EQ(out[0].id, 3);
     pass.safe_margin_cycles = kNoMarginCheck;
-    passCandidates(s.view, pass, out);
+    passCandidates(s.view, pass, skills::OptionParams{}, out);
     EXPECT_EQ(out.size(), 2u);
 
     Scene d;
