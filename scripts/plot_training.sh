@@ -4,7 +4,9 @@
 #   scripts/plot_training.sh OUT
 #       reads OUT/games.csv; writes OUT/curve.csv (game,runs,mean_reward,ci95,
 #       mean_goal_diff,goal_diff_ci95), OUT/reward.png (mean reward per possession over
-#       games, mean over runs with its 95% band) and OUT/goal_diff.png.
+#       games, mean over runs with its 95% band) and OUT/goal_diff.png; from OUT/decisions.csv
+#       (scripts/reward_over_time.py) OUT/reward_time.csv, OUT/reward_time.png (reward over
+#       the time of a run, smoothed as the thesis draws it) and OUT/reward_in_game.png.
 #   scripts/plot_training.sh --compare PNG LABEL=OUT [LABEL=OUT ...]
 #       one figure with every series' reward curve and band (e.g. Q vs PHC, WSS on / off).
 #
@@ -99,6 +101,10 @@ out=${1:-}
 [ -n "$out" ] && [ "$out" != -h ] && [ "$out" != --help ] || { usage; exit 2; }
 [ -f "$out/games.csv" ] || { echo "plot_training.sh: $out/games.csv not found" >&2; exit 1; }
 curve "$out/games.csv" >"$out/curve.csv"
+time_curve=0
+if [ -f "$out/decisions.csv" ]; then
+  python3 "$(dirname "${BASH_SOURCE[0]}")/reward_over_time.py" "$out" && time_curve=1
+fi
 need_gnuplot
 t=$(terminal)
 gnuplot 2> >(grep -v "^Warning: empty . range" >&2) <<EOF || { echo "plot_training.sh: gnuplot failed" >&2; exit 1; }
@@ -118,4 +124,24 @@ set title 'Goal difference per game (mean over runs, 95% band)'
 set ylabel 'goals for - goals against'
 plot '$out/curve.csv' every ::1 using 1:(\$5-\$6):(\$5+\$6) with filledcurves fs transparent solid 0.25 noborder title '95% band', \
      '' every ::1 using 1:5 with linespoints lw 2 title 'mean'
+EOF
+((time_curve)) || exit 0
+games_n=$(awk -F, 'NR > 1 && $1 > m { m = $1 } END { print m + 0 }' "$out/reward_time.csv")
+gnuplot 2> >(grep -v "^Warning: empty . range" >&2) <<EOF || { echo "plot_training.sh: gnuplot failed" >&2; exit 1; }
+set terminal $t size 900,500
+set datafile separator ','
+set grid
+set key bottom right
+set output '$out/reward_time.png'
+set title 'Reward per possession over the games of a run (mean over runs; line: bi-Laplace, 7 iterations)'
+set xlabel 'time (games since the start of the run)'
+set ylabel 'reward per possession'
+plot '$out/reward_time.csv' every ::1 using 3:(\$5-\$6):(\$5+\$6) with filledcurves fs transparent solid 0.15 noborder title '95% band', \
+     '' every ::1 using 3:5 with points pt 7 ps 0.5 title 'per minute', \
+     '' every ::1 using 3:7 with lines lw 2 title 'smoothed'
+set output '$out/reward_in_game.png'
+set title 'Reward per possession within each game (smoothed, mean over runs)'
+set xlabel 'cycle'
+set key outside right
+plot for [g=1:$games_n] '$out/reward_time.csv' every ::1 using (\$1 == g ? \$2 : NaN):7 with lines lw 2 title sprintf('game %d', g)
 EOF
