@@ -54,6 +54,10 @@ if(FUZZBALL_SANITIZE)
   endif()
 endif()
 
+# Marks this folder as a build tree of this source tree: a program run from BUILD/bin falls
+# back to the source tree's config/ (agent/config_search.hpp). Never installed.
+file(WRITE ${CMAKE_BINARY_DIR}/fuzzball-source-dir "${PROJECT_SOURCE_DIR}\n")
+
 # Third-party parts, all from Debian packages (scripts/setup.sh installs them).
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)                 # Asio (header-only)

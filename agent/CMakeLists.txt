@@ -7,6 +7,7 @@ add_library(fuzzball_agent STATIC
   ball_roles.cpp
   baseline_decision.cpp
   client.cpp
+  config_search.cpp
   decision_factory.cpp
   formation.cpp
   log.cpp

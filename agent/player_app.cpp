@@ -10,6 +10,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "agent/config_search.hpp"
 #include "agent/log.hpp"
 
 namespace fuzzball::agent {
@@ -25,6 +26,27 @@ double percentile(std::vector<uint32_t> v, double q) {
 double mean(const std::vector<uint32_t>& v) {
     if (v.empty()) return 0.0;
     return std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+}
+
+// Replaces `path` (the --config value, maybe "") with the team.yaml to use. Returns the exit
+// code when the program is to stop here (a query answered, or nothing found), else -1.
+int resolveConfig(std::string& path, bool which_config, bool config_places) {
+    const ConfigSearchInputs search = configSearchInputs(path);
+    if (config_places) {
+        for (const auto& p : configPlaces(search)) std::cout << p.file.string() << '\t' << p.origin << '\n';
+        return 0;
+    }
+    // A configuration that cannot be used is a setup failure (3), like a bad vector file:
+    // starting the player again cannot help (scripts/start.sh stops the team on it).
+    const auto found = findTeamConfig(search);
+    if (!found) {
+        std::cerr << found.error().message << "\n";
+        return 3;
+    }
+    path = *found;
+    if (!which_config) return -1;
+    std::cout << path << "\n";
+    return 0;
 }
 
 }  // namespace
@@ -56,7 +78,12 @@ int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory
     app.add_option("-h,--host", opt.host, "server host")->capture_default_str();
     app.add_option("-p,--port", opt.port, "server player port")->capture_default_str();
     app.add_option("-t,--team", opt.team, "team name (1..15 of A-Z a-z 0-9 _ + -)")->capture_default_str();
-    app.add_option("--config", config_path, "team configuration (default: config/team.yaml)");
+    app.add_option("--config", config_path,
+                   "team configuration (default: the first of --config-places that exists)");
+    bool which_config = false, config_places = false;
+    app.add_flag("--which-config", which_config, "print the team configuration it would use and exit");
+    app.add_flag("--config-places", config_places,
+                 "print the places searched for team.yaml without --config, in order, and exit");
     app.add_option("--log-dir", log_dir, "write a per-cycle trace TEAM_NN.trace here");
     app.add_flag("--debug", debug, "log at debug level");
     app.add_option("--version", opt.version, "protocol version (15..19)")
@@ -84,13 +111,7 @@ int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory
         std::cerr << "invalid team name '" << opt.team << "': 1..15 characters of A-Z a-z 0-9 _ + -\n";
         return 1;
     }
-    if (config_path.empty()) config_path = defaultTeamConfigPath(argc > 0 ? argv[0] : nullptr);
-    // A configuration that cannot be used is a setup failure (3), like a bad vector file:
-    // starting the player again cannot help (scripts/start.sh stops the team on it).
-    if (config_path.empty()) {
-        std::cerr << "cannot find config/team.yaml; pass --config FILE\n";
-        return 3;
-    }
+    if (const int code = resolveConfig(config_path, which_config, config_places); code >= 0) return code;
     auto config = loadTeamConfig(config_path);
     if (!config) {
         std::cerr << "bad team configuration:\n" << config.error().message << "\n";

@@ -109,17 +109,4 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     return c;
 }
 
-std::string defaultTeamConfigPath(const char* argv0) {
-    std::error_code ec;
-    std::vector<fs::path> candidates;
-    const fs::path exe = fs::canonical("/proc/self/exe", ec);
-    if (!ec) candidates.push_back(exe.parent_path() / "../../config/team.yaml");
-    if (argv0) candidates.push_back(fs::absolute(argv0, ec).parent_path() / "../../config/team.yaml");
-    candidates.push_back("config/team.yaml");
-    for (const auto& c : candidates) {
-        if (fs::exists(c, ec)) return fs::weakly_canonical(c, ec).string();
-    }
-    return {};
-}
-
 }  // namespace fuzzball::agent

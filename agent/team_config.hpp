@@ -77,8 +77,4 @@ struct TeamConfig {
 // Reads team.yaml and the formation it names (relative to team.yaml's folder).
 core::Result<TeamConfig> loadTeamConfig(const std::string& path);
 
-// The shipped config/team.yaml, found from the executable's location (build/bin/../../config)
-// or the source tree; empty if not found.
-std::string defaultTeamConfigPath(const char* argv0);
-
 }  // namespace fuzzball::agent

@@ -3,8 +3,11 @@
 # answer) and prints the final score and where the game log is.
 #
 #   scripts/match.sh [--opponent baseline|self|'COMMAND'] [--realtime] [--port N] [--seed N]
-#                    [--log-dir DIR] [--server PATH] [--timeout SECONDS] [server::NAME=VALUE ...]
+#                    [--config FILE] [--log-dir DIR] [--server PATH] [--timeout SECONDS]
+#                    [server::NAME=VALUE ...]
 #
+#   --config    our team's configuration, as start.sh --config (default: the players'
+#               search, docs/install.md: $XDG_CONFIG_HOME/fuzzball/team.yaml, else shipped).
 #   --opponent  baseline (default): the scripted baseline team; self: a second Fuzzball;
 #               'COMMAND': any team's start script, run with "-h HOST -p PORT" appended.
 #   --server    another rcssserver-compatible binary (e.g. a real rcssserver 19); it gets the
@@ -13,12 +16,13 @@
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
-usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
 
 opponent=baseline
 realtime=0
 port=6000
 seed=""
+config=""
 log_dir="$ROOT/out/matches"
 server_bin=""
 timeout_s=3600
@@ -29,6 +33,7 @@ while (($#)); do
     --realtime) realtime=1; shift ;;
     --port) port=${2:?--port needs a value}; shift 2 ;;
     --seed) seed=${2:?--seed needs a value}; shift 2 ;;
+    --config) config=${2:?--config needs a file}; shift 2 ;;
     --log-dir) log_dir=${2:?--log-dir needs a value}; shift 2 ;;
     --server) server_bin=${2:?--server needs a value}; shift 2 ;;
     --timeout) timeout_s=${2:?--timeout needs a value}; shift 2 ;;
@@ -116,7 +121,7 @@ fi
 # Our team: the Fuzzball players once they exist, the scripted team until then.
 start_team() { # NAME
   if [ -x "$ROOT/scripts/start.sh" ] && [ -x "$BIN/fuzzball-player" ]; then
-    start "$1" "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$port" -t "$1"
+    start "$1" "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$port" -t "$1" ${config:+--config "$config"}
   else
     start "$1" "$BIN/fuzzball-scripted-team" -h 127.0.0.1 -p "$port" -t "$1"
   fi

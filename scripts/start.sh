@@ -9,7 +9,8 @@
 #   -p PORT       server player port (default 6000)
 #   -t TEAM       team name (default Fuzzball)
 #   -n N          number of players to start, goalie included (1..11, default 11)
-#   --config FILE team configuration (default config/team.yaml)
+#   --config FILE team configuration (default: $XDG_CONFIG_HOME/fuzzball/team.yaml, else the
+#                 shipped one; docs/install.md)
 #   --log-dir DIR each player writes a per-cycle trace TEAM_NN.trace and its output there
 #   --debug       debug logging; --version V protocol version 15..19 (default 19)
 #
@@ -25,7 +26,7 @@ set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BIN=${FUZZBALL_BIN_DIR:-$ROOT/build/bin}
 
-usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; }
 
 host=localhost
 port=6000
@@ -58,11 +59,11 @@ for b in fuzzball-goalie fuzzball-player; do
     exit 2
   fi
 done
-if [ -n "$config" ]; then
-  [ -f "$config" ] || { echo "start.sh: config file '$config' not found" >&2; exit 2; }
-  config=$(cd "$(dirname "$config")" && pwd)/$(basename "$config")
-  extra+=(--config "$config")
-fi
+# The players' own search (--config, the user's XDG folder, the installed share folder, the
+# source tree) picks the file once, so all eleven read the same one; it says where it looked.
+config=$("$BIN/fuzzball-player" --which-config ${config:+--config "$config"}) ||
+  { echo "start.sh: no usable team configuration (see above)" >&2; exit 2; }
+extra+=(--config "$config")
 if [ -n "$log_dir" ]; then
   mkdir -p "$log_dir" && log_dir=$(cd "$log_dir" && pwd)
   extra+=(--log-dir "$log_dir")

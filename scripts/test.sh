@@ -5,5 +5,9 @@
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$ROOT/scripts/setup.sh"
+# The tests see the shipped configuration, never the developer's ~/.config/fuzzball.
+XDG_CONFIG_HOME=$(mktemp -d)
+export XDG_CONFIG_HOME
+trap 'rm -rf "$XDG_CONFIG_HOME"' EXIT
 cd "$ROOT/build"
 ctest --output-on-failure -j"$(nproc)" --timeout 900 "$@"

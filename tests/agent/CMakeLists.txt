@@ -3,6 +3,9 @@
 fuzzball_add_gtest(agent_runtime_test SOURCES runtime_test.cpp LIBS fuzzball_agent)
 fuzzball_add_gtest(agent_flc_test SOURCES flc_test.cpp LIBS fuzzball_agent)
 fuzzball_add_gtest(agent_config_test SOURCES config_test.cpp LIBS fuzzball_agent)
+# Where team.yaml is found (the search order), on fake trees and on the built player.
+fuzzball_add_gtest(agent_config_search_test SOURCES config_search_test.cpp LIBS fuzzball_agent)
+add_dependencies(agent_config_search_test fuzzball-player)
 fuzzball_add_gtest(agent_set_plays_test SOURCES set_plays_test.cpp LIBS fuzzball_agent)
 # The client runtime against a fake UDP server on loopback.
 fuzzball_add_gtest(agent_client_test SOURCES client_test.cpp LIBS fuzzball_agent)
