@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The core, server, world-model and learning tests once more, built with AddressSanitizer
+# and UndefinedBehaviorSanitizer (-DFUZZBALL_SANITIZE=address,undefined) in build-asan/:
+# only the targets those tests need are built. CI (.ci/run) runs it after scripts/test.sh;
+# docs/development.md has what it costs.
+#   scripts/test_sanitized.sh [ctest arguments, e.g. -R core_]
+set -euo pipefail
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BUILD=${FUZZBALL_ASAN_BUILD:-$ROOT/build-asan}
+FUZZBALL_NO_VIEWER=1 "$ROOT/scripts/setup.sh" --no-build  # packages only
+
+# The test programs of the four layers, and the programs their tests run.
+TARGETS=(
+  core_sexp_test core_params_test core_messages_test core_malformed_test core_trace_walk_test
+  core_rcg_test
+  fuzzball_server_tests fuzzball_referee_tests server_physics_player_types_test
+  server_physics_replay_test server_physics_formulas_test fuzzball-server
+  worldmodel_accuracy_test worldmodel_unit_test
+  learning_fsa_test learning_update_test learning_vector_file_test learning_wss_test
+  learning_tileworld_test fuzzball_wss fuzzball_tileworld
+)
+TESTS='^(core_|server_|worldmodel_|learning_)'
+
+mkdir -p "$BUILD"
+if ! cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFUZZBALL_WERROR=ON \
+     -DFUZZBALL_SANITIZE=address,undefined >"$BUILD/configure.log" 2>&1; then
+  cat "$BUILD/configure.log"
+  echo "test_sanitized: cmake configure failed (log: $BUILD/configure.log)" >&2
+  exit 1
+fi
+if ! cmake --build "$BUILD" -j"$(nproc)" --target "${TARGETS[@]}" >"$BUILD/build.log" 2>&1; then
+  grep -E "error|Error" "$BUILD/build.log" | head -40 >&2 || true
+  echo "test_sanitized: build failed (full log: $BUILD/build.log)" >&2
+  exit 1
+fi
+# Any report fails the test: ASan aborts on its first error, UBSan is built not to recover.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+cd "$BUILD"
+ctest --output-on-failure -j"$(nproc)" --timeout 900 -R "$TESTS" "$@"
