@@ -103,10 +103,16 @@ args=(server::port="$port" server::coach_port=$((port + 1)) server::olcoach_port
       server::game_logging=true server::game_log_dir="$log_dir"
       server::text_logging=true server::text_log_dir="$log_dir"
       "${server_args[@]}")
+own_server=0
+[ "$server_bin" = "$BIN/fuzzball-server" ] && own_server=1
 if [ -n "$seed" ]; then
-  if [ "$server_bin" = "$BIN/fuzzball-server" ]; then args+=(--seed "$seed");
+  if ((own_server)); then args+=(--seed "$seed");
   else echo "match.sh: --seed is ignored by '$server_bin'" >&2; fi
 fi
+# fuzzball-server in synch mode, as train.sh: nothing is sent before all 22 players are
+# connected, so a seeded game does not depend on when each one connected, and there is no
+# 50 ms pause per step before kick-off.
+((own_server && !realtime)) && args+=(--wait-for-players 22)
 (cd "$run_dir" && exec setsid "$server_bin" "${args[@]}" >"$run_dir/server.out" 2>&1) &
 server_pid=$!
 pids+=("$server_pid")
@@ -127,7 +133,14 @@ start_team() { # NAME
   fi
 }
 start_team Fuzzball
-sleep 0.3
+# The first team to connect plays on the left: wait for our goalie (at most 10 s), so that
+# the sides do not depend on the machine's load.
+for _ in $(seq 1 1000); do
+  [ -x "$BIN/fuzzball-player" ] || break   # the scripted team says nothing of the kind
+  grep -q 'connected to .* as [lr] 1 ' "$run_dir/Fuzzball.log" 2>/dev/null && break
+  kill -0 "${pids[1]}" 2>/dev/null || break
+  sleep 0.01
+done
 case "$opponent" in
   baseline) start Baseline "$BIN/fuzzball-scripted-team" -h 127.0.0.1 -p "$port" -t Baseline ;;
   self) start_team Fuzzball2 ;;

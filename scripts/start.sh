@@ -59,16 +59,26 @@ for b in fuzzball-goalie fuzzball-player; do
     exit 2
   fi
 done
-# The players' own search (--config, the user's XDG folder, the installed share folder, the
-# source tree) picks the file once, so all eleven read the same one; it says where it looked.
-config=$("$BIN/fuzzball-player" --which-config ${config:+--config "$config"}) ||
-  { echo "start.sh: no usable team configuration (see above)" >&2; exit 2; }
+if [ -n "$config" ]; then
+  [ -f "$config" ] || { echo "start.sh: config file '$config' not found" >&2; exit 2; }
+  [[ $config == /* ]] || config=$PWD/$config
+else
+  # The players' own search (the user's XDG folder, the installed share folder, the source
+  # tree) picks the file once, so that all eleven read the same one; it names where it looked.
+  config=$("$BIN/fuzzball-player" --which-config) ||
+    { echo "start.sh: no team configuration found (see above); pass --config FILE" >&2; exit 2; }
+fi
 extra+=(--config "$config")
 if [ -n "$log_dir" ]; then
   mkdir -p "$log_dir" && log_dir=$(cd "$log_dir" && pwd)
   extra+=(--log-dir "$log_dir")
 fi
 run_dir=$(mktemp -d)
+# The team's start-up polls; forks cost 10-40 ms each on a loaded machine and compete with
+# the starting players, so the polling uses builtins only. nap: a sleep without a process
+# (a read that times out on a pipe nobody writes to).
+exec {nap_fd}<> <(:)
+nap() { read -r -t "$1" -u "$nap_fd" _ || true; }
 
 pids=()    # connected players
 names=()   # their start index, for the messages
@@ -92,7 +102,7 @@ trap 'on_signal 143' TERM
 declare -A launched=() began=() tries=()
 launch() {
   local i=$1; shift
-  rm -f "$run_dir/ready_$i"
+  [ ! -e "$run_dir/ready_$i" ] || rm -f "$run_dir/ready_$i"
   if [ -n "$log_dir" ]; then
     "$@" -h "$host" -p "$port" -t "$team" --ready-file "$run_dir/ready_$i" "${extra[@]}" \
       >>"$log_dir/${team}_$(printf '%02d' "$i").out" 2>&1 &
@@ -104,7 +114,7 @@ launch() {
   tries[$i]=$(( ${tries[$i]:-0} + 1 ))
   starting+=" $!"
 }
-unstarting() { starting=$(tr ' ' '\n' <<<"$starting" | grep -vx "$1" | tr '\n' ' '); }
+unstarting() { starting=" $starting "; starting=${starting/ $1 / }; }
 
 # Connects the players $3.. (start indices) with command $2, all at once: the server numbers
 # each team's players in the order their inits arrive, and every field player takes the role
@@ -142,7 +152,7 @@ connect_all() {
       fi
     done
     waiting=("${still[@]}")
-    ((${#waiting[@]})) && sleep 0.02
+    ((${#waiting[@]})) && nap 0.02
   done
   return 0
 }
@@ -161,7 +171,8 @@ fi
 missing=0
 if ((count > 1)); then
   code=0
-  connect_all 3 "$BIN/fuzzball-player" $(seq 2 "$count") || code=$?
+  field=(); for ((i = 2; i <= count; i++)); do field+=("$i"); done
+  connect_all 3 "$BIN/fuzzball-player" "${field[@]}" || code=$?
   if ((code == 3)); then
     echo "start.sh: player ${failed[-1]} could not be set up (its message says why); stopping the team" >&2
     stop_all

@@ -105,7 +105,8 @@ done
 opponents+=("$item")
 ((!quoted)) || bad "--opponents: unbalanced single quote in '$opponent_list'"
 for o in "${opponents[@]}"; do [ -n "${o// }" ] || bad "--opponents: empty item in '$opponent_list'"; done
-opponent_of() { local n=${#opponents[@]}; echo "${opponents[$(( $1 < n ? $1 - 1 : n - 1 ))]}"; }
+# Game $1's opponent into opp (no subshell: between games every fork counts).
+set_opponent() { local n=${#opponents[@]}; opp=${opponents[$(( $1 < n ? $1 - 1 : n - 1 ))]}; }
 
 if [ -n "${FUZZBALL_BIN_DIR:-}" ]; then BIN=$FUZZBALL_BIN_DIR
 elif [ "$mode" = collect ]; then BIN="$ROOT/build/bin"
@@ -171,32 +172,63 @@ done_games() { # RUN -> number of finished games (the done/gG folders are commit
 unfinished_runs() { local r; for r in $(seq 1 "$runs"); do (($(done_games "$r") < games)) && echo "$r"; done; }
 
 # ---- progress: per game one line; ETA over the whole campaign (FUZZBALL_CAMPAIGN_*) ----
-campaign_done() {
-  find "${FUZZBALL_CAMPAIGN_DIR:-$out}" -mindepth 4 -maxdepth 6 -type f -name games.csv -path '*/runs/r*/done/g*' 2>/dev/null | wc -l
+count_campaign_done() { # -> campaign_done: the finished games, DIR[/SERIES[/SUB]]/runs/rR/done/gG
+  local d=${FUZZBALL_CAMPAIGN_DIR:-$out} f=()
+  shopt -s nullglob
+  f=("$d"/runs/r*/done/g*/games.csv "$d"/*/runs/r*/done/g*/games.csv "$d"/*/*/runs/r*/done/g*/games.csv)
+  shopt -u nullglob
+  campaign_done=${#f[@]}
 }
 init_campaign() { # what is not set yet; exported so that every worker counts the same campaign
   export FUZZBALL_CAMPAIGN_DIR=${FUZZBALL_CAMPAIGN_DIR:-$out}
   export FUZZBALL_CAMPAIGN_TOTAL=${FUZZBALL_CAMPAIGN_TOTAL:-$((runs * games))}
-  export FUZZBALL_CAMPAIGN_START=${FUZZBALL_CAMPAIGN_START:-$(date +%s)}
-  export FUZZBALL_CAMPAIGN_DONE0=${FUZZBALL_CAMPAIGN_DONE0:-$(campaign_done)}
+  export FUZZBALL_CAMPAIGN_START=${FUZZBALL_CAMPAIGN_START:-$EPOCHSECONDS}
+  count_campaign_done
+  export FUZZBALL_CAMPAIGN_DONE0=${FUZZBALL_CAMPAIGN_DONE0:-$campaign_done}
   [ -n "${FUZZBALL_PROGRESS_TTY:-}" ] || { FUZZBALL_PROGRESS_TTY=0; [ -t 2 ] && FUZZBALL_PROGRESS_TTY=1; }
   export FUZZBALL_PROGRESS_TTY
 }
-hms() { local s=$1; if ((s >= 3600)); then printf '%dh%02dm' $((s / 3600)) $((s % 3600 / 60));
-        elif ((s >= 60)); then printf '%dm%02ds' $((s / 60)) $((s % 60)); else printf '%ds' "$s"; fi; }
-progress() { # "campaign D/T games, ETA ..." (+ a bar line on a terminal)
-  local d t d0 el eta="" bar
-  d=$(campaign_done) t=${FUZZBALL_CAMPAIGN_TOTAL:-0} d0=${FUZZBALL_CAMPAIGN_DONE0:-0}
-  el=$(( $(date +%s) - ${FUZZBALL_CAMPAIGN_START:-$(date +%s)} ))
-  if ((d > d0 && t > d)); then eta=", ETA $(hms $(( el * (t - d) / (d - d0) )))"; elif ((t <= d)); then eta=", done"; fi
-  echo "campaign $d/$t games$eta"
+hms() { # SECONDS -> hms_text, e.g. 1h05m, 3m20s, 42s
+  local s=$1
+  if ((s >= 3600)); then printf -v hms_text '%dh%02dm' $((s / 3600)) $((s % 3600 / 60))
+  elif ((s >= 60)); then printf -v hms_text '%dm%02ds' $((s / 60)) $((s % 60))
+  else printf -v hms_text '%ds' "$s"; fi
+}
+progress() { # -> progress_line "campaign D/T games, ETA ..." (+ a bar line on a terminal)
+  local d t d0 el eta="" bar rest
+  count_campaign_done
+  d=$campaign_done t=${FUZZBALL_CAMPAIGN_TOTAL:-0} d0=${FUZZBALL_CAMPAIGN_DONE0:-0}
+  el=$(( EPOCHSECONDS - ${FUZZBALL_CAMPAIGN_START:-$EPOCHSECONDS} ))
+  if ((d > d0 && t > d)); then hms $(( el * (t - d) / (d - d0) )); eta=", ETA $hms_text"
+  elif ((t <= d)); then eta=", done"; fi
+  progress_line="campaign $d/$t games$eta"
   if [ "${FUZZBALL_PROGRESS_TTY:-0}" = 1 ] && ((t > 0)); then
-    bar=$(printf '%*s' $((40 * d / t)) '' | tr ' ' '#')$(printf '%*s' $((40 - 40 * d / t)) '' | tr ' ' '.')
-    echo "[$bar] $((100 * d / t))% $d/$t games${eta#,}" >&2
+    printf -v bar '%*s' $((40 * d / t)) ''; printf -v rest '%*s' $((40 - 40 * d / t)) ''
+    echo "[${bar// /#}${rest// /.}] $((100 * d / t))% $d/$t games${eta#,}" >&2
   fi
 }
 
 # ---- one game ----
+# Between two games and while the players connect, forks are the cost (10-40 ms each on a
+# loaded machine, and they compete with the 22 starting players for the CPU): the polling
+# below uses builtins only. nap: a sleep without a process (a read that times out on a
+# pipe nobody writes to).
+exec {nap_fd}<> <(:)
+nap() { read -r -t "$1" -u "$nap_fd" _ || true; }
+file_has() { # FILE PATTERN (a [[ == ]] glob): does a line of FILE match *PATTERN*?
+  local lines=()
+  [ -r "$1" ] || return 1
+  mapfile -t lines 2>/dev/null <"$1" || return 1
+  [[ "${lines[*]}" == *$2* ]]
+}
+wait_exit() { # PID SECONDS -> PID's exit status once it ends, 124 if it still runs after SECONDS
+  local timer which="" code=0
+  sleep "$2" & timer=$!
+  wait -n -p which "$1" "$timer" || code=$?
+  [ "$which" = "$timer" ] && return 124
+  kill "$timer" 2>/dev/null; wait "$timer" 2>/dev/null
+  return "$code"
+}
 pids=() port_fd=""
 stop_all() {
   local pid
@@ -205,12 +237,18 @@ stop_all() {
   pids=()
 }
 release_ports() { [ -z "$port_fd" ] || { eval "exec $port_fd>&-"; port_fd=""; }; }
-port_busy() { grep -qi ":$(printf '%04X' "$1") " /proc/net/udp /proc/net/udp6 2>/dev/null; }
+port_busy() { # UDP port $1 bound on this machine? (polled: builtins only)
+  local hex lines=()
+  printf -v hex ':%04X ' "$1"
+  mapfile -t lines </proc/net/udp
+  [ -r /proc/net/udp6 ] && mapfile -t -O "${#lines[@]}" lines </proc/net/udp6
+  [[ "${lines[*]}" == *"$hex"* ]]
+}
 # A free block of 3 UDP ports, held (flock) until release_ports so that no other training on
 # this machine takes it; a port bound by anything else is skipped.
 claim_ports() {
   local lockdir=${FUZZBALL_PORT_LOCK_DIR:-/tmp/fuzzball-ports} first p i fd
-  mkdir -p "$lockdir" 2>/dev/null && chmod 1777 "$lockdir" 2>/dev/null
+  [ -d "$lockdir" ] || { mkdir -p "$lockdir" 2>/dev/null && chmod 1777 "$lockdir" 2>/dev/null; }
   first=${port:-$((20000 + 3 * ((RANDOM * 32768 + RANDOM + $$) % 13000)))}
   for ((i = 0; i < 500; i++)); do
     p=$((first + 3 * i)); ((p + 2 <= 65535)) || p=$((20000 + (p - 20000) % 39000))
@@ -248,7 +286,8 @@ team_failed() { # WHO LOG STATUS VECTORS_SOURCE
 play_game() {
   local opp=$1 src=$2 attempt status=1
   for attempt in 1 2 3; do
-    rm -rf "$gdir"; mkdir -p "$gdir/decisions"
+    [ ! -e "$gdir" ] || rm -rf "$gdir"
+    mkdir -p "$gdir/decisions"
     claim_ports
     play_on_port "$opp" "$src"; status=$?
     release_ports
@@ -257,7 +296,7 @@ play_game() {
   return 1
 }
 play_on_port() {
-  local opp=$1 src=$2 p=$game_port
+  local opp=$1 src=$2 p=$game_port i
   local args=(server::port="$p" server::coach_port=$((p + 1)) server::olcoach_port=$((p + 2))
               server::synch_mode=true server::auto_mode=true server::game_logging=true
               server::game_log_dir="$gdir" server::game_log_dated=false server::text_logging=false
@@ -269,11 +308,15 @@ play_on_port() {
   # (what a player is told before kick-off must not depend on when it connected).
   ((own_server)) && args+=(--seed "$game_seed" --wait-for-players 22)
   # The players' random draws (the learned decision's ties) come from the game's seed too.
-  sed -e "s/^seed: .*/seed: $game_seed/" "$out/config/learning.yaml" >"$gdir/learning.yaml"
+  local line
+  while IFS= read -r line || [ -n "$line" ]; do
+    [[ $line == "seed: "* ]] && line="seed: $game_seed"
+    printf '%s\n' "$line"
+  done <"$out/config/learning.yaml" >"$gdir/learning.yaml"
   (cd "$gdir" && exec setsid setpriv --pdeathsig TERM "$server_bin" "${args[@]}" >"$gdir/server.out" 2>&1) &
   local server_pid=$!
   pids=("$server_pid")
-  for _ in $(seq 1 500); do port_busy "$p" && break; kill -0 "$server_pid" 2>/dev/null || break; sleep 0.01; done
+  for ((i = 0; i < 500; i++)); do port_busy "$p" && break; kill -0 "$server_pid" 2>/dev/null || break; nap 0.01; done
   if ! port_busy "$p"; then
     stop_all
     grep -qi 'address already in use\|bind' "$gdir/server.out" && return 3
@@ -287,10 +330,10 @@ play_on_port() {
   pids+=("$!")
   # The first team to connect plays on the left: wait for our goalie, so that the sides
   # do not depend on the machine's load.
-  for _ in $(seq 1 1000); do
-    grep -q 'connected to .* as [lr] 1 ' "$gdir/ours.out" 2>/dev/null && break
+  for ((i = 0; i < 1000; i++)); do
+    file_has "$gdir/ours.out" "connected to * as [lr] 1 " && break
     kill -0 "${pids[1]}" 2>/dev/null || break
-    sleep 0.01
+    nap 0.01
   done
   case "$opp" in
     baseline)
@@ -307,23 +350,29 @@ play_on_port() {
   esac
   pids+=("$!")
   local -A exited=()
-  local start=$SECONDS t=0 i pid code polls=0
+  local start=$SECONDS t=0 pid code which timer polls=0 live server_code=""
   local who=("" "the Fuzzball team" "the opponent ($opp)") logs=("" "$gdir/ours.out" "$gdir/theirs.out")
-  while kill -0 "$server_pid" 2>/dev/null; do
-    # Polled often, so that the next game starts soon after this one ends; the game log is
-    # read only until the kick-off, and then every 2 s.
-    sleep 0.05; polls=$((polls + 1))
+  # Until the server exits: woken by the exit of the server or a team, or every second to
+  # read the game time (until the kick-off, then every 2 s) and check the time limits.
+  while [ -z "$server_code" ]; do
+    sleep 1 & timer=$!
+    live=("$server_pid")
+    for i in 1 2; do [ -n "${exited[$i]:-}" ] || live+=("${pids[$i]}"); done
+    which="" code=0
+    wait -n -p which "${live[@]}" "$timer" || code=$?
+    [ "$which" = "$timer" ] || { kill "$timer" 2>/dev/null; wait "$timer" 2>/dev/null; }
+    if [ "$which" = "$server_pid" ]; then server_code=$code; break; fi
     # A team that fails (a refused vector file, no connection, a crash) stops the training.
     for i in 1 2; do
-      pid=${pids[$i]}
-      [ -z "${exited[$i]:-}" ] && ! kill -0 "$pid" 2>/dev/null || continue
-      code=0; wait "$pid" || code=$?
+      [ "$which" = "${pids[$i]}" ] || continue
       exited[$i]=$code
       if ((code != 0)) && kill -0 "$server_pid" 2>/dev/null; then
         team_failed "${who[$i]}" "${logs[$i]}" "$code" "$src"; stop_all; return 1
       fi
     done
-    if ((t == 0 && polls % 5 == 0)) || ((polls % 40 == 0)); then t=$(game_time "$gdir"); t=${t:-0}; fi
+    [ "$which" = "$timer" ] || continue
+    polls=$((polls + 1))
+    if ((t == 0 || polls % 2 == 0)); then t=$(game_time "$gdir"); t=${t:-0}; fi
     if ((t == 0 && SECONDS - start >= kickoff_wait)); then
       echo "train.sh: run $r game $g: no kick-off within $kickoff_wait s (game time still 0) on $server_bin; logs in $gdir" >&2
       stop_all; return 1
@@ -333,22 +382,19 @@ play_on_port() {
       stop_all; return 1
     fi
   done
-  code=0; wait "$server_pid" || code=$?
-  ((code == 0)) || { tail -n 15 "$gdir/server.out" >&2; echo "train.sh: run $r game $g: the server exited with status $code" >&2; stop_all; return 1; }
-  # The players leave at time over and save their vectors; give them a moment.
+  ((server_code == 0)) || { tail -n 15 "$gdir/server.out" >&2; echo "train.sh: run $r game $g: the server exited with status $server_code" >&2; stop_all; return 1; }
+  # The players leave at time over and save their vectors: wait for their exit (10 s at most).
   for i in 1 2; do
-    pid=${pids[$i]}
     [ -n "${exited[$i]:-}" ] && continue
-    for _ in $(seq 1 500); do kill -0 "$pid" 2>/dev/null || break; sleep 0.02; done
-    kill -0 "$pid" 2>/dev/null && continue
-    code=0; wait "$pid" || code=$?
+    code=0; wait_exit "${pids[$i]}" 10 || code=$?
+    ((code == 124)) && continue
     ((code == 0 || i == 2)) || { team_failed "${who[$i]}" "${logs[$i]}" "$code" "$src"; stop_all; return 1; }
   done
   stop_all
-  local rcg final lname lscore rscore
-  rcg=$(ls "$gdir"/*.rcg 2>/dev/null | head -n 1)
-  [ -n "$rcg" ] || { echo "train.sh: no game log in $gdir" >&2; return 1; }
-  final=$(grep -a '^(team ' "$rcg" | tail -n 1)
+  local rcg=() final lname lscore rscore
+  shopt -s nullglob; rcg=("$gdir"/*.rcg); shopt -u nullglob
+  ((${#rcg[@]})) || { echo "train.sh: no game log in $gdir" >&2; return 1; }
+  final=$(awk '/^\(team / { last = $0 } END { print last }' "${rcg[0]}")
   read -r _ _ lname _ lscore rscore _ <<<"${final//[()]/ }"
   if [ "$lname" = Fuzzball ]; then echo "${lscore:-0} ${rscore:-0}" >"$gdir/score"
   else echo "${rscore:-0} ${lscore:-0}" >"$gdir/score"; fi
@@ -356,28 +402,37 @@ play_on_port() {
 
 # Game $g's results into $1 (a folder): decisions.csv (rows "run,game,..."), games.csv (one row).
 summarise_game() {
-  local dest=$1 ours=$2 theirs=$3 wall=$4 f share
-  # One awk for all players' files (forks are slow on a loaded machine; this is between games).
-  local files=("$gdir"/decisions/player_*.csv)
-  if [ -f "${files[0]}" ]; then awk -v p="$r,$g," 'FNR > 1 { print p $0 }' "${files[@]}"; fi >"$dest/decisions.csv"
-  share=$(cat "$gdir"/decisions/player_*.possession 2>/dev/null |
-          awk '{ if ($1 + $2 > 0) { s += $1 / ($1 + $2); n++ } } END { if (n) printf "%.4f", s / n; else printf "" }')
-  awk -F, -v r="$r" -v g="$g" -v ours="$ours" -v theirs="$theirs" -v share="$share" -v wall="$wall" '
-    {
+  local dest=$1 ours=$2 theirs=$3 wall=$4 files=()
+  # One awk for everything (forks are slow on a loaded machine, and this is between games):
+  # the players' decision rows, prefixed "run,game,", and the possession shares.
+  shopt -s nullglob
+  files=("$gdir"/decisions/player_*.csv "$gdir"/decisions/player_*.possession)
+  shopt -u nullglob
+  : >"$dest/decisions.csv"
+  awk -F, -v r="$r" -v g="$g" -v ours="$ours" -v theirs="$theirs" -v wall="$wall" \
+      -v rows="$dest/decisions.csv" '
+    FILENAME ~ /[.]possession$/ {
+      split($0, a, " ")
+      if (a[1] + a[2] > 0) { ps += a[1] / (a[1] + a[2]); pn++ }
+      next
+    }
+    FNR > 1 {
+      print r "," g "," $0 > rows
       n++
-      if ($5 == "shoot") { shots++; if ($8 == "goal_for") goals++ }
-      if ($5 == "pass") {
-        if ($8 == "teammate" || $8 == "goal_for") done_++
-        if ($8 == "opponent" || $8 == "setplay_theirs" || $8 == "goal_against") lost++
+      if ($3 == "shoot") { shots++; if ($6 == "goal_for") goals++ }
+      if ($3 == "pass") {
+        if ($6 == "teammate" || $6 == "goal_for") done_++
+        if ($6 == "opponent" || $6 == "setplay_theirs" || $6 == "goal_against") lost++
       }
-      if ($5 == "dribble") dribbles++
-      if ($9 != "") { sum += $9; rewarded++ }
+      if ($3 == "dribble") dribbles++
+      if ($7 != "") { sum += $7; rewarded++ }
     }
     END {
       mean = rewarded ? sprintf("%.4f", sum / rewarded) : ""
+      share = pn ? sprintf("%.4f", ps / pn) : ""
       printf "%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%s,%d,%s,%s\n", r, g, ours, theirs, ours - theirs,
              shots, goals, done_, lost, dribbles, share, n, mean, wall
-    }' "$dest/decisions.csv" >"$dest/games.csv"
+    }' "${files[@]}" /dev/null >"$dest/games.csv"
 }
 
 # Plays the unfinished games of run $1. Each finished game is committed as runs/rR/done/gG/
@@ -397,25 +452,27 @@ play_run() {
     vec="$rdir/work.$$.$g/vectors"; gdir="$rdir/games/g$g"
     mkdir -p "$vec"
     [ -z "$src" ] || cp "$src"/player_*.yaml "$vec"/ 2>/dev/null || true
-    opp=$(opponent_of "$g")
-    t0=$(date +%s.%N)
+    set_opponent "$g"
+    t0=$EPOCHREALTIME
     play_game "$opp" "$src" || exit 1
     read -r ours theirs <"$gdir/score"
     if [ "$wss" = on ] && ((g < games)); then
       "$BIN/fuzzball-wss" merge --in "$vec" --out "$vec" >"$gdir/wss.out" 2>&1 ||
         { cat "$gdir/wss.out" >&2; die "run $r game $g: fuzzball-wss failed"; }
     fi
-    wall=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
+    wall=$(( (${EPOCHREALTIME/[.,]/} - ${t0/[.,]/} + 50000) / 100000 ))   # tenths of a second
+    wall="$((wall / 10)).$((wall % 10))"
     local tmp="$rdir/done/g$g.tmp"
-    rm -rf "$tmp"; mkdir -p "$tmp"
+    [ ! -e "$tmp" ] || rm -rf "$tmp"
+    mkdir "$tmp" || die "cannot write in $rdir/done"
     summarise_game "$tmp" "$ours" "$theirs" "$wall"
-    cp -r "$vec" "$tmp/vectors"
+    mv "$vec" "$tmp/vectors"
     sync -f "$tmp/games.csv" 2>/dev/null || true
     mv "$tmp" "$rdir/done/g$g" || die "cannot commit $rdir/done/g$g"
     rm -rf "$rdir/work.$$.$g"
-    line=$(cat "$rdir/done/g$g/games.csv")
-    IFS=, read -r _ _ _ _ _ _ _ _ _ _ _ n mean _ <<<"$line"
-    echo "train.sh: [$name] run $r/$runs game $g/$games: Fuzzball $ours - $theirs $opp | reward ${mean:-n/a} ($n decisions) | ${wall} s | $(progress)"
+    IFS=, read -r _ _ _ _ _ _ _ _ _ _ _ n mean _ <"$rdir/done/g$g/games.csv"
+    progress
+    echo "train.sh: [$name] run $r/$runs game $g/$games: Fuzzball $ours - $theirs $opp | reward ${mean:-n/a} ($n decisions) | ${wall} s | $progress_line"
   done
   rm -rf "$rdir/vectors.tmp"; cp -r "$rdir/done/g$games/vectors" "$rdir/vectors.tmp" &&
     rm -rf "$rdir/vectors" && mv "$rdir/vectors.tmp" "$rdir/vectors"
