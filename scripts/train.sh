@@ -221,12 +221,14 @@ file_has() { # FILE PATTERN (a [[ == ]] glob): does a line of FILE match *PATTER
   mapfile -t lines 2>/dev/null <"$1" || return 1
   [[ "${lines[*]}" == *$2* ]]
 }
+# Exits are polled with kill -0, not waited for with `wait -n`: bash moves a child that ended
+# during another wait out of its job table, and `wait -n PID` then no longer sees it ("no
+# such job") while a plain `wait PID` still returns its status.
 wait_exit() { # PID SECONDS -> PID's exit status once it ends, 124 if it still runs after SECONDS
-  local timer which="" code=0
-  sleep "$2" & timer=$!
-  wait -n -p which "$1" "$timer" || code=$?
-  [ "$which" = "$timer" ] && return 124
-  kill "$timer" 2>/dev/null; wait "$timer" 2>/dev/null
+  local k code=0
+  for ((k = 0; k < $2 * 100; k++)); do kill -0 "$1" 2>/dev/null || break; nap 0.01; done
+  kill -0 "$1" 2>/dev/null && return 124
+  wait "$1" || code=$?
   return "$code"
 }
 pids=() port_fd=""
@@ -263,9 +265,10 @@ claim_ports() {
   die "no free block of 3 UDP ports found from $first on (locks in $lockdir)"
 }
 game_time() { # last cycle in the game log so far
-  local rcg; rcg=$(ls "$1"/*.rcg 2>/dev/null | head -n 1)
-  [ -n "$rcg" ] || { echo 0; return; }
-  grep -a -o '^(show [0-9]*' "$rcg" 2>/dev/null | tail -n 1 | tr -dc '0-9' || true
+  local rcg=()
+  shopt -s nullglob; rcg=("$1"/*.rcg); shopt -u nullglob
+  ((${#rcg[@]})) || { echo 0; return; }
+  grep -a -o '^(show [0-9]*' "${rcg[0]}" 2>/dev/null | tail -n 1 | tr -dc '0-9' || true
 }
 # Started processes die with this script, even on kill -9 (parent-death signal), so that a
 # cut-off game never goes on writing beside its replay.
@@ -282,12 +285,12 @@ team_failed() { # WHO LOG STATUS VECTORS_SOURCE
   echo "train.sh: run $r game $g: $1 exited with status $3 before the game ended" >&2
 }
 
-# Plays game $g of run $r in $gdir with the vectors in $vec; writes "OUR THEIR" to $gdir/score.
+# Plays game $g of run $r in $gdir (made empty, with decisions/, by the caller) with the
+# vectors in $vec; sets game_rcg to its game log.
 play_game() {
   local opp=$1 src=$2 attempt status=1
   for attempt in 1 2 3; do
-    [ ! -e "$gdir" ] || rm -rf "$gdir"
-    mkdir -p "$gdir/decisions"
+    ((attempt == 1)) || { rm -rf "$gdir"; mkdir -p "$gdir/decisions"; }
     claim_ports
     play_on_port "$opp" "$src"; status=$?
     release_ports
@@ -350,29 +353,23 @@ play_on_port() {
   esac
   pids+=("$!")
   local -A exited=()
-  local start=$SECONDS t=0 pid code which timer polls=0 live server_code=""
+  local start=$SECONDS t=0 pid code polls=0 server_code=0
   local who=("" "the Fuzzball team" "the opponent ($opp)") logs=("" "$gdir/ours.out" "$gdir/theirs.out")
-  # Until the server exits: woken by the exit of the server or a team, or every second to
-  # read the game time (until the kick-off, then every 2 s) and check the time limits.
-  while [ -z "$server_code" ]; do
-    sleep 1 & timer=$!
-    live=("$server_pid")
-    for i in 1 2; do [ -n "${exited[$i]:-}" ] || live+=("${pids[$i]}"); done
-    which="" code=0
-    wait -n -p which "${live[@]}" "$timer" || code=$?
-    [ "$which" = "$timer" ] || { kill "$timer" 2>/dev/null; wait "$timer" 2>/dev/null; }
-    if [ "$which" = "$server_pid" ]; then server_code=$code; break; fi
+  while kill -0 "$server_pid" 2>/dev/null; do
+    # Polled every 20 ms with builtins, so that the next game starts soon after this one
+    # ends; the game log is read every 0.5 s until the kick-off, then every 2 s.
+    nap 0.02; polls=$((polls + 1))
     # A team that fails (a refused vector file, no connection, a crash) stops the training.
     for i in 1 2; do
-      [ "$which" = "${pids[$i]}" ] || continue
+      pid=${pids[$i]}
+      [ -z "${exited[$i]:-}" ] && ! kill -0 "$pid" 2>/dev/null || continue
+      code=0; wait "$pid" || code=$?
       exited[$i]=$code
       if ((code != 0)) && kill -0 "$server_pid" 2>/dev/null; then
         team_failed "${who[$i]}" "${logs[$i]}" "$code" "$src"; stop_all; return 1
       fi
     done
-    [ "$which" = "$timer" ] || continue
-    polls=$((polls + 1))
-    if ((t == 0 || polls % 2 == 0)); then t=$(game_time "$gdir"); t=${t:-0}; fi
+    if ((t == 0 && polls % 25 == 0)) || ((polls % 100 == 0)); then t=$(game_time "$gdir"); t=${t:-0}; fi
     if ((t == 0 && SECONDS - start >= kickoff_wait)); then
       echo "train.sh: run $r game $g: no kick-off within $kickoff_wait s (game time still 0) on $server_bin; logs in $gdir" >&2
       stop_all; return 1
@@ -382,6 +379,7 @@ play_on_port() {
       stop_all; return 1
     fi
   done
+  wait "$server_pid" || server_code=$?
   ((server_code == 0)) || { tail -n 15 "$gdir/server.out" >&2; echo "train.sh: run $r game $g: the server exited with status $server_code" >&2; stop_all; return 1; }
   # The players leave at time over and save their vectors: wait for their exit (10 s at most).
   for i in 1 2; do
@@ -391,26 +389,24 @@ play_on_port() {
     ((code == 0 || i == 2)) || { team_failed "${who[$i]}" "${logs[$i]}" "$code" "$src"; stop_all; return 1; }
   done
   stop_all
-  local rcg=() final lname lscore rscore
+  local rcg=()
   shopt -s nullglob; rcg=("$gdir"/*.rcg); shopt -u nullglob
   ((${#rcg[@]})) || { echo "train.sh: no game log in $gdir" >&2; return 1; }
-  final=$(awk '/^\(team / { last = $0 } END { print last }' "${rcg[0]}")
-  read -r _ _ lname _ lscore rscore _ <<<"${final//[()]/ }"
-  if [ "$lname" = Fuzzball ]; then echo "${lscore:-0} ${rscore:-0}" >"$gdir/score"
-  else echo "${rscore:-0} ${lscore:-0}" >"$gdir/score"; fi
+  game_rcg=${rcg[0]}
 }
 
 # Game $g's results into $1 (a folder): decisions.csv (rows "run,game,..."), games.csv (one row).
 summarise_game() {
-  local dest=$1 ours=$2 theirs=$3 wall=$4 files=()
+  local dest=$1 wall=$2 files=()
   # One awk for everything (forks are slow on a loaded machine, and this is between games):
-  # the players' decision rows, prefixed "run,game,", and the possession shares.
+  # the score (the game log's last "(team" line), the players' decision rows, prefixed
+  # "run,game,", and the possession shares.
   shopt -s nullglob
   files=("$gdir"/decisions/player_*.csv "$gdir"/decisions/player_*.possession)
   shopt -u nullglob
   : >"$dest/decisions.csv"
-  awk -F, -v r="$r" -v g="$g" -v ours="$ours" -v theirs="$theirs" -v wall="$wall" \
-      -v rows="$dest/decisions.csv" '
+  awk -F, -v r="$r" -v g="$g" -v wall="$wall" -v rcg="$game_rcg" -v rows="$dest/decisions.csv" '
+    FILENAME == rcg { if (/^\(team /) team = $0; next }
     FILENAME ~ /[.]possession$/ {
       split($0, a, " ")
       if (a[1] + a[2] > 0) { ps += a[1] / (a[1] + a[2]); pn++ }
@@ -428,11 +424,13 @@ summarise_game() {
       if ($7 != "") { sum += $7; rewarded++ }
     }
     END {
+      gsub(/[()]/, " ", team); split(team, f, " ")   # team TIME LEFT RIGHT LSCORE RSCORE
+      if (f[3] == "Fuzzball") { ours = f[5] + 0; theirs = f[6] + 0 } else { ours = f[6] + 0; theirs = f[5] + 0 }
       mean = rewarded ? sprintf("%.4f", sum / rewarded) : ""
       share = pn ? sprintf("%.4f", ps / pn) : ""
       printf "%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%s,%d,%s,%s\n", r, g, ours, theirs, ours - theirs,
              shots, goals, done_, lost, dribbles, share, n, mean, wall
-    }' "${files[@]}" /dev/null >"$dest/games.csv"
+    }' "$game_rcg" "${files[@]}" >"$dest/games.csv"
 }
 
 # Plays the unfinished games of run $1. Each finished game is committed as runs/rR/done/gG/
@@ -440,7 +438,7 @@ summarise_game() {
 # rename, so that a run cut off anywhere resumes after its last committed game.
 play_run() {
   r=$1
-  local rdir="$out/runs/r$r" lock last src opp ours theirs t0 wall line mean n
+  local rdir="$out/runs/r$r" lock last src opp ours theirs t0 wall mean n
   mkdir -p "$rdir/done" "$rdir/games" || die "cannot write in $rdir"
   exec {lock}>"$rdir/lock"
   flock -n "$lock" || die "run $r of $out is being played by another process (lock $rdir/lock)"
@@ -449,28 +447,28 @@ play_run() {
   ((last == 0)) || echo "train.sh: [$name] run $r/$runs: continuing after game $last/$games"
   for ((g = last + 1; g <= games; g++)); do
     src=""; ((g > 1)) && src="$rdir/done/g$((g - 1))/vectors"
-    vec="$rdir/work.$$.$g/vectors"; gdir="$rdir/games/g$g"
-    mkdir -p "$vec"
+    # The game is played in work/ (its vectors) and games/gG/ (logs); committing it is one
+    # rename of work/ to done/gG/, so that a run cut off anywhere resumes after its last
+    # committed game.
+    local work="$rdir/work.$$.$g"
+    vec="$work/vectors"; gdir="$rdir/games/g$g"
+    [ ! -e "$gdir" ] || rm -rf "$gdir"
+    mkdir -p "$vec" "$gdir/decisions" || die "cannot write in $rdir"
     [ -z "$src" ] || cp "$src"/player_*.yaml "$vec"/ 2>/dev/null || true
     set_opponent "$g"
     t0=$EPOCHREALTIME
     play_game "$opp" "$src" || exit 1
-    read -r ours theirs <"$gdir/score"
     if [ "$wss" = on ] && ((g < games)); then
       "$BIN/fuzzball-wss" merge --in "$vec" --out "$vec" >"$gdir/wss.out" 2>&1 ||
         { cat "$gdir/wss.out" >&2; die "run $r game $g: fuzzball-wss failed"; }
     fi
     wall=$(( (${EPOCHREALTIME/[.,]/} - ${t0/[.,]/} + 50000) / 100000 ))   # tenths of a second
     wall="$((wall / 10)).$((wall % 10))"
-    local tmp="$rdir/done/g$g.tmp"
-    [ ! -e "$tmp" ] || rm -rf "$tmp"
-    mkdir "$tmp" || die "cannot write in $rdir/done"
-    summarise_game "$tmp" "$ours" "$theirs" "$wall"
-    mv "$vec" "$tmp/vectors"
-    sync -f "$tmp/games.csv" 2>/dev/null || true
-    mv "$tmp" "$rdir/done/g$g" || die "cannot commit $rdir/done/g$g"
-    rm -rf "$rdir/work.$$.$g"
-    IFS=, read -r _ _ _ _ _ _ _ _ _ _ _ n mean _ <"$rdir/done/g$g/games.csv"
+    summarise_game "$work" "$wall"
+    # On disk before the commit: these files only (a whole-filesystem sync took 0.14 s).
+    sync "$work/games.csv" "$work/decisions.csv" "$vec" "$vec"/* 2>/dev/null || true
+    mv -T "$work" "$rdir/done/g$g" || die "cannot commit $rdir/done/g$g"
+    IFS=, read -r _ _ ours theirs _ _ _ _ _ _ _ n mean _ <"$rdir/done/g$g/games.csv"
     progress
     echo "train.sh: [$name] run $r/$runs game $g/$games: Fuzzball $ours - $theirs $opp | reward ${mean:-n/a} ($n decisions) | ${wall} s | $progress_line"
   done
