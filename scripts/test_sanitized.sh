@@ -22,7 +22,10 @@ TARGETS=(
 TESTS='^(core_|server_|worldmodel_|learning_)'
 
 mkdir -p "$BUILD"
-if ! cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFUZZBALL_WERROR=ON \
+# -O1 (what the sanitizers' authors advise), line tables only (-g1: file:line in the
+# reports at a fraction of the cost of -g), and no NDEBUG, so that asserts are checked too.
+if ! cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DFUZZBALL_WERROR=ON \
      -DFUZZBALL_SANITIZE=address,undefined >"$BUILD/configure.log" 2>&1; then
   cat "$BUILD/configure.log"
   echo "test_sanitized: cmake configure failed (log: $BUILD/configure.log)" >&2
