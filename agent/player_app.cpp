@@ -4,11 +4,14 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <numeric>
 #include <sstream>
+#include <thread>
 
 #include "agent/config_search.hpp"
 #include "agent/log.hpp"
@@ -47,6 +50,19 @@ int resolveConfig(std::string& path, bool which_config, bool config_places) {
     if (!which_config) return -1;
     std::cout << path << "\n";
     return 0;
+}
+
+// start.sh starts a team's eleven processes at once, and the field players must connect after
+// the goalie (the server numbers players in the order their inits arrive): each waits here,
+// already started, for the goalie's ready file. False if it did not appear within the limit.
+bool waitForFile(const std::string& path, std::chrono::seconds limit) {
+    const auto end = std::chrono::steady_clock::now() + limit;
+    std::error_code ec;
+    while (!(std::filesystem::file_size(path, ec) > 0 && !ec)) {
+        if (std::chrono::steady_clock::now() >= end) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return true;
 }
 
 }  // namespace
@@ -91,6 +107,8 @@ int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory
         ->capture_default_str();
     app.add_option("--stats-file", stats_file, "write per-cycle cost figures (JSON) here at exit");
     app.add_option("--ready-file", opt.ready_file, "write 'SIDE UNUM' here once connected");
+    std::string after_file;
+    app.add_option("--after", after_file, "send the init only once this file is written (at most 30 s)");
     // Settings of the learned decision (agent/learned), handed over in the TeamConfig.
     std::string learning_mode, vectors_dir;
     app.add_option("--learning", learning_mode, "learned decision: on (learn) or off (frozen vectors)")
@@ -109,6 +127,12 @@ int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory
     };
     if (!valid_name(opt.team)) {
         std::cerr << "invalid team name '" << opt.team << "': 1..15 characters of A-Z a-z 0-9 _ + -\n";
+        return 1;
+    }
+    // Waits before the configuration is read, so that a broken one is reported once, by the
+    // goalie, not by each of the ten waiting field players (start.sh stops them silently).
+    if (!after_file.empty() && !waitForFile(after_file, std::chrono::seconds(30))) {
+        std::cerr << after_file << " was not written within 30 s; not connecting\n";
         return 1;
     }
     if (const int code = resolveConfig(config_path, which_config, config_places); code >= 0) return code;

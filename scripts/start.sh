@@ -13,6 +13,9 @@
 #                 shipped one; docs/install.md)
 #   --log-dir DIR each player writes a per-cycle trace TEAM_NN.trace and its output there
 #   --debug       debug logging; --version V protocol version 15..19 (default 19)
+#   --goalie-ready FILE  the goalie writes 'SIDE UNUM' to FILE once connected
+#   --after FILE  connect nobody before FILE is written (at most 30 s): two teams started
+#                 at once keep their order (the first to connect plays on the left)
 #
 # Works from any directory. Ctrl-C (or TERM) stops every process it started: each saves its
 # learned vectors and leaves at once. Each player sends its init again while no reply comes
@@ -26,7 +29,7 @@ set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BIN=${FUZZBALL_BIN_DIR:-$ROOT/build/bin}
 
-usage() { sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
 
 host=localhost
 port=6000
@@ -34,6 +37,8 @@ team=Fuzzball
 count=11
 config=""
 log_dir=""
+goalie_ready=""
+after=""
 extra=()
 while (($#)); do
   case "$1" in
@@ -44,6 +49,8 @@ while (($#)); do
     --config) config=${2:?--config needs a file}; shift 2 ;;
     --log-dir) log_dir=${2:?--log-dir needs a folder}; shift 2 ;;
     --debug) extra+=(--debug); shift ;;
+    --goalie-ready) goalie_ready=${2:?--goalie-ready needs a file}; shift 2 ;;
+    --after) after=${2:?--after needs a file}; shift 2 ;;
     --version) extra+=(--version "${2:?--version needs a number}"); shift 2 ;;
     --help) usage; exit 0 ;;
     *) echo "start.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -99,17 +106,21 @@ trap 'on_signal 130' INT
 trap 'on_signal 143' TERM
 
 # Starts player $1 (rest = command) in the background; its pid goes to launched[$1].
-declare -A launched=() began=() tries=()
+declare -A launched=() began=() tries=() readyfile=() gate=()
+goalie_ready_file=${goalie_ready:-$run_dir/ready_1}
 launch() {
   local i=$1; shift
-  [ ! -e "$run_dir/ready_$i" ] || rm -f "$run_dir/ready_$i"
+  local ready="$run_dir/ready_$i"
+  ((i == 1)) && ready=$goalie_ready_file
+  [ ! -e "$ready" ] || rm -f "$ready"
   if [ -n "$log_dir" ]; then
-    "$@" -h "$host" -p "$port" -t "$team" --ready-file "$run_dir/ready_$i" "${extra[@]}" \
+    "$@" -h "$host" -p "$port" -t "$team" --ready-file "$ready" "${extra[@]}" \
       >>"$log_dir/${team}_$(printf '%02d' "$i").out" 2>&1 &
   else
-    "$@" -h "$host" -p "$port" -t "$team" --ready-file "$run_dir/ready_$i" "${extra[@]}" &
+    "$@" -h "$host" -p "$port" -t "$team" --ready-file "$ready" "${extra[@]}" &
   fi
   launched[$i]=$!
+  readyfile[$i]=$ready
   began[$i]=$SECONDS
   tries[$i]=$(( ${tries[$i]:-0} + 1 ))
   starting+=" $!"
@@ -127,14 +138,18 @@ connect_all() {
   local attempts=$1 cmd=$2; shift 2
   local i pid code waiting=("$@")
   failed=()
-  for i in "${waiting[@]}"; do launch "$i" "$cmd"; done
+  for i in "${waiting[@]}"; do [ -n "${launched[$i]:-}" ] || launch "$i" "$cmd"; done
   while ((${#waiting[@]})); do
     local still=()
     for i in "${waiting[@]}"; do
       pid=${launched[$i]}
-      if [ -s "$run_dir/ready_$i" ]; then
+      if [ -s "${readyfile[$i]}" ]; then
         pids+=("$pid"); names+=("$i"); unstarting "$pid"
         continue
+      fi
+      # A player started with --after FILE waits for FILE: its 15 s start when FILE is there.
+      if [ -n "${gate[$i]:-}" ] && [ ! -s "${gate[$i]}" ] && kill -0 "$pid" 2>/dev/null; then
+        began[$i]=$SECONDS; still+=("$i"); continue
       fi
       if kill -0 "$pid" 2>/dev/null && ((SECONDS - ${began[$i]} < 15)); then
         still+=("$i"); continue
@@ -157,6 +172,17 @@ connect_all() {
   return 0
 }
 
+# All eleven processes start at once and load their configuration while they wait: the
+# goalie for --after FILE (if given), the field players for the goalie's ready file (they
+# send their inits only then, fuzzball-player --after).
+if [ -n "$after" ]; then
+  gate[1]=$after
+  launch 1 "$BIN/fuzzball-goalie" --after "$after"
+fi
+for ((i = 2; i <= count; i++)); do
+  gate[$i]=$goalie_ready_file
+  launch "$i" "$BIN/fuzzball-player" --after "$goalie_ready_file"
+done
 code=0
 connect_all 1 "$BIN/fuzzball-goalie" 1 || code=$?  # its failure means: no server
 if ((code == 3)); then

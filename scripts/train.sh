@@ -215,12 +215,6 @@ progress() { # -> progress_line "campaign D/T games, ETA ..." (+ a bar line on a
 # pipe nobody writes to).
 exec {nap_fd}<> <(:)
 nap() { read -r -t "$1" -u "$nap_fd" _ || true; }
-file_has() { # FILE PATTERN (a [[ == ]] glob): does a line of FILE match *PATTERN*?
-  local lines=()
-  [ -r "$1" ] || return 1
-  mapfile -t lines 2>/dev/null <"$1" || return 1
-  [[ "${lines[*]}" == *$2* ]]
-}
 # Exits are polled with kill -0, not waited for with `wait -n`: bash moves a child that ended
 # during another wait out of its job table, and `wait -n PID` then no longer sees it ("no
 # such job") while a plain `wait PID` still returns its status.
@@ -329,27 +323,31 @@ play_on_port() {
   FUZZBALL_LEARNING=on FUZZBALL_VECTORS_DIR="$vec" FUZZBALL_DECISIONS_DIR="$gdir/decisions" \
     FUZZBALL_LEARNING_CONFIG="$gdir/learning.yaml" \
     spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Fuzzball --config "$out/config/team.yaml" \
-    >"$gdir/ours.out" 2>&1 &
+    --goalie-ready "$gdir/ours.goalie" >"$gdir/ours.out" 2>&1 &
   pids+=("$!")
-  # The first team to connect plays on the left: wait for our goalie, so that the sides
-  # do not depend on the machine's load.
-  for ((i = 0; i < 1000; i++)); do
-    file_has "$gdir/ours.out" "connected to * as [lr] 1 " && break
-    kill -0 "${pids[1]}" 2>/dev/null || break
-    nap 0.01
-  done
+  # The first team to connect plays on the left: the opponent connects after our goalie,
+  # so that the sides do not depend on the machine's load. Our start scripts are started
+  # at once and wait for it themselves (start.sh --after); another team's command is
+  # started once our goalie is connected.
+  local after=(--after "$gdir/ours.goalie")
   case "$opp" in
     baseline)
       spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Baseline --config "$out/config/baseline.yaml" \
-        >"$gdir/theirs.out" 2>&1 & ;;
+        "${after[@]}" >"$gdir/theirs.out" 2>&1 & ;;
     self)
       mkdir -p "$gdir/opponent_vectors"
       cp "$vec"/player_*.yaml "$gdir/opponent_vectors/" 2>/dev/null || true
       FUZZBALL_LEARNING=off FUZZBALL_VECTORS_DIR="$gdir/opponent_vectors" FUZZBALL_DECISIONS_DIR="" \
         FUZZBALL_LEARNING_CONFIG="$gdir/learning.yaml" \
         spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Self --config "$out/config/team.yaml" \
-        >"$gdir/theirs.out" 2>&1 & ;;
-    *) spawn bash -c "$opp -h 127.0.0.1 -p $p" >"$gdir/theirs.out" 2>&1 & ;;
+        "${after[@]}" >"$gdir/theirs.out" 2>&1 & ;;
+    *)
+      for ((i = 0; i < 1000; i++)); do
+        [ -s "$gdir/ours.goalie" ] && break
+        kill -0 "${pids[1]}" 2>/dev/null || break
+        nap 0.01
+      done
+      spawn bash -c "$opp -h 127.0.0.1 -p $p" >"$gdir/theirs.out" 2>&1 & ;;
   esac
   pids+=("$!")
   local -A exited=()
