@@ -24,8 +24,10 @@ TESTS='^(core_|server_|worldmodel_|learning_)'
 mkdir -p "$BUILD"
 # -O1 (what the sanitizers' authors advise), line tables only (-g1: file:line in the
 # reports at a fraction of the cost of -g), and no NDEBUG, so that asserts are checked too.
+# Warnings are not errors here: GCC 12 gives false -Wmaybe-uninitialized inside libstdc++'s
+# <regex> with the instrumentation (the main build, scripts/test.sh, has -Werror).
 if ! cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DFUZZBALL_WERROR=ON \
+     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DFUZZBALL_WERROR=OFF \
      -DFUZZBALL_SANITIZE=address,undefined >"$BUILD/configure.log" 2>&1; then
   cat "$BUILD/configure.log"
   echo "test_sanitized: cmake configure failed (log: $BUILD/configure.log)" >&2
