@@ -1,25 +1,35 @@
 #!/usr/bin/env bash
-# The core, server, world-model and learning tests once more, built with AddressSanitizer
-# and UndefinedBehaviorSanitizer (-DFUZZBALL_SANITIZE=address,undefined) in build-asan/:
-# only the targets those tests need are built. CI (.ci/run) runs it after scripts/test.sh;
-# docs/development.md has what it costs.
-#   scripts/test_sanitized.sh [ctest arguments, e.g. -R core_]
+# Tests of the lower layers once more, built with AddressSanitizer and UndefinedBehavior-
+# Sanitizer (-DFUZZBALL_SANITIZE=address,undefined) in build-asan/: only the targets those
+# tests need are built. CI (.ci/run) runs it after scripts/test.sh with the default layers;
+# docs/development.md has what each costs.
+#   [FUZZBALL_SANITIZED_LAYERS="core learning worldmodel server"] scripts/test_sanitized.sh [ctest arguments]
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=${FUZZBALL_ASAN_BUILD:-$ROOT/build-asan}
 FUZZBALL_NO_VIEWER=1 "$ROOT/scripts/setup.sh" --no-build  # packages only
 
-# The test programs of the four layers, and the programs their tests run.
-TARGETS=(
-  core_sexp_test core_params_test core_messages_test core_malformed_test core_trace_walk_test
-  core_rcg_test
-  fuzzball_server_tests fuzzball_referee_tests server_physics_player_types_test
-  server_physics_replay_test server_physics_formulas_test fuzzball-server
-  worldmodel_accuracy_test worldmodel_unit_test
-  learning_fsa_test learning_update_test learning_vector_file_test learning_wss_test
-  learning_tileworld_test fuzzball_wss fuzzball_tileworld
+# The test programs of each layer, and the programs their tests run. CI runs the layers in
+# FUZZBALL_SANITIZED_LAYERS (default below: what fits CI's time budget, measured in
+# docs/development.md); any of core, learning, worldmodel, server.
+declare -A LAYER_TARGETS=(
+  [core]="core_sexp_test core_params_test core_messages_test core_malformed_test
+          core_trace_walk_test core_rcg_test"
+  [learning]="learning_fsa_test learning_update_test learning_vector_file_test learning_wss_test
+              learning_tileworld_test fuzzball_wss fuzzball_tileworld"
+  [worldmodel]="worldmodel_accuracy_test worldmodel_unit_test"
+  [server]="fuzzball_server_tests fuzzball_referee_tests server_physics_player_types_test
+            server_physics_replay_test server_physics_formulas_test fuzzball-server"
 )
-TESTS='^(core_|server_|worldmodel_|learning_)'
+LAYERS=${FUZZBALL_SANITIZED_LAYERS:-core learning}
+TARGETS=() prefixes=()
+for layer in $LAYERS; do
+  [ -n "${LAYER_TARGETS[$layer]:-}" ] || { echo "test_sanitized: no layer '$layer' (core, learning, worldmodel, server)" >&2; exit 2; }
+  read -r -a t <<<"$(echo ${LAYER_TARGETS[$layer]})"
+  TARGETS+=("${t[@]}") prefixes+=("${layer}_")
+done
+TESTS="^($(IFS='|'; echo "${prefixes[*]}"))"
+echo "test_sanitized: layers $LAYERS under address,undefined in $BUILD"
 
 mkdir -p "$BUILD"
 # -O1 (what the sanitizers' authors advise), line tables only (-g1: file:line in the
