@@ -172,9 +172,9 @@ connect_all() {
   return 0
 }
 
-# All eleven processes start at once and load their configuration while they wait: the
-# goalie for --after FILE (if given), the field players for the goalie's ready file (they
-# send their inits only then, fuzzball-player --after).
+# All eleven processes start at once (their start-up overlaps) and wait before connecting:
+# the goalie for --after FILE (if given), the field players for the goalie's ready file
+# (fuzzball-player --after: it reads its configuration and sends its init only then).
 if [ -n "$after" ]; then
   gate[1]=$after
   launch 1 "$BIN/fuzzball-goalie" --after "$after"
