@@ -9,9 +9,13 @@
 #   -p PORT       server player port (default 6000)
 #   -t TEAM       team name (default Fuzzball)
 #   -n N          number of players to start, goalie included (1..11, default 11)
-#   --config FILE team configuration (default config/team.yaml)
+#   --config FILE team configuration (default: $XDG_CONFIG_HOME/fuzzball/team.yaml, else the
+#                 shipped one; docs/install.md)
 #   --log-dir DIR each player writes a per-cycle trace TEAM_NN.trace and its output there
 #   --debug       debug logging; --version V protocol version 15..19 (default 19)
+#   --goalie-ready FILE  the goalie writes 'SIDE UNUM' to FILE once connected
+#   --after FILE  connect nobody before FILE is written (at most 30 s): two teams started
+#                 at once keep their order (the first to connect plays on the left)
 #
 # Works from any directory. Ctrl-C (or TERM) stops every process it started: each saves its
 # learned vectors and leaves at once. Each player sends its init again while no reply comes
@@ -25,7 +29,7 @@ set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BIN=${FUZZBALL_BIN_DIR:-$ROOT/build/bin}
 
-usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
 
 host=localhost
 port=6000
@@ -33,6 +37,8 @@ team=Fuzzball
 count=11
 config=""
 log_dir=""
+goalie_ready=""
+after=""
 extra=()
 while (($#)); do
   case "$1" in
@@ -43,6 +49,8 @@ while (($#)); do
     --config) config=${2:?--config needs a file}; shift 2 ;;
     --log-dir) log_dir=${2:?--log-dir needs a folder}; shift 2 ;;
     --debug) extra+=(--debug); shift ;;
+    --goalie-ready) goalie_ready=${2:?--goalie-ready needs a file}; shift 2 ;;
+    --after) after=${2:?--after needs a file}; shift 2 ;;
     --version) extra+=(--version "${2:?--version needs a number}"); shift 2 ;;
     --help) usage; exit 0 ;;
     *) echo "start.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -60,14 +68,24 @@ for b in fuzzball-goalie fuzzball-player; do
 done
 if [ -n "$config" ]; then
   [ -f "$config" ] || { echo "start.sh: config file '$config' not found" >&2; exit 2; }
-  config=$(cd "$(dirname "$config")" && pwd)/$(basename "$config")
-  extra+=(--config "$config")
+  [[ $config == /* ]] || config=$PWD/$config
+else
+  # The players' own search (the user's XDG folder, the installed share folder, the source
+  # tree) picks the file once, so that all eleven read the same one; it names where it looked.
+  config=$("$BIN/fuzzball-player" --which-config) ||
+    { echo "start.sh: no team configuration found (see above); pass --config FILE" >&2; exit 2; }
 fi
+extra+=(--config "$config")
 if [ -n "$log_dir" ]; then
   mkdir -p "$log_dir" && log_dir=$(cd "$log_dir" && pwd)
   extra+=(--log-dir "$log_dir")
 fi
 run_dir=$(mktemp -d)
+# The team's start-up polls; forks cost 10-40 ms each on a loaded machine and compete with
+# the starting players, so the polling uses builtins only. nap: a sleep without a process
+# (a read that times out on a pipe nobody writes to).
+exec {nap_fd}<> <(:)
+nap() { read -r -t "$1" -u "$nap_fd" _ || true; }
 
 pids=()    # connected players
 names=()   # their start index, for the messages
@@ -88,22 +106,26 @@ trap 'on_signal 130' INT
 trap 'on_signal 143' TERM
 
 # Starts player $1 (rest = command) in the background; its pid goes to launched[$1].
-declare -A launched=() began=() tries=()
+declare -A launched=() began=() tries=() readyfile=() gate=()
+goalie_ready_file=${goalie_ready:-$run_dir/ready_1}
 launch() {
   local i=$1; shift
-  rm -f "$run_dir/ready_$i"
+  local ready="$run_dir/ready_$i"
+  ((i == 1)) && ready=$goalie_ready_file
+  [ ! -e "$ready" ] || rm -f "$ready"
   if [ -n "$log_dir" ]; then
-    "$@" -h "$host" -p "$port" -t "$team" --ready-file "$run_dir/ready_$i" "${extra[@]}" \
+    "$@" -h "$host" -p "$port" -t "$team" --ready-file "$ready" "${extra[@]}" \
       >>"$log_dir/${team}_$(printf '%02d' "$i").out" 2>&1 &
   else
-    "$@" -h "$host" -p "$port" -t "$team" --ready-file "$run_dir/ready_$i" "${extra[@]}" &
+    "$@" -h "$host" -p "$port" -t "$team" --ready-file "$ready" "${extra[@]}" &
   fi
   launched[$i]=$!
+  readyfile[$i]=$ready
   began[$i]=$SECONDS
   tries[$i]=$(( ${tries[$i]:-0} + 1 ))
   starting+=" $!"
 }
-unstarting() { starting=$(tr ' ' '\n' <<<"$starting" | grep -vx "$1" | tr '\n' ' '); }
+unstarting() { starting=" $starting "; starting=${starting/ $1 / }; }
 
 # Connects the players $3.. (start indices) with command $2, all at once: the server numbers
 # each team's players in the order their inits arrive, and every field player takes the role
@@ -116,14 +138,18 @@ connect_all() {
   local attempts=$1 cmd=$2; shift 2
   local i pid code waiting=("$@")
   failed=()
-  for i in "${waiting[@]}"; do launch "$i" "$cmd"; done
+  for i in "${waiting[@]}"; do [ -n "${launched[$i]:-}" ] || launch "$i" "$cmd"; done
   while ((${#waiting[@]})); do
     local still=()
     for i in "${waiting[@]}"; do
       pid=${launched[$i]}
-      if [ -s "$run_dir/ready_$i" ]; then
+      if [ -s "${readyfile[$i]}" ]; then
         pids+=("$pid"); names+=("$i"); unstarting "$pid"
         continue
+      fi
+      # A player started with --after FILE waits for FILE: its 15 s start when FILE is there.
+      if [ -n "${gate[$i]:-}" ] && [ ! -s "${gate[$i]}" ] && kill -0 "$pid" 2>/dev/null; then
+        began[$i]=$SECONDS; still+=("$i"); continue
       fi
       if kill -0 "$pid" 2>/dev/null && ((SECONDS - ${began[$i]} < 15)); then
         still+=("$i"); continue
@@ -141,11 +167,22 @@ connect_all() {
       fi
     done
     waiting=("${still[@]}")
-    ((${#waiting[@]})) && sleep 0.02
+    ((${#waiting[@]})) && nap 0.02
   done
   return 0
 }
 
+# All eleven processes start at once (their start-up overlaps) and wait before connecting:
+# the goalie for --after FILE (if given), the field players for the goalie's ready file
+# (fuzzball-player --after: it reads its configuration and sends its init only then).
+if [ -n "$after" ]; then
+  gate[1]=$after
+  launch 1 "$BIN/fuzzball-goalie" --after "$after"
+fi
+for ((i = 2; i <= count; i++)); do
+  gate[$i]=$goalie_ready_file
+  launch "$i" "$BIN/fuzzball-player" --after "$goalie_ready_file"
+done
 code=0
 connect_all 1 "$BIN/fuzzball-goalie" 1 || code=$?  # its failure means: no server
 if ((code == 3)); then
@@ -160,7 +197,8 @@ fi
 missing=0
 if ((count > 1)); then
   code=0
-  connect_all 3 "$BIN/fuzzball-player" $(seq 2 "$count") || code=$?
+  field=(); for ((i = 2; i <= count; i++)); do field+=("$i"); done
+  connect_all 3 "$BIN/fuzzball-player" "${field[@]}" || code=$?
   if ((code == 3)); then
     echo "start.sh: player ${failed[-1]} could not be set up (its message says why); stopping the team" >&2
     stop_all
