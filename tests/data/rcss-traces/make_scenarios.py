@@ -246,8 +246,108 @@ def fouls():
     return scn
 
 
+# ---- free-kick faults and goal kicks --------------------------------------------------------
+
+def free_kick_faults():
+    def retake(k, pid, side, x, y, body, kick='(kick 15 0)'):
+        # a player of the other side placed beside the free kick's spot takes it
+        return (k, [pmove(side, int(pid[1:]), x, y, body)], {pid: {1: [kick]}})
+    twice = {1: ['(kick 10 0)'], 2: ['(dash 30)'], 3: ['(kick 10 0)']}
+    trials = [
+        # free_kick_l at the centre: l1 kicks, dashes, kicks again (free_kick_fault_l at the
+        # ball), free_kick_r after the wait, taken by r2
+        (0, [bmove(0, 0), pmove('l', 1, -0.5, 0, 0), '(change_mode free_kick_l)'], {'l1': twice}),
+        retake(40, 'r2', 'r', 1.1, 0, 180),
+        # the same in l1's own penalty area: the spot goes out of the area to its corner
+        (50, [bmove(-45, 5), pmove('l', 1, -45.5, 5, 0), '(change_mode free_kick_l)'], {'l1': twice}),
+        retake(90, 'r2', 'r', -36.6, 20.16, 0),
+        # kick_in_l with the ball 0.05 m over the touch line: l1 kicks, then dashes into the
+        # ball (a collision after a dash is a fault too); the spot is truncated onto the line
+        (100, [bmove(10, -34.05), pmove('l', 1, 9.5, -34.05, 0), '(change_mode kick_in_l)'],
+         {'l1': {1: ['(kick 10 0)'], 2: ['(dash 100)'], 3: ['(dash 100)'], 4: ['(dash 100)']}}),
+        retake(140, 'r2', 'r', 10.9, -34.6, 90),
+        # goal_kick_r: the goalie r1 kicks, dashes and kicks again inside his penalty area
+        # (free_kick_fault_r, spot out of the area), free_kick_l taken by l2
+        (150, [bmove(47, 9.16), pmove('r', 1, 47.6, 9.16, 180), pmove('r', 2, 20, 20, 180),
+               '(change_mode goal_kick_r)'], {'r1': twice}),
+        retake(190, 'l2', 'l', 36.6, 20.16, 180),
+        # goal_kick_r again: an opponent (l2, waiting outside the area) plays the ball while it
+        # is still in the area: the goal kick is retaken; then r1 kicks it out (play_on)
+        (200, [bmove(47, -9.16), pmove('r', 1, 47.6, -9.16, 180), pmove('l', 2, 35.6, -9.16, 0),
+               '(change_mode goal_kick_r)'],
+         {'r1': {1: ['(kick 40 0)']}, 'l2': {17: ['(kick 20 0)']}}),
+        # r1's long kick hits l2 on its way out (retaken again); with l2 gone it leaves the area
+        (222, [pmove('r', 1, 47.6, -9.16, 180)], {'r1': {1: ['(kick 100 0)']}}),
+        (232, [pmove('l', 2, 20, -20, 0)], {'r1': {1: ['(kick 100 0)']}}),
+    ]
+    return scenario(
+        'free_kick_faults',
+        'Free-kick faults and goal kicks, noise off: free_kick_l at the centre, l1 kicks, dashes '
+        'and kicks again (free_kick_fault_l at the ball, free_kick_r 30 cycles later, r2 takes '
+        'it); the same in l1\'s own penalty area (the spot moved out of the area to its corner); '
+        'kick_in_l with the ball 0.05 m over the touch line, l1 kicks and dashes into it (fault '
+        'by a collision, the spot truncated onto the line); goal_kick_r, the goalie r1 kicks, '
+        'dashes and kicks again inside the area (free_kick_fault_r, the spot out of the area, '
+        'free_kick_l taken by l2); goal_kick_r with l2 playing the ball before it leaves the '
+        'area (goal kick retaken), r1\'s long kick hits l2 on its way out (retaken again), with '
+        'l2 gone it leaves the area (play_on).',
+        [player('l1'), player('l2'), player('r1', True), player('r2')], 245, trials,
+        [bmove(0, 0), pmove('l', 1, -0.5, 0, 0), pmove('l', 2, -20, 20), pmove('r', 1, 50, 0, 180),
+         pmove('r', 2, 20, 20, 180)])
+
+
+# ---- back passes and the goalie's catch after them ----------------------------------------
+
+def back_passes():
+    # l2 is the goalie; l1, listed first, is the passer (same-cycle commands: l1's first).
+    def pass_from(x, y):
+        return [pmove('l', 1, x, y, 180), bmove(x - 0.6, y)]
+    trials = [
+        # the goalie plays the ball himself after l1's pass, then catches: back_pass_l; inside
+        # the goal area, so the indirect free kick's spot goes to its front line
+        (0, pass_from(-40, 3) + [pmove('l', 2, -50, 3, 0), pmove('r', 1, -20, 25), pmove('r', 2, 0, 20)],
+         {'l1': {1: ['(kick 20 0)']}, 'l2': {4: ['(kick 5 0)'], 5: ['(catch 0)']}}),
+        (3, [bmove(-49.4, 3)], {}),
+        (42, [pmove('r', 2, -46.85, 2.4, 90)], {'r2': {1: ['(kick 15 0)']}}),
+        # an opponent's kick after the pass: the catch is allowed (free_kick_l), l2 kicks out
+        (50, pass_from(-38, 0) + [pmove('l', 2, -44, 0, 0), pmove('r', 1, -39.2, 0.7, -90),
+                                   pmove('r', 2, 0, 20)],
+         {'l1': {1: ['(kick 10 0)']}, 'r1': {3: ['(kick 5 0)']}, 'l2': {6: ['(catch 0)'], 10: ['(kick 40 45)']}}),
+        (55, [bmove(-43.4, 0)], {}),
+        # an opponent's collision in an earlier cycle does not cancel the back pass
+        (70, pass_from(-38, 0) + [pmove('l', 2, -44, 0, 0), pmove('r', 1, -40, 0, 0)],
+         {'l1': {1: ['(kick 10 0)']}, 'l2': {9: ['(catch 0)']}}),
+        (78, [bmove(-43.4, 0)], {}),
+        (112, [pmove('r', 2, -43.4, -0.6, 90), pmove('r', 1, -20, 25)], {'r2': {1: ['(kick 15 0)']}}),
+        # an opponent's kick, then the goalie's own, then his catch: allowed (free_kick_l)
+        (125, [pmove('r', 1, -40, 0, 180), bmove(-40.6, 0), pmove('l', 1, -30, 10), pmove('l', 2, -44, 0, 0),
+               pmove('r', 2, 0, 20)],
+         {'r1': {1: ['(kick 10 0)']}, 'l2': {4: ['(kick 5 0)'], 5: ['(catch 0)'], 9: ['(kick 40 45)']}}),
+        (128, [bmove(-43.4, 0)], {}),
+        # the passer is forgotten when the mode changes (the trainer's free_kick_l with the
+        # ball rolling, play_on at once): the catch is allowed
+        (140, pass_from(-38, 0) + [pmove('l', 2, -44, 0, 0)],
+         {'l1': {1: ['(kick 10 0)']}, 'l2': {6: ['(catch 0)'], 10: ['(kick 40 45)']}}),
+        (143, ['(change_mode free_kick_l)'], {}),
+        (145, [bmove(-43.4, 0)], {}),
+    ]
+    return scenario(
+        'back_passes',
+        'Back passes and the goalie\'s catch after them, noise off; l2 is the goalie, l1 the '
+        'passer; the trainer puts the passed ball in front of the goalie (a trainer move is no '
+        'touch). The goalie plays the ball himself after l1\'s pass, then catches in his goal area '
+        '(back_pass_l, the ball to the goal area\'s front line, indirect_free_kick_r taken by r2); '
+        'r1 kicks the pass before the catch (no back pass, free_kick_l); r1 only collides with '
+        'the pass in an earlier cycle (back_pass_l); r1 kicks, then the goalie plays the ball '
+        'himself and catches (allowed); the trainer changes the mode while the pass rolls (passer forgotten, '
+        'allowed).',
+        [player('l1'), player('l2', True), player('r1'), player('r2')], 160, trials,
+        pass_from(-40, 3) + [pmove('l', 2, -50, 3, 0), pmove('r', 1, -20, 25), pmove('r', 2, 0, 20)])
+
+
 def main():
-    for scn in (collisions(), posts(), referee(), offside(), fouls()):
+    for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
+                back_passes()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
