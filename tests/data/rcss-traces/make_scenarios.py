@@ -345,9 +345,38 @@ def back_passes():
         pass_from(-40, 3) + [pmove('l', 2, -50, 3, 0), pmove('r', 1, -20, 25), pmove('r', 2, 0, 20)])
 
 
+# ---- half time, the second half's kick-off, time over ------------------------------------
+
+def halves():
+    trials = [
+        # l1 runs (stamina used), then scores: goal_l, kick_off_r after the wait, r2 kicks off
+        (0, [], {'l1': repeat('(dash 100)', 0, 9)}),
+        (12, [bmove(40, 0), pmove('l', 1, 39.5, 0, 0)], {'l1': {1: ['(kick 100 0)']}}),
+        (40, [pmove('l', 1, -25, 3, 0)], {}),
+        (75, [pmove('r', 2, 0.5, 0, 180)], {'r2': {1: ['(kick 30 0)']}, 'l1': repeat('(dash 100)', 2, 20)}),
+        # half time at time 50 (before_kick_off, ball at the centre, kick-off side right, l1
+        # out of the centre circle); the trainer's (start) gives kick_off_r, r2 kicks off
+        (108, [pmove('l', 1, -3, 1, 0)], {}),
+        (118, ['(start)'], {}),
+        (122, [pmove('r', 2, 0.5, 0, 180)], {'r2': {1: ['(kick 30 90)']}, 'l1': repeat('(dash 100)', 2, 30)}),
+    ]
+    scn = scenario(
+        'halves',
+        'Half time, the second half\'s kick-off and time over, noise off, server::half_time=5 '
+        '(50 cycles a half): l1 runs, then scores (goal_l, kick_off_r, r2 kicks off); at time 50 '
+        'half_time (before_kick_off, the ball to the centre, l1 out of the centre circle, time '
+        'held); the trainer\'s (start) gives kick_off_r, r2 kicks off, l1 runs on; at time 100, '
+        '1-0, time_up and time_over (nothing moves any more).',
+        [player('l1'), player('l2'), player('r1', True), player('r2')], 175, trials,
+        [bmove(0, 10), pmove('l', 1, -20, 10, 0), pmove('l', 2, -30, -10), pmove('r', 1, 50, 0, 180),
+         pmove('r', 2, 10, -10, 180)])
+    scn['server_params'] = {'server::half_time': 5}
+    return scn
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
-                back_passes()):
+                back_passes(), halves()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
