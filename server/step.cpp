@@ -35,17 +35,19 @@ void Simulation::resolveAllCollisions(const PlayerBody* holder, int mover, int s
         indices.push_back(static_cast<int>(i));
     }
     std::vector<physics::CollisionFlags> flags(bodies.size());
-    std::vector<int> touched;
     physics::Rng rng = w.noise(Noise::Collisions, mover, sub);
+    // The referee hears every touch as it is found; a stopped game pushes players off the ball.
+    auto touched = [&](int k) {
+        referee_.ballTouched(*this, w.players[indices[k]]);
+        return w.mode == PlayMode::PlayOn;
+    };
     physics::resolveCollisions(bodies, w.ball, w.sp, w.mode == PlayMode::PlayOn, holder, rng, &flags,
-                               &touched);
+                               nullptr, touched);
     for (size_t k = 0; k < flags.size(); ++k) {
         Player& p = w.players[indices[k]];
         if (flags[k].ball) p.collided_ball = true;
         if (flags[k].player) p.collided_player = true;
     }
-    for (int k : touched)
-        if (k >= 0 && k < static_cast<int>(indices.size())) referee_.ballTouched(*this, w.players[indices[k]]);
 }
 
 void Simulation::step() {

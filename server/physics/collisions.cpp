@@ -83,7 +83,7 @@ void pushOffBall(Mover& ball, Mover& player, Rng& rng) {
 void resolveCollisions(std::vector<PlayerBody*>& players, BallBody& ball,
                        const core::ServerParams& sp, bool play_on, const PlayerBody* holder,
                        Rng& rng, std::vector<CollisionFlags>* flags,
-                       std::vector<int>* ball_touched_by) {
+                       std::vector<int>* ball_touched_by, const BallTouchHandler& on_ball_touch) {
     const size_t n = players.size();
     if (flags) flags->assign(n, CollisionFlags{});
     if (ball_touched_by) ball_touched_by->clear();
@@ -107,6 +107,7 @@ void resolveCollisions(std::vector<PlayerBody*>& players, BallBody& ball,
                                              static_cast<int>(i)) == ball_touched_by->end()) {
                 ball_touched_by->push_back(static_cast<int>(i));
             }
+            if (on_ball_touch) play_on = on_ball_touch(static_cast<int>(i));
             if (play_on) {
                 separate(b, ps[i], rng);
             } else {

@@ -18,6 +18,7 @@
 // before_kick_off / goal_*, no collisions for the goalie's moves in a free kick.
 #pragma once
 
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -109,10 +110,16 @@ struct CollisionFlags {
 // `ball_touched_by` the indices of players that touched the ball.
 // `players` must be in the server's fixed order (left team by uniform number, then the right
 // team): the order decides the result when several objects overlap.
+// `on_ball_touch`, if given, is called with a player's index each time he is found on the
+// ball, before that overlap is resolved (rcssserver's referee hears the touch there and may
+// stop play and place the ball); it answers whether play is still on, which decides how that
+// overlap is resolved.
+using BallTouchHandler = std::function<bool(int)>;
 void resolveCollisions(std::vector<PlayerBody*>& players, BallBody& ball,
                        const core::ServerParams& sp, bool play_on, const PlayerBody* holder,
                        Rng& rng, std::vector<CollisionFlags>* flags,
-                       std::vector<int>* ball_touched_by);
+                       std::vector<int>* ball_touched_by,
+                       const BallTouchHandler& on_ball_touch = nullptr);
 
 // Where the ball held by a goalie is put after collisions (step part 2): in front of him at
 // player_size + ball_size along his committed body direction. Velocity unchanged, as in the

@@ -2,6 +2,7 @@
 #include "server/referee/referee.hpp"
 
 #include "server/referee/foul_rule.hpp"
+#include "server/referee/free_kick_fault_rule.hpp"
 #include "server/referee/penalty_rule.hpp"
 #include "server/referee/rules.hpp"
 #include "server/referee/time_rule.hpp"

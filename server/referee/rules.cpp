@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/field.hpp"
+#include "server/referee/modes.hpp"
 #include "server/referee/penalty_rule.hpp"
 
 namespace fuzzball::server {
@@ -13,32 +14,6 @@ using core::PlayMode;
 namespace f = core::field;
 
 namespace {
-
-bool isSetPlay(PlayMode m) {
-    switch (m) {
-        case PlayMode::KickOff_L: case PlayMode::KickOff_R:
-        case PlayMode::KickIn_L: case PlayMode::KickIn_R:
-        case PlayMode::FreeKick_L: case PlayMode::FreeKick_R:
-        case PlayMode::CornerKick_L: case PlayMode::CornerKick_R:
-        case PlayMode::GoalKick_L: case PlayMode::GoalKick_R:
-        case PlayMode::IndFreeKick_L: case PlayMode::IndFreeKick_R:
-            return true;
-        default:
-            return false;
-    }
-}
-
-// +1 if the mode's suffix is _l, -1 for _r (modes come in l/r pairs from KickOff_L on).
-int modeSide(PlayMode m) {
-    if (m == PlayMode::OffSide_L || m == PlayMode::PK_L) return 1;
-    if (m == PlayMode::OffSide_R || m == PlayMode::PK_R) return -1;
-    const int v = static_cast<int>(m);
-    return (v % 2 == 0) ? 1 : -1;
-}
-
-PlayMode sided(PlayMode left, int side) {
-    return side > 0 ? left : static_cast<PlayMode>(static_cast<int>(left) + 1);
-}
 
 constexpr int kInfringementWait = 30;
 constexpr int kAfterGoalWait = 50;
@@ -253,46 +228,6 @@ void placePlayersForGoalKick(World& w, int side) {
         if (np.x() * -side >= f::kHalfLength) np.x() = (f::kHalfLength - f::kPenaltyAreaLength - size) * -side;
         pos = np;
     }
-}
-
-// ---- FreeKickFaultRule ------------------------------------------------------------------
-
-bool FreeKickFaultRule::playedAgain(GameControl& g, const Player& p) {
-    if (taker_ < 0) return false;
-    World& w = g.gameWorld();
-    const int index = World::index(p.side, p.unum);
-    if (index != taker_) {
-        taker_ = -1;  // someone else played the ball: the set piece is over
-        return false;
-    }
-    if (p.count.dash == taker_dashes_) return false;  // compound kick
-    taker_ = -1;
-    if (!w.sp.free_kick_faults || w.mode != PlayMode::PlayOn) return false;
-    w.ball_holder = -1;
-    placeBall(w, -p.side, w.ball.pos);
-    g.changePlayMode(sided(PlayMode::FreeKickFault_L, p.side));
-    return true;
-}
-
-void FreeKickFaultRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) {
-    const World& w = g.gameWorld();
-    // Runs before SetPlayRule: the mode is still the set piece when it is taken.
-    if (isSetPlay(w.mode) && p.side == modeSide(w.mode)) {
-        taker_ = World::index(p.side, p.unum);
-        taker_dashes_ = p.count.dash;
-        return;
-    }
-    playedAgain(g, p);
-}
-
-void FreeKickFaultRule::ballTouched(GameControl& g, RefereeMemory&, const Player& p) { playedAgain(g, p); }
-
-void FreeKickFaultRule::ballCaught(GameControl& g, RefereeMemory&, const Player& goalie) {
-    playedAgain(g, goalie);
-}
-
-void FreeKickFaultRule::playModeChanged(GameControl&, RefereeMemory&, PlayMode mode) {
-    if (mode != PlayMode::PlayOn) taker_ = -1;
 }
 
 // ---- InfringementRule ----------------------------------------------------------------

@@ -60,23 +60,6 @@ public:
     void playModeChanged(GameControl& g, RefereeMemory& m, core::PlayMode mode) override;
 };
 
-// rcssserver's free-kick-fault part of FreeKickRef (reference 5.4, free_kick_faults): the
-// taker of a set piece may not play the ball again after a dash before someone else has
-// touched it; a re-kick without a dash in between (compound kick) is allowed.
-class FreeKickFaultRule : public Rule {
-public:
-    void ballKicked(GameControl& g, RefereeMemory& m, const Player& p) override;
-    void ballTouched(GameControl& g, RefereeMemory& m, const Player& p) override;
-    void ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) override;
-    void playModeChanged(GameControl& g, RefereeMemory& m, core::PlayMode mode) override;
-
-private:
-    // True when the touch by `p` is the taker's fault (and calls it).
-    bool playedAgain(GameControl& g, const Player& p);
-    int taker_ = -1;         // World::players index of the set piece's taker, or -1
-    int taker_dashes_ = 0;   // his dash count when he took it
-};
-
 class InfringementRule : public Rule {
 public:
     void analyse(GameControl& g, RefereeMemory& m) override;
