@@ -7,6 +7,7 @@ add_library(fuzzball_server STATIC
   ${CMAKE_CURRENT_LIST_DIR}/referee/placement.cpp
   ${CMAKE_CURRENT_LIST_DIR}/referee/time_rule.cpp
   ${CMAKE_CURRENT_LIST_DIR}/referee/penalty_rule.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/referee/catch_rule.cpp
   ${CMAKE_CURRENT_LIST_DIR}/referee/foul_rule.cpp
   ${CMAKE_CURRENT_LIST_DIR}/referee/free_kick_fault_rule.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sensors/body_sensor.cpp

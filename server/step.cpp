@@ -82,10 +82,7 @@ void Simulation::step() {
             if (post) p.collided_post = true;
             keepInPitchArea(p.body.pos);
         }
-        const PlayerBody* holder =
-            w.ball_holder >= 0 && !w.ball_just_caught ? &w.players[w.ball_holder].body : nullptr;
-        w.ball_just_caught = false;
-        resolveAllCollisions(holder);
+        resolveAllCollisions(ballHolder());
         if (w.ball_holder >= 0) {
             PlayerBody& g = w.players[w.ball_holder].body;
             w.ball.pos = g.pos + core::polar(g.type->player_size + sp.ball_size, g.body);

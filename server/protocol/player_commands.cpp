@@ -164,8 +164,10 @@ void PlayerCommandExecutor::operator()(const cmd::Catch& v) {
     // Only successful catches are counted (goalie_catch).
     ++p_.count.catch_;
     p_.state |= kCatch;
+    // rcssserver resolves collisions at once after the goalie's jump, the goalie still one of
+    // them: landing just touching the ball, he reports (collision (ball)) (goalie_catch).
+    sim_.resolveAllCollisions(nullptr, index_, 1);
     w_.ball_holder = index_;
-    w_.ball_just_caught = true;
     p_.goalie_moves = 0;
     sim_.referee_.ballCaught(sim_, p_);
 }

@@ -1,6 +1,7 @@
 // Referee: dispatch to the rules in rcssserver's order; see referee.hpp.
 #include "server/referee/referee.hpp"
 
+#include "server/referee/catch_rule.hpp"
 #include "server/referee/foul_rule.hpp"
 #include "server/referee/free_kick_fault_rule.hpp"
 #include "server/referee/penalty_rule.hpp"

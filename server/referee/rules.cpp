@@ -238,15 +238,6 @@ void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
     // After a goal the TouchRule restarts the game.
     if (!isStoppedMode(mode) || mode == PlayMode::AfterGoal_L || mode == PlayMode::AfterGoal_R) return;
     const int offender = modeSide(mode);
-    const bool is_back_pass = mode == PlayMode::BackPass_L || mode == PlayMode::BackPass_R;
-    if (is_back_pass && m.mode_cycles == 1) {
-        // The indirect free kick is taken from outside the goal area.
-        const double gx = f::kHalfLength - f::kGoalAreaLength;
-        if (std::abs(w.ball.pos.y()) <= f::kGoalAreaHalfWidth + w.sp.ball_size) {
-            if (offender > 0 && w.ball.pos.x() < -gx) w.ball.pos.x() = -gx;
-            if (offender < 0 && w.ball.pos.x() > gx) w.ball.pos.x() = gx;
-        }
-    }
     const bool back_pass = mode == PlayMode::BackPass_L || mode == PlayMode::BackPass_R;
     // A foul in the offender's own penalty area gives an indirect free kick (FoulRef).
     const bool foul_in_area = (mode == PlayMode::FoulCharge_L || mode == PlayMode::FoulCharge_R) &&
@@ -257,42 +248,6 @@ void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
     if (mode == PlayMode::OffSide_L || mode == PlayMode::OffSide_R) placePlayersAfterOffside(w, offender, m.offside_pos);
     if (m.mode_cycles > kInfringementWait)
         g.changePlayMode(sided(back_pass || foul_in_area ? PlayMode::IndFreeKick_L : PlayMode::FreeKick_L, -offender));
-}
-
-// ---- CatchRule -----------------------------------------------------------------------
-
-void CatchRule::ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) {
-    World& w = g.gameWorld();
-    if (isPenaltyMode(w.mode)) return;  // PenaltyRule judges catches in the shoot-out
-    const int side = goalie.side;
-    g.refereeSay(side > 0 ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
-    if (!inPenaltyArea(side, w.ball.pos, w.sp.ball_size)) {
-        w.ball_holder = -1;
-        g.changePlayMode(sided(PlayMode::CatchFault_L, side));
-        return;
-    }
-    if (backPass(g, m, goalie)) return;
-    g.changePlayMode(sided(PlayMode::FreeKick_L, side));
-}
-
-bool CatchRule::backPass(GameControl& g, const RefereeMemory& m, const Player& goalie) {
-    World& w = g.gameWorld();
-    const int side = goalie.side;
-    const bool back_pass = w.sp.back_passes && m.last_kick_side == side &&
-                           m.last_kick_unum != goalie.unum && !m.opponent_touched_since_kick;
-    if (!back_pass) return false;
-    // The ball is moved out of the goal area in the next step (InfringementRule).
-    w.ball_holder = -1;
-    w.ball.vel = core::Vec2::Zero();
-    g.changePlayMode(sided(PlayMode::BackPass_L, side));
-    return true;
-}
-
-void CatchRule::ballPunched(GameControl& g, RefereeMemory& m, const Player& goalie) {
-    World& w = g.gameWorld();
-    if (isPenaltyMode(w.mode) || w.mode != PlayMode::PlayOn) return;
-    if (!inPenaltyArea(goalie.side, w.ball.pos, w.sp.ball_size)) return;
-    backPass(g, m, goalie);
 }
 
 // ---- TouchRule -----------------------------------------------------------------------

@@ -65,16 +65,6 @@ public:
     void analyse(GameControl& g, RefereeMemory& m) override;
 };
 
-class CatchRule : public Rule {
-public:
-    void ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) override;
-    void ballPunched(GameControl& g, RefereeMemory& m, const Player& goalie) override;
-
-private:
-    // back_pass_X when `goalie` plays a teammate's pass in his area; true when called.
-    bool backPass(GameControl& g, const RefereeMemory& m, const Player& goalie);
-};
-
 class TouchRule : public Rule {
 public:
     void analyse(GameControl& g, RefereeMemory& m) override;

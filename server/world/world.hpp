@@ -45,9 +45,6 @@ struct World {
     // The side taking the current or next kick-off / set play (+1, -1; 0 after a drop ball):
     // the other side is kept 9.15 m away (rcssserver's kick-off side, left at start).
     int kick_off_side = 1;
-    // The catch happened in this think phase: in the next step the goalie still collides with
-    // the ball like any player (rcssserver reports (collision (ball)) then, goalie_catch).
-    bool ball_just_caught = false;
 
     World(const core::ServerParams& s, const core::PlayerParams& p, unsigned seed);
     // Bodies point into `types`: a world stays where it was built.
