@@ -374,9 +374,59 @@ def halves():
     return scn
 
 
+# ---- who touched the ball last: kick-ins, corners, goal kicks ----------------------------
+
+def last_touch():
+    def setup(*moves):
+        return ['(change_mode play_on)'] + list(moves)
+    away = [pmove('l', 2, -30, -20), pmove('r', 2, 30, -20, 180)]
+    trials = [
+        # l1 kicks toward the touch line; the ball ends its crossing step on r2, who stands
+        # outside the pitch: r2 touched it last (kick_in_l, the ball truncated onto the line)
+        (0, setup(bmove(0, 30), pmove('l', 1, 0, 29.4, 90), pmove('r', 2, 0, 34.6, 180),
+                  pmove('l', 2, -30, -20), pmove('r', 1, 50, 0, 180)),
+         {'l1': {1: ['(kick 40 0)']}}),
+        # l1 and r2 kick in the same cycle, l1 harder: the stronger kick is the last touch
+        # (kick_in_r), whichever arrived last
+        (20, setup(bmove(10, 31), pmove('l', 1, 10, 30.4, 90), pmove('r', 2, 10, 31.6, -90)),
+         {'l1': {1: ['(kick 100 0)']}, 'r2': {1: ['(kick 10 180)']}}),
+        # l1's kick and r2's collision in the same cycle: the collision does not override the
+        # kick (kick_in_r)
+        (40, setup(bmove(20, 31.7), pmove('l', 1, 20, 31.1, 90), pmove('r', 2, 20, 34.5, 180)),
+         {'l1': {1: ['(kick 100 0)']}}),
+        # r2 kicks over his own goal line beside the goal; the ball ends that step on l2
+        # behind the line: a touch past the goal line does not count (corner_kick_l)
+        (60, setup(bmove(48, 25), pmove('r', 2, 47.4, 25, 0), pmove('l', 2, 53.2, 25, 0),
+                   pmove('l', 1, 20, 10)),
+         {'r2': {1: ['(kick 40 0)']}}),
+        # the goalie r1 punches (catch_probability 0) a ball rolling along his area out over
+        # his goal line: a punch is a touch (corner_kick_l, lower corner)
+        (80, setup(pmove('r', 1, 51, -10, 0), bmove(51.424, -10.424, 0, 1), pmove('l', 2, -30, -20),
+                   pmove('r', 2, 30, -20, 180)),
+         {'r1': {0: ['(catch -45)']}}),
+        # a punch outside the penalty area is a catch fault (free_kick_l after the wait)
+        (100, setup(pmove('r', 1, 30, 0, 0), bmove(30.424, -0.424, 0, 1)), {'r1': {0: ['(catch -45)']}}),
+    ]
+    scn = scenario(
+        'last_touch',
+        'Who touched the ball last, noise off, server::catch_probability=0 (every catch in reach '
+        'is a punch); every trial starts from the trainer\'s play_on: l1 kicks toward the touch '
+        'line and the ball ends its crossing step on r2 standing outside (kick_in_l at the '
+        'line); l1 and r2 kick in one cycle, l1 harder (kick_in_r); l1\'s kick and r2\'s collision '
+        'in one cycle (kick_in_r); r2 kicks over his goal line and the ball ends that step on l2 '
+        'behind the line, a touch that does not count (corner_kick_l); the goalie r1 punches a '
+        'rolling ball out over his goal line (corner_kick_l); r1 punches outside his area '
+        '(catch_fault_r, free_kick_l).',
+        [player('l1'), player('l2'), player('r1', True), player('r2')], 140, trials,
+        [bmove(0, 30), pmove('l', 1, 0, 29.4, 90)] + away)
+    scn['server_params'] = {'server::catch_probability': 0}
+    return scn
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
-                back_passes(), halves()):
+                back_passes(), halves(),
+                last_touch()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
