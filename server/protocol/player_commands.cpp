@@ -135,10 +135,11 @@ void PlayerCommandExecutor::operator()(const cmd::Kick& v) {
     }
     if (held_by_me) w_.ball_holder = -1;
     physics::Rng rng = w_.noise(Noise::Kick, index_);
-    if (physics::kick(p_.body, w_.ball, sp_, v.power, v.dir, rng) == physics::KickOutcome::Kicked) {
+    core::Vec2 accel;
+    if (physics::kick(p_.body, w_.ball, sp_, v.power, v.dir, rng, &accel) == physics::KickOutcome::Kicked) {
         p_.state |= kKick;
         ++p_.count.kick;
-        sim_.referee_.ballKicked(sim_, p_);
+        sim_.referee_.ballKicked(sim_, p_, accel.norm());
         return;
     }
     p_.state |= kKickFault;
@@ -156,13 +157,14 @@ void PlayerCommandExecutor::operator()(const cmd::Catch& v) {
     p_.catch_ban = sp_.catch_ban_cycle;
     physics::Rng rng = w_.noise(Noise::Catch, index_);
     const auto outcome = physics::goalieCatch(p_.body, w_.ball, sp_, v.dir, rng);
+    // A catch is counted when the ball was in reach: caught or punched (goalie_catch,
+    // last_touch).
+    if (outcome != physics::CatchOutcome::OutOfReach) ++p_.count.catch_;
     if (outcome != physics::CatchOutcome::Caught) {
         p_.state |= kCatchFault;
         if (outcome == physics::CatchOutcome::Missed) sim_.referee_.ballPunched(sim_, p_);
         return;
     }
-    // Only successful catches are counted (goalie_catch).
-    ++p_.count.catch_;
     p_.state |= kCatch;
     // rcssserver resolves collisions at once after the goalie's jump, the goalie still one of
     // them: landing just touching the ball, he reports (collision (ball)) (goalie_catch).
@@ -223,7 +225,7 @@ void PlayerCommandExecutor::operator()(const cmd::Tackle& v) {
         p_.state |= kTackle;
         if (playable) {
             w_.ball_holder = -1;
-            sim_.referee_.ballKicked(sim_, p_);
+            sim_.referee_.ballKicked(sim_, p_, r.accel.norm());
         }
     } else {
         p_.state |= kTackleFault;

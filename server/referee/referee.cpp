@@ -1,6 +1,10 @@
 // Referee: dispatch to the rules in rcssserver's order; see referee.hpp.
 #include "server/referee/referee.hpp"
 
+#include <cmath>
+
+#include "core/field.hpp"
+
 #include "server/referee/catch_rule.hpp"
 #include "server/referee/foul_rule.hpp"
 #include "server/referee/free_kick_fault_rule.hpp"
@@ -32,14 +36,20 @@ void Referee::analyse(GameControl& g) {
     for (auto& r : rules_) r->analyse(g, memory_);
 }
 
-void Referee::ballKicked(GameControl& g, const Player& p) {
-    if (memory_.last_kick_side != 0 && memory_.last_kick_side != p.side)
-        memory_.opponent_touched_since_kick = false;
-    memory_.last_kick_side = p.side;
-    memory_.last_kick_unum = p.unum;
-    memory_.opponent_touched_since_kick = false;
+void Referee::noteTouch(const World& w, const Player& p, double accel) {
+    // A touch with the ball already past a goal line does not count.
+    if (std::abs(w.ball.pos.x()) > core::field::kHalfLength + w.sp.ball_size) return;
+    // In one cycle a harder kick wins and a collision never overrides a kick.
+    const bool same_cycle_and_harder = memory_.last_touch_time == w.time && memory_.last_touch_accel <= accel;
+    if (!same_cycle_and_harder && memory_.last_touch_time >= w.time) return;
     memory_.last_touch_side = p.side;
     memory_.last_touch_unum = p.unum;
+    memory_.last_touch_time = w.time;
+    memory_.last_touch_accel = accel;
+}
+
+void Referee::ballKicked(GameControl& g, const Player& p, double accel) {
+    noteTouch(g.gameWorld(), p, accel);
     if (!g.refereeActive()) return;
     for (auto& r : rules_) r->ballKicked(g, memory_, p);
 }
@@ -50,22 +60,20 @@ void Referee::kickAttempted(GameControl& g, const Player& p) {
 }
 
 void Referee::ballTouched(GameControl& g, const Player& p) {
-    if (memory_.last_kick_side != 0 && memory_.last_kick_side != p.side)
-        memory_.opponent_touched_since_kick = true;
-    memory_.last_touch_side = p.side;
-    memory_.last_touch_unum = p.unum;
+    noteTouch(g.gameWorld(), p, 0.0);
     if (!g.refereeActive()) return;
     for (auto& r : rules_) r->ballTouched(g, memory_, p);
 }
 
+// rcssserver tells its TouchRef of a catch or a punch as of a touch, before judging it.
 void Referee::ballCaught(GameControl& g, const Player& goalie) {
+    noteTouch(g.gameWorld(), goalie, 0.0);
     if (!g.refereeActive()) return;
     for (auto& r : rules_) r->ballCaught(g, memory_, goalie);
-    memory_.last_touch_side = goalie.side;
-    memory_.last_touch_unum = goalie.unum;
 }
 
 void Referee::ballPunched(GameControl& g, const Player& goalie) {
+    noteTouch(g.gameWorld(), goalie, 0.0);
     if (!g.refereeActive()) return;
     for (auto& r : rules_) r->ballPunched(g, memory_, goalie);
 }

@@ -31,9 +31,8 @@ public:
 struct RefereeMemory {
     int last_touch_side = 0;  // 0: nobody since the last mode change that clears it
     int last_touch_unum = 0;
-    int last_kick_side = 0;   // last kicker / tackler (back-pass rule)
-    int last_kick_unum = 0;
-    bool opponent_touched_since_kick = false;
+    int last_touch_time = -1;        // when, and how hard (0: a collision, catch or punch):
+    double last_touch_accel = 0.0;   // in one cycle the strongest kick counts
     int mode_cycles = 0;      // steps since the current play mode started
     core::Vec2 offside_pos{0.0, 0.0};  // the offender's spot (offside line x, his y) of the last call
 };
@@ -63,7 +62,8 @@ class Referee {
 public:
     Referee();
     void analyse(GameControl& g);
-    void ballKicked(GameControl& g, const Player& p);
+    // `accel`: the length of the acceleration the kick or tackle gave the ball.
+    void ballKicked(GameControl& g, const Player& p, double accel);
     void kickAttempted(GameControl& g, const Player& p);
     void ballTouched(GameControl& g, const Player& p);
     void ballCaught(GameControl& g, const Player& goalie);
@@ -73,6 +73,8 @@ public:
     const RefereeMemory& memory() const { return memory_; }
 
 private:
+    // rcssserver's TouchRef: who touched the ball last, for kick-ins, corners and goal kicks.
+    void noteTouch(const World& w, const Player& p, double accel);
     RefereeMemory memory_;
     std::vector<std::unique_ptr<Rule>> rules_;
 };
