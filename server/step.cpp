@@ -84,10 +84,9 @@ void Simulation::step() {
         }
         resolveAllCollisions(ballHolder());
         if (w.ball_holder >= 0) {
-            PlayerBody& g = w.players[w.ball_holder].body;
+            const PlayerBody& g = w.players[w.ball_holder].body;
             w.ball.pos = g.pos + core::polar(g.type->player_size + sp.ball_size, g.body);
             w.ball.vel = core::Vec2::Zero();
-            g.vel = core::Vec2::Zero();
         }
     };
 

@@ -128,12 +128,13 @@ private:
 void PlayerCommandExecutor::operator()(const cmd::Kick& v) {
     if (!p_.slots.tryTake(SlotCommand::Kick)) return;
     // Only kicks that reach the ball are counted (kick_power trial 6).
-    const bool held_by_me = w_.ball_holder == index_;
-    if (kickForbidden(w_.mode) || (w_.ball_holder >= 0 && !held_by_me)) {
+    if (kickForbidden(w_.mode)) {
         p_.state |= kKickFault;
         return;
     }
-    if (held_by_me) w_.ball_holder = -1;
+    // Anybody who reaches a held ball may kick it, which frees it (goalie_holding).
+    const int holder = w_.ball_holder;
+    w_.ball_holder = -1;
     physics::Rng rng = w_.noise(Noise::Kick, index_);
     core::Vec2 accel;
     if (physics::kick(p_.body, w_.ball, sp_, v.power, v.dir, rng, &accel) == physics::KickOutcome::Kicked) {
@@ -143,7 +144,7 @@ void PlayerCommandExecutor::operator()(const cmd::Kick& v) {
         return;
     }
     p_.state |= kKickFault;
-    if (held_by_me) w_.ball_holder = index_;
+    w_.ball_holder = holder;
     sim_.referee_.kickAttempted(sim_, p_);
 }
 
@@ -187,8 +188,8 @@ bool PlayerCommandExecutor::goalieMoveWithBall(const cmd::Move& v) {
         return true;
     }
     ++p_.goalie_moves;
+    // Only the position: a goalie who dashed before keeps his speed (goalie_holding).
     p_.body.pos = core::Vec2(v.x * p_.side, v.y * p_.side);
-    p_.body.vel = core::Vec2::Zero();
     w_.ball.pos = p_.body.pos + core::polar(p_.body.type->player_size + sp_.ball_size, p_.body.body);
     w_.ball.vel = core::Vec2::Zero();
     return true;

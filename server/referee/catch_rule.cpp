@@ -39,7 +39,14 @@ void CatchRule::teamTouched(const Player& p) {
     if (left_touched_ && right_touched_) forgetKickers();
 }
 
-void CatchRule::analyse(GameControl&, RefereeMemory&) { left_touched_ = right_touched_ = false; }
+void CatchRule::analyse(GameControl& g, RefereeMemory&) {
+    left_touched_ = right_touched_ = false;
+    // A goalie who took the held ball out of his area (by a move or a dash) commits a fault.
+    const World& w = g.gameWorld();
+    if (w.ball_holder < 0 || isPenaltyMode(w.mode) || gameOver(w.mode)) return;
+    const Player& goalie = w.players[w.ball_holder];
+    if (!inPenaltyArea(goalie.side, w.ball.pos, w.sp.ball_size)) callCatchFault(g, goalie.side);
+}
 
 void CatchRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) {
     teamTouched(p);

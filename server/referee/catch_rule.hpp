@@ -1,7 +1,8 @@
 // rcssserver's CatchRef (reference 5.5): a catch or punch outside the goalie's penalty area is
 // a catch fault; a catch of a ball his own team played last is a back pass (back_passes),
 // unless the goalie played it himself after an opponent, or a teammate's kick and the catch
-// came in the same cycle. The referee remembers the last two players who kicked the ball; both
+// came in the same cycle; a held ball taken out of the area is a catch fault too. The referee
+// remembers the last two players who kicked the ball; both
 // teams touching it in one cycle, a catch and every mode change but play_on forget them.
 #pragma once
 

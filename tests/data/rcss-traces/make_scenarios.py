@@ -423,10 +423,42 @@ def last_touch():
     return scn
 
 
+# ---- the goalie holding the ball ----------------------------------------------------------
+
+def goalie_holding():
+    catch = [bmove(-44.4, 0), pmove('l', 1, -45, 0, 0)]
+    trials = [
+        # l1 (goalie) catches, moves with the ball four times (goalie_max_moves -1: no limit),
+        # dashes while holding it, moves again and finally out of his area: the held ball
+        # outside the area is a catch fault (free_kick_r after the wait)
+        (0, catch + [pmove('l', 2, -20, 20), pmove('r', 1, 20, 0, 180)],
+         {'l1': {1: ['(catch 0)'], 3: ['(move -46 5)'], 5: ['(move -47 -5)'], 7: ['(move -44 8)'],
+                 9: ['(dash 100)'], 10: ['(dash 100)'], 11: ['(move -40 8)'], 12: ['(dash 100)'],
+                 14: ['(move -30 0)']}}),
+        # l1 catches, l2 kicks the held ball: the free kick is taken (play_on)
+        (50, ['(change_mode play_on)'] + catch + [pmove('l', 2, -44.4, 0.9, -90)],
+         {'l1': {1: ['(catch 0)']}, 'l2': {4: ['(kick 30 90)']}}),
+        # r1, not a goalie, sends catch then dash in one cycle: the catch takes the body
+        # command and fails, the dash is refused
+        (70, [bmove(0.6, 10), pmove('r', 1, 0, 10, 0)], {'r1': {1: ['(catch 0)', '(dash 100)']}}),
+    ]
+    scn = scenario(
+        'goalie_holding',
+        'The goalie holding the ball, noise off, server::goalie_max_moves=-1 (no limit): l1 (goalie) '
+        'catches, moves with the ball four times, dashes while holding it and moves again, then '
+        'moves out of his penalty area (catch_fault_l, free_kick_r); l1 catches and his teammate '
+        'l2 kicks the held ball (play_on); r1, a field player, sends catch and dash in one cycle '
+        '(the catch takes the body command, the dash is refused).',
+        [player('l1', True), player('l2'), player('r1')], 85, trials,
+        catch + [pmove('l', 2, -20, 20), pmove('r', 1, 20, 0, 180)])
+    scn['server_params'] = {'server::goalie_max_moves': -1}
+    return scn
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
-                last_touch()):
+                last_touch(), goalie_holding()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
