@@ -455,10 +455,37 @@ def goalie_holding():
     return scn
 
 
+# ---- where restarts are placed: the left goal's corners and goal kicks -------------------
+
+def restart_spots():
+    def shot(k0, kicker, x, y, body):
+        side, unum = kicker[0], int(kicker[1:])
+        # the kicker 0.6 m behind the ball, the other player out of the way
+        behind = {0: (-0.6, 0), 180: (0.6, 0), 90: (0, -0.6)}[body]
+        other = pmove('r', 1, 20, 0, 180) if side == 'l' else pmove('l', 1, -20, 0, 0)
+        return (k0, ['(change_mode play_on)', bmove(x, y), pmove(side, unum, x + behind[0], y + behind[1], body),
+                     other], {kicker: {1: ['(kick 60 0)']}})
+    trials = [
+        shot(0, 'l1', -45, 20, 180),    # l1 over his own goal line, upper side: corner_kick_r
+        shot(20, 'l1', -45, -20, 180),  # lower side: corner_kick_r at (-51.5, -33)
+        shot(40, 'r1', -45, 20, 180),   # r1 over the left goal line: goal_kick_l at (-47, 9.16)
+        shot(60, 'r1', -45, -20, 180),  # lower side: goal_kick_l at (-47, -9.16)
+        shot(80, 'r1', -5, 25, 90),     # r1 over the upper touch line: kick_in_l
+    ]
+    return scenario(
+        'restart_spots',
+        'Where the referee puts the ball for restarts at the left goal and the upper touch line, '
+        'noise off, each trial from the trainer\'s play_on: l1 kicks over his own goal line '
+        'beside the goal, upper and lower side (corner_kick_r at (-51.5, +-33)); r1 does the '
+        'same (goal_kick_l at (-47, +-9.16)); r1 kicks over the upper touch line (kick_in_l).',
+        [player('l1'), player('r1')], 100, trials,
+        [bmove(0, 0), pmove('l', 1, -20, 0, 0), pmove('r', 1, 20, 0, 180)])
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
-                last_touch(), goalie_holding()):
+                last_touch(), goalie_holding(), restart_spots()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
