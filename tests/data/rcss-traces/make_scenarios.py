@@ -482,10 +482,32 @@ def restart_spots():
         [bmove(0, 0), pmove('l', 1, -20, 0, 0), pmove('r', 1, 20, 0, 180)])
 
 
+# ---- proper goal kicks: the ball must leave the area --------------------------------------
+
+def proper_goal_kicks():
+    trials = [
+        # goal_kick_r: r1 plays the ball softly, it stops inside the area (goal kick retaken),
+        # twice; the third time the opponents get a free kick (max_goal_kicks 3)
+        (0, [bmove(47, 9.16), pmove('r', 1, 47.6, 9.16, 180), '(change_mode goal_kick_r)'],
+         {'r1': {1: ['(kick 5 0)'], 51: ['(kick 5 0)'], 101: ['(kick 5 0)']}}),
+    ]
+    scn = scenario(
+        'proper_goal_kicks',
+        'Goal kicks with server::proper_goal_kicks=1, noise off: in goal_kick_r the goalie r1 '
+        'plays the ball softly and it stops (speed below stopped_ball_vel) inside the penalty '
+        'area: the goal kick is retaken, twice; the third time (max_goal_kicks 3) the opponents '
+        'get a free kick at the ball, moved out of the area.',
+        [player('l1'), player('r1', True)], 175, trials,
+        [bmove(47, 9.16), pmove('l', 1, 0, 0, 0), pmove('r', 1, 47.6, 9.16, 180)])
+    scn['server_params'] = {'server::proper_goal_kicks': 1}
+    return scn
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
-                last_touch(), goalie_holding(), restart_spots()):
+                last_touch(), goalie_holding(), restart_spots(),
+                proper_goal_kicks()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
