@@ -24,18 +24,37 @@ void FreeKickFaultRule::callFault(GameControl& g, int side) {
     g.changePlayMode(sided(PlayMode::FreeKickFault_L, side));
 }
 
-bool FreeKickFaultRule::goalKickRetaken(GameControl& g, const Player& p) {
+void FreeKickFaultRule::retakeGoalKick(GameControl& g, int side) {
     World& w = g.gameWorld();
-    if (!isGoalKick(w.mode) || p.side == modeSide(w.mode)) return false;
     // Back to the goal-area corner on the ball's side of the goal.
-    const int side = modeSide(w.mode);
     const core::Vec2 spot((f::kHalfLength - f::kGoalAreaLength) * -side,
                           w.ball.pos.y() > 0 ? f::kGoalAreaHalfWidth : -f::kGoalAreaHalfWidth);
-    taker_ = -1;
     w.ball_holder = -1;
     placeBall(w, side, spot);
-    g.changePlayMode(w.mode);
+    g.changePlayMode(sided(PlayMode::GoalKick_L, side));
+}
+
+bool FreeKickFaultRule::goalKickRetaken(GameControl& g, const Player& p) {
+    const World& w = g.gameWorld();
+    if (!isGoalKick(w.mode) || p.side == modeSide(w.mode)) return false;
+    retakeGoalKick(g, modeSide(w.mode));
+    taker_ = -1;
+    goal_kicks_ = -1;  // as rcssserver: the retake after an opponent's touch counts from 0
     return true;
+}
+
+void FreeKickFaultRule::analyse(GameControl& g, RefereeMemory&) {
+    World& w = g.gameWorld();
+    // proper_goal_kicks: a goal kick that stops in the area is retaken, max_goal_kicks times.
+    if (!isGoalKick(w.mode) || !w.sp.proper_goal_kicks || taker_ < 0) return;
+    if (!inPenaltyArea(0, w.ball.pos, w.sp.ball_size) || w.ball.vel.norm() >= w.sp.stopped_ball_vel) return;
+    const int side = modeSide(w.mode);
+    if (goal_kicks_ < w.sp.max_goal_kicks) {
+        retakeGoalKick(g, side);
+        return;
+    }
+    placeBall(w, -side, moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos)));
+    g.changePlayMode(sided(PlayMode::FreeKick_L, -side));
 }
 
 void FreeKickFaultRule::judgeTouch(GameControl& g, const Player& p) {
@@ -52,11 +71,16 @@ void FreeKickFaultRule::ballKicked(GameControl& g, RefereeMemory&, const Player&
     const World& w = g.gameWorld();
     if (isPenaltyMode(w.mode) || goalKickRetaken(g, p)) return;
     if (isGoalKick(w.mode)) {
-        // The taker's second kick still inside the area; a teammate's becomes the taker's.
-        const bool fault = taker_ == World::index(p.side, p.unum) && p.count.dash != taker_dashes_ &&
-                           w.sp.free_kick_faults;
-        if (fault) callFault(g, p.side);
-        watch(p);  // rcssserver goes on watching the goalie even after the fault
+        // The taker's second kick still inside the area; a teammate's becomes the taker's
+        // (with proper_goal_kicks the goal kick is retaken).
+        const int index = World::index(p.side, p.unum);
+        const bool dashed = taker_ == index && p.count.dash != taker_dashes_;
+        if (dashed && w.sp.free_kick_faults) {
+            callFault(g, p.side);
+        } else if (taker_ >= 0 && (taker_ != index || dashed) && w.sp.proper_goal_kicks) {
+            retakeGoalKick(g, p.side);
+        }
+        watch(p);  // rcssserver goes on watching the new taker after a call
         return;
     }
     if (w.mode == PlayMode::OffSide_L || w.mode == PlayMode::OffSide_R) return;
@@ -79,6 +103,7 @@ void FreeKickFaultRule::ballCaught(GameControl& g, RefereeMemory& m, const Playe
 
 void FreeKickFaultRule::playModeChanged(GameControl&, RefereeMemory&, PlayMode mode) {
     if (mode != PlayMode::PlayOn) taker_ = -1;
+    goal_kicks_ = isGoalKick(mode) ? goal_kicks_ + 1 : 0;
 }
 
 }  // namespace fuzzball::server
