@@ -1,6 +1,7 @@
-// The rules implemented so far (reference section 5): ball stuck, set plays (taken ->
-// play_on, not taken -> drop ball, 9.15 m), infringement waits (back_pass_X, catch_fault_X,
-// ... -> free kick), goalie catch, goals and balls out of the field.
+// The smaller referee rules (reference section 5): ball stuck, kick-off, offside, set plays
+// (taken -> play_on, not taken -> drop ball, 9.15 m), infringement waits (back_pass_X,
+// catch_fault_X, ... -> free kick), goals and balls out of the field. Free-kick faults and goal
+// kicks, catches and back passes, fouls, time and penalties have files of their own.
 #pragma once
 
 #include <vector>
