@@ -35,17 +35,19 @@ void Simulation::resolveAllCollisions(const PlayerBody* holder, int mover, int s
         indices.push_back(static_cast<int>(i));
     }
     std::vector<physics::CollisionFlags> flags(bodies.size());
-    std::vector<int> touched;
     physics::Rng rng = w.noise(Noise::Collisions, mover, sub);
+    // The referee hears every touch as it is found; a stopped game pushes players off the ball.
+    auto touched = [&](int k) {
+        referee_.ballTouched(*this, w.players[indices[k]]);
+        return w.mode == PlayMode::PlayOn;
+    };
     physics::resolveCollisions(bodies, w.ball, w.sp, w.mode == PlayMode::PlayOn, holder, rng, &flags,
-                               &touched);
+                               nullptr, touched);
     for (size_t k = 0; k < flags.size(); ++k) {
         Player& p = w.players[indices[k]];
         if (flags[k].ball) p.collided_ball = true;
         if (flags[k].player) p.collided_player = true;
     }
-    for (int k : touched)
-        if (k >= 0 && k < static_cast<int>(indices.size())) referee_.ballTouched(*this, w.players[indices[k]]);
 }
 
 void Simulation::step() {
@@ -80,15 +82,11 @@ void Simulation::step() {
             if (post) p.collided_post = true;
             keepInPitchArea(p.body.pos);
         }
-        const PlayerBody* holder =
-            w.ball_holder >= 0 && !w.ball_just_caught ? &w.players[w.ball_holder].body : nullptr;
-        w.ball_just_caught = false;
-        resolveAllCollisions(holder);
+        resolveAllCollisions(ballHolder());
         if (w.ball_holder >= 0) {
-            PlayerBody& g = w.players[w.ball_holder].body;
+            const PlayerBody& g = w.players[w.ball_holder].body;
             w.ball.pos = g.pos + core::polar(g.type->player_size + sp.ball_size, g.body);
             w.ball.vel = core::Vec2::Zero();
-            g.vel = core::Vec2::Zero();
         }
     };
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/field.hpp"
+#include "server/referee/modes.hpp"
 #include "server/referee/penalty_rule.hpp"
 
 namespace fuzzball::server {
@@ -13,32 +14,6 @@ using core::PlayMode;
 namespace f = core::field;
 
 namespace {
-
-bool isSetPlay(PlayMode m) {
-    switch (m) {
-        case PlayMode::KickOff_L: case PlayMode::KickOff_R:
-        case PlayMode::KickIn_L: case PlayMode::KickIn_R:
-        case PlayMode::FreeKick_L: case PlayMode::FreeKick_R:
-        case PlayMode::CornerKick_L: case PlayMode::CornerKick_R:
-        case PlayMode::GoalKick_L: case PlayMode::GoalKick_R:
-        case PlayMode::IndFreeKick_L: case PlayMode::IndFreeKick_R:
-            return true;
-        default:
-            return false;
-    }
-}
-
-// +1 if the mode's suffix is _l, -1 for _r (modes come in l/r pairs from KickOff_L on).
-int modeSide(PlayMode m) {
-    if (m == PlayMode::OffSide_L || m == PlayMode::PK_L) return 1;
-    if (m == PlayMode::OffSide_R || m == PlayMode::PK_R) return -1;
-    const int v = static_cast<int>(m);
-    return (v % 2 == 0) ? 1 : -1;
-}
-
-PlayMode sided(PlayMode left, int side) {
-    return side > 0 ? left : static_cast<PlayMode>(static_cast<int>(left) + 1);
-}
 
 constexpr int kInfringementWait = 30;
 constexpr int kAfterGoalWait = 50;
@@ -255,46 +230,6 @@ void placePlayersForGoalKick(World& w, int side) {
     }
 }
 
-// ---- FreeKickFaultRule ------------------------------------------------------------------
-
-bool FreeKickFaultRule::playedAgain(GameControl& g, const Player& p) {
-    if (taker_ < 0) return false;
-    World& w = g.gameWorld();
-    const int index = World::index(p.side, p.unum);
-    if (index != taker_) {
-        taker_ = -1;  // someone else played the ball: the set piece is over
-        return false;
-    }
-    if (p.count.dash == taker_dashes_) return false;  // compound kick
-    taker_ = -1;
-    if (!w.sp.free_kick_faults || w.mode != PlayMode::PlayOn) return false;
-    w.ball_holder = -1;
-    placeBall(w, -p.side, w.ball.pos);
-    g.changePlayMode(sided(PlayMode::FreeKickFault_L, p.side));
-    return true;
-}
-
-void FreeKickFaultRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) {
-    const World& w = g.gameWorld();
-    // Runs before SetPlayRule: the mode is still the set piece when it is taken.
-    if (isSetPlay(w.mode) && p.side == modeSide(w.mode)) {
-        taker_ = World::index(p.side, p.unum);
-        taker_dashes_ = p.count.dash;
-        return;
-    }
-    playedAgain(g, p);
-}
-
-void FreeKickFaultRule::ballTouched(GameControl& g, RefereeMemory&, const Player& p) { playedAgain(g, p); }
-
-void FreeKickFaultRule::ballCaught(GameControl& g, RefereeMemory&, const Player& goalie) {
-    playedAgain(g, goalie);
-}
-
-void FreeKickFaultRule::playModeChanged(GameControl&, RefereeMemory&, PlayMode mode) {
-    if (mode != PlayMode::PlayOn) taker_ = -1;
-}
-
 // ---- InfringementRule ----------------------------------------------------------------
 
 void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
@@ -303,15 +238,6 @@ void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
     // After a goal the TouchRule restarts the game.
     if (!isStoppedMode(mode) || mode == PlayMode::AfterGoal_L || mode == PlayMode::AfterGoal_R) return;
     const int offender = modeSide(mode);
-    const bool is_back_pass = mode == PlayMode::BackPass_L || mode == PlayMode::BackPass_R;
-    if (is_back_pass && m.mode_cycles == 1) {
-        // The indirect free kick is taken from outside the goal area.
-        const double gx = f::kHalfLength - f::kGoalAreaLength;
-        if (std::abs(w.ball.pos.y()) <= f::kGoalAreaHalfWidth + w.sp.ball_size) {
-            if (offender > 0 && w.ball.pos.x() < -gx) w.ball.pos.x() = -gx;
-            if (offender < 0 && w.ball.pos.x() > gx) w.ball.pos.x() = gx;
-        }
-    }
     const bool back_pass = mode == PlayMode::BackPass_L || mode == PlayMode::BackPass_R;
     // A foul in the offender's own penalty area gives an indirect free kick (FoulRef).
     const bool foul_in_area = (mode == PlayMode::FoulCharge_L || mode == PlayMode::FoulCharge_R) &&
@@ -322,42 +248,6 @@ void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
     if (mode == PlayMode::OffSide_L || mode == PlayMode::OffSide_R) placePlayersAfterOffside(w, offender, m.offside_pos);
     if (m.mode_cycles > kInfringementWait)
         g.changePlayMode(sided(back_pass || foul_in_area ? PlayMode::IndFreeKick_L : PlayMode::FreeKick_L, -offender));
-}
-
-// ---- CatchRule -----------------------------------------------------------------------
-
-void CatchRule::ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) {
-    World& w = g.gameWorld();
-    if (isPenaltyMode(w.mode)) return;  // PenaltyRule judges catches in the shoot-out
-    const int side = goalie.side;
-    g.refereeSay(side > 0 ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
-    if (!inPenaltyArea(side, w.ball.pos, w.sp.ball_size)) {
-        w.ball_holder = -1;
-        g.changePlayMode(sided(PlayMode::CatchFault_L, side));
-        return;
-    }
-    if (backPass(g, m, goalie)) return;
-    g.changePlayMode(sided(PlayMode::FreeKick_L, side));
-}
-
-bool CatchRule::backPass(GameControl& g, const RefereeMemory& m, const Player& goalie) {
-    World& w = g.gameWorld();
-    const int side = goalie.side;
-    const bool back_pass = w.sp.back_passes && m.last_kick_side == side &&
-                           m.last_kick_unum != goalie.unum && !m.opponent_touched_since_kick;
-    if (!back_pass) return false;
-    // The ball is moved out of the goal area in the next step (InfringementRule).
-    w.ball_holder = -1;
-    w.ball.vel = core::Vec2::Zero();
-    g.changePlayMode(sided(PlayMode::BackPass_L, side));
-    return true;
-}
-
-void CatchRule::ballPunched(GameControl& g, RefereeMemory& m, const Player& goalie) {
-    World& w = g.gameWorld();
-    if (isPenaltyMode(w.mode) || w.mode != PlayMode::PlayOn) return;
-    if (!inPenaltyArea(goalie.side, w.ball.pos, w.sp.ball_size)) return;
-    backPass(g, m, goalie);
 }
 
 // ---- TouchRule -----------------------------------------------------------------------

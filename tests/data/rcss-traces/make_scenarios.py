@@ -246,8 +246,268 @@ def fouls():
     return scn
 
 
+# ---- free-kick faults and goal kicks --------------------------------------------------------
+
+def free_kick_faults():
+    def retake(k, pid, side, x, y, body, kick='(kick 15 0)'):
+        # a player of the other side placed beside the free kick's spot takes it
+        return (k, [pmove(side, int(pid[1:]), x, y, body)], {pid: {1: [kick]}})
+    twice = {1: ['(kick 10 0)'], 2: ['(dash 30)'], 3: ['(kick 10 0)']}
+    trials = [
+        # free_kick_l at the centre: l1 kicks, dashes, kicks again (free_kick_fault_l at the
+        # ball), free_kick_r after the wait, taken by r2
+        (0, [bmove(0, 0), pmove('l', 1, -0.5, 0, 0), '(change_mode free_kick_l)'], {'l1': twice}),
+        retake(40, 'r2', 'r', 1.1, 0, 180),
+        # the same in l1's own penalty area: the spot goes out of the area to its corner
+        (50, [bmove(-45, 5), pmove('l', 1, -45.5, 5, 0), '(change_mode free_kick_l)'], {'l1': twice}),
+        retake(90, 'r2', 'r', -36.6, 20.16, 0),
+        # kick_in_l with the ball 0.05 m over the touch line: l1 kicks, then dashes into the
+        # ball (a collision after a dash is a fault too); the spot is truncated onto the line
+        (100, [bmove(10, -34.05), pmove('l', 1, 9.5, -34.05, 0), '(change_mode kick_in_l)'],
+         {'l1': {1: ['(kick 10 0)'], 2: ['(dash 100)'], 3: ['(dash 100)'], 4: ['(dash 100)']}}),
+        retake(140, 'r2', 'r', 10.9, -34.6, 90),
+        # goal_kick_r: the goalie r1 kicks, dashes and kicks again inside his penalty area
+        # (free_kick_fault_r, spot out of the area), free_kick_l taken by l2
+        (150, [bmove(47, 9.16), pmove('r', 1, 47.6, 9.16, 180), pmove('r', 2, 20, 20, 180),
+               '(change_mode goal_kick_r)'], {'r1': twice}),
+        retake(190, 'l2', 'l', 36.6, 20.16, 180),
+        # goal_kick_r again: an opponent (l2, waiting outside the area) plays the ball while it
+        # is still in the area: the goal kick is retaken; then r1 kicks it out (play_on)
+        (200, [bmove(47, -9.16), pmove('r', 1, 47.6, -9.16, 180), pmove('l', 2, 35.6, -9.16, 0),
+               '(change_mode goal_kick_r)'],
+         {'r1': {1: ['(kick 40 0)']}, 'l2': {17: ['(kick 20 0)']}}),
+        # r1's long kick hits l2 on its way out (retaken again); with l2 gone it leaves the area
+        (222, [pmove('r', 1, 47.6, -9.16, 180)], {'r1': {1: ['(kick 100 0)']}}),
+        (232, [pmove('l', 2, 20, -20, 0)], {'r1': {1: ['(kick 100 0)']}}),
+    ]
+    return scenario(
+        'free_kick_faults',
+        'Free-kick faults and goal kicks, noise off: free_kick_l at the centre, l1 kicks, dashes '
+        'and kicks again (free_kick_fault_l at the ball, free_kick_r 30 cycles later, r2 takes '
+        'it); the same in l1\'s own penalty area (the spot moved out of the area to its corner); '
+        'kick_in_l with the ball 0.05 m over the touch line, l1 kicks and dashes into it (fault '
+        'by a collision, the spot truncated onto the line); goal_kick_r, the goalie r1 kicks, '
+        'dashes and kicks again inside the area (free_kick_fault_r, the spot out of the area, '
+        'free_kick_l taken by l2); goal_kick_r with l2 playing the ball before it leaves the '
+        'area (goal kick retaken), r1\'s long kick hits l2 on its way out (retaken again), with '
+        'l2 gone it leaves the area (play_on).',
+        [player('l1'), player('l2'), player('r1', True), player('r2')], 245, trials,
+        [bmove(0, 0), pmove('l', 1, -0.5, 0, 0), pmove('l', 2, -20, 20), pmove('r', 1, 50, 0, 180),
+         pmove('r', 2, 20, 20, 180)])
+
+
+# ---- back passes and the goalie's catch after them ----------------------------------------
+
+def back_passes():
+    # l2 is the goalie; l1, listed first, is the passer (same-cycle commands: l1's first).
+    def pass_from(x, y):
+        return [pmove('l', 1, x, y, 180), bmove(x - 0.6, y)]
+    trials = [
+        # the goalie plays the ball himself after l1's pass, then catches: back_pass_l; inside
+        # the goal area, so the indirect free kick's spot goes to its front line
+        (0, pass_from(-40, 3) + [pmove('l', 2, -50, 3, 0), pmove('r', 1, -20, 25), pmove('r', 2, 0, 20)],
+         {'l1': {1: ['(kick 20 0)']}, 'l2': {4: ['(kick 5 0)'], 5: ['(catch 0)']}}),
+        (3, [bmove(-49.4, 3)], {}),
+        (42, [pmove('r', 2, -46.85, 2.4, 90)], {'r2': {1: ['(kick 15 0)']}}),
+        # an opponent's kick after the pass: the catch is allowed (free_kick_l), l2 kicks out
+        (50, pass_from(-38, 0) + [pmove('l', 2, -44, 0, 0), pmove('r', 1, -39.2, 0.7, -90),
+                                   pmove('r', 2, 0, 20)],
+         {'l1': {1: ['(kick 10 0)']}, 'r1': {3: ['(kick 5 0)']}, 'l2': {6: ['(catch 0)'], 10: ['(kick 40 45)']}}),
+        (55, [bmove(-43.4, 0)], {}),
+        # an opponent's collision in an earlier cycle does not cancel the back pass
+        (70, pass_from(-38, 0) + [pmove('l', 2, -44, 0, 0), pmove('r', 1, -40, 0, 0)],
+         {'l1': {1: ['(kick 10 0)']}, 'l2': {9: ['(catch 0)']}}),
+        (78, [bmove(-43.4, 0)], {}),
+        (112, [pmove('r', 2, -43.4, -0.6, 90), pmove('r', 1, -20, 25)], {'r2': {1: ['(kick 15 0)']}}),
+        # an opponent's kick, then the goalie's own, then his catch: allowed (free_kick_l)
+        (125, [pmove('r', 1, -40, 0, 180), bmove(-40.6, 0), pmove('l', 1, -30, 10), pmove('l', 2, -44, 0, 0),
+               pmove('r', 2, 0, 20)],
+         {'r1': {1: ['(kick 10 0)']}, 'l2': {4: ['(kick 5 0)'], 5: ['(catch 0)'], 9: ['(kick 40 45)']}}),
+        (128, [bmove(-43.4, 0)], {}),
+        # the passer is forgotten when the mode changes (the trainer's free_kick_l with the
+        # ball rolling, play_on at once): the catch is allowed
+        (140, pass_from(-38, 0) + [pmove('l', 2, -44, 0, 0)],
+         {'l1': {1: ['(kick 10 0)']}, 'l2': {6: ['(catch 0)'], 10: ['(kick 40 45)']}}),
+        (143, ['(change_mode free_kick_l)'], {}),
+        (145, [bmove(-43.4, 0)], {}),
+    ]
+    return scenario(
+        'back_passes',
+        'Back passes and the goalie\'s catch after them, noise off; l2 is the goalie, l1 the '
+        'passer; the trainer puts the passed ball in front of the goalie (a trainer move is no '
+        'touch). The goalie plays the ball himself after l1\'s pass, then catches in his goal area '
+        '(back_pass_l, the ball to the goal area\'s front line, indirect_free_kick_r taken by r2); '
+        'r1 kicks the pass before the catch (no back pass, free_kick_l); r1 only collides with '
+        'the pass in an earlier cycle (back_pass_l); r1 kicks, then the goalie plays the ball '
+        'himself and catches (allowed); the trainer changes the mode while the pass rolls (passer forgotten, '
+        'allowed).',
+        [player('l1'), player('l2', True), player('r1'), player('r2')], 160, trials,
+        pass_from(-40, 3) + [pmove('l', 2, -50, 3, 0), pmove('r', 1, -20, 25), pmove('r', 2, 0, 20)])
+
+
+# ---- half time, the second half's kick-off, time over ------------------------------------
+
+def halves():
+    trials = [
+        # l1 runs (stamina used), then scores: goal_l, kick_off_r after the wait, r2 kicks off
+        (0, [], {'l1': repeat('(dash 100)', 0, 9)}),
+        (12, [bmove(40, 0), pmove('l', 1, 39.5, 0, 0)], {'l1': {1: ['(kick 100 0)']}}),
+        (40, [pmove('l', 1, -25, 3, 0)], {}),
+        (75, [pmove('r', 2, 0.5, 0, 180)], {'r2': {1: ['(kick 30 0)']}, 'l1': repeat('(dash 100)', 2, 20)}),
+        # half time at time 50 (before_kick_off, ball at the centre, kick-off side right, l1
+        # out of the centre circle); the trainer's (start) gives kick_off_r, r2 kicks off
+        (108, [pmove('l', 1, -3, 1, 0)], {}),
+        (118, ['(start)'], {}),
+        (122, [pmove('r', 2, 0.5, 0, 180)], {'r2': {1: ['(kick 30 90)']}, 'l1': repeat('(dash 100)', 2, 30)}),
+    ]
+    scn = scenario(
+        'halves',
+        'Half time, the second half\'s kick-off and time over, noise off, server::half_time=5 '
+        '(50 cycles a half): l1 runs, then scores (goal_l, kick_off_r, r2 kicks off); at time 50 '
+        'half_time (before_kick_off, the ball to the centre, l1 out of the centre circle, time '
+        'held); the trainer\'s (start) gives kick_off_r, r2 kicks off, l1 runs on; at time 100, '
+        '1-0, time_up and time_over (nothing moves any more).',
+        [player('l1'), player('l2'), player('r1', True), player('r2')], 175, trials,
+        [bmove(0, 10), pmove('l', 1, -20, 10, 0), pmove('l', 2, -30, -10), pmove('r', 1, 50, 0, 180),
+         pmove('r', 2, 10, -10, 180)])
+    scn['server_params'] = {'server::half_time': 5}
+    return scn
+
+
+# ---- who touched the ball last: kick-ins, corners, goal kicks ----------------------------
+
+def last_touch():
+    def setup(*moves):
+        return ['(change_mode play_on)'] + list(moves)
+    away = [pmove('l', 2, -30, -20), pmove('r', 2, 30, -20, 180)]
+    trials = [
+        # l1 kicks toward the touch line; the ball ends its crossing step on r2, who stands
+        # outside the pitch: r2 touched it last (kick_in_l, the ball truncated onto the line)
+        (0, setup(bmove(0, 30), pmove('l', 1, 0, 29.4, 90), pmove('r', 2, 0, 34.6, 180),
+                  pmove('l', 2, -30, -20), pmove('r', 1, 50, 0, 180)),
+         {'l1': {1: ['(kick 40 0)']}}),
+        # l1 and r2 kick in the same cycle, l1 harder: the stronger kick is the last touch
+        # (kick_in_r), whichever arrived last
+        (20, setup(bmove(10, 31), pmove('l', 1, 10, 30.4, 90), pmove('r', 2, 10, 31.6, -90)),
+         {'l1': {1: ['(kick 100 0)']}, 'r2': {1: ['(kick 10 180)']}}),
+        # l1's kick and r2's collision in the same cycle: the collision does not override the
+        # kick (kick_in_r)
+        (40, setup(bmove(20, 31.7), pmove('l', 1, 20, 31.1, 90), pmove('r', 2, 20, 34.5, 180)),
+         {'l1': {1: ['(kick 100 0)']}}),
+        # r2 kicks over his own goal line beside the goal; the ball ends that step on l2
+        # behind the line: a touch past the goal line does not count (corner_kick_l)
+        (60, setup(bmove(48, 25), pmove('r', 2, 47.4, 25, 0), pmove('l', 2, 53.2, 25, 0),
+                   pmove('l', 1, 20, 10)),
+         {'r2': {1: ['(kick 40 0)']}}),
+        # the goalie r1 punches (catch_probability 0) a ball rolling along his area out over
+        # his goal line: a punch is a touch (corner_kick_l, lower corner)
+        (80, setup(pmove('r', 1, 51, -10, 0), bmove(51.424, -10.424, 0, 1), pmove('l', 2, -30, -20),
+                   pmove('r', 2, 30, -20, 180)),
+         {'r1': {0: ['(catch -45)']}}),
+        # a punch outside the penalty area is a catch fault (free_kick_l after the wait)
+        (100, setup(pmove('r', 1, 30, 0, 0), bmove(30.424, -0.424, 0, 1)), {'r1': {0: ['(catch -45)']}}),
+    ]
+    scn = scenario(
+        'last_touch',
+        'Who touched the ball last, noise off, server::catch_probability=0 (every catch in reach '
+        'is a punch); every trial starts from the trainer\'s play_on: l1 kicks toward the touch '
+        'line and the ball ends its crossing step on r2 standing outside (kick_in_l at the '
+        'line); l1 and r2 kick in one cycle, l1 harder (kick_in_r); l1\'s kick and r2\'s collision '
+        'in one cycle (kick_in_r); r2 kicks over his goal line and the ball ends that step on l2 '
+        'behind the line, a touch that does not count (corner_kick_l); the goalie r1 punches a '
+        'rolling ball out over his goal line (corner_kick_l); r1 punches outside his area '
+        '(catch_fault_r, free_kick_l).',
+        [player('l1'), player('l2'), player('r1', True), player('r2')], 140, trials,
+        [bmove(0, 30), pmove('l', 1, 0, 29.4, 90)] + away)
+    scn['server_params'] = {'server::catch_probability': 0}
+    return scn
+
+
+# ---- the goalie holding the ball ----------------------------------------------------------
+
+def goalie_holding():
+    catch = [bmove(-44.4, 0), pmove('l', 1, -45, 0, 0)]
+    trials = [
+        # l1 (goalie) catches, moves with the ball four times (goalie_max_moves -1: no limit),
+        # dashes while holding it, moves again and finally out of his area: the held ball
+        # outside the area is a catch fault (free_kick_r after the wait)
+        (0, catch + [pmove('l', 2, -20, 20), pmove('r', 1, 20, 0, 180)],
+         {'l1': {1: ['(catch 0)'], 3: ['(move -46 5)'], 5: ['(move -47 -5)'], 7: ['(move -44 8)'],
+                 9: ['(dash 100)'], 10: ['(dash 100)'], 11: ['(move -40 8)'], 12: ['(dash 100)'],
+                 14: ['(move -30 0)']}}),
+        # l1 catches, l2 kicks the held ball: the free kick is taken (play_on)
+        (50, ['(change_mode play_on)'] + catch + [pmove('l', 2, -44.4, 0.9, -90)],
+         {'l1': {1: ['(catch 0)']}, 'l2': {4: ['(kick 30 90)']}}),
+        # r1, not a goalie, sends catch then dash in one cycle: the catch takes the body
+        # command and fails, the dash is refused
+        (70, [bmove(0.6, 10), pmove('r', 1, 0, 10, 0)], {'r1': {1: ['(catch 0)', '(dash 100)']}}),
+    ]
+    scn = scenario(
+        'goalie_holding',
+        'The goalie holding the ball, noise off, server::goalie_max_moves=-1 (no limit): l1 (goalie) '
+        'catches, moves with the ball four times, dashes while holding it and moves again, then '
+        'moves out of his penalty area (catch_fault_l, free_kick_r); l1 catches and his teammate '
+        'l2 kicks the held ball (play_on); r1, a field player, sends catch and dash in one cycle '
+        '(the catch takes the body command, the dash is refused).',
+        [player('l1', True), player('l2'), player('r1')], 85, trials,
+        catch + [pmove('l', 2, -20, 20), pmove('r', 1, 20, 0, 180)])
+    scn['server_params'] = {'server::goalie_max_moves': -1}
+    return scn
+
+
+# ---- where restarts are placed: the left goal's corners and goal kicks -------------------
+
+def restart_spots():
+    def shot(k0, kicker, x, y, body):
+        side, unum = kicker[0], int(kicker[1:])
+        # the kicker 0.6 m behind the ball, the other player out of the way
+        behind = {0: (-0.6, 0), 180: (0.6, 0), 90: (0, -0.6)}[body]
+        other = pmove('r', 1, 20, 0, 180) if side == 'l' else pmove('l', 1, -20, 0, 0)
+        return (k0, ['(change_mode play_on)', bmove(x, y), pmove(side, unum, x + behind[0], y + behind[1], body),
+                     other], {kicker: {1: ['(kick 60 0)']}})
+    trials = [
+        shot(0, 'l1', -45, 20, 180),    # l1 over his own goal line, upper side: corner_kick_r
+        shot(20, 'l1', -45, -20, 180),  # lower side: corner_kick_r at (-51.5, -33)
+        shot(40, 'r1', -45, 20, 180),   # r1 over the left goal line: goal_kick_l at (-47, 9.16)
+        shot(60, 'r1', -45, -20, 180),  # lower side: goal_kick_l at (-47, -9.16)
+        shot(80, 'r1', -5, 25, 90),     # r1 over the upper touch line: kick_in_l
+    ]
+    return scenario(
+        'restart_spots',
+        'Where the referee puts the ball for restarts at the left goal and the upper touch line, '
+        'noise off, each trial from the trainer\'s play_on: l1 kicks over his own goal line '
+        'beside the goal, upper and lower side (corner_kick_r at (-51.5, +-33)); r1 does the '
+        'same (goal_kick_l at (-47, +-9.16)); r1 kicks over the upper touch line (kick_in_l).',
+        [player('l1'), player('r1')], 100, trials,
+        [bmove(0, 0), pmove('l', 1, -20, 0, 0), pmove('r', 1, 20, 0, 180)])
+
+
+# ---- proper goal kicks: the ball must leave the area --------------------------------------
+
+def proper_goal_kicks():
+    trials = [
+        # goal_kick_r: r1 plays the ball softly, it stops inside the area (goal kick retaken),
+        # twice; the third time the opponents get a free kick (max_goal_kicks 3)
+        (0, [bmove(47, 9.16), pmove('r', 1, 47.6, 9.16, 180), '(change_mode goal_kick_r)'],
+         {'r1': {1: ['(kick 5 0)'], 51: ['(kick 5 0)'], 101: ['(kick 5 0)']}}),
+    ]
+    scn = scenario(
+        'proper_goal_kicks',
+        'Goal kicks with server::proper_goal_kicks=1, noise off: in goal_kick_r the goalie r1 '
+        'plays the ball softly and it stops (speed below stopped_ball_vel) inside the penalty '
+        'area: the goal kick is retaken, twice; the third time (max_goal_kicks 3) the opponents '
+        'get a free kick at the ball, moved out of the area.',
+        [player('l1'), player('r1', True)], 175, trials,
+        [bmove(47, 9.16), pmove('l', 1, 0, 0, 0), pmove('r', 1, 47.6, 9.16, 180)])
+    scn['server_params'] = {'server::proper_goal_kicks': 1}
+    return scn
+
+
 def main():
-    for scn in (collisions(), posts(), referee(), offside(), fouls()):
+    for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
+                back_passes(), halves(),
+                last_touch(), goalie_holding(), restart_spots(),
+                proper_goal_kicks()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
