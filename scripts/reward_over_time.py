@@ -3,7 +3,7 @@
 
     scripts/reward_over_time.py OUT [--bin-cycles N] [--iterations N] [--game-cycles N]
 
-Reads OUT/decisions.csv (train.sh's rows: run,game,cycle,...,reward) and writes
+Reads OUT/decisions.csv (train.sh's rows: run,game,cycle,...,reward,...) and writes
 OUT/reward_time.csv with one row per game and time bin:
 
     game,cycle,t,runs,mean_reward,ci95,smoothed

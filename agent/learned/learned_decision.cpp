@@ -211,6 +211,7 @@ BallDecision LearnedDecision::decide(const DecisionContext& ctx) {
     const double to_goal = core::angleOf(skills::WorldView::theirGoal() - w.self.pos);
     staged_.facts.goal_cos = std::cos(core::normalizeAngle(c.dir_rad - to_goal));
     staged_.set = m.set;  // the decision's candidates, kept for the update (reuses capacity)
+    for (std::size_t i = 0; i < models_.size(); ++i) staged_.options[i] = static_cast<int>(models_[i].set.size());
     return d;
 }
 
@@ -261,6 +262,7 @@ void LearnedDecision::executed(const BallDecision& choice, const DecisionContext
     pending_.value = staged_.value;
     pending_.facts = staged_.facts;
     pending_.mark = staged_.mark;
+    pending_.options = staged_.options;
     std::swap(pending_.set, staged_.set);
     staged_.active = false;
 }
@@ -277,6 +279,7 @@ void LearnedDecision::resolve(Outcome o, double max_next_q, double receive_x) {
     r.value = pending_.value;
     r.outcome = o;
     r.reward = rewardFor(pending_.facts, o, receive_x, config_.rewards);
+    r.options = pending_.options;
     if (r.reward && learning_)
         m.learner->update(pending_.set, pending_.index, *r.reward, isTerminal(o) ? 0.0 : max_next_q);
     record(r);
@@ -288,7 +291,7 @@ void LearnedDecision::record(const PossessionRecord& r) {
     records_ << r.cycle << ',' << r.unum << ',' << activityName(r.activity) << ',' << r.candidate << ','
              << r.value << ',' << outcomeName(r.outcome) << ',';
     if (r.reward) records_ << *r.reward;
-    records_ << '\n';
+    records_ << ',' << r.options[0] << ',' << r.options[1] << ',' << r.options[2] << '\n';
 }
 
 void LearnedDecision::writeSummary() {

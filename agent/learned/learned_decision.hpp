@@ -37,9 +37,11 @@ struct PossessionRecord {
     double value = 0.0;
     Outcome outcome = Outcome::Unresolved;
     std::optional<double> reward;  // none for unresolved
+    std::array<int, 3> options{};  // pass, dribble and shoot candidates there were to choose from
 };
 
-inline constexpr const char* kDecisionsHeader = "cycle,unum,activity,candidate,value,outcome,reward";
+inline constexpr const char* kDecisionsHeader =
+    "cycle,unum,activity,candidate,value,outcome,reward,pass_options,dribble_options,shoot_options";
 
 class LearnedDecision : public Decision {
 public:
@@ -84,6 +86,7 @@ private:
         PossessionFacts facts;
         PendingMark mark;
         learning::CandidateSet set;
+        std::array<int, 3> options{};
     };
 
     LearnedDecision(const LearningConfig& config, int unum);

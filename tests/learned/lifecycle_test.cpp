@@ -86,9 +86,10 @@ TEST(LearnedLifecycle, SavedAtTimeOverAndLoadedNextGame) {
     // The decisions were recorded, one line per resolved possession plus the header.
     const std::string csv = slurp(dir.file("decisions/player_07.csv"));
     EXPECT_EQ(csv.rfind(std::string(kDecisionsHeader) + "\n", 0), 0u);
-    // Fresh vectors value every candidate at the initial return, 20; the 8 directions tie up
-    // to rounding, so the row names whichever one the learner took.
-    const std::regex row("\n100,7,dribble,[0-7],20,opponent,-30\n");
+    // Fresh vectors value every candidate at the initial return, 20; the 5 forward directions
+    // tie up to rounding, so the row names whichever one the learner took. With nobody near
+    // and 45 m to their goal there were no pass or shot candidates and 5 dribble directions.
+    const std::regex row("\n100,7,dribble,[0-4],20,opponent,-30,0,5,0\n");
     EXPECT_TRUE(std::regex_search(csv, row)) << csv;
     EXPECT_TRUE(std::filesystem::exists(dir.file("decisions/player_07.possession")));
 }

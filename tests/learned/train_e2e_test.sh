@@ -20,9 +20,12 @@ n=$(ls "$run"/vectors/player_*.yaml 2>/dev/null | wc -l)
 ((n == 10)) || fail "expected 10 vector files, found $n"
 grep -h '^games:' "$run"/vectors/player_*.yaml | grep -qv 'games: 2' && fail "some player did not count 2 games"
 grep -h 'updates:' "$run"/vectors/player_*.yaml | grep -qv 'updates: 0' || fail "no vector was ever updated"
-head -n 1 "$out/decisions.csv" | grep -qx 'run,game,cycle,unum,activity,candidate,value,outcome,reward' ||
+head -n 1 "$out/decisions.csv" | grep -qx 'run,game,cycle,unum,activity,candidate,value,outcome,reward,pass_options,dribble_options,shoot_options' ||
   fail "decisions.csv header"
-awk -F, 'NR > 1 && NF != 9 { bad = 1 } END { exit bad }' "$out/decisions.csv" || fail "decisions.csv row widths"
+awk -F, 'NR > 1 && NF != 12 { bad = 1 } END { exit bad }' "$out/decisions.csv" || fail "decisions.csv row widths"
+# The activity played had a candidate to play: its options count is at least 1.
+awk -F, 'NR > 1 && (($5 == "pass" && $10 < 1) || ($5 == "dribble" && $11 < 1) || ($5 == "shoot" && $12 < 1)) { bad = 1 } END { exit bad }' \
+  "$out/decisions.csv" || fail "a decision without a candidate of its activity"
 for g in 1 2; do
   awk -F, -v g="$g" 'NR > 1 && $2 == g { found = 1 } END { exit !found }' "$out/decisions.csv" ||
     fail "no decisions recorded in game $g"
