@@ -46,7 +46,7 @@ die() { echo "train.sh: $*" >&2; exit 1; }
 bad() { echo "train.sh: $*" >&2; exit 2; }
 
 runs=1 games=1 opponent_list=baseline algorithm=phc wss=off server_bin="" out="$ROOT/out/train"
-seed=1 port="" kickoff_wait=30 timeout_s=3600 jobs="" engine=local partition="" time_limit=""
+seed=1 port="" kickoff_wait=120 timeout_s=3600 jobs="" engine=local partition="" time_limit=""
 mode=all only_run="" wait_slurm=0 name=""
 server_args=() sbatch_args=()
 cores_per_game=${FUZZBALL_CORES_PER_GAME:-1}
