@@ -5,8 +5,8 @@
 # crash or hang, every process must be gone soon after the server; with `win` our team must
 # also beat the baseline: more goals or, the goals level (in 60 s of play the team scores
 # about 1-2: 0-0 happens without any loss too), clearly the better side by
-# fuzzball-rcg-stats: more shots, at least 60 % possession, the ball at least twice as long
-# in their third as in ours. Real-time mode: in synch mode a lost (done) stalls the server by
+# fuzzball-rcg-stats: no fewer shots (in 60 s both sides often have none), at least 60 %
+# possession, the ball at least twice as long in their third as in ours. Real-time mode: in synch mode a lost (done) stalls the server by
 # design.
 #   lossy_game_test.sh SOURCE_DIR BIN_DIR LOSS win|finish HALF_TIME_SECONDS
 set -euo pipefail
@@ -139,8 +139,8 @@ if [ "$WANT" = win ]; then
     echo "our team won on goals"
   elif ((us == them)) && awk -v sf="$(get shots_for)" -v sa="$(get shots_against)" \
        -v p="$(get possession)" -v own="$(get ball_own_third)" -v their="$(get ball_their_third)" \
-       'BEGIN { exit !(sf > sa && p >= 0.6 && their >= 2 * own) }'; then
-    echo "goals level: our team won on shots, possession and territory"
+       'BEGIN { exit !(sf >= sa && p >= 0.6 && their >= 2 * own) }'; then
+    echo "goals level: our team won on possession and territory"
   else
     fail "our team did not beat the baseline: $us - $them ($(tr '\n' ' ' <"$work/stats.txt"))"
   fi
