@@ -4,9 +4,11 @@
 add_library(fuzzball_agent STATIC
   action_effector.cpp
   agent_base.cpp
+  ball_fallback.cpp
   ball_roles.cpp
   baseline_decision.cpp
   client.cpp
+  config_search.cpp
   decision_factory.cpp
   formation.cpp
   log.cpp

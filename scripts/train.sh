@@ -46,7 +46,7 @@ die() { echo "train.sh: $*" >&2; exit 1; }
 bad() { echo "train.sh: $*" >&2; exit 2; }
 
 runs=1 games=1 opponent_list=baseline algorithm=phc wss=off server_bin="" out="$ROOT/out/train"
-seed=1 port="" kickoff_wait=30 timeout_s=3600 jobs="" engine=local partition="" time_limit=""
+seed=1 port="" kickoff_wait=120 timeout_s=3600 jobs="" engine=local partition="" time_limit=""
 mode=all only_run="" wait_slurm=0 name=""
 server_args=() sbatch_args=()
 cores_per_game=${FUZZBALL_CORES_PER_GAME:-1}
@@ -105,7 +105,8 @@ done
 opponents+=("$item")
 ((!quoted)) || bad "--opponents: unbalanced single quote in '$opponent_list'"
 for o in "${opponents[@]}"; do [ -n "${o// }" ] || bad "--opponents: empty item in '$opponent_list'"; done
-opponent_of() { local n=${#opponents[@]}; echo "${opponents[$(( $1 < n ? $1 - 1 : n - 1 ))]}"; }
+# Game $1's opponent into opp (no subshell: between games every fork counts).
+set_opponent() { local n=${#opponents[@]}; opp=${opponents[$(( $1 < n ? $1 - 1 : n - 1 ))]}; }
 
 if [ -n "${FUZZBALL_BIN_DIR:-}" ]; then BIN=$FUZZBALL_BIN_DIR
 elif [ "$mode" = collect ]; then BIN="$ROOT/build/bin"
@@ -171,32 +172,59 @@ done_games() { # RUN -> number of finished games (the done/gG folders are commit
 unfinished_runs() { local r; for r in $(seq 1 "$runs"); do (($(done_games "$r") < games)) && echo "$r"; done; }
 
 # ---- progress: per game one line; ETA over the whole campaign (FUZZBALL_CAMPAIGN_*) ----
-campaign_done() {
-  find "${FUZZBALL_CAMPAIGN_DIR:-$out}" -mindepth 4 -maxdepth 6 -type f -name games.csv -path '*/runs/r*/done/g*' 2>/dev/null | wc -l
+count_campaign_done() { # -> campaign_done: the finished games, DIR[/SERIES[/SUB]]/runs/rR/done/gG
+  local d=${FUZZBALL_CAMPAIGN_DIR:-$out} f=()
+  shopt -s nullglob
+  f=("$d"/runs/r*/done/g*/games.csv "$d"/*/runs/r*/done/g*/games.csv "$d"/*/*/runs/r*/done/g*/games.csv)
+  shopt -u nullglob
+  campaign_done=${#f[@]}
 }
 init_campaign() { # what is not set yet; exported so that every worker counts the same campaign
   export FUZZBALL_CAMPAIGN_DIR=${FUZZBALL_CAMPAIGN_DIR:-$out}
   export FUZZBALL_CAMPAIGN_TOTAL=${FUZZBALL_CAMPAIGN_TOTAL:-$((runs * games))}
-  export FUZZBALL_CAMPAIGN_START=${FUZZBALL_CAMPAIGN_START:-$(date +%s)}
-  export FUZZBALL_CAMPAIGN_DONE0=${FUZZBALL_CAMPAIGN_DONE0:-$(campaign_done)}
+  export FUZZBALL_CAMPAIGN_START=${FUZZBALL_CAMPAIGN_START:-$EPOCHSECONDS}
+  count_campaign_done
+  export FUZZBALL_CAMPAIGN_DONE0=${FUZZBALL_CAMPAIGN_DONE0:-$campaign_done}
   [ -n "${FUZZBALL_PROGRESS_TTY:-}" ] || { FUZZBALL_PROGRESS_TTY=0; [ -t 2 ] && FUZZBALL_PROGRESS_TTY=1; }
   export FUZZBALL_PROGRESS_TTY
 }
-hms() { local s=$1; if ((s >= 3600)); then printf '%dh%02dm' $((s / 3600)) $((s % 3600 / 60));
-        elif ((s >= 60)); then printf '%dm%02ds' $((s / 60)) $((s % 60)); else printf '%ds' "$s"; fi; }
-progress() { # "campaign D/T games, ETA ..." (+ a bar line on a terminal)
-  local d t d0 el eta="" bar
-  d=$(campaign_done) t=${FUZZBALL_CAMPAIGN_TOTAL:-0} d0=${FUZZBALL_CAMPAIGN_DONE0:-0}
-  el=$(( $(date +%s) - ${FUZZBALL_CAMPAIGN_START:-$(date +%s)} ))
-  if ((d > d0 && t > d)); then eta=", ETA $(hms $(( el * (t - d) / (d - d0) )))"; elif ((t <= d)); then eta=", done"; fi
-  echo "campaign $d/$t games$eta"
+hms() { # SECONDS -> hms_text, e.g. 1h05m, 3m20s, 42s
+  local s=$1
+  if ((s >= 3600)); then printf -v hms_text '%dh%02dm' $((s / 3600)) $((s % 3600 / 60))
+  elif ((s >= 60)); then printf -v hms_text '%dm%02ds' $((s / 60)) $((s % 60))
+  else printf -v hms_text '%ds' "$s"; fi
+}
+progress() { # -> progress_line "campaign D/T games, ETA ..." (+ a bar line on a terminal)
+  local d t d0 el eta="" bar rest
+  count_campaign_done
+  d=$campaign_done t=${FUZZBALL_CAMPAIGN_TOTAL:-0} d0=${FUZZBALL_CAMPAIGN_DONE0:-0}
+  el=$(( EPOCHSECONDS - ${FUZZBALL_CAMPAIGN_START:-$EPOCHSECONDS} ))
+  if ((d > d0 && t > d)); then hms $(( el * (t - d) / (d - d0) )); eta=", ETA $hms_text"
+  elif ((t <= d)); then eta=", done"; fi
+  progress_line="campaign $d/$t games$eta"
   if [ "${FUZZBALL_PROGRESS_TTY:-0}" = 1 ] && ((t > 0)); then
-    bar=$(printf '%*s' $((40 * d / t)) '' | tr ' ' '#')$(printf '%*s' $((40 - 40 * d / t)) '' | tr ' ' '.')
-    echo "[$bar] $((100 * d / t))% $d/$t games${eta#,}" >&2
+    printf -v bar '%*s' $((40 * d / t)) ''; printf -v rest '%*s' $((40 - 40 * d / t)) ''
+    echo "[${bar// /#}${rest// /.}] $((100 * d / t))% $d/$t games${eta#,}" >&2
   fi
 }
 
 # ---- one game ----
+# Between two games and while the players connect, forks are the cost (10-40 ms each on a
+# loaded machine, and they compete with the 22 starting players for the CPU): the polling
+# below uses builtins only. nap: a sleep without a process (a read that times out on a
+# pipe nobody writes to).
+exec {nap_fd}<> <(:)
+nap() { read -r -t "$1" -u "$nap_fd" _ || true; }
+# Exits are polled with kill -0, not waited for with `wait -n`: bash moves a child that ended
+# during another wait out of its job table, and `wait -n PID` then no longer sees it ("no
+# such job") while a plain `wait PID` still returns its status.
+wait_exit() { # PID SECONDS -> PID's exit status once it ends, 124 if it still runs after SECONDS
+  local k code=0
+  for ((k = 0; k < $2 * 100; k++)); do kill -0 "$1" 2>/dev/null || break; nap 0.01; done
+  kill -0 "$1" 2>/dev/null && return 124
+  wait "$1" || code=$?
+  return "$code"
+}
 pids=() port_fd=""
 stop_all() {
   local pid
@@ -205,12 +233,18 @@ stop_all() {
   pids=()
 }
 release_ports() { [ -z "$port_fd" ] || { eval "exec $port_fd>&-"; port_fd=""; }; }
-port_busy() { grep -qi ":$(printf '%04X' "$1") " /proc/net/udp /proc/net/udp6 2>/dev/null; }
+port_busy() { # UDP port $1 bound on this machine? (polled: builtins only)
+  local hex lines=()
+  printf -v hex ':%04X ' "$1"
+  mapfile -t lines </proc/net/udp
+  [ -r /proc/net/udp6 ] && mapfile -t -O "${#lines[@]}" lines </proc/net/udp6
+  [[ "${lines[*]}" == *"$hex"* ]]
+}
 # A free block of 3 UDP ports, held (flock) until release_ports so that no other training on
 # this machine takes it; a port bound by anything else is skipped.
 claim_ports() {
   local lockdir=${FUZZBALL_PORT_LOCK_DIR:-/tmp/fuzzball-ports} first p i fd
-  mkdir -p "$lockdir" 2>/dev/null && chmod 1777 "$lockdir" 2>/dev/null
+  [ -d "$lockdir" ] || { mkdir -p "$lockdir" 2>/dev/null && chmod 1777 "$lockdir" 2>/dev/null; }
   first=${port:-$((20000 + 3 * ((RANDOM * 32768 + RANDOM + $$) % 13000)))}
   for ((i = 0; i < 500; i++)); do
     p=$((first + 3 * i)); ((p + 2 <= 65535)) || p=$((20000 + (p - 20000) % 39000))
@@ -225,9 +259,10 @@ claim_ports() {
   die "no free block of 3 UDP ports found from $first on (locks in $lockdir)"
 }
 game_time() { # last cycle in the game log so far
-  local rcg; rcg=$(ls "$1"/*.rcg 2>/dev/null | head -n 1)
-  [ -n "$rcg" ] || { echo 0; return; }
-  grep -a -o '^(show [0-9]*' "$rcg" 2>/dev/null | tail -n 1 | tr -dc '0-9' || true
+  local rcg=()
+  shopt -s nullglob; rcg=("$1"/*.rcg); shopt -u nullglob
+  ((${#rcg[@]})) || { echo 0; return; }
+  grep -a -o '^(show [0-9]*' "${rcg[0]}" 2>/dev/null | tail -n 1 | tr -dc '0-9' || true
 }
 # Started processes die with this script, even on kill -9 (parent-death signal), so that a
 # cut-off game never goes on writing beside its replay.
@@ -244,11 +279,12 @@ team_failed() { # WHO LOG STATUS VECTORS_SOURCE
   echo "train.sh: run $r game $g: $1 exited with status $3 before the game ended" >&2
 }
 
-# Plays game $g of run $r in $gdir with the vectors in $vec; writes "OUR THEIR" to $gdir/score.
+# Plays game $g of run $r in $gdir (made empty, with decisions/, by the caller) with the
+# vectors in $vec; sets game_rcg to its game log.
 play_game() {
   local opp=$1 src=$2 attempt status=1
   for attempt in 1 2 3; do
-    rm -rf "$gdir"; mkdir -p "$gdir/decisions"
+    ((attempt == 1)) || { rm -rf "$gdir"; mkdir -p "$gdir/decisions"; }
     claim_ports
     play_on_port "$opp" "$src"; status=$?
     release_ports
@@ -257,7 +293,7 @@ play_game() {
   return 1
 }
 play_on_port() {
-  local opp=$1 src=$2 p=$game_port
+  local opp=$1 src=$2 p=$game_port i
   local args=(server::port="$p" server::coach_port=$((p + 1)) server::olcoach_port=$((p + 2))
               server::synch_mode=true server::auto_mode=true server::game_logging=true
               server::game_log_dir="$gdir" server::game_log_dated=false server::text_logging=false
@@ -269,11 +305,15 @@ play_on_port() {
   # (what a player is told before kick-off must not depend on when it connected).
   ((own_server)) && args+=(--seed "$game_seed" --wait-for-players 22)
   # The players' random draws (the learned decision's ties) come from the game's seed too.
-  sed -e "s/^seed: .*/seed: $game_seed/" "$out/config/learning.yaml" >"$gdir/learning.yaml"
+  local line
+  while IFS= read -r line || [ -n "$line" ]; do
+    [[ $line == "seed: "* ]] && line="seed: $game_seed"
+    printf '%s\n' "$line"
+  done <"$out/config/learning.yaml" >"$gdir/learning.yaml"
   (cd "$gdir" && exec setsid setpriv --pdeathsig TERM "$server_bin" "${args[@]}" >"$gdir/server.out" 2>&1) &
   local server_pid=$!
   pids=("$server_pid")
-  for _ in $(seq 1 500); do port_busy "$p" && break; kill -0 "$server_pid" 2>/dev/null || break; sleep 0.01; done
+  for ((i = 0; i < 500; i++)); do port_busy "$p" && break; kill -0 "$server_pid" 2>/dev/null || break; nap 0.01; done
   if ! port_busy "$p"; then
     stop_all
     grep -qi 'address already in use\|bind' "$gdir/server.out" && return 3
@@ -283,36 +323,40 @@ play_on_port() {
   FUZZBALL_LEARNING=on FUZZBALL_VECTORS_DIR="$vec" FUZZBALL_DECISIONS_DIR="$gdir/decisions" \
     FUZZBALL_LEARNING_CONFIG="$gdir/learning.yaml" \
     spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Fuzzball --config "$out/config/team.yaml" \
-    >"$gdir/ours.out" 2>&1 &
+    --goalie-ready "$gdir/ours.goalie" >"$gdir/ours.out" 2>&1 &
   pids+=("$!")
-  # The first team to connect plays on the left: wait for our goalie, so that the sides
-  # do not depend on the machine's load.
-  for _ in $(seq 1 1000); do
-    grep -q 'connected to .* as [lr] 1 ' "$gdir/ours.out" 2>/dev/null && break
-    kill -0 "${pids[1]}" 2>/dev/null || break
-    sleep 0.01
-  done
+  # The first team to connect plays on the left: the opponent connects after our goalie,
+  # so that the sides do not depend on the machine's load. Our start scripts are started
+  # at once and wait for it themselves (start.sh --after); another team's command is
+  # started once our goalie is connected.
+  local after=(--after "$gdir/ours.goalie")
   case "$opp" in
     baseline)
       spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Baseline --config "$out/config/baseline.yaml" \
-        >"$gdir/theirs.out" 2>&1 & ;;
+        "${after[@]}" >"$gdir/theirs.out" 2>&1 & ;;
     self)
       mkdir -p "$gdir/opponent_vectors"
       cp "$vec"/player_*.yaml "$gdir/opponent_vectors/" 2>/dev/null || true
       FUZZBALL_LEARNING=off FUZZBALL_VECTORS_DIR="$gdir/opponent_vectors" FUZZBALL_DECISIONS_DIR="" \
         FUZZBALL_LEARNING_CONFIG="$gdir/learning.yaml" \
         spawn "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$p" -t Self --config "$out/config/team.yaml" \
-        >"$gdir/theirs.out" 2>&1 & ;;
-    *) spawn bash -c "$opp -h 127.0.0.1 -p $p" >"$gdir/theirs.out" 2>&1 & ;;
+        "${after[@]}" >"$gdir/theirs.out" 2>&1 & ;;
+    *)
+      for ((i = 0; i < 1000; i++)); do
+        [ -s "$gdir/ours.goalie" ] && break
+        kill -0 "${pids[1]}" 2>/dev/null || break
+        nap 0.01
+      done
+      spawn bash -c "$opp -h 127.0.0.1 -p $p" >"$gdir/theirs.out" 2>&1 & ;;
   esac
   pids+=("$!")
   local -A exited=()
-  local start=$SECONDS t=0 i pid code polls=0
+  local start=$SECONDS t=0 pid code polls=0 server_code=0
   local who=("" "the Fuzzball team" "the opponent ($opp)") logs=("" "$gdir/ours.out" "$gdir/theirs.out")
   while kill -0 "$server_pid" 2>/dev/null; do
-    # Polled often, so that the next game starts soon after this one ends; the game log is
-    # read only until the kick-off, and then every 2 s.
-    sleep 0.05; polls=$((polls + 1))
+    # Polled every 20 ms with builtins, so that the next game starts soon after this one
+    # ends; the game log is read every 0.5 s until the kick-off, then every 2 s.
+    nap 0.02; polls=$((polls + 1))
     # A team that fails (a refused vector file, no connection, a crash) stops the training.
     for i in 1 2; do
       pid=${pids[$i]}
@@ -323,7 +367,7 @@ play_on_port() {
         team_failed "${who[$i]}" "${logs[$i]}" "$code" "$src"; stop_all; return 1
       fi
     done
-    if ((t == 0 && polls % 5 == 0)) || ((polls % 40 == 0)); then t=$(game_time "$gdir"); t=${t:-0}; fi
+    if ((t == 0 && polls % 25 == 0)) || ((polls % 100 == 0)); then t=$(game_time "$gdir"); t=${t:-0}; fi
     if ((t == 0 && SECONDS - start >= kickoff_wait)); then
       echo "train.sh: run $r game $g: no kick-off within $kickoff_wait s (game time still 0) on $server_bin; logs in $gdir" >&2
       stop_all; return 1
@@ -333,51 +377,58 @@ play_on_port() {
       stop_all; return 1
     fi
   done
-  code=0; wait "$server_pid" || code=$?
-  ((code == 0)) || { tail -n 15 "$gdir/server.out" >&2; echo "train.sh: run $r game $g: the server exited with status $code" >&2; stop_all; return 1; }
-  # The players leave at time over and save their vectors; give them a moment.
+  wait "$server_pid" || server_code=$?
+  ((server_code == 0)) || { tail -n 15 "$gdir/server.out" >&2; echo "train.sh: run $r game $g: the server exited with status $server_code" >&2; stop_all; return 1; }
+  # The players leave at time over and save their vectors: wait for their exit (10 s at most).
   for i in 1 2; do
-    pid=${pids[$i]}
     [ -n "${exited[$i]:-}" ] && continue
-    for _ in $(seq 1 500); do kill -0 "$pid" 2>/dev/null || break; sleep 0.02; done
-    kill -0 "$pid" 2>/dev/null && continue
-    code=0; wait "$pid" || code=$?
+    code=0; wait_exit "${pids[$i]}" 10 || code=$?
+    ((code == 124)) && continue
     ((code == 0 || i == 2)) || { team_failed "${who[$i]}" "${logs[$i]}" "$code" "$src"; stop_all; return 1; }
   done
   stop_all
-  local rcg final lname lscore rscore
-  rcg=$(ls "$gdir"/*.rcg 2>/dev/null | head -n 1)
-  [ -n "$rcg" ] || { echo "train.sh: no game log in $gdir" >&2; return 1; }
-  final=$(grep -a '^(team ' "$rcg" | tail -n 1)
-  read -r _ _ lname _ lscore rscore _ <<<"${final//[()]/ }"
-  if [ "$lname" = Fuzzball ]; then echo "${lscore:-0} ${rscore:-0}" >"$gdir/score"
-  else echo "${rscore:-0} ${lscore:-0}" >"$gdir/score"; fi
+  local rcg=()
+  shopt -s nullglob; rcg=("$gdir"/*.rcg); shopt -u nullglob
+  ((${#rcg[@]})) || { echo "train.sh: no game log in $gdir" >&2; return 1; }
+  game_rcg=${rcg[0]}
 }
 
 # Game $g's results into $1 (a folder): decisions.csv (rows "run,game,..."), games.csv (one row).
 summarise_game() {
-  local dest=$1 ours=$2 theirs=$3 wall=$4 f share
-  # One awk for all players' files (forks are slow on a loaded machine; this is between games).
-  local files=("$gdir"/decisions/player_*.csv)
-  if [ -f "${files[0]}" ]; then awk -v p="$r,$g," 'FNR > 1 { print p $0 }' "${files[@]}"; fi >"$dest/decisions.csv"
-  share=$(cat "$gdir"/decisions/player_*.possession 2>/dev/null |
-          awk '{ if ($1 + $2 > 0) { s += $1 / ($1 + $2); n++ } } END { if (n) printf "%.4f", s / n; else printf "" }')
-  awk -F, -v r="$r" -v g="$g" -v ours="$ours" -v theirs="$theirs" -v share="$share" -v wall="$wall" '
-    {
+  local dest=$1 wall=$2 files=()
+  # One awk for everything (forks are slow on a loaded machine, and this is between games):
+  # the score (the game log's last "(team" line), the players' decision rows, prefixed
+  # "run,game,", and the possession shares.
+  shopt -s nullglob
+  files=("$gdir"/decisions/player_*.csv "$gdir"/decisions/player_*.possession)
+  shopt -u nullglob
+  : >"$dest/decisions.csv"
+  awk -F, -v r="$r" -v g="$g" -v wall="$wall" -v rcg="$game_rcg" -v rows="$dest/decisions.csv" '
+    FILENAME == rcg { if (/^\(team /) team = $0; next }
+    FILENAME ~ /[.]possession$/ {
+      split($0, a, " ")
+      if (a[1] + a[2] > 0) { ps += a[1] / (a[1] + a[2]); pn++ }
+      next
+    }
+    FNR > 1 {
+      print r "," g "," $0 > rows
       n++
-      if ($5 == "shoot") { shots++; if ($8 == "goal_for") goals++ }
-      if ($5 == "pass") {
-        if ($8 == "teammate" || $8 == "goal_for") done_++
-        if ($8 == "opponent" || $8 == "setplay_theirs" || $8 == "goal_against") lost++
+      if ($3 == "shoot") { shots++; if ($6 == "goal_for") goals++ }
+      if ($3 == "pass") {
+        if ($6 == "teammate" || $6 == "goal_for") done_++
+        if ($6 == "opponent" || $6 == "setplay_theirs" || $6 == "goal_against") lost++
       }
-      if ($5 == "dribble") dribbles++
-      if ($9 != "") { sum += $9; rewarded++ }
+      if ($3 == "dribble") dribbles++
+      if ($7 != "") { sum += $7; rewarded++ }
     }
     END {
+      gsub(/[()]/, " ", team); split(team, f, " ")   # team TIME LEFT RIGHT LSCORE RSCORE
+      if (f[3] == "Fuzzball") { ours = f[5] + 0; theirs = f[6] + 0 } else { ours = f[6] + 0; theirs = f[5] + 0 }
       mean = rewarded ? sprintf("%.4f", sum / rewarded) : ""
+      share = pn ? sprintf("%.4f", ps / pn) : ""
       printf "%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%s,%d,%s,%s\n", r, g, ours, theirs, ours - theirs,
              shots, goals, done_, lost, dribbles, share, n, mean, wall
-    }' "$dest/decisions.csv" >"$dest/games.csv"
+    }' "$game_rcg" "${files[@]}" >"$dest/games.csv"
 }
 
 # Plays the unfinished games of run $1. Each finished game is committed as runs/rR/done/gG/
@@ -385,7 +436,7 @@ summarise_game() {
 # rename, so that a run cut off anywhere resumes after its last committed game.
 play_run() {
   r=$1
-  local rdir="$out/runs/r$r" lock last src opp ours theirs t0 wall line mean n
+  local rdir="$out/runs/r$r" lock last src opp ours theirs t0 wall mean n
   mkdir -p "$rdir/done" "$rdir/games" || die "cannot write in $rdir"
   exec {lock}>"$rdir/lock"
   flock -n "$lock" || die "run $r of $out is being played by another process (lock $rdir/lock)"
@@ -394,28 +445,30 @@ play_run() {
   ((last == 0)) || echo "train.sh: [$name] run $r/$runs: continuing after game $last/$games"
   for ((g = last + 1; g <= games; g++)); do
     src=""; ((g > 1)) && src="$rdir/done/g$((g - 1))/vectors"
-    vec="$rdir/work.$$.$g/vectors"; gdir="$rdir/games/g$g"
-    mkdir -p "$vec"
+    # The game is played in work/ (its vectors) and games/gG/ (logs); committing it is one
+    # rename of work/ to done/gG/, so that a run cut off anywhere resumes after its last
+    # committed game.
+    local work="$rdir/work.$$.$g"
+    vec="$work/vectors"; gdir="$rdir/games/g$g"
+    [ ! -e "$gdir" ] || rm -rf "$gdir"
+    mkdir -p "$vec" "$gdir/decisions" || die "cannot write in $rdir"
     [ -z "$src" ] || cp "$src"/player_*.yaml "$vec"/ 2>/dev/null || true
-    opp=$(opponent_of "$g")
-    t0=$(date +%s.%N)
+    set_opponent "$g"
+    t0=$EPOCHREALTIME
     play_game "$opp" "$src" || exit 1
-    read -r ours theirs <"$gdir/score"
     if [ "$wss" = on ] && ((g < games)); then
       "$BIN/fuzzball-wss" merge --in "$vec" --out "$vec" >"$gdir/wss.out" 2>&1 ||
         { cat "$gdir/wss.out" >&2; die "run $r game $g: fuzzball-wss failed"; }
     fi
-    wall=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')
-    local tmp="$rdir/done/g$g.tmp"
-    rm -rf "$tmp"; mkdir -p "$tmp"
-    summarise_game "$tmp" "$ours" "$theirs" "$wall"
-    cp -r "$vec" "$tmp/vectors"
-    sync -f "$tmp/games.csv" 2>/dev/null || true
-    mv "$tmp" "$rdir/done/g$g" || die "cannot commit $rdir/done/g$g"
-    rm -rf "$rdir/work.$$.$g"
-    line=$(cat "$rdir/done/g$g/games.csv")
-    IFS=, read -r _ _ _ _ _ _ _ _ _ _ _ n mean _ <<<"$line"
-    echo "train.sh: [$name] run $r/$runs game $g/$games: Fuzzball $ours - $theirs $opp | reward ${mean:-n/a} ($n decisions) | ${wall} s | $(progress)"
+    wall=$(( (${EPOCHREALTIME/[.,]/} - ${t0/[.,]/} + 50000) / 100000 ))   # tenths of a second
+    wall="$((wall / 10)).$((wall % 10))"
+    summarise_game "$work" "$wall"
+    # On disk before the commit: these files only (a whole-filesystem sync took 0.14 s).
+    sync "$work/games.csv" "$work/decisions.csv" "$vec" "$vec"/* 2>/dev/null || true
+    mv -T "$work" "$rdir/done/g$g" || die "cannot commit $rdir/done/g$g"
+    IFS=, read -r _ _ ours theirs _ _ _ _ _ _ _ n mean _ <"$rdir/done/g$g/games.csv"
+    progress
+    echo "train.sh: [$name] run $r/$runs game $g/$games: Fuzzball $ours - $theirs $opp | reward ${mean:-n/a} ($n decisions) | ${wall} s | $progress_line"
   done
   rm -rf "$rdir/vectors.tmp"; cp -r "$rdir/done/g$games/vectors" "$rdir/vectors.tmp" &&
     rm -rf "$rdir/vectors" && mv "$rdir/vectors.tmp" "$rdir/vectors"
@@ -425,7 +478,7 @@ play_run() {
 collect() {
   local r g d header_g header_d incomplete=() running=""
   header_g="run,game,our_score,their_score,goal_diff,shots,goals,passes_completed,passes_intercepted,dribbles,possession_share,decisions,mean_reward,wall_s"
-  header_d="run,game,cycle,unum,activity,candidate,value,outcome,reward"
+  header_d="run,game,cycle,unum,activity,candidate,value,outcome,reward,pass_options,dribble_options,shoot_options"
   { echo "$header_g"; for r in $(seq 1 "$runs"); do d=$(done_games "$r"); for ((g = 1; g <= d; g++)); do
       cat "$out/runs/r$r/done/g$g/games.csv"; done; done; } | atomic_write "$out/games.csv"
   { echo "$header_d"; for r in $(seq 1 "$runs"); do d=$(done_games "$r"); for ((g = 1; g <= d; g++)); do

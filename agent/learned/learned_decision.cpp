@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "agent/ball_fallback.hpp"
 #include "agent/log.hpp"
 #include "core/field.hpp"
 #include "learning/learner_factory.hpp"
@@ -145,7 +146,7 @@ bool LearnedDecision::save(bool game_over) {
 }
 
 void LearnedDecision::buildCandidates(const skills::WorldView& w) {
-    passCandidates(w, config_.pass, models_[0].candidates);
+    passCandidates(w, config_.pass, config_.team.options, models_[0].candidates);
     dribbleCandidates(w, config_.dribble, models_[1].candidates);
     shootCandidates(w, config_.shoot, models_[2].candidates);
     for (Model& m : models_) {
@@ -182,19 +183,22 @@ BallDecision LearnedDecision::decide(const DecisionContext& ctx) {
     buildCandidates(w);
     if (pending_.active) resolve(Outcome::Self, maxNextQ(), w.ball.pos.x());
 
-    const std::optional<Choice> choice = chooseActivity();
+    // Pressed in our third with no safe pass, or with no safe option at all: clear or hold,
+    // as the if-else decision does. Not a learned choice, so no possession starts.
+    const bool must_clear = models_[0].set.empty() && w.ball.pos.x() < config_.team.own_area_clear_x &&
+                            isPressed(w, config_.team.pressed_m);
+    const std::optional<Choice> choice = must_clear ? std::nullopt : chooseActivity();
     BallDecision d;
-    if (!choice) {  // nothing to choose from (cannot happen on the pitch): keep the ball
-        d.activity = Activity::Hold;
-        d.target = skills::WorldView::theirGoal();
+    if (!choice) {
         staged_.active = false;
-        return d;
+        return must_clear ? clearDecision(w) : nothingSafeDecision(w);
     }
     Model& m = models_[choice->model];
     const Candidate& c = m.candidates[choice->index];
     d.activity = m.activity;
     d.candidate = c.id;
     d.target = c.target;
+    d.end_speed = c.end_speed;
     d.value = choice->value;
 
     staged_.active = true;
@@ -207,6 +211,7 @@ BallDecision LearnedDecision::decide(const DecisionContext& ctx) {
     const double to_goal = core::angleOf(skills::WorldView::theirGoal() - w.self.pos);
     staged_.facts.goal_cos = std::cos(core::normalizeAngle(c.dir_rad - to_goal));
     staged_.set = m.set;  // the decision's candidates, kept for the update (reuses capacity)
+    for (std::size_t i = 0; i < models_.size(); ++i) staged_.options[i] = static_cast<int>(models_[i].set.size());
     return d;
 }
 
@@ -257,6 +262,7 @@ void LearnedDecision::executed(const BallDecision& choice, const DecisionContext
     pending_.value = staged_.value;
     pending_.facts = staged_.facts;
     pending_.mark = staged_.mark;
+    pending_.options = staged_.options;
     std::swap(pending_.set, staged_.set);
     staged_.active = false;
 }
@@ -273,6 +279,7 @@ void LearnedDecision::resolve(Outcome o, double max_next_q, double receive_x) {
     r.value = pending_.value;
     r.outcome = o;
     r.reward = rewardFor(pending_.facts, o, receive_x, config_.rewards);
+    r.options = pending_.options;
     if (r.reward && learning_)
         m.learner->update(pending_.set, pending_.index, *r.reward, isTerminal(o) ? 0.0 : max_next_q);
     record(r);
@@ -284,7 +291,7 @@ void LearnedDecision::record(const PossessionRecord& r) {
     records_ << r.cycle << ',' << r.unum << ',' << activityName(r.activity) << ',' << r.candidate << ','
              << r.value << ',' << outcomeName(r.outcome) << ',';
     if (r.reward) records_ << *r.reward;
-    records_ << '\n';
+    records_ << ',' << r.options[0] << ',' << r.options[1] << ',' << r.options[2] << '\n';
 }
 
 void LearnedDecision::writeSummary() {

@@ -128,21 +128,23 @@ private:
 void PlayerCommandExecutor::operator()(const cmd::Kick& v) {
     if (!p_.slots.tryTake(SlotCommand::Kick)) return;
     // Only kicks that reach the ball are counted (kick_power trial 6).
-    const bool held_by_me = w_.ball_holder == index_;
-    if (kickForbidden(w_.mode) || (w_.ball_holder >= 0 && !held_by_me)) {
+    if (kickForbidden(w_.mode)) {
         p_.state |= kKickFault;
         return;
     }
-    if (held_by_me) w_.ball_holder = -1;
+    // Anybody who reaches a held ball may kick it, which frees it (goalie_holding).
+    const int holder = w_.ball_holder;
+    w_.ball_holder = -1;
     physics::Rng rng = w_.noise(Noise::Kick, index_);
-    if (physics::kick(p_.body, w_.ball, sp_, v.power, v.dir, rng) == physics::KickOutcome::Kicked) {
+    core::Vec2 accel;
+    if (physics::kick(p_.body, w_.ball, sp_, v.power, v.dir, rng, &accel) == physics::KickOutcome::Kicked) {
         p_.state |= kKick;
         ++p_.count.kick;
-        sim_.referee_.ballKicked(sim_, p_);
+        sim_.referee_.ballKicked(sim_, p_, accel.norm());
         return;
     }
     p_.state |= kKickFault;
-    if (held_by_me) w_.ball_holder = index_;
+    w_.ball_holder = holder;
     sim_.referee_.kickAttempted(sim_, p_);
 }
 
@@ -156,16 +158,19 @@ void PlayerCommandExecutor::operator()(const cmd::Catch& v) {
     p_.catch_ban = sp_.catch_ban_cycle;
     physics::Rng rng = w_.noise(Noise::Catch, index_);
     const auto outcome = physics::goalieCatch(p_.body, w_.ball, sp_, v.dir, rng);
+    // A catch is counted when the ball was in reach: caught or punched (goalie_catch,
+    // last_touch).
+    if (outcome != physics::CatchOutcome::OutOfReach) ++p_.count.catch_;
     if (outcome != physics::CatchOutcome::Caught) {
         p_.state |= kCatchFault;
         if (outcome == physics::CatchOutcome::Missed) sim_.referee_.ballPunched(sim_, p_);
         return;
     }
-    // Only successful catches are counted (goalie_catch).
-    ++p_.count.catch_;
     p_.state |= kCatch;
+    // rcssserver resolves collisions at once after the goalie's jump, the goalie still one of
+    // them: landing just touching the ball, he reports (collision (ball)) (goalie_catch).
+    sim_.resolveAllCollisions(nullptr, index_, 1);
     w_.ball_holder = index_;
-    w_.ball_just_caught = true;
     p_.goalie_moves = 0;
     sim_.referee_.ballCaught(sim_, p_);
 }
@@ -183,8 +188,8 @@ bool PlayerCommandExecutor::goalieMoveWithBall(const cmd::Move& v) {
         return true;
     }
     ++p_.goalie_moves;
+    // Only the position: a goalie who dashed before keeps his speed (goalie_holding).
     p_.body.pos = core::Vec2(v.x * p_.side, v.y * p_.side);
-    p_.body.vel = core::Vec2::Zero();
     w_.ball.pos = p_.body.pos + core::polar(p_.body.type->player_size + sp_.ball_size, p_.body.body);
     w_.ball.vel = core::Vec2::Zero();
     return true;
@@ -221,7 +226,7 @@ void PlayerCommandExecutor::operator()(const cmd::Tackle& v) {
         p_.state |= kTackle;
         if (playable) {
             w_.ball_holder = -1;
-            sim_.referee_.ballKicked(sim_, p_);
+            sim_.referee_.ballKicked(sim_, p_, r.accel.norm());
         }
     } else {
         p_.state |= kTackleFault;

@@ -1,6 +1,7 @@
-// The rules implemented so far (reference section 5): ball stuck, set plays (taken ->
-// play_on, not taken -> drop ball, 9.15 m), infringement waits (back_pass_X, catch_fault_X,
-// ... -> free kick), goalie catch, goals and balls out of the field.
+// The smaller referee rules (reference section 5): ball stuck, kick-off, offside, set plays
+// (taken -> play_on, not taken -> drop ball, 9.15 m), infringement waits (back_pass_X,
+// catch_fault_X, ... -> free kick), goals and balls out of the field. Free-kick faults and goal
+// kicks, catches and back passes, fouls, time and penalties have files of their own.
 #pragma once
 
 #include <vector>
@@ -60,36 +61,9 @@ public:
     void playModeChanged(GameControl& g, RefereeMemory& m, core::PlayMode mode) override;
 };
 
-// rcssserver's free-kick-fault part of FreeKickRef (reference 5.4, free_kick_faults): the
-// taker of a set piece may not play the ball again after a dash before someone else has
-// touched it; a re-kick without a dash in between (compound kick) is allowed.
-class FreeKickFaultRule : public Rule {
-public:
-    void ballKicked(GameControl& g, RefereeMemory& m, const Player& p) override;
-    void ballTouched(GameControl& g, RefereeMemory& m, const Player& p) override;
-    void ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) override;
-    void playModeChanged(GameControl& g, RefereeMemory& m, core::PlayMode mode) override;
-
-private:
-    // True when the touch by `p` is the taker's fault (and calls it).
-    bool playedAgain(GameControl& g, const Player& p);
-    int taker_ = -1;         // World::players index of the set piece's taker, or -1
-    int taker_dashes_ = 0;   // his dash count when he took it
-};
-
 class InfringementRule : public Rule {
 public:
     void analyse(GameControl& g, RefereeMemory& m) override;
-};
-
-class CatchRule : public Rule {
-public:
-    void ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) override;
-    void ballPunched(GameControl& g, RefereeMemory& m, const Player& goalie) override;
-
-private:
-    // back_pass_X when `goalie` plays a teammate's pass in his area; true when called.
-    bool backPass(GameControl& g, const RefereeMemory& m, const Player& goalie);
 };
 
 class TouchRule : public Rule {
