@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "agent/client.hpp"
+#include "agent/config_search.hpp"
 #include "agent/log.hpp"
 #include "coach/coach_brain.hpp"
 
@@ -22,7 +23,7 @@ int runCoachApp(int argc, char** argv) {
     app.add_option("-p,--port", opt.port, "server online-coach port (server::olcoach_port)")
         ->capture_default_str();
     app.add_option("-t,--team", opt.team, "team name of the players")->capture_default_str();
-    app.add_option("--config", config_path, "team configuration (default: config/team.yaml)");
+    app.add_option("--config", config_path, "team configuration (default: as fuzzball-player finds it)");
     app.add_flag("--debug", debug, "log at debug level");
     app.add_option("--ready-file", opt.ready_file, "write 'SIDE 0' here once connected");
     try {
@@ -30,11 +31,14 @@ int runCoachApp(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 1;
     }
-    if (config_path.empty()) config_path = agent::defaultTeamConfigPath(argc > 0 ? argv[0] : nullptr);
-    if (config_path.empty()) {
-        std::cerr << "cannot find config/team.yaml; pass --config FILE\n";
+    // The players' search (--config, the XDG folder, the installed share folder, the source
+    // tree), so that the coach reads the team's file.
+    const auto found = agent::findTeamConfig(agent::configSearchInputs(config_path));
+    if (!found) {
+        std::cerr << found.error().message << "\n";
         return 3;
     }
+    config_path = *found;
     auto config = loadCoachConfig(config_path);
     if (!config) {
         std::cerr << "bad team configuration:\n" << config.error().message << "\n";
