@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Starts the Fuzzball team against a running rcssserver-compatible server: the goalie first,
 # then the ten field players at once (each takes the role of the number the server gives it),
-# with the online coach (fuzzball-coach: heterogeneous player types by role, before kick-off).
+# and, with --coach, the online coach (fuzzball-coach: heterogeneous player types by role).
 #
 #   scripts/start.sh [-h HOST] [-p PORT] [-t TEAM] [-n N] [--config FILE]
-#                    [--log-dir DIR] [--debug] [--version V] [--coach-port P] [--no-coach]
+#                    [--log-dir DIR] [--debug] [--version V] [--coach] [--coach-port P]
 #                    [--goalie-ready FILE] [--after FILE]
 #
 #   -h HOST       server host (default localhost)
@@ -15,8 +15,10 @@
 #                 shipped one; docs/install.md)
 #   --log-dir DIR each player writes a per-cycle trace TEAM_NN.trace and its output there
 #   --debug       debug logging; --version V protocol version 15..19 (default 19)
+#   --coach       start the online coach too (or FUZZBALL_COACH=1; --no-coach: without it,
+#                 the default: seeded games with the coach are not yet reproducible)
 #   --coach-port P the server's online-coach port (default $FUZZBALL_OLCOACH_PORT, else
-#                 PORT+2 as rcssserver's olcoach_port); --no-coach: play without the coach
+#                 PORT+2 as rcssserver's olcoach_port)
 #   --goalie-ready FILE  the goalie writes 'SIDE UNUM' to FILE once connected
 #   --after FILE  connect nobody before FILE is written (at most 30 s): two teams started
 #                 at once keep their order (the first to connect plays on the left)
@@ -42,7 +44,7 @@ team=Fuzzball
 count=11
 config=""
 log_dir=""
-coach=1
+coach=${FUZZBALL_COACH:-0}
 coach_port=""
 debug=0
 goalie_ready=""
@@ -58,6 +60,7 @@ while (($#)); do
     --log-dir) log_dir=${2:?--log-dir needs a folder}; shift 2 ;;
     --debug) extra+=(--debug); debug=1; shift ;;
     --coach-port) coach_port=${2:?--coach-port needs a port}; shift 2 ;;
+    --coach) coach=1; shift ;;
     --no-coach) coach=0; shift ;;
     --goalie-ready) goalie_ready=${2:?--goalie-ready needs a file}; shift 2 ;;
     --after) after=${2:?--after needs a file}; shift 2 ;;

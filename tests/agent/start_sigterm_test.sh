@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# SIGTERM to scripts/start.sh: every process it started (the goalie, ten learning field
-# players and the online coach) saves and exits within 1 s, start.sh with them. The ten field players' vector
+# SIGTERM to scripts/start.sh: every process it started (the goalie and ten learning field
+# players) saves and exits within 1 s, start.sh with them. The ten field players' vector
 # files are complete afterwards (none existed before) and no temporary is left over.
 #   start_sigterm_test.sh SOURCE_DIR BIN_DIR
 set -euo pipefail
@@ -39,7 +39,7 @@ done
 grep -q "11 players of Term connected" "$work/start.err" || fail "the team did not connect"
 team_pids=$(pgrep -P "$start_pid" | tr '\n' ' ')
 n=$(wc -w <<<"$team_pids")
-((n == 12)) || fail "start.sh has $n children, expected 12 (11 players and the coach)"
+((n == 11)) || fail "start.sh has $n children, expected 11"
 sleep 1  # a few cycles
 [ -z "$(ls -A "$work/vectors")" ] || fail "vectors were written before the signal"
 
@@ -57,7 +57,7 @@ elapsed=$(awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
 status=0
 wait "$start_pid" 2>/dev/null || status=$?
 start_pid=""
-echo "start.sh, its 11 players and the coach were gone ${elapsed} s after SIGTERM (start.sh status $status)"
+echo "start.sh and its 11 players were gone ${elapsed} s after SIGTERM (start.sh status $status)"
 awk -v e="$elapsed" 'BEGIN { exit !(e <= 1.0) }' || fail "took $elapsed s, expected at most 1 s"
 ((status == 143)) || fail "start.sh exit status $status, expected 143 (TERM)"
 files=$(ls "$work/vectors")
@@ -69,4 +69,4 @@ for u in 02 03 04 05 06 07 08 09 10 11; do
 done
 extra=$(grep -v '^player_\(0[2-9]\|1[01]\)\.yaml$' <<<"$files" || true)
 [ -z "$extra" ] || fail "unexpected files in the vectors folder (unfinished atomic writes?): $extra"
-echo "PASS: SIGTERM to start.sh: all 12 processes left (the 10 learners saved) and left in $elapsed s"
+echo "PASS: SIGTERM to start.sh: all 11 processes saved and left in $elapsed s"

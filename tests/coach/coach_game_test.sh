@@ -17,7 +17,7 @@ cleanup() {
 trap cleanup EXIT
 fail() { echo "coach_game_test: FAIL: $*" >&2; for f in "$work"/*.out; do echo "--- $f" >&2; tail -n 20 "$f" >&2; done; exit 1; }
 for b in fuzzball-server fuzzball-player fuzzball-goalie fuzzball-coach fuzzball-scripted-team; do
-  [ -x "$BIN/$b" ] || { echo "coach_game_test: $BIN/$b not built: skipped"; exit 0; }
+  [ -x "$BIN/$b" ] || { echo "coach_game_test: FAIL: $BIN/$b not built" >&2; exit 1; }
 done
 
 # A free base port in 7300..7399 (three in a row: player, trainer, online coach).
@@ -42,7 +42,7 @@ for _ in $(seq 1 500); do
   grep -qi ":$(printf '%04X' "$port") " /proc/net/udp 2>/dev/null && break
   sleep 0.01
 done
-FUZZBALL_BIN_DIR="$BIN" setsid "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$port" -t Fuzzball \
+FUZZBALL_BIN_DIR="$BIN" setsid "$ROOT/scripts/start.sh" --coach -h 127.0.0.1 -p "$port" -t Fuzzball \
   >"$work/ours.out" 2>&1 &
 pids+=("$!")
 ours=$!
