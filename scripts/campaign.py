@@ -19,12 +19,14 @@ try:
 except ImportError:
     sys.exit("campaign.py: python3-yaml is missing (Debian python3-yaml)")
 
-SERIES_KEYS = ("algorithm", "wss", "opponents", "runs", "games", "seed", "server", "server_options")
+SERIES_KEYS = ("algorithm", "wss", "opponents", "runs", "games", "seed", "server", "server_options",
+               "learning")
 REQUIRED = ("algorithm", "wss", "opponents", "runs", "games", "seed", "server")
 TOP_KEYS = ("campaign", "description", "vars", "defaults", "series", "plots")
 PLOT_KEYS = ("file", "title", "series")
 NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 OPTION = re.compile(r"^[a-z][a-z0-9_]*$")
+LEARNING_KEY = re.compile(r"^[a-z][a-z0-9_]*(\.[a-z][a-z0-9_]*)*$")
 PLACEHOLDER = re.compile(r"\{([A-Za-z_][A-Za-z0-9_]*)\}")
 
 
@@ -148,6 +150,14 @@ def series_args(path, name, s, variables, overrides):
         if isinstance(v, (dict, list)) or v is None:
             fail(path, f"{prefix}server_options.{k}", "must be a single value")
         args.append(f"server::{k}={scalar_text(v)}")
+    # learning::KEY=VALUE: train.sh checks the key against config/learning.yaml.
+    for k, v in mapping(path, prefix + "learning", s.get("learning")).items():
+        if not isinstance(k, str) or not LEARNING_KEY.match(k):
+            fail(path, f"{prefix}learning.{k}", "not a dotted key of config/learning.yaml (e.g. learner.gamma)")
+        if isinstance(v, dict) or v is None:
+            fail(path, f"{prefix}learning.{k}", "must be a value or a list")
+        text = yaml.safe_dump(v, default_flow_style=True).strip().removesuffix("...").strip()
+        args.append(f"learning::{k}={text}")
     return args
 
 
@@ -185,6 +195,9 @@ def read_campaign(path, cli_vars, overrides, cli_options):
         opts = dict(mapping(path, "defaults.server_options", defaults.get("server_options")))
         opts.update(mapping(path, f"series.{name}.server_options", body.get("server_options")))
         merged["server_options"] = opts
+        learn = dict(mapping(path, "defaults.learning", defaults.get("learning")))
+        learn.update(mapping(path, f"series.{name}.learning", body.get("learning")))
+        merged["learning"] = learn
         args = series_args(path, name, merged, variables, overrides) + cli_options
         names.append(name)
         all_args.append(args)

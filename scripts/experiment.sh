@@ -6,7 +6,7 @@
 #                         [--jobs N | --engine slurm [--partition P] [--time T]
 #                                                    [--sbatch OPTION]... [--wait]]
 #                         [--collect] [--runs N] [--games N] [--seed N] [--port N]
-#                         [server::NAME=VALUE ...]
+#                         [server::NAME=VALUE ...] [learning::KEY=VALUE ...]
 #
 #   --spec FILE  the campaign (default config/experiments/fig4_5.yaml); the shipped ones are
 #                config/experiments/fig4_5.yaml, fig4_6.yaml, fig4_7_4_8.yaml, fig4_9.yaml.
@@ -18,13 +18,13 @@
 #                slurm); --wait waits for them, then writes the report.
 #   --collect    rebuilds every series' CSVs and plots and the report from what is finished,
 #                naming the runs still in progress.
-#   --runs, --games, --seed and server:: options override those of every series (quick
-#   looks: --runs 2 --games 2 server::half_time=30).
+#   --runs, --games, --seed, server:: and learning:: options override those of every series
+#   (quick looks: --runs 2 --games 2 server::half_time=30).
 # Re-running the same command continues after the last finished game of each run.
 # Writes DIR/report.md (a table of means and 95% CIs per series) and the campaign's plots.
 set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-usage() { sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"; }
 die() { echo "experiment.sh: $*" >&2; exit 1; }
 
 spec="$ROOT/config/experiments/fig4_5.yaml" out="" engine=local collect_only=0 wait_slurm=0
@@ -35,7 +35,7 @@ while (($#)); do
     --out) out=${2:?--out needs a folder}; shift 2 ;;
     --var) reader+=(--var "${2:?--var needs NAME=VALUE}"); shift 2 ;;
     --runs|--games|--seed) reader+=("$1" "${2:?$1 needs a number}"); shift 2 ;;
-    server::*|player::*) reader+=(--option "$1"); shift ;;
+    server::*|player::*|learning::*) reader+=(--option "$1"); shift ;;
     --jobs|--port|--kickoff-wait|--timeout) train+=("$1" "${2:?$1 needs a number}"); shift 2 ;;
     --engine) engine=${2:?--engine needs local or slurm}; shift 2 ;;
     --partition|--time|--sbatch) slurm+=("$1" "${2:?$1 needs a value}"); shift 2 ;;

@@ -11,7 +11,7 @@
 #                    [--out DIR] [--seed N] [--port N] [--kickoff-wait S] [--timeout S]
 #                    [--jobs N] [--engine local|slurm] [--partition P] [--time T]
 #                    [--sbatch OPTION]... [--wait] [--name NAME] [--collect]
-#                    [server::NAME=VALUE ...]
+#                    [server::NAME=VALUE ...] [learning::KEY=VALUE ...]
 #
 #   --opponent  baseline (default): Fuzzball with the if-else baseline decision (the
 #               thesis's "Dummy team"); self: Fuzzball with a frozen copy of the learners'
@@ -35,20 +35,24 @@
 #   server::NAME=VALUE go to the server, e.g. server::half_time=60 for short games. Games
 #               have no extra time and no penalty shoot-out unless given here, and kick off
 #               20 cycles after all 22 players are connected (server::kick_off_wait=20).
+#   learning::KEY=VALUE change a value of the learned team's config/learning.yaml for this
+#               series, e.g. learning::learner.gamma=0.5 learning::shoot.max_distance_m=22
+#               (ablations; the key must exist, the value be of its kind). Not algorithm,
+#               learning, seed or the folders: train.sh sets those.
 # Exits 0 when every game was played (or submitted), 1 on errors (a game that does not kick
 # off within --kickoff-wait or end within --timeout, a team that fails), 2 on bad arguments.
 # FUZZBALL_BIN_DIR overrides the binaries' folder (then nothing is built).
 set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 SELF="$ROOT/scripts/train.sh"
-usage() { sed -n '2,40p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { awk 'NR > 1 && !/^#/ { exit } NR > 1 { sub(/^# ?/, ""); print }' "$0"; }
 die() { echo "train.sh: $*" >&2; exit 1; }
 bad() { echo "train.sh: $*" >&2; exit 2; }
 
 runs=1 games=1 opponent_list=baseline algorithm=phc wss=off server_bin="" out="$ROOT/out/train"
 seed=1 port="" kickoff_wait=120 timeout_s=3600 jobs="" engine=local partition="" time_limit=""
 mode=all only_run="" wait_slurm=0 name=""
-server_args=() sbatch_args=()
+server_args=() learning_args=() sbatch_args=()
 cores_per_game=${FUZZBALL_CORES_PER_GAME:-1}
 while (($#)); do
   case "$1" in
@@ -75,6 +79,7 @@ while (($#)); do
     --print-jobs) mode=print-jobs; shift ;;    # experiment.sh: one command line per unfinished run
     --run) mode=run; only_run=${2:?--run needs a run number}; shift 2 ;;  # play one run
     server::*|player::*) server_args+=("$1"); shift ;;
+    learning::*) learning_args+=("${1#learning::}"); shift ;;
     -h|--help) usage; exit 0 ;;
     *) bad "unknown argument '$1' (see --help)" ;;
   esac
@@ -91,6 +96,12 @@ case "$wss" in on|off) ;; *) bad "--wss must be on or off" ;; esac
 case "$engine" in local|slurm) ;; *) bad "--engine must be local or slurm" ;; esac
 [ -z "$only_run" ] || ((only_run >= 1 && only_run <= runs)) || bad "--run must be 1..$runs"
 ((cores_per_game >= 1)) || bad "FUZZBALL_CORES_PER_GAME must be at least 1"
+for a in "${learning_args[@]}"; do
+  case "${a%%=*}" in
+    algorithm) bad "learning::algorithm: use --algorithm" ;;
+    learning|seed|vectors_dir|decisions_dir) bad "learning::${a%%=*}: set by train.sh itself" ;;
+  esac
+done
 [ -n "$jobs" ] || jobs=$(( $(nproc) / cores_per_game ))
 ((jobs >= 1)) || jobs=1
 
@@ -134,6 +145,7 @@ settings() {
     "${server_bin:-fuzzball-server}"
   local i=0 o; for o in "${opponents[@]}"; do i=$((i + 1)); printf 'opponent.%d=%s\n' "$i" "$o"; done
   local a; for a in "${server_args[@]}"; do printf 'option=%s\n' "$a"; done
+  for a in "${learning_args[@]}"; do printf 'learning=%s\n' "$a"; done
 }
 atomic_write() { # FILE < content
   local tmp; tmp=$(mktemp "$1.tmp.XXXXXX") || return 1
@@ -161,6 +173,10 @@ prepare() {
   sed -e 's/^decision: .*/decision: baseline/' -e "s|^formation: .*|formation: $ROOT/config/formation.yaml|" \
     "$ROOT/config/team.yaml" | atomic_write "$out/config/baseline.yaml"
   sed -e "s/^algorithm: .*/algorithm: $algorithm/" "$ROOT/config/learning.yaml" | atomic_write "$out/config/learning.yaml"
+  if ((${#learning_args[@]})); then
+    python3 "$ROOT/scripts/learning_options.py" "$out/config/learning.yaml" "$out/config/learning.yaml" \
+      "${learning_args[@]}" || bad "learning:: options refused (above)"
+  fi
   [ -f "$out/settings" ] || settings | atomic_write "$out/settings"
 }
 
@@ -513,7 +529,8 @@ run_command() {
            --name "$name")
   [ -z "$port" ] || a+=(--port "$port")
   ((own_server)) || a+=(--server "$server_bin")
-  printf 'FUZZBALL_BIN_DIR=%q %q' "$BIN" "$SELF"; printf ' %q' "${a[@]}" "${server_args[@]}"
+  local l=() o; for o in "${learning_args[@]}"; do l+=("learning::$o"); done
+  printf 'FUZZBALL_BIN_DIR=%q %q' "$BIN" "$SELF"; printf ' %q' "${a[@]}" "${server_args[@]}" "${l[@]}"
 }
 
 # ---- Slurm: one array job, a task per unfinished run ----

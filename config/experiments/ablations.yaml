@@ -1,0 +1,33 @@
+# Why the learned PHC team does not beat the Dummy: the thesis's protocol (5 runs x 10 full
+# games against the Dummy) with one learning value changed per series. Measured in
+# docs/learning.md ("Ablations"):
+#   scripts/experiment.sh --spec config/experiments/ablations.yaml --jobs 2 --kickoff-wait 300
+campaign: ablations
+description: >
+  PHC against the Dummy (baseline) team, 5 runs x 10 full games, with one value of
+  config/learning.yaml changed per series.
+defaults:
+  runs: 5
+  games: 10
+  seed: 1
+  wss: off
+  algorithm: phc
+  opponents: [baseline]
+  server: fuzzball-server
+  server_options:
+    half_time: 300
+series:
+  # As shipped.
+  phc: {}
+  # Shots offered only where the Dummy shoots (within 22 m), so that hopeless long shots do
+  # not pull down the value of the shots that score.
+  shot-22m:
+    learning: {shoot.max_distance_m: 22}
+  # Every candidate starts at Q = 0 instead of an optimistic 20: less trying of candidates
+  # that lose the ball.
+  init-0:
+    learning: {initial_return: 0}
+plots:
+  - file: ablations.png
+    title: PHC against the Dummy, one learning value changed
+    series: [phc, shot-22m, init-0]
