@@ -27,7 +27,11 @@ series:
   # that lose the ball.
   init-0:
     learning: {initial_return: 0}
+  # Dribbles only within 50 degrees of the path to their goal (2-3 of the 8 directions, not
+  # the 5 that do not go back): the team must go forward to reach shooting range.
+  dribble-forward:
+    learning: {dribble.max_goal_angle_deg: 50}
 plots:
   - file: ablations.png
     title: PHC against the Dummy, one learning value changed
-    series: [phc, shot-22m, init-0]
+    series: [phc, shot-22m, init-0, dribble-forward]
