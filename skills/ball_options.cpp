@@ -51,6 +51,7 @@ std::optional<PassOption> judgePass(const WorldView& w, const OptionParams& p, s
     o.end_speed = end_speed;
     o.margin_cycles = r.opponent_cycles - r.receiver_cycles;
     o.through = through;
+    o.value = passValue(w, o);
     return o;
 }
 
@@ -61,29 +62,21 @@ std::optional<PassOption> bestPassTo(const WorldView& w, const OptionParams& p, 
     if (t.goalie || t.unum == 1 || t.age_cycles > p.max_teammate_age) return std::nullopt;
     if (t.pos.x() > w.offside_x.value_or(core::field::kHalfLength)) return std::nullopt;
     std::optional<PassOption> best;
-    double best_value = -1e9;
     const Vec2 ahead = t.pos + Vec2(p.through_lead_m, 0.0);
     for (const auto& o : {judgePass(w, p, index, t.pos, p.pass_end_speed, false),
                           p.through_passes ? judgePass(w, p, index, ahead, p.through_end_speed, true)
                                            : std::nullopt}) {
-        if (o && passValue(w, *o) > best_value) {
-            best_value = passValue(w, *o);
-            best = o;
-        }
+        if (o && (!best || o->value > best->value)) best = o;
     }
     return best;
 }
 
 std::optional<PassOption> bestPass(const WorldView& w, const OptionParams& p, bool forward_only) {
     std::optional<PassOption> best;
-    double best_value = -1e9;
     for (size_t i = 0; i < w.teammates.size(); ++i) {
         if (forward_only && w.teammates[i].pos.x() < w.ball.pos.x() - p.pass_back_m) continue;
         const auto o = bestPassTo(w, p, i);
-        if (o && passValue(w, *o) > best_value) {
-            best_value = passValue(w, *o);
-            best = o;
-        }
+        if (o && (!best || o->value > best->value)) best = o;
     }
     return best;
 }

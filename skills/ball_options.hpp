@@ -32,6 +32,7 @@ struct PassOption {
     double end_speed = 0.0;
     int margin_cycles = 0;  // opponent cycles minus receiver cycles
     bool through = false;
+    double value = 0.0;  // the ground it gains (forward, near their goal, safe): what best* rank by
 };
 // The safe pass that gains the most ground (nothing when none is safe). `forward_only`: no
 // receiver behind us by more than pass_back_m. Never to our goalie.
