@@ -36,7 +36,7 @@ while (($#)); do
     --var) reader+=(--var "${2:?--var needs NAME=VALUE}"); shift 2 ;;
     --runs|--games|--seed) reader+=("$1" "${2:?$1 needs a number}"); shift 2 ;;
     server::*|player::*|learning::*) reader+=(--option "$1"); shift ;;
-    --jobs|--port|--kickoff-wait|--timeout) train+=("$1" "${2:?$1 needs a number}"); shift 2 ;;
+    --jobs|--port|--kickoff-wait|--timeout|--retries) train+=("$1" "${2:?$1 needs a number}"); shift 2 ;;
     --engine) engine=${2:?--engine needs local or slurm}; shift 2 ;;
     --partition|--time|--sbatch) slurm+=("$1" "${2:?$1 needs a value}"); shift 2 ;;
     --wait) wait_slurm=1; shift ;;

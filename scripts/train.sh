@@ -9,7 +9,7 @@
 #   scripts/train.sh --runs R --games G [--opponent O | --opponents O1,O2,...]
 #                    [--algorithm q|phc|wolf|pdwolf] [--wss on|off] [--server PATH]
 #                    [--out DIR] [--seed N] [--port N] [--kickoff-wait S] [--timeout S]
-#                    [--jobs N] [--engine local|slurm] [--partition P] [--time T]
+#                    [--retries N] [--jobs N] [--engine local|slurm] [--partition P] [--time T]
 #                    [--sbatch OPTION]... [--wait] [--name NAME] [--collect]
 #                    [server::NAME=VALUE ...] [learning::KEY=VALUE ...]
 #
@@ -39,8 +39,11 @@
 #               series, e.g. learning::learner.gamma=0.5 learning::shoot.max_distance_m=22
 #               (ablations; the key must exist, the value be of its kind). Not algorithm,
 #               learning, seed or the folders: train.sh sets those.
+#   --retries N a game that fails is played again from its start up to N times (default 1)
+#               before the run stops.
 # Exits 0 when every game was played (or submitted), 1 on errors (a game that does not kick
-# off within --kickoff-wait or end within --timeout, a team that fails), 2 on bad arguments.
+# off within --kickoff-wait or end within --timeout, a team that fails, each --retries
+# times more), 2 on bad arguments.
 # FUZZBALL_BIN_DIR overrides the binaries' folder (then nothing is built).
 set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -50,7 +53,7 @@ die() { echo "train.sh: $*" >&2; exit 1; }
 bad() { echo "train.sh: $*" >&2; exit 2; }
 
 runs=1 games=1 opponent_list=baseline algorithm=phc wss=off server_bin="" out="$ROOT/out/train"
-seed=1 port="" kickoff_wait=120 timeout_s=3600 jobs="" engine=local partition="" time_limit=""
+seed=1 port="" kickoff_wait=120 timeout_s=3600 retries=1 jobs="" engine=local partition="" time_limit=""
 mode=all only_run="" wait_slurm=0 name=""
 server_args=() learning_args=() sbatch_args=()
 cores_per_game=${FUZZBALL_CORES_PER_GAME:-1}
@@ -68,6 +71,7 @@ while (($#)); do
     --kickoff-wait) kickoff_wait=${2:?--kickoff-wait needs seconds}; shift 2 ;;
     --timeout) timeout_s=${2:?--timeout needs seconds}; shift 2 ;;
     --jobs) jobs=${2:?--jobs needs a number}; shift 2 ;;
+    --retries) retries=${2:?--retries needs a number}; shift 2 ;;
     --engine) engine=${2:?--engine needs local or slurm}; shift 2 ;;
     --partition) partition=${2:?--partition needs a name}; shift 2 ;;
     --time) time_limit=${2:?--time needs a Slurm time limit}; shift 2 ;;
@@ -84,7 +88,7 @@ while (($#)); do
     *) bad "unknown argument '$1' (see --help)" ;;
   esac
 done
-for v in runs games seed kickoff_wait timeout_s cores_per_game; do
+for v in runs games seed kickoff_wait timeout_s retries cores_per_game; do
   [[ "${!v}" =~ ^[0-9]+$ ]] || bad "--${v//_/-} must be a number, not '${!v}'"
 done
 for v in port jobs only_run; do
@@ -471,7 +475,17 @@ play_run() {
     [ -z "$src" ] || cp "$src"/player_*.yaml "$vec"/ 2>/dev/null || true
     set_opponent "$g"
     t0=$EPOCHREALTIME
-    play_game "$opp" "$src" || exit 1
+    local attempt
+    for ((attempt = 1; ; attempt++)); do
+      play_game "$opp" "$src" && break
+      # A game that failed (no kick-off in time on a loaded machine, a team that fell over)
+      # is played again from the start, with the same seed and vectors, before giving up.
+      ((attempt <= retries)) || exit 1
+      echo "train.sh: [$name] run $r game $g failed (above); playing it again ($((attempt + 1)) of $((retries + 1)))" >&2
+      stop_all
+      rm -rf "$vec" "$gdir"; mkdir -p "$vec" "$gdir/decisions" || die "cannot write in $rdir"
+      [ -z "$src" ] || cp "$src"/player_*.yaml "$vec"/ 2>/dev/null || true
+    done
     if [ "$wss" = on ] && ((g < games)); then
       "$BIN/fuzzball-wss" merge --in "$vec" --out "$vec" >"$gdir/wss.out" 2>&1 ||
         { cat "$gdir/wss.out" >&2; die "run $r game $g: fuzzball-wss failed"; }
@@ -526,7 +540,7 @@ collect() {
 run_command() {
   local a=(--runs "$runs" --games "$games" --opponents "$opponent_list" --algorithm "$algorithm"
            --wss "$wss" --out "$out" --seed "$seed" --kickoff-wait "$kickoff_wait" --timeout "$timeout_s"
-           --name "$name")
+           --retries "$retries" --name "$name")
   [ -z "$port" ] || a+=(--port "$port")
   ((own_server)) || a+=(--server "$server_bin")
   local l=() o; for o in "${learning_args[@]}"; do l+=("learning::$o"); done
