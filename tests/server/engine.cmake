@@ -23,7 +23,11 @@ add_executable(fuzzball_referee_tests
   ${CMAKE_CURRENT_LIST_DIR}/game_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/log_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/determinism_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/referee_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/referee_restarts_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/referee_time_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/referee_goalie_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/referee_offside_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/referee_fouls_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/monitor_test.cpp)
 target_include_directories(fuzzball_referee_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fuzzball_referee_tests PRIVATE fuzzball_server fuzzball_scripted
