@@ -40,7 +40,7 @@
 #               (ablations; the key must exist, the value be of its kind). Not algorithm,
 #               learning, seed or the folders: train.sh sets those.
 #   --retries N a game that fails is played again from its start up to N times (default 1)
-#               before the run stops.
+#               before the run stops; not when a team refused its config or vectors.
 # Exits 0 when every game was played (or submitted), 1 on errors (a game that does not kick
 # off within --kickoff-wait or end within --timeout, a team that fails, each --retries
 # times more), 2 on bad arguments.
@@ -297,18 +297,22 @@ team_failed() { # WHO LOG STATUS VECTORS_SOURCE
     echo "train.sh: vector file $f: refused by the player; the copy it was given came from ${4:-the initial values}/$f, which is left as it was" >&2
   done
   echo "train.sh: run $r game $g: $1 exited with status $3 before the game ended" >&2
+  # A refused vector file or configuration: playing the game again cannot help.
+  { [ -n "$files" ] || grep -q 'could not be set up' "$2"; } && setup_failed=1
+  return 0
 }
 
 # Plays game $g of run $r in $gdir (made empty, with decisions/, by the caller) with the
 # vectors in $vec; sets game_rcg to its game log.
 play_game() {
   local opp=$1 src=$2 attempt status=1
+  setup_failed=0
   for attempt in 1 2 3; do
     ((attempt == 1)) || { rm -rf "$gdir"; mkdir -p "$gdir/decisions"; }
     claim_ports
     play_on_port "$opp" "$src"; status=$?
     release_ports
-    ((status == 3)) || return "$status"   # 3: the server could not open its port: try another
+    ((status == 3)) || { ((setup_failed)) && return 4; return "$status"; }  # 3: port taken: try another
   done
   return 1
 }
@@ -475,12 +479,14 @@ play_run() {
     [ -z "$src" ] || cp "$src"/player_*.yaml "$vec"/ 2>/dev/null || true
     set_opponent "$g"
     t0=$EPOCHREALTIME
-    local attempt
+    local attempt status
     for ((attempt = 1; ; attempt++)); do
-      play_game "$opp" "$src" && break
+      status=0; play_game "$opp" "$src" || status=$?
+      ((status == 0)) && break
       # A game that failed (no kick-off in time on a loaded machine, a team that fell over)
-      # is played again from the start, with the same seed and vectors, before giving up.
-      ((attempt <= retries)) || exit 1
+      # is played again from the start, with the same seed and vectors, before giving up;
+      # not one whose team refused its configuration or a vector file (status 4).
+      ((status != 4 && attempt <= retries)) || exit 1
       echo "train.sh: [$name] run $r game $g failed (above); playing it again ($((attempt + 1)) of $((retries + 1)))" >&2
       stop_all
       rm -rf "$vec" "$gdir"; mkdir -p "$vec" "$gdir/decisions" || die "cannot write in $rdir"

@@ -48,6 +48,7 @@ start=$SECONDS
 cat "$out/bad.log"
 ((SECONDS - start < 60)) || fail "train.sh took $((SECONDS - start)) s to stop on a bad vector file"
 grep -q 'player_05.yaml' "$out/bad.log" || fail "the error does not name the bad vector file player_05.yaml"
+grep -q 'playing it again' "$out/bad.log" && fail "a game with a refused vector file was played again (cannot help)"
 grep -q "$good/player_05.yaml" "$out/bad.log" || fail "the error does not say where the bad file came from ($good)"
 [ "$(cd "$good" && sha256sum player_*.yaml)" = "$sums" ] || fail "the committed vector files were changed"
 [ -d "$run/done/g2" ] && fail "a game with a refused vector file was committed"
