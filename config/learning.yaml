@@ -138,3 +138,10 @@ rewards:
   shoot_lost: -30.0
   # No outcome within outcome_timeout_cycles.
   timeout: 0.0
+  # Territory, on top of the activity rewards above (0 and 0: the thesis's rewards). Per
+  # metre the ball moved toward their goal between the kick and the outcome while it stays
+  # ours (a teammate's or the player's own next touch, our set play, our goal).
+  progress_per_m: 0.0
+  # Added to a loss (opponents' ball, their set play, their goal) in proportion to how deep in
+  # our half the ball was lost: 0 at the half-way line and beyond, all of it at our goal line.
+  lost_depth_extra: 0.0

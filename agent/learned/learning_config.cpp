@@ -129,7 +129,8 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
     const YAML::Node w = r.child(root, "", "rewards", false);
     r.onlyKeys(w, "rewards", {"pass_forward_max", "pass_backward_start", "pass_backward_min",
                               "pass_full_gain_m", "pass_intercepted", "dribble_max",
-                              "dribble_lost", "shoot_goal", "shoot_lost", "timeout"});
+                              "dribble_lost", "shoot_goal", "shoot_lost", "timeout",
+                              "progress_per_m", "lost_depth_extra"});
     RewardConfig& rw = c.rewards;
     r.number(w, "rewards", "pass_forward_max", rw.pass_forward_max, -1000, 1000);
     r.number(w, "rewards", "pass_backward_start", rw.pass_backward_start, -1000, 1000);
@@ -141,6 +142,8 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
     r.number(w, "rewards", "shoot_goal", rw.shoot_goal, -1000, 1000);
     r.number(w, "rewards", "shoot_lost", rw.shoot_lost, -1000, 1000);
     r.number(w, "rewards", "timeout", rw.timeout, -1000, 1000);
+    r.number(w, "rewards", "progress_per_m", rw.progress_per_m, -100, 100);
+    r.number(w, "rewards", "lost_depth_extra", rw.lost_depth_extra, -1000, 1000);
 
     if (!r.ok()) return r.error();
     const fs::path base = fs::path(path).parent_path();

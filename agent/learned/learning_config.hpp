@@ -70,6 +70,8 @@ struct RewardConfig {
     double shoot_goal = 75.0;
     double shoot_lost = -30.0;
     double timeout = 0.0;               // no outcome within outcome_timeout_cycles
+    double progress_per_m = 0.0;        // per metre the ball moved toward their goal, still ours
+    double lost_depth_extra = 0.0;      // added to a loss at our goal line, in proportion to depth
 };
 
 struct LearningConfig {

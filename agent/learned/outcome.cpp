@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "agent/play_situation.hpp"
+#include "core/field.hpp"
 
 namespace fuzzball::agent::learned {
 
@@ -28,11 +29,12 @@ double passReward(double gain_m, const RewardConfig& r) {
     return r.pass_backward_start + (r.pass_backward_min - r.pass_backward_start) * f;
 }
 
-std::optional<double> rewardFor(const PossessionFacts& f, Outcome o, double receive_x,
-                                const RewardConfig& r) {
-    if (o == Outcome::Unresolved) return std::nullopt;
-    if (o == Outcome::Timeout) return r.timeout;
-    const bool lost = o == Outcome::Opponent || o == Outcome::GoalAgainst || o == Outcome::SetPlayTheirs;
+namespace {
+
+bool isLoss(Outcome o) { return o == Outcome::Opponent || o == Outcome::GoalAgainst || o == Outcome::SetPlayTheirs; }
+
+double activityReward(const PossessionFacts& f, Outcome o, double receive_x, const RewardConfig& r) {
+    const bool lost = isLoss(o);
     switch (f.activity) {
         case Activity::Pass:
             if (lost) return r.pass_intercepted;
@@ -49,6 +51,26 @@ std::optional<double> rewardFor(const PossessionFacts& f, Outcome o, double rece
         default:
             return 0.0;
     }
+}
+
+// Where the ball went, on top of the thesis's activity rewards: ground gained while the ball
+// stays ours, and a loss that costs more the nearer it is to our goal (0 at the half-way
+// line, lost_depth_extra at our goal line).
+double territoryReward(const PossessionFacts& f, Outcome o, double receive_x, const RewardConfig& r) {
+    if (isLoss(o)) {
+        const double depth = std::clamp(-receive_x / core::field::kHalfLength, 0.0, 1.0);
+        return r.lost_depth_extra * depth;
+    }
+    return r.progress_per_m * (receive_x - f.kick_x);
+}
+
+}  // namespace
+
+std::optional<double> rewardFor(const PossessionFacts& f, Outcome o, double receive_x,
+                                const RewardConfig& r) {
+    if (o == Outcome::Unresolved) return std::nullopt;
+    if (o == Outcome::Timeout) return r.timeout;
+    return activityReward(f, o, receive_x, r) + territoryReward(f, o, receive_x, r);
 }
 
 std::optional<Outcome> detectOutcome(const PendingMark& mark, const GameEvents& e,

@@ -10,6 +10,8 @@
 //   shoot   goal: shoot_goal; opponents' ball: shoot_lost; otherwise 0;
 //   own set play / teammate after a shot / self after a pass or shot: 0;
 //   time-out: rewards.timeout. Unresolved (half time, time over, drop ball): no update.
+// On top of these (not for a time-out): progress_per_m per metre gained while the ball stays
+// ours, and lost_depth_extra times the depth in our half of a loss.
 #pragma once
 
 #include <optional>
