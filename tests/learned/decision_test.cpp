@@ -256,6 +256,40 @@ TEST(LearnedDecision, DribbleKeptContinuesIntoTheNextDecision) {
     expectVector(d->learner(Activity::Dribble).vectors().q, qAfter(muDribble(b.candidate), reward, 20.0));
 }
 
+// The territory terms (off in the thesis's rewards): ground gained while the ball stays ours
+// is added to the activity's reward, and a loss costs more the deeper in our half it is.
+TEST(LearnedDecision, TerritoryRewardsGroundKeptAndLossesNearOurGoal) {
+    LearningConfig c = qConfig();
+    c.rewards.progress_per_m = 0.5;
+    c.rewards.lost_depth_extra = -20.0;
+    {
+        Scene s;
+        dribbleScene(s);
+        auto d = make(c);
+        const BallDecision b = play(*d, s, 300);
+        s.time(304);
+        s.at(Vec2(13, 5));  // the dribbler has the ball again 3 m further up
+        d->observe(s.ctx());
+        d->decide(s.ctx());
+        const double reward = 4.5 * std::cos(angleToGoalDeg(b.candidate) * M_PI / 180.0) + 0.5 * 3.0;
+        EXPECT_NEAR(*d->lastRecord()->reward, reward, 1e-9);
+    }
+    for (const auto& [loss_x, reward] : {std::pair{-26.25, -30.0 - 10.0}, std::pair{-52.5, -50.0},
+                                         std::pair{5.0, -30.0}}) {
+        Scene s;
+        s.at(Vec2(loss_x + 2.0, 5));
+        auto d = make(c);
+        play(*d, s, 300);
+        s.time(303);
+        s.view.ball.pos = Vec2(loss_x, 5);
+        s.owner(BallOwner::Opponent, 9);
+        d->observe(s.ctx());
+        ASSERT_TRUE(d->lastRecord());
+        EXPECT_EQ(d->lastRecord()->outcome, Outcome::Opponent);
+        EXPECT_NEAR(*d->lastRecord()->reward, reward, 1e-9) << "lost at x = " << loss_x;
+    }
+}
+
 TEST(LearnedDecision, AChoiceThatWasNotKickedStartsNoPossession) {
     Scene s;
     dribbleScene(s);
