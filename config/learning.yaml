@@ -99,6 +99,11 @@ dribble:
   # Angle between the direction and the path to the goal: labels at 0 (straight at it),
   # 90 (perpendicular) and 180 degrees (away), the points where the reward is 4.5 / 0 / -4.5.
   goal_angle_deg: [0, 180]
+  # true: a third variable, the ball's x, with labels at -35 (our third), 0 and +35 m (theirs),
+  # so a direction can be worth more in one part of the pitch than in another (27 states
+  # instead of 9; vectors learned without it do not load with it). false: the thesis's two.
+  field_position: false
+  field_x_m: [-35, 35]
 
 shoot:
   # Shooting is a candidate only within 40 m of the goal: a full-power shot from farther

@@ -140,7 +140,7 @@ void dribbleCandidates(const skills::WorldView& w, const DribbleConfig& c,
         k.target = me + core::polar(c.look_ahead_m, dir);
         k.dir_rad = dir;
         k.crisp = {static_cast<double>(coneCount(w, me, k.target, core::deg2rad(c.cone_deg), 0.0)),
-                   goal_angle_deg, 0.0};
+                   goal_angle_deg, w.ball.pos.x()};  // the ball's x: read only with field_position
         out.push_back(k);
     }
     // Only the directions the dribbler keeps; when none is, all or none stay candidates.

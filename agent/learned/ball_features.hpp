@@ -4,7 +4,8 @@
 //           him) the team's evaluator finds safe, on a clear line: opponents in a 45-degree
 //           cone to the target, distance to it, its x minus ours;
 //   dribble 8 directions 45 degrees apart starting with -y: opponents in a 45-degree cone
-//           to the point 10 m away, angle between the direction and the path to the goal;
+//           to the point 10 m away, angle between the direction and the path to the goal
+//           (and, with dribble.field_position, the ball's x);
 //   shoot   7 points on the back of the goal (y = 0, 2, -2, 4, -4, 6, -6): opponents in a
 //           15-degree cone to the point, |y of the point - y of their goalie|, distance.
 // Pure functions with no allocation once the output vectors have grown.

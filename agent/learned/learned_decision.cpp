@@ -26,10 +26,14 @@ FuzzyStateSpace spaceOf(Activity a, const LearningConfig& c) {
             return FuzzyStateSpace({FuzzyVariable("opponents", c.pass.opponents.min, c.pass.opponents.max, l),
                                     FuzzyVariable("distance_m", c.pass.distance_m.min, c.pass.distance_m.max, l),
                                     FuzzyVariable("forward_m", c.pass.forward_m.min, c.pass.forward_m.max, l)});
-        case Activity::Dribble:
-            return FuzzyStateSpace(
-                {FuzzyVariable("opponents", c.dribble.opponents.min, c.dribble.opponents.max, l),
-                 FuzzyVariable("goal_angle_deg", c.dribble.goal_angle_deg.min, c.dribble.goal_angle_deg.max, l)});
+        case Activity::Dribble: {
+            std::vector<FuzzyVariable> v{
+                FuzzyVariable("opponents", c.dribble.opponents.min, c.dribble.opponents.max, l),
+                FuzzyVariable("goal_angle_deg", c.dribble.goal_angle_deg.min, c.dribble.goal_angle_deg.max, l)};
+            if (c.dribble.field_position)
+                v.emplace_back("field_x_m", c.dribble.field_x_m.min, c.dribble.field_x_m.max, l);
+            return FuzzyStateSpace(std::move(v));
+        }
         default:
             return FuzzyStateSpace(
                 {FuzzyVariable("opponents", c.shoot.opponents.min, c.shoot.opponents.max, l),

@@ -46,6 +46,8 @@ struct DribbleConfig {
     bool unsafe_when_none_safe = false; // no safe direction: offer all (true) or none (false)
     Range opponents{0.0, 2.0};
     Range goal_angle_deg{0.0, 180.0};
+    bool field_position = false;       // a third variable: the ball's x (27 states instead of 9)
+    Range field_x_m{-35.0, 35.0};
 };
 
 struct ShootConfig {

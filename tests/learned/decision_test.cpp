@@ -290,6 +290,27 @@ TEST(LearnedDecision, TerritoryRewardsGroundKeptAndLossesNearOurGoal) {
     }
 }
 
+// With field_position the dribble state has the ball's x as a third variable: a loss in our
+// third updates only the states of our third, and Q still starts at the initial return.
+TEST(LearnedDecision, FieldPositionKeepsWhatADribbleLearnsToItsPartOfThePitch) {
+    LearningConfig c = qConfig();
+    c.dribble.field_position = true;
+    Scene s;
+    s.at(Vec2(-35, 5));
+    auto d = make(c);
+    const BallDecision b = play(*d, s, 300);
+    ASSERT_EQ(b.activity, Activity::Dribble);
+    EXPECT_NEAR(b.value, 20.0, 1e-9);
+    ASSERT_EQ(d->learner(Activity::Dribble).vectors().q.size(), 27u);
+    s.time(303);
+    s.owner(BallOwner::Opponent, 9);
+    d->observe(s.ctx());
+    double angle = std::abs(-90.0 + 45.0 * b.candidate - std::atan2(-5.0, 87.5) * 180.0 / M_PI);
+    if (angle > 180.0) angle = 360.0 - angle;
+    const std::vector<double> mu = muOf({labels3(0, 0, 2), labels3(angle, 0, 180), labels3(-35, -35, 35)});
+    expectVector(d->learner(Activity::Dribble).vectors().q, qAfter(mu, -30.0, 0.0));
+}
+
 TEST(LearnedDecision, AChoiceThatWasNotKickedStartsNoPossession) {
     Scene s;
     dribbleScene(s);
