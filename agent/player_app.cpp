@@ -81,71 +81,95 @@ std::string statsJson(const ClientStats& s, const std::string& team, int unum, b
     return o.str();
 }
 
-int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory) {
-    ClientOptions opt;
-    opt.goalie = goalie;
-    std::string config_path;
-    std::string log_dir;
-    std::string stats_file;
-    bool debug = false;
-    CLI::App app{goalie ? "Fuzzball goalie (RoboCup Soccer Simulation 2D)"
-                        : "Fuzzball field player (RoboCup Soccer Simulation 2D)"};
+namespace {
+
+// What the command line says, beyond the client's own options.
+struct PlayerArgs {
+    ClientOptions client;
+    std::string config_path, log_dir, stats_file, after_file, learning_mode, vectors_dir;
+    bool debug = false, which_config = false, config_places = false;
+};
+
+// Fills `a` from the command line; returns the exit code when the program is to stop here
+// (--help, a parse error), else -1.
+int parseArgs(int argc, char** argv, PlayerArgs& a) {
+    ClientOptions& opt = a.client;
+    CLI::App app{opt.goalie ? "Fuzzball goalie (RoboCup Soccer Simulation 2D)"
+                            : "Fuzzball field player (RoboCup Soccer Simulation 2D)"};
     app.set_help_flag("--help", "print this help and exit");
     app.add_option("-h,--host", opt.host, "server host")->capture_default_str();
     app.add_option("-p,--port", opt.port, "server player port")->capture_default_str();
     app.add_option("-t,--team", opt.team, "team name (1..15 of A-Z a-z 0-9 _ + -)")->capture_default_str();
-    app.add_option("--config", config_path,
+    app.add_option("--config", a.config_path,
                    "team configuration (default: the first of --config-places that exists)");
-    bool which_config = false, config_places = false;
-    app.add_flag("--which-config", which_config, "print the team configuration it would use and exit");
-    app.add_flag("--config-places", config_places,
+    app.add_flag("--which-config", a.which_config, "print the team configuration it would use and exit");
+    app.add_flag("--config-places", a.config_places,
                  "print the places searched for team.yaml without --config, in order, and exit");
-    app.add_option("--log-dir", log_dir, "write a per-cycle trace TEAM_NN.trace here");
-    app.add_flag("--debug", debug, "log at debug level");
+    app.add_option("--log-dir", a.log_dir, "write a per-cycle trace TEAM_NN.trace here");
+    app.add_flag("--debug", a.debug, "log at debug level");
     app.add_option("--version", opt.version, "protocol version (15..19)")
         ->check(CLI::Range(15, 19))
         ->capture_default_str();
-    app.add_option("--stats-file", stats_file, "write per-cycle cost figures (JSON) here at exit");
+    app.add_option("--stats-file", a.stats_file, "write per-cycle cost figures (JSON) here at exit");
     app.add_option("--ready-file", opt.ready_file, "write 'SIDE UNUM' here once connected");
-    std::string after_file;
-    app.add_option("--after", after_file, "send the init only once this file is written (at most 30 s)");
+    app.add_option("--after", a.after_file, "send the init only once this file is written (at most 30 s)");
     // Settings of the learned decision (agent/learned), handed over in the TeamConfig.
-    std::string learning_mode, vectors_dir;
-    app.add_option("--learning", learning_mode, "learned decision: on (learn) or off (frozen vectors)")
+    app.add_option("--learning", a.learning_mode, "learned decision: on (learn) or off (frozen vectors)")
         ->check(CLI::IsMember({"on", "off"}));
-    app.add_option("--vectors", vectors_dir, "learned decision: folder of the player_NN.yaml vectors");
+    app.add_option("--vectors", a.vectors_dir, "learned decision: folder of the player_NN.yaml vectors");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 1;
     }
-    const auto valid_name = [](const std::string& n) {
-        if (n.empty() || n.size() > 15) return false;
-        return std::all_of(n.begin(), n.end(), [](char c) {
-            return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '+' || c == '-';
-        });
-    };
-    if (!valid_name(opt.team)) {
+    return -1;
+}
+
+bool validTeamName(const std::string& n) {
+    if (n.empty() || n.size() > 15) return false;
+    return std::all_of(n.begin(), n.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '+' || c == '-';
+    });
+}
+
+int exitCode(ClientExit exit) {
+    switch (exit) {
+        case ClientExit::Finished: return 0;
+        case ClientExit::NoServer: return 1;
+        case ClientExit::ServerSilent: return 2;
+        case ClientExit::SetupFailed: return 3;
+    }
+    return 1;
+}
+
+}  // namespace
+
+int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory) {
+    PlayerArgs a;
+    a.client.goalie = goalie;
+    if (const int code = parseArgs(argc, argv, a); code >= 0) return code;
+    ClientOptions& opt = a.client;
+    if (!validTeamName(opt.team)) {
         std::cerr << "invalid team name '" << opt.team << "': 1..15 characters of A-Z a-z 0-9 _ + -\n";
         return 1;
     }
     // Waits before the configuration is read, so that a broken one is reported once, by the
     // goalie, not by each of the ten waiting field players (start.sh stops them silently).
-    if (!after_file.empty() && !waitForFile(after_file, std::chrono::seconds(30))) {
-        std::cerr << after_file << " was not written within 30 s; not connecting\n";
+    if (!a.after_file.empty() && !waitForFile(a.after_file, std::chrono::seconds(30))) {
+        std::cerr << a.after_file << " was not written within 30 s; not connecting\n";
         return 1;
     }
-    if (const int code = resolveConfig(config_path, which_config, config_places); code >= 0) return code;
-    auto config = loadTeamConfig(config_path);
+    if (const int code = resolveConfig(a.config_path, a.which_config, a.config_places); code >= 0) return code;
+    auto config = loadTeamConfig(a.config_path);
     if (!config) {
         std::cerr << "bad team configuration:\n" << config.error().message << "\n";
         return 3;
     }
-    config->learning_mode = learning_mode;
-    config->vectors_dir = vectors_dir;
-    setLogLevel(debug ? spdlog::level::debug : spdlog::level::from_str(config->log_level));
+    config->learning_mode = a.learning_mode;
+    config->vectors_dir = a.vectors_dir;
+    setLogLevel(a.debug ? spdlog::level::debug : spdlog::level::from_str(config->log_level));
     // Connection messages (connected / game over) are worth seeing at the default level.
-    if (!debug && spdlog::get_level() > spdlog::level::info) logger("net")->set_level(spdlog::level::info);
+    if (!a.debug && spdlog::get_level() > spdlog::level::info) logger("net")->set_level(spdlog::level::info);
     opt.server_wait_seconds = config->server_wait_seconds;
     opt.see_wait_ms = config->see_wait_ms;
 
@@ -153,7 +177,7 @@ int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory
     setup.config = *config;
     setup.team = opt.team;
     setup.version = opt.version;
-    setup.log_dir = log_dir;
+    setup.log_dir = a.log_dir;
     int unum = 0;
     ClientStats stats;
     const ClientExit exit = runClient(
@@ -162,18 +186,12 @@ int runPlayerApp(int argc, char** argv, bool goalie, const AgentFactory& factory
             unum = init.unum;
             return factory(setup, init);
         },
-        stats_file.empty() ? nullptr : &stats);
-    if (!stats_file.empty() && unum > 0) {
-        std::ofstream f(stats_file);
+        a.stats_file.empty() ? nullptr : &stats);
+    if (!a.stats_file.empty() && unum > 0) {
+        std::ofstream f(a.stats_file);
         f << statsJson(stats, opt.team, unum, goalie) << "\n";
     }
-    switch (exit) {
-        case ClientExit::Finished: return 0;
-        case ClientExit::NoServer: return 1;
-        case ClientExit::ServerSilent: return 2;
-        case ClientExit::SetupFailed: return 3;
-    }
-    return 1;
+    return exitCode(exit);
 }
 
 }  // namespace fuzzball::agent
