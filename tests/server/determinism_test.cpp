@@ -17,30 +17,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path freshDir(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / ("fuzzball_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+using testing::freshDir;
+using testing::loggedGame;
 
 // 300 cycles, every player's commands and says in the game log (record_messages).
 SimulationOptions game(const fs::path& dir, bool ordered) {
-    SimulationOptions o;
-    o.seed = 11;
+    SimulationOptions o = loggedGame(dir, 11);
     o.start_time = 1700000000;
-    o.pp.random_seed = 1;
     o.order_commands = ordered;
-    o.sp.synch_mode = true;
-    o.sp.auto_mode = true;
     o.sp.kick_off_wait = 5;
     o.sp.half_time = 15;
     o.sp.nr_extra_halfs = 0;
     o.sp.penalty_shoot_outs = false;
     o.sp.record_messages = true;
-    o.sp.game_logging = true;
     o.sp.text_logging = false;
-    o.sp.game_log_dir = dir.string();
     o.sp.game_log_fixed = true;
     o.sp.game_log_fixed_name = "game";
     return o;

@@ -15,23 +15,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path freshDir(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / ("fuzzball_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+using testing::freshDir;
+using testing::loggedGame;
 
 SimulationOptions matchOptions(const fs::path& dir, unsigned seed) {
-    SimulationOptions o;
-    o.seed = seed;
-    o.pp.random_seed = 1;
-    o.sp.synch_mode = true;
-    o.sp.auto_mode = true;
-    o.sp.game_logging = true;
+    SimulationOptions o = loggedGame(dir, seed);
     o.sp.text_logging = true;
-    o.sp.game_log_dir = dir.string();
-    o.sp.text_log_dir = dir.string();
     return o;
 }
 

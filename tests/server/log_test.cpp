@@ -21,26 +21,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path freshDir(const std::string& name) {
-    fs::path d = fs::temp_directory_path() / ("fuzzball_" + name + "_" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+using testing::freshDir;
+using testing::loggedGame;
 
 SimulationOptions shortGame(const fs::path& dir, unsigned seed) {
-    SimulationOptions o;
-    o.seed = seed;
+    SimulationOptions o = loggedGame(dir, seed);
     o.start_time = 1700000000;
-    o.pp.random_seed = 1;
-    o.sp.synch_mode = true;
-    o.sp.auto_mode = true;
     o.sp.kick_off_wait = 5;
     o.sp.half_time = 5;  // 50-cycle halves
-    o.sp.game_logging = true;
     o.sp.text_logging = true;
-    o.sp.game_log_dir = dir.string();
-    o.sp.text_log_dir = dir.string();
     o.sp.game_log_fixed = true;
     o.sp.text_log_fixed = true;
     o.sp.game_log_fixed_name = "game";

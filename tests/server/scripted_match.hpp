@@ -6,11 +6,14 @@
 // them in an order drawn from n instead, as 22 processes answering over UDP would.
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "server/simulation.hpp"
 #include "tools/scripted_team/scripted_player.hpp"
@@ -62,5 +65,28 @@ private:
     std::mt19937 order_rng_;
     std::map<int, std::vector<std::pair<ClientId, std::string>>> injected_;
 };
+
+// An empty folder for one test's logs, unique to this process.
+inline std::filesystem::path freshDir(const std::string& name) {
+    namespace fs = std::filesystem;
+    fs::path d = fs::temp_directory_path() / ("fuzzball_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+
+// A seeded synch-mode game that ends by itself (auto_mode) and writes its game and text logs
+// into `dir`; each test adds what it is about.
+inline SimulationOptions loggedGame(const std::filesystem::path& dir, unsigned seed) {
+    SimulationOptions o;
+    o.seed = seed;
+    o.pp.random_seed = 1;
+    o.sp.synch_mode = true;
+    o.sp.auto_mode = true;
+    o.sp.game_logging = true;
+    o.sp.game_log_dir = dir.string();
+    o.sp.text_log_dir = dir.string();
+    return o;
+}
 
 }  // namespace fuzzball::server::testing
