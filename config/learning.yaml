@@ -27,6 +27,12 @@ learner:
 # and are compared on one reward scale. 20 is optimistic (a completed 20 m forward pass), so
 # an untried candidate is tried before one that has disappointed.
 initial_return: 20.0
+# The if-else decision as a heuristic (heuristically accelerated learning, Bianchi et al.
+# 2008): the candidate nearest to what the if-else decision would play (the same receiver,
+# goal point or dribble direction) competes with its Q(s,a) plus this bonus, so the team
+# starts from the if-else play and departs from it where another candidate has learned a
+# value more than the bonus above it. 0: no heuristic (the thesis).
+heuristic_bonus: 0.0
 # Where each player keeps player_NN.yaml (relative to this file; --vectors and
 # FUZZBALL_VECTORS_DIR override it). Loaded at the start if present, saved atomically at
 # time over, on SIGINT / SIGTERM, when the server goes silent and every checkpoint.

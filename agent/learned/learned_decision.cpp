@@ -72,6 +72,7 @@ LearnedDecision::LearnedDecision(const LearningConfig& config, int unum)
       models_{Model{Activity::Pass, spaceOf(Activity::Pass, config), nullptr, learning::CandidateSet(), {}},
               Model{Activity::Dribble, spaceOf(Activity::Dribble, config), nullptr, learning::CandidateSet(), {}},
               Model{Activity::Shoot, spaceOf(Activity::Shoot, config), nullptr, learning::CandidateSet(), {}}},
+      heuristic_(config.team),
       rng_(static_cast<std::uint64_t>(config.seed) * 1000003u + static_cast<std::uint64_t>(unum)) {
     for (Model& m : models_) {
         m.learner = learning::makeLearner(config.algorithm, m.space.labels(), m.space.variables(),
@@ -191,7 +192,11 @@ BallDecision LearnedDecision::decide(const DecisionContext& ctx) {
     // as the if-else decision does. Not a learned choice, so no possession starts.
     const bool must_clear = models_[0].set.empty() && w.ball.pos.x() < config_.team.own_area_clear_x &&
                             isPressed(w, config_.team.pressed_m);
-    const std::optional<Choice> choice = must_clear ? std::nullopt : chooseActivity();
+    std::optional<Choice> choice = must_clear ? std::nullopt : chooseActivity();
+    if (!must_clear && config_.heuristic_bonus > 0.0) {
+        const std::optional<Choice> h = heuristicChoice(ctx);
+        if (h && (!choice || h->value + config_.heuristic_bonus > choice->value)) choice = h;
+    }
     BallDecision d;
     if (!choice) {
         staged_.active = false;
@@ -247,6 +252,49 @@ std::optional<LearnedDecision::Choice> LearnedDecision::chooseActivity() {
         }
     }
     return best;
+}
+
+namespace {
+
+// The candidate of `candidates` nearest to the if-else decision's choice `h`: the same
+// receiver, the nearest goal point, the nearest of the 8 dribble directions (the if-else
+// decision dribbles in 16, relative to the goal). None when nothing is near enough.
+std::optional<std::size_t> nearestCandidate(const std::vector<Candidate>& candidates, const BallDecision& h,
+                                            const core::Vec2& me, double point_spacing_m) {
+    std::optional<std::size_t> best;
+    double best_gap = 0.0;
+    const double h_dir = core::angleOf(h.target - me);
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+        const Candidate& c = candidates[i];
+        double gap = 0.0, limit = 0.0;
+        if (h.activity == Activity::Pass) {
+            gap = c.id == h.candidate ? 0.0 : 1.0;
+        } else if (h.activity == Activity::Shoot) {
+            gap = std::abs(c.target.y() - h.target.y());
+            limit = point_spacing_m / 2.0 + 1e-9;
+        } else {
+            gap = std::abs(core::normalizeAngle(c.dir_rad - h_dir));
+            limit = core::deg2rad(22.5) + 1e-9;
+        }
+        if (gap <= limit && (!best || gap < best_gap)) {
+            best = i;
+            best_gap = gap;
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
+std::optional<LearnedDecision::Choice> LearnedDecision::heuristicChoice(const DecisionContext& ctx) {
+    const BallDecision h = heuristic_.decide(ctx);
+    if (h.activity != Activity::Pass && h.activity != Activity::Dribble && h.activity != Activity::Shoot)
+        return std::nullopt;
+    const std::size_t mi = index(h.activity);
+    const Model& m = models_[mi];
+    const auto i = nearestCandidate(m.candidates, h, ctx.view.self.pos, config_.shoot.point_spacing_m);
+    if (!i) return std::nullopt;
+    return Choice{mi, *i, m.learner->qValue(m.set.mu(*i))};
 }
 
 void LearnedDecision::executed(const BallDecision& choice, const DecisionContext& ctx) {

@@ -4,6 +4,9 @@
 // activities are compared by that candidate's Q(s,a), the learned expected return, which is
 // on one reward scale whatever the activity's candidate or variable count. Each possession's
 // outcome (outcome.hpp) updates that activity's learner and adds to its total_reward.
+// With heuristic_bonus > 0 the candidate nearest to what the if-else decision would play
+// competes with Q(s,a) + heuristic_bonus (heuristically accelerated learning): the team
+// starts from the if-else play and departs from it where it has learned something better.
 // Vectors are loaded from DIR/player_NN.yaml at the start and saved atomically at time over,
 // on a signal, when the server goes silent and every checkpoint_cycles; with learning off they
 // are frozen and never written.
@@ -17,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "agent/baseline_decision.hpp"
 #include "agent/decision.hpp"
 #include "agent/learned/ball_features.hpp"
 #include "agent/learned/learning_config.hpp"
@@ -100,6 +104,7 @@ private:
     };
     void buildCandidates(const skills::WorldView& w);
     std::optional<Choice> chooseActivity();
+    std::optional<Choice> heuristicChoice(const DecisionContext& ctx);
     double maxNextQ() const;
     void resolve(Outcome o, double max_next_q, double receive_x);
     void record(const PossessionRecord& r);
@@ -111,6 +116,7 @@ private:
     std::string vector_path_;
     std::int64_t games_ = 0;
     std::array<Model, 3> models_;
+    BaselineDecision heuristic_;  // the if-else decision, whose choice gets heuristic_bonus
     Possession staged_;   // chosen by decide(), becomes pending_ in executed()
     Possession pending_;  // waiting for its outcome
     std::mt19937_64 rng_;

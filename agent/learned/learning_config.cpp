@@ -55,7 +55,7 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
     if (!r.load(root)) return r.error();
     LearningConfig c;
     c.file = path;
-    r.onlyKeys(root, "", {"learning", "algorithm", "labels", "learner", "initial_return", "vectors_dir",
+    r.onlyKeys(root, "", {"learning", "algorithm", "labels", "learner", "initial_return", "heuristic_bonus", "vectors_dir",
                           "decisions_dir", "checkpoint_cycles", "outcome_timeout_cycles", "seed",
                           "pass", "dribble", "shoot", "rewards"});
     std::string on = "on";
@@ -74,6 +74,7 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
         }
     }
     r.number(root, "", "initial_return", c.initial_return, -1000, 1000);
+    r.number(root, "", "heuristic_bonus", c.heuristic_bonus, 0, 1000);
     std::string vectors = c.vectors_dir, decisions = c.decisions_dir;
     r.text(root, "", "vectors_dir", vectors, {});
     r.text(root, "", "decisions_dir", decisions, {});

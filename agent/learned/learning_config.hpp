@@ -83,6 +83,7 @@ struct LearningConfig {
     int labels = 3;
     learning::LearnerParams learner;    // its initialQ is set per activity from initial_return
     double initial_return = 20.0;       // Q(s,a) of every candidate before any learning
+    double heuristic_bonus = 0.0;       // added to the if-else decision's own candidate (0: none)
     std::string vectors_dir;            // absolute after loading; "" = do not persist
     std::string decisions_dir;          // absolute after loading; "" = do not record
     int checkpoint_cycles = 600;        // save the vectors this often (0: only at the end)
