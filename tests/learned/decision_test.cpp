@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 
+#include "agent/baseline_decision.hpp"
 #include "agent/learned/learned_decision.hpp"
 #include "learning/vector_file.hpp"
 #include "tests/learned/scene.hpp"
@@ -309,6 +311,65 @@ TEST(LearnedDecision, FieldPositionKeepsWhatADribbleLearnsToItsPartOfThePitch) {
     if (angle > 180.0) angle = 360.0 - angle;
     const std::vector<double> mu = muOf({labels3(0, 0, 2), labels3(angle, 0, 180), labels3(-35, -35, 35)});
     expectVector(d->learner(Activity::Dribble).vectors().q, qAfter(mu, -30.0, 0.0));
+}
+
+// With a heuristic bonus, fresh vectors (every Q level) play what the if-else decision plays:
+// its activity, and its receiver, goal point or (within 22.5 degrees) dribble direction.
+void expectSameChoice(const BallDecision& b, const BallDecision& h, const Vec2& me, const char* scene) {
+    ASSERT_EQ(b.activity, h.activity) << scene;
+    if (h.activity == Activity::Pass) EXPECT_EQ(b.candidate, h.candidate) << scene;
+    if (h.activity == Activity::Shoot) EXPECT_LE(std::abs(b.target.y() - h.target.y()), 1.0) << scene;
+    if (h.activity == Activity::Dribble)
+        EXPECT_LE(std::abs(core::normalizeAngle(core::angleOf(b.target - me) - core::angleOf(h.target - me))),
+                  core::deg2rad(22.5) + 1e-9)
+            << scene;
+}
+
+TEST(LearnedDecision, HeuristicBonusStartsFromTheIfElseChoice) {
+    LearningConfig c;
+    c.heuristic_bonus = 10.0;
+    const std::pair<const char*, void (*)(Scene&)> scenes[] = {
+        {"pass", passScene}, {"dribble", dribbleScene},
+        {"shot", [](Scene& s) {
+             s.at(Vec2(38, -3));
+             s.opponent(Vec2(52, 3), true);
+         }},
+        {"forward pass", [](Scene& s) {
+             s.at(Vec2(-10, 0));
+             s.teammate(9, Vec2(8, 3));
+             s.teammate(4, Vec2(-18, -10));
+         }}};
+    std::set<Activity> played;
+    for (const auto& [name, build] : scenes) {
+        Scene s;
+        build(s);
+        auto d = make(c);
+        const BallDecision h = BaselineDecision(c.team).decide(s.ctx());
+        played.insert(h.activity);
+        const BallDecision b = play(*d, s, 100);
+        expectSameChoice(b, h, s.view.self.pos, name);
+        EXPECT_NEAR(b.value, 20.0, 1e-9) << name;  // the value recorded is Q, not Q + bonus
+    }
+    EXPECT_EQ(played, (std::set<Activity>{Activity::Pass, Activity::Dribble, Activity::Shoot}));
+}
+
+// The bonus is a head start, not a rule: a candidate whose learned Q is more than the bonus
+// above the if-else choice's is played instead.
+TEST(LearnedDecision, ALearnedValueAboveTheBonusOverridesTheHeuristic) {
+    for (const double bonus : {10.0, 80.0}) {
+        Scene s;
+        passScene(s);
+        LearningConfig c = thesisConfig();
+        c.heuristic_bonus = bonus;
+        const BallDecision h = BaselineDecision(c.team).decide(s.ctx());
+        ASSERT_TRUE(h.activity == Activity::Pass || h.activity == Activity::Dribble);
+        const Activity other = h.activity == Activity::Pass ? Activity::Dribble : Activity::Pass;
+        test::TempDir dir("decision");
+        auto d = favouring(other, c, dir);  // the if-else choice's activity at Q = -50
+        const BallDecision b = play(*d, s, 100);
+        // 20 > -50 + 10, but 20 < -50 + 80.
+        EXPECT_EQ(b.activity, bonus < 70.0 ? other : h.activity) << "bonus " << bonus;
+    }
 }
 
 TEST(LearnedDecision, AChoiceThatWasNotKickedStartsNoPossession) {
