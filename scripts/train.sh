@@ -514,7 +514,7 @@ play_run() {
 collect() {
   local r g d header_g header_d incomplete=() running=""
   header_g="run,game,our_score,their_score,goal_diff,shots,goals,passes_completed,passes_intercepted,dribbles,possession_share,decisions,mean_reward,wall_s"
-  header_d="run,game,cycle,unum,activity,candidate,value,outcome,reward,pass_options,dribble_options,shoot_options"
+  header_d="run,game,cycle,unum,activity,candidate,value,outcome,reward,pass_options,dribble_options,shoot_options,heuristic"
   { echo "$header_g"; for r in $(seq 1 "$runs"); do d=$(done_games "$r"); for ((g = 1; g <= d; g++)); do
       cat "$out/runs/r$r/done/g$g/games.csv"; done; done; } | atomic_write "$out/games.csv"
   { echo "$header_d"; for r in $(seq 1 "$runs"); do d=$(done_games "$r"); for ((g = 1; g <= d; g++)); do

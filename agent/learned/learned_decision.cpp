@@ -193,9 +193,11 @@ BallDecision LearnedDecision::decide(const DecisionContext& ctx) {
     const bool must_clear = models_[0].set.empty() && w.ball.pos.x() < config_.team.own_area_clear_x &&
                             isPressed(w, config_.team.pressed_m);
     std::optional<Choice> choice = must_clear ? std::nullopt : chooseActivity();
+    std::optional<bool> followed;
     if (!must_clear && config_.heuristic_bonus > 0.0) {
         const std::optional<Choice> h = heuristicChoice(ctx);
         if (h && (!choice || h->value + config_.heuristic_bonus > choice->value)) choice = h;
+        followed = h && choice && h->model == choice->model && h->index == choice->index;
     }
     BallDecision d;
     if (!choice) {
@@ -220,6 +222,7 @@ BallDecision LearnedDecision::decide(const DecisionContext& ctx) {
     const double to_goal = core::angleOf(skills::WorldView::theirGoal() - w.self.pos);
     staged_.facts.goal_cos = std::cos(core::normalizeAngle(c.dir_rad - to_goal));
     staged_.set = m.set;  // the decision's candidates, kept for the update (reuses capacity)
+    staged_.heuristic = followed;
     for (std::size_t i = 0; i < models_.size(); ++i) staged_.options[i] = static_cast<int>(models_[i].set.size());
     return d;
 }
@@ -315,6 +318,7 @@ void LearnedDecision::executed(const BallDecision& choice, const DecisionContext
     pending_.facts = staged_.facts;
     pending_.mark = staged_.mark;
     pending_.options = staged_.options;
+    pending_.heuristic = staged_.heuristic;
     std::swap(pending_.set, staged_.set);
     staged_.active = false;
 }
@@ -332,6 +336,7 @@ void LearnedDecision::resolve(Outcome o, double max_next_q, double receive_x) {
     r.outcome = o;
     r.reward = rewardFor(pending_.facts, o, receive_x, config_.rewards);
     r.options = pending_.options;
+    r.heuristic = pending_.heuristic;
     if (r.reward && learning_)
         m.learner->update(pending_.set, pending_.index, *r.reward, isTerminal(o) ? 0.0 : max_next_q);
     record(r);
@@ -343,7 +348,9 @@ void LearnedDecision::record(const PossessionRecord& r) {
     records_ << r.cycle << ',' << r.unum << ',' << activityName(r.activity) << ',' << r.candidate << ','
              << r.value << ',' << outcomeName(r.outcome) << ',';
     if (r.reward) records_ << *r.reward;
-    records_ << ',' << r.options[0] << ',' << r.options[1] << ',' << r.options[2] << '\n';
+    records_ << ',' << r.options[0] << ',' << r.options[1] << ',' << r.options[2] << ',';
+    if (r.heuristic) records_ << (*r.heuristic ? 1 : 0);
+    records_ << '\n';
 }
 
 void LearnedDecision::writeSummary() {

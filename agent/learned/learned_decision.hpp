@@ -42,10 +42,11 @@ struct PossessionRecord {
     Outcome outcome = Outcome::Unresolved;
     std::optional<double> reward;  // none for unresolved
     std::array<int, 3> options{};  // pass, dribble and shoot candidates there were to choose from
+    std::optional<bool> heuristic; // played the if-else decision's choice; none without a bonus
 };
 
 inline constexpr const char* kDecisionsHeader =
-    "cycle,unum,activity,candidate,value,outcome,reward,pass_options,dribble_options,shoot_options";
+    "cycle,unum,activity,candidate,value,outcome,reward,pass_options,dribble_options,shoot_options,heuristic";
 
 class LearnedDecision : public Decision {
 public:
@@ -91,6 +92,7 @@ private:
         PendingMark mark;
         learning::CandidateSet set;
         std::array<int, 3> options{};
+        std::optional<bool> heuristic;
     };
 
     LearnedDecision(const LearningConfig& config, int unum);

@@ -317,12 +317,14 @@ TEST(LearnedDecision, FieldPositionKeepsWhatADribbleLearnsToItsPartOfThePitch) {
 // its activity, and its receiver, goal point or (within 22.5 degrees) dribble direction.
 void expectSameChoice(const BallDecision& b, const BallDecision& h, const Vec2& me, const char* scene) {
     ASSERT_EQ(b.activity, h.activity) << scene;
-    if (h.activity == Activity::Pass) EXPECT_EQ(b.candidate, h.candidate) << scene;
-    if (h.activity == Activity::Shoot) EXPECT_LE(std::abs(b.target.y() - h.target.y()), 1.0) << scene;
-    if (h.activity == Activity::Dribble)
-        EXPECT_LE(std::abs(core::normalizeAngle(core::angleOf(b.target - me) - core::angleOf(h.target - me))),
-                  core::deg2rad(22.5) + 1e-9)
-            << scene;
+    if (h.activity == Activity::Pass) {
+        EXPECT_EQ(b.candidate, h.candidate) << scene;
+    } else if (h.activity == Activity::Shoot) {
+        EXPECT_LE(std::abs(b.target.y() - h.target.y()), 1.0) << scene;
+    } else {
+        const double gap = core::normalizeAngle(core::angleOf(b.target - me) - core::angleOf(h.target - me));
+        EXPECT_LE(std::abs(gap), core::deg2rad(22.5) + 1e-9) << scene;
+    }
 }
 
 TEST(LearnedDecision, HeuristicBonusStartsFromTheIfElseChoice) {
@@ -369,6 +371,11 @@ TEST(LearnedDecision, ALearnedValueAboveTheBonusOverridesTheHeuristic) {
         const BallDecision b = play(*d, s, 100);
         // 20 > -50 + 10, but 20 < -50 + 80.
         EXPECT_EQ(b.activity, bonus < 70.0 ? other : h.activity) << "bonus " << bonus;
+        s.time(103);
+        s.owner(BallOwner::Opponent, 9);
+        d->observe(s.ctx());
+        ASSERT_TRUE(d->lastRecord() && d->lastRecord()->heuristic);
+        EXPECT_EQ(*d->lastRecord()->heuristic, bonus > 70.0) << "the record says whose choice it was";
     }
 }
 

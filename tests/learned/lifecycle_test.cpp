@@ -88,8 +88,9 @@ TEST(LearnedLifecycle, SavedAtTimeOverAndLoadedNextGame) {
     EXPECT_EQ(csv.rfind(std::string(kDecisionsHeader) + "\n", 0), 0u);
     // Fresh vectors value every candidate at the initial return, 20; the 5 forward directions
     // tie up to rounding, so the row names whichever one the learner took. With nobody near
-    // and 45 m to their goal there were no pass or shot candidates and 5 dribble directions.
-    const std::regex row("\n100,7,dribble,[0-4],20,opponent,-30,0,5,0\n");
+    // and 45 m to their goal there were no pass or shot candidates and 5 dribble directions;
+    // no heuristic (no bonus), so the last column is empty.
+    const std::regex row("\n100,7,dribble,[0-4],20,opponent,-30,0,5,0,\n");
     EXPECT_TRUE(std::regex_search(csv, row)) << csv;
     EXPECT_TRUE(std::filesystem::exists(dir.file("decisions/player_07.possession")));
 }

@@ -20,7 +20,7 @@ n=$(ls "$run"/vectors/player_*.yaml 2>/dev/null | wc -l)
 ((n == 10)) || fail "expected 10 vector files, found $n"
 grep -h '^games:' "$run"/vectors/player_*.yaml | grep -qv 'games: 2' && fail "some player did not count 2 games"
 grep -h 'updates:' "$run"/vectors/player_*.yaml | grep -qv 'updates: 0' || fail "no vector was ever updated"
-head -n 1 "$out/decisions.csv" | grep -qx 'run,game,cycle,unum,activity,candidate,value,outcome,reward,pass_options,dribble_options,shoot_options' ||
+head -n 1 "$out/decisions.csv" | grep -qx 'run,game,cycle,unum,activity,candidate,value,outcome,reward,pass_options,dribble_options,shoot_options,heuristic' ||
   fail "decisions.csv header"
 awk -F, 'NR > 1 && NF != 12 { bad = 1 } END { exit bad }' "$out/decisions.csv" || fail "decisions.csv row widths"
 # The activity played had a candidate to play: its options count is at least 1.
