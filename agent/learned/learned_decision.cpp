@@ -194,37 +194,57 @@ BallDecision LearnedDecision::decide(const DecisionContext& ctx) {
                             isPressed(w, config_.team.pressed_m);
     std::optional<Choice> choice = must_clear ? std::nullopt : chooseActivity();
     std::optional<bool> followed;
+    std::optional<BallDecision> if_else;
     if (!must_clear && config_.heuristic_bonus > 0.0) {
-        const std::optional<Choice> h = heuristicChoice(ctx);
-        if (h && (!choice || h->value + config_.heuristic_bonus > choice->value)) choice = h;
-        followed = h && choice && h->model == choice->model && h->index == choice->index;
+        const Heuristic h = heuristic(ctx);
+        // The if-else decision's clears (pressed in our third with nothing safe) are kept: they
+        // are not a learned choice, as above.
+        if (h.play.activity == Activity::Clear) {
+            staged_.active = false;
+            return h.play;
+        }
+        if (h.choice && (!choice || h.choice->value + config_.heuristic_bonus > choice->value)) choice = h.choice;
+        followed = h.choice && choice && h.choice->model == choice->model && h.choice->index == choice->index;
+        if (*followed) if_else = h.play;
     }
-    BallDecision d;
     if (!choice) {
         staged_.active = false;
         return must_clear ? clearDecision(w) : nothingSafeDecision(w);
     }
-    Model& m = models_[choice->model];
-    const Candidate& c = m.candidates[choice->index];
+    stage(*choice, w, if_else);
+    staged_.heuristic = followed;
+    const Model& m = models_[choice->model];
+    BallDecision d;
     d.activity = m.activity;
-    d.candidate = c.id;
-    d.target = c.target;
-    d.end_speed = c.end_speed;
+    d.candidate = staged_.candidate.id;
+    d.target = staged_.candidate.target;
+    d.end_speed = staged_.candidate.end_speed;
     d.value = choice->value;
+    return d;
+}
 
+// Keeps the choice for executed(). When it is the if-else decision's, the kick is that
+// decision's own (its target and speed: a through pass, one of its 16 dribble directions),
+// learned as the nearest candidate.
+void LearnedDecision::stage(const Choice& choice, const skills::WorldView& w,
+                            const std::optional<BallDecision>& if_else) {
+    const Model& m = models_[choice.model];
     staged_.active = true;
-    staged_.model = static_cast<int>(choice->model);
-    staged_.index = choice->index;
-    staged_.candidate = c;
-    staged_.value = choice->value;
+    staged_.model = static_cast<int>(choice.model);
+    staged_.index = choice.index;
+    staged_.candidate = m.candidates[choice.index];
+    if (if_else) {
+        staged_.candidate.target = if_else->target;
+        staged_.candidate.end_speed = if_else->end_speed;
+        staged_.candidate.dir_rad = core::angleOf(if_else->target - w.ball.pos);
+    }
+    staged_.value = choice.value;
     staged_.facts.activity = m.activity;
     staged_.facts.kick_x = w.ball.pos.x();
     const double to_goal = core::angleOf(skills::WorldView::theirGoal() - w.self.pos);
-    staged_.facts.goal_cos = std::cos(core::normalizeAngle(c.dir_rad - to_goal));
+    staged_.facts.goal_cos = std::cos(core::normalizeAngle(staged_.candidate.dir_rad - to_goal));
     staged_.set = m.set;  // the decision's candidates, kept for the update (reuses capacity)
-    staged_.heuristic = followed;
     for (std::size_t i = 0; i < models_.size(); ++i) staged_.options[i] = static_cast<int>(models_[i].set.size());
-    return d;
 }
 
 double LearnedDecision::maxNextQ() const {
@@ -289,15 +309,15 @@ std::optional<std::size_t> nearestCandidate(const std::vector<Candidate>& candid
 
 }  // namespace
 
-std::optional<LearnedDecision::Choice> LearnedDecision::heuristicChoice(const DecisionContext& ctx) {
-    const BallDecision h = heuristic_.decide(ctx);
-    if (h.activity != Activity::Pass && h.activity != Activity::Dribble && h.activity != Activity::Shoot)
-        return std::nullopt;
-    const std::size_t mi = index(h.activity);
+LearnedDecision::Heuristic LearnedDecision::heuristic(const DecisionContext& ctx) {
+    Heuristic h{heuristic_.decide(ctx), std::nullopt};
+    const Activity a = h.play.activity;
+    if (a != Activity::Pass && a != Activity::Dribble && a != Activity::Shoot) return h;
+    const std::size_t mi = index(a);
     const Model& m = models_[mi];
-    const auto i = nearestCandidate(m.candidates, h, ctx.view.self.pos, config_.shoot.point_spacing_m);
-    if (!i) return std::nullopt;
-    return Choice{mi, *i, m.learner->qValue(m.set.mu(*i))};
+    if (const auto i = nearestCandidate(m.candidates, h.play, ctx.view.self.pos, config_.shoot.point_spacing_m))
+        h.choice = Choice{mi, *i, m.learner->qValue(m.set.mu(*i))};
+    return h;
 }
 
 void LearnedDecision::executed(const BallDecision& choice, const DecisionContext& ctx) {

@@ -6,7 +6,8 @@
 // outcome (outcome.hpp) updates that activity's learner and adds to its total_reward.
 // With heuristic_bonus > 0 the candidate nearest to what the if-else decision would play
 // competes with Q(s,a) + heuristic_bonus (heuristically accelerated learning): the team
-// starts from the if-else play and departs from it where it has learned something better.
+// starts from the if-else play (its kicks, and its clears) and departs from it where it has
+// learned something better. What it learns is the nearest candidate's value.
 // Vectors are loaded from DIR/player_NN.yaml at the start and saved atomically at time over,
 // on a signal, when the server goes silent and every checkpoint_cycles; with learning off they
 // are frozen and never written.
@@ -106,7 +107,13 @@ private:
     };
     void buildCandidates(const skills::WorldView& w);
     std::optional<Choice> chooseActivity();
-    std::optional<Choice> heuristicChoice(const DecisionContext& ctx);
+    // What the if-else decision plays, and the candidate nearest to it (none: no candidate is).
+    struct Heuristic {
+        BallDecision play;
+        std::optional<Choice> choice;
+    };
+    Heuristic heuristic(const DecisionContext& ctx);
+    void stage(const Choice& choice, const skills::WorldView& w, const std::optional<BallDecision>& if_else);
     double maxNextQ() const;
     void resolve(Outcome o, double max_next_q, double receive_x);
     void record(const PossessionRecord& r);

@@ -313,10 +313,14 @@ TEST(LearnedDecision, FieldPositionKeepsWhatADribbleLearnsToItsPartOfThePitch) {
     expectVector(d->learner(Activity::Dribble).vectors().q, qAfter(mu, -30.0, 0.0));
 }
 
-// With a heuristic bonus, fresh vectors (every Q level) play what the if-else decision plays:
-// its activity, and its receiver, goal point or (within 22.5 degrees) dribble direction.
+// With a heuristic bonus, fresh vectors (every Q level) play what the if-else decision plays,
+// learned as the candidate with its receiver, the nearest goal point or the dribble direction
+// within 22.5 degrees.
+// The kick is the if-else decision's own: its target and speed.
 void expectSameChoice(const BallDecision& b, const BallDecision& h, const Vec2& me, const char* scene) {
     ASSERT_EQ(b.activity, h.activity) << scene;
+    EXPECT_NEAR((b.target - h.target).norm(), 0.0, 1e-9) << scene;
+    EXPECT_EQ(b.end_speed, h.end_speed) << scene;
     if (h.activity == Activity::Pass) {
         EXPECT_EQ(b.candidate, h.candidate) << scene;
     } else if (h.activity == Activity::Shoot) {
