@@ -95,10 +95,63 @@ skills::OptionParams passParams(const PassConfig& c, const skills::OptionParams&
     return o;
 }
 
+Candidate passCandidate(const skills::WorldView& w, const PassConfig& c, int unum, const Vec2& target,
+                        double end_speed) {
+    const Vec2 ball = w.ball.pos;
+    Candidate k;
+    k.id = unum;
+    k.action = static_cast<std::size_t>(unum - 2);
+    k.target = target;
+    k.end_speed = end_speed;
+    k.dir_rad = core::angleOf(target - ball);
+    k.crisp = {static_cast<double>(coneCount(w, ball, target, core::deg2rad(c.cone_deg), c.cone_beyond_m)),
+               (target - ball).norm(), target.x() - w.self.pos.x()};
+    return k;
+}
+
+Candidate dribbleCandidate(const skills::WorldView& w, const DribbleConfig& c, double dir, int index) {
+    const Vec2 me = w.self.pos;
+    const double to_goal = core::angleOf(skills::WorldView::theirGoal() - me);
+    Candidate k;
+    k.id = index;
+    k.action = static_cast<std::size_t>(index);
+    k.target = me + core::polar(c.look_ahead_m, dir);
+    k.dir_rad = dir;
+    // The ball's x is read only with field_position.
+    k.crisp = {static_cast<double>(coneCount(w, me, k.target, core::deg2rad(c.cone_deg), 0.0)),
+               std::abs(core::rad2deg(core::normalizeAngle(dir - to_goal))), w.ball.pos.x()};
+    return k;
+}
+
+Candidate shotCandidate(const skills::WorldView& w, const ShootConfig& c, const Vec2& point, int index) {
+    // An unseen goalie is assumed in the middle of his goal, where he usually is.
+    const wm::PlayerState* g = w.opponentGoalie();
+    const double goalie_y = g ? g->pos.y() : 0.0;
+    const Vec2 ball = w.ball.pos;
+    Candidate k;
+    k.id = static_cast<int>(std::lround(point.y()));
+    k.action = static_cast<std::size_t>(index);
+    k.target = point;
+    k.dir_rad = core::angleOf(point - ball);
+    k.crisp = {static_cast<double>(coneCount(w, ball, point, core::deg2rad(c.cone_deg), 0.0)),
+               std::abs(point.y() - goalie_y), (point - ball).norm()};
+    return k;
+}
+
+int nearestDribbleIndex(double dir) {
+    const int i = static_cast<int>(std::lround((core::rad2deg(core::normalizeAngle(dir)) + 90.0) / 45.0));
+    return ((i % kDribbleDirections) + kDribbleDirections) % kDribbleDirections;
+}
+
+int nearestShootIndex(double y, double spacing_m) {
+    const int step = std::min(static_cast<int>(std::lround(std::abs(y) / spacing_m)), (kShootPoints - 1) / 2);
+    if (step == 0) return 0;
+    return y > 0.0 ? 2 * step - 1 : 2 * step;
+}
+
 void passCandidates(const skills::WorldView& w, const PassConfig& c, const skills::OptionParams& team,
                     std::vector<Candidate>& out) {
     out.clear();
-    const Vec2 ball = w.ball.pos;
     const skills::OptionParams o = passParams(c, team);
     for (std::size_t ti = 0; ti < w.teammates.size(); ++ti) {
         const wm::PlayerState& t = w.teammates[ti];
@@ -106,17 +159,8 @@ void passCandidates(const skills::WorldView& w, const PassConfig& c, const skill
         // did not carry the goalie marker.
         if (t.unum <= 1 || t.unum > 1 + kPassActions) continue;
         const auto pass = skills::bestPassTo(w, o, ti);
-        if (!pass || !clearLine(w, ball, pass->target, c.clear_line_m)) continue;
-        Candidate k;
-        k.id = t.unum;
-        k.action = static_cast<std::size_t>(t.unum - 2);
-        k.target = pass->target;
-        k.end_speed = pass->end_speed;
-        k.dir_rad = core::angleOf(pass->target - ball);
-        k.crisp = {static_cast<double>(coneCount(w, ball, pass->target, core::deg2rad(c.cone_deg),
-                                                 c.cone_beyond_m)),
-                   (pass->target - ball).norm(), pass->target.x() - w.self.pos.x()};
-        out.push_back(k);
+        if (!pass || !clearLine(w, w.ball.pos, pass->target, c.clear_line_m)) continue;
+        out.push_back(passCandidate(w, c, t.unum, pass->target, pass->end_speed));
     }
 }
 
@@ -124,7 +168,6 @@ void dribbleCandidates(const skills::WorldView& w, const DribbleConfig& c,
                        std::vector<Candidate>& out) {
     out.clear();
     const Vec2 me = w.self.pos;
-    const double to_goal = core::angleOf(skills::WorldView::theirGoal() - me);
     const double hx = core::field::kHalfLength, hy = core::field::kHalfWidth;
     for (int i = 0; i < kDribbleDirections; ++i) {
         const double dir = dribbleDirection(i);
@@ -132,15 +175,8 @@ void dribbleCandidates(const skills::WorldView& w, const DribbleConfig& c,
             const Vec2 p = me + core::polar(c.off_pitch_check_m, dir);
             if (std::abs(p.x()) > hx || std::abs(p.y()) > hy) continue;
         }
-        const double goal_angle_deg = std::abs(core::rad2deg(core::normalizeAngle(dir - to_goal)));
-        if (goal_angle_deg > c.max_goal_angle_deg + 1e-9) continue;
-        Candidate k;
-        k.id = i;
-        k.action = static_cast<std::size_t>(i);
-        k.target = me + core::polar(c.look_ahead_m, dir);
-        k.dir_rad = dir;
-        k.crisp = {static_cast<double>(coneCount(w, me, k.target, core::deg2rad(c.cone_deg), 0.0)),
-                   goal_angle_deg, w.ball.pos.x()};  // the ball's x: read only with field_position
+        const Candidate k = dribbleCandidate(w, c, dir, i);
+        if (k.crisp[1] > c.max_goal_angle_deg + 1e-9) continue;
         out.push_back(k);
     }
     // Only the directions the dribbler keeps; when none is, all or none stay candidates.
@@ -153,19 +189,9 @@ void shootCandidates(const skills::WorldView& w, const ShootConfig& c, std::vect
     out.clear();
     const Vec2 ball = w.ball.pos;
     if ((Vec2(c.goal_x_m, 0.0) - ball).norm() > c.max_distance_m) return;
-    // An unseen goalie is assumed in the middle of his goal, where he usually is.
-    const wm::PlayerState* g = w.opponentGoalie();
-    const double goalie_y = g ? g->pos.y() : 0.0;
     for (int i = 0; i < kShootPoints; ++i) {
-        if (!shotIsSafe(w, Vec2(c.goal_x_m, shootPointY(i, c.point_spacing_m)), c)) continue;
-        Candidate k;
-        k.id = static_cast<int>(std::lround(shootPointY(i, c.point_spacing_m)));
-        k.action = static_cast<std::size_t>(i);
-        k.target = Vec2(c.goal_x_m, shootPointY(i, c.point_spacing_m));
-        k.dir_rad = core::angleOf(k.target - ball);
-        k.crisp = {static_cast<double>(coneCount(w, ball, k.target, core::deg2rad(c.cone_deg), 0.0)),
-                   std::abs(k.target.y() - goalie_y), (k.target - ball).norm()};
-        out.push_back(k);
+        const Vec2 point(c.goal_x_m, shootPointY(i, c.point_spacing_m));
+        if (shotIsSafe(w, point, c)) out.push_back(shotCandidate(w, c, point, i));
     }
 }
 

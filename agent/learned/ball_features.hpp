@@ -46,6 +46,18 @@ int coneCount(const skills::WorldView& w, const core::Vec2& from, const core::Ve
 bool clearLine(const skills::WorldView& w, const core::Vec2& from, const core::Vec2& to,
                double clearance_m);
 
+// One candidate and its state variables: the pass to receiver `unum` aimed at `target`, the
+// dribble in direction `dir` learned as direction `index`, the shot at `point` learned as
+// point `index`. The candidate sets below are made of these; the learned decision also makes
+// one for the if-else decision's own kick when no candidate is near it.
+Candidate passCandidate(const skills::WorldView& w, const PassConfig& c, int unum, const core::Vec2& target,
+                        double end_speed);
+Candidate dribbleCandidate(const skills::WorldView& w, const DribbleConfig& c, double dir, int index);
+Candidate shotCandidate(const skills::WorldView& w, const ShootConfig& c, const core::Vec2& point, int index);
+// The dribble direction (0..7) and shot point (0..6) nearest to a direction or a goal-line y.
+int nearestDribbleIndex(double dir);
+int nearestShootIndex(double y, double spacing_m);
+
 void passCandidates(const skills::WorldView& w, const PassConfig& c, const skills::OptionParams& team,
                     std::vector<Candidate>& out);
 void dribbleCandidates(const skills::WorldView& w, const DribbleConfig& c,

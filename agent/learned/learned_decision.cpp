@@ -309,14 +309,47 @@ std::optional<std::size_t> nearestCandidate(const std::vector<Candidate>& candid
 
 }  // namespace
 
+// The if-else decision's kick as a candidate of its activity, with its own state variables.
+std::optional<Candidate> LearnedDecision::candidateFor(const BallDecision& h, const skills::WorldView& w) const {
+    switch (h.activity) {
+        case Activity::Pass:
+            if (h.candidate < 2 || h.candidate > 1 + kPassActions) return std::nullopt;
+            return passCandidate(w, config_.pass, h.candidate, h.target, h.end_speed);
+        case Activity::Dribble: {
+            const double dir = core::angleOf(h.target - w.self.pos);
+            return dribbleCandidate(w, config_.dribble, dir, nearestDribbleIndex(dir));
+        }
+        case Activity::Shoot:
+            return shotCandidate(w, config_.shoot, h.target,
+                                 nearestShootIndex(h.target.y(), config_.shoot.point_spacing_m));
+        default:
+            return std::nullopt;
+    }
+}
+
+std::size_t LearnedDecision::addCandidate(Model& m, const Candidate& k) {
+    m.candidates.push_back(k);
+    const std::size_t n = m.candidates.size();
+    m.set.resize(n);  // keeps the rows' memberships, resets their action ids
+    for (std::size_t i = 0; i < n; ++i) m.set.setAction(i, m.candidates[i].action);
+    m.space.fill(m.set, n - 1, k.crisp.data());
+    return n - 1;
+}
+
 LearnedDecision::Heuristic LearnedDecision::heuristic(const DecisionContext& ctx) {
     Heuristic h{heuristic_.decide(ctx), std::nullopt};
     const Activity a = h.play.activity;
     if (a != Activity::Pass && a != Activity::Dribble && a != Activity::Shoot) return h;
     const std::size_t mi = index(a);
-    const Model& m = models_[mi];
-    if (const auto i = nearestCandidate(m.candidates, h.play, ctx.view.self.pos, config_.shoot.point_spacing_m))
-        h.choice = Choice{mi, *i, m.learner->qValue(m.set.mu(*i))};
+    Model& m = models_[mi];
+    std::optional<std::size_t> i =
+        nearestCandidate(m.candidates, h.play, ctx.view.self.pos, config_.shoot.point_spacing_m);
+    // No candidate is near it (the candidate filters are not the if-else decision's): the
+    // kick joins its activity's candidates, so that its outcome is learned too.
+    if (!i) {
+        if (const std::optional<Candidate> k = candidateFor(h.play, ctx.view)) i = addCandidate(m, *k);
+    }
+    if (i) h.choice = Choice{mi, *i, m.learner->qValue(m.set.mu(*i))};
     return h;
 }
 

@@ -113,6 +113,8 @@ private:
         std::optional<Choice> choice;
     };
     Heuristic heuristic(const DecisionContext& ctx);
+    std::optional<Candidate> candidateFor(const BallDecision& h, const skills::WorldView& w) const;
+    static std::size_t addCandidate(Model& m, const Candidate& k);
     void stage(const Choice& choice, const skills::WorldView& w, const std::optional<BallDecision>& if_else);
     double maxNextQ() const;
     void resolve(Outcome o, double max_next_q, double receive_x);

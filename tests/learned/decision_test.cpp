@@ -359,6 +359,31 @@ TEST(LearnedDecision, HeuristicBonusStartsFromTheIfElseChoice) {
     EXPECT_EQ(played, (std::set<Activity>{Activity::Pass, Activity::Dribble, Activity::Shoot}));
 }
 
+// When no candidate is near the if-else kick (here the filter leaves no dribble direction),
+// the kick joins the candidates with its own state, and its outcome is learned.
+TEST(LearnedDecision, HeuristicKickWithNoCandidateNearItIsLearnedWithItsOwnState) {
+    Scene s;
+    dribbleScene(s);
+    LearningConfig c = qConfig();
+    c.heuristic_bonus = 10.0;
+    c.dribble.max_goal_angle_deg = 1.0;  // the 8 fixed directions are all > 6 degrees off
+    auto d = make(c);
+    const BallDecision h = BaselineDecision(c.team).decide(s.ctx());
+    ASSERT_EQ(h.activity, Activity::Dribble);
+    const BallDecision b = play(*d, s, 300);
+    expectSameChoice(b, h, s.view.self.pos, "dribble");
+    s.time(303);
+    s.owner(BallOwner::Opponent, 9);
+    d->observe(s.ctx());
+    ASSERT_TRUE(d->lastRecord());
+    EXPECT_EQ(d->lastRecord()->candidate, 2);  // learned as the nearest direction, 0 degrees
+    const Vec2 me = s.view.self.pos;
+    const double angle = std::abs(core::rad2deg(core::normalizeAngle(
+        core::angleOf(h.target - me) - core::angleOf(skills::WorldView::theirGoal() - me))));
+    expectVector(d->learner(Activity::Dribble).vectors().q,
+                 qAfter(muOf({labels3(0, 0, 2), labels3(angle, 0, 180)}), -30.0, 0.0));
+}
+
 // The bonus is a head start, not a rule: a candidate whose learned Q is more than the bonus
 // above the if-else choice's is played instead.
 TEST(LearnedDecision, ALearnedValueAboveTheBonusOverridesTheHeuristic) {
