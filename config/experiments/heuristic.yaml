@@ -1,0 +1,29 @@
+# The if-else decision as a heuristic (learning.yaml's heuristic_bonus): the thesis's protocol
+# (5 runs x 10 full games of PHC against the Dummy) with the bonus that lets the learners
+# depart from the if-else play where they have learned better (10), and with one no learned
+# value can beat (1000: the if-else play, learned but never departed from). Measured in
+# docs/learning.md ("The if-else decision as a heuristic"):
+#   scripts/experiment.sh --spec config/experiments/heuristic.yaml --jobs 2 --kickoff-wait 300
+campaign: heuristic
+description: >
+  PHC against the Dummy (baseline) team, 5 runs x 10 full games, starting from the if-else
+  decision's play with a bonus of 10 (may depart from it) and 1000 (never departs).
+defaults:
+  runs: 5
+  games: 10
+  seed: 1
+  wss: off
+  algorithm: phc
+  opponents: [baseline]
+  server: fuzzball-server
+  server_options:
+    half_time: 300
+series:
+  bonus-10:
+    learning: {heuristic_bonus: 10}
+  bonus-1000:
+    learning: {heuristic_bonus: 1000}
+plots:
+  - file: heuristic.png
+    title: PHC against the Dummy, starting from the if-else play
+    series: [bonus-10, bonus-1000]
