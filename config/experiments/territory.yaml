@@ -24,7 +24,7 @@ series:
   # A point per metre; a loss at our goal line costs -60 instead of -30.
   progress-1-depth-30:
     learning: {rewards.progress_per_m: 1.0, rewards.lost_depth_extra: -30}
-  # Two points per metre (a 10 m gain is worth a goal's 75 over four passes), the same depth.
+  # Two points per metre (a 10 m gain earns +20, the best completed pass), the same depth.
   progress-2-depth-30:
     learning: {rewards.progress_per_m: 2.0, rewards.lost_depth_extra: -30}
 plots:
