@@ -1,7 +1,7 @@
 // The goalie shooting drill: a scripted shooter shoots 50 times from 15-25 m at
 // random points of the goal with the default noise (sensor and actuator), on the in-process
 // fuzzball-server simulation; our GoalieBrain (world model, skills) defends. Reports the save
-// rate over the shots on target (88% at this seed).
+// rate over the shots on target (90% at this seed: 5 goals of 48 on target).
 #include <gtest/gtest.h>
 
 #include <cmath>
