@@ -7,6 +7,9 @@ description: >
   PHC against the Dummy (baseline) team, 5 runs x 10 full games, with one value of
   config/learning.yaml changed per series.
 defaults:
+  # The thesis's decision, whatever config/learning.yaml ships: no if-else heuristic, the
+  # optimistic start.
+  learning: {heuristic_bonus: 0, initial_return: 20}
   runs: 5
   games: 10
   seed: 1

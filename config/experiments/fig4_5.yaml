@@ -7,6 +7,9 @@ campaign: fig4_5
 description: >
   Q-learning vs PHC against the Dummy (baseline) team; reward per possession over games.
 defaults:
+  # The thesis's decision, whatever config/learning.yaml ships: no if-else heuristic, the
+  # optimistic start.
+  learning: {heuristic_bonus: 0, initial_return: 20}
   runs: 5
   games: 10
   seed: 1

@@ -9,6 +9,9 @@ description: >
 vars:
   strong_team: null         # required: the strong team's start command
 defaults:
+  # The thesis's decision, whatever config/learning.yaml ships: no if-else heuristic, the
+  # optimistic start.
+  learning: {heuristic_bonus: 0, initial_return: 20}
   runs: 5
   games: 10
   seed: 1

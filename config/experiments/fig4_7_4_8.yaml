@@ -11,6 +11,9 @@ description: >
 vars:
   second_team: self
 defaults:
+  # The thesis's decision, whatever config/learning.yaml ships: no if-else heuristic, the
+  # optimistic start.
+  learning: {heuristic_bonus: 0, initial_return: 20}
   runs: 5
   games: 4
   seed: 1

@@ -5,6 +5,9 @@ campaign: fig4_9
 description: >
   PHC with and without weighted strategy sharing against the Dummy (baseline) team.
 defaults:
+  # The thesis's decision, whatever config/learning.yaml ships: no if-else heuristic, the
+  # optimistic start.
+  learning: {heuristic_bonus: 0, initial_return: 20}
   runs: 5
   games: 10
   seed: 1

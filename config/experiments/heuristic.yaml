@@ -11,6 +11,8 @@ description: >
   decision's play with a bonus of 10 (may depart from it) and 1000 (never departs), and with
   10 from Q = 0.
 defaults:
+  # The optimistic start of the thesis unless a series says otherwise.
+  learning: {initial_return: 20}
   runs: 5
   games: 10
   seed: 1

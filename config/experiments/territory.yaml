@@ -8,6 +8,9 @@ description: >
   PHC against the Dummy (baseline) team, 5 runs x 10 full games, with ground gained while the
   ball stays ours rewarded, and losses deep in our half penalised more.
 defaults:
+  # The thesis's decision, whatever config/learning.yaml ships: no if-else heuristic, the
+  # optimistic start.
+  learning: {heuristic_bonus: 0, initial_return: 20}
   runs: 5
   games: 10
   seed: 1

@@ -5,6 +5,9 @@ campaign: thesis_dummy
 description: >
   PHC, Q-learning and PHC with WSS against the Dummy (baseline) team, 5 runs x 10 full games.
 defaults:
+  # The thesis's decision, whatever config/learning.yaml ships: no if-else heuristic, the
+  # optimistic start.
+  learning: {heuristic_bonus: 0, initial_return: 20}
   runs: 5
   games: 10
   seed: 1
