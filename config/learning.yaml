@@ -24,15 +24,19 @@ learner:
 # The expected return Q(s,a) every candidate of every activity starts with. A fuzzy state's
 # memberships add up to labels^(variables - 1) (9 for pass and shoot, 3 for dribble), so each
 # activity's q(k) starts at initial_return over that: the three activities then start level
-# and are compared on one reward scale. 20 is optimistic (a completed 20 m forward pass), so
-# an untried candidate is tried before one that has disappointed.
-initial_return: 20.0
+# and are compared on one reward scale. 0 is neutral: with the if-else heuristic below, an
+# untried candidate does not outbid the if-else choice before it has earned it (measured in
+# docs/learning.md). The thesis starts at an optimistic 20 (a completed 20 m forward pass),
+# so that an untried candidate is tried before one that has disappointed.
+initial_return: 0.0
 # The if-else decision as a heuristic (heuristically accelerated learning, Bianchi et al.
 # 2008): the candidate nearest to what the if-else decision would play (the same receiver,
 # goal point or dribble direction) competes with its Q(s,a) plus this bonus, so the team
 # starts from the if-else play and departs from it where another candidate has learned a
-# value more than the bonus above it. 0: no heuristic (the thesis).
-heuristic_bonus: 0.0
+# value more than the bonus above it. 10 (half a completed forward pass) with the neutral
+# start above is the best of the series measured in docs/learning.md. 0: no heuristic (the
+# thesis).
+heuristic_bonus: 10.0
 # Where each player keeps player_NN.yaml (relative to this file; --vectors and
 # FUZZBALL_VECTORS_DIR override it). Loaded at the start if present, saved atomically at
 # time over, on SIGINT / SIGTERM, when the server goes silent and every checkpoint.

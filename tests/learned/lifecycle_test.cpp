@@ -255,6 +255,11 @@ TEST(LearnedLifecycle, FactoryAndShippedConfig) {
     EXPECT_DOUBLE_EQ(loaded->rewards.pass_intercepted, def.rewards.pass_intercepted);
     EXPECT_DOUBLE_EQ(loaded->rewards.shoot_goal, def.rewards.shoot_goal);
     EXPECT_DOUBLE_EQ(loaded->rewards.dribble_max, def.rewards.dribble_max);
+    // Where it departs from the thesis's defaults: it starts from the if-else play.
+    EXPECT_DOUBLE_EQ(loaded->heuristic_bonus, 10.0);
+    EXPECT_DOUBLE_EQ(loaded->initial_return, 0.0);
+    EXPECT_DOUBLE_EQ(def.heuristic_bonus, 0.0);
+    EXPECT_DOUBLE_EQ(def.initial_return, 20.0);
     EXPECT_EQ(loaded->vectors_dir,
               std::filesystem::weakly_canonical(std::string(FUZZBALL_SOURCE_DIR) + "/out/vectors").string());
 

@@ -22,8 +22,8 @@ grep -h '^games:' "$run"/vectors/player_*.yaml | grep -qv 'games: 2' && fail "so
 grep -h 'updates:' "$run"/vectors/player_*.yaml | grep -qv 'updates: 0' || fail "no vector was ever updated"
 head -n 1 "$out/decisions.csv" | grep -qx 'run,game,cycle,unum,activity,candidate,value,outcome,reward,pass_options,dribble_options,shoot_options,heuristic' ||
   fail "decisions.csv header"
-awk -F, 'NR > 1 && (NF != 13 || $13 != "") { bad = 1 } END { exit bad }' "$out/decisions.csv" ||
-  fail "decisions.csv row widths (13 columns, no heuristic without a bonus)"
+awk -F, 'NR > 1 && (NF != 13 || ($13 != "0" && $13 != "1")) { bad = 1 } END { exit bad }' "$out/decisions.csv" ||
+  fail "decisions.csv row widths (13 columns, the heuristic column 0 or 1: the shipped bonus is on)"
 # The activity played had a candidate to play: its options count is at least 1.
 awk -F, 'NR > 1 && (($5 == "pass" && $10 < 1) || ($5 == "dribble" && $11 < 1) || ($5 == "shoot" && $12 < 1)) { bad = 1 } END { exit bad }' \
   "$out/decisions.csv" || fail "a decision without a candidate of its activity"
