@@ -31,7 +31,17 @@ series:
   # an untried candidate does not outbid the if-else choice before it has been tried.
   bonus-10-init-0:
     learning: {heuristic_bonus: 10, initial_return: 0}
+  # The shipped decision with Q-learning and with WSS: the thesis's claims (figs 4.5, 4.9).
+  bonus-10-init-0-q:
+    algorithm: q
+    learning: {heuristic_bonus: 10, initial_return: 0}
+  bonus-10-init-0-wss:
+    wss: on
+    learning: {heuristic_bonus: 10, initial_return: 0}
 plots:
   - file: heuristic.png
     title: PHC against the Dummy, starting from the if-else play
     series: [bonus-10, bonus-1000, bonus-10-init-0]
+  - file: heuristic_claims.png
+    title: The shipped decision (heuristic), PHC vs Q-learning vs PHC with WSS
+    series: [bonus-10-init-0, bonus-10-init-0-q, bonus-10-init-0-wss]
