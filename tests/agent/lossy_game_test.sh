@@ -128,7 +128,9 @@ for d in ("to_server", "to_client"):
     st = s[d]
     assert st["received"] > 40 * half, (d, st)  # 11 players, 20 * half cycles: far more
     share = st["dropped"] / st["received"]
-    assert abs(share - loss) < 0.03, (d, share, loss)
+    # Each datagram is dropped at random: 4 binomial standard deviations (0.03 was 2.3 at
+    # 30% of 1,300 datagrams, and failed once in that many games).
+    assert abs(share - loss) < 4.0 * (loss * (1.0 - loss) / st["received"]) ** 0.5 + 0.005, (d, share, loss)
 PY
 if [ "$WANT" = win ]; then
   "$BIN/fuzzball-rcg-stats" --team Fuzzball "$rcg" >"$work/stats.txt" || fail "fuzzball-rcg-stats failed"
