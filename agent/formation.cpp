@@ -108,14 +108,17 @@ core::Result<Formation> loadFormation(const std::string& path) {
     const YAML::Node def = r.child(root, "", "defence");
     r.onlyKeys(def, "defence", {"line_behind_ball_m", "line_min_x", "line_max_x",
                                 "midfield_behind_ball_m", "forward_ahead_of_ball_m",
-                                "tight_mark_goal_dist_m"});
+                                "tight_mark_goal_dist_m", "goal_side_of_ball_m", "deepest_line_x"});
     r.number(def, "defence", "tight_mark_goal_dist_m", f.tight_mark_goal_dist_m, 0.0, 120.0);
     r.number(def, "defence", "midfield_behind_ball_m", f.midfield_behind_ball_m, -30.0, 60.0);
     r.number(def, "defence", "forward_ahead_of_ball_m", f.forward_ahead_of_ball_m, -30.0, 100.0);
     r.number(def, "defence", "line_behind_ball_m", f.line_behind_ball_m, 0.0, 60.0);
     r.number(def, "defence", "line_min_x", f.line_min_x, -52.0, 0.0);
     r.number(def, "defence", "line_max_x", f.line_max_x, -52.0, 52.0);
+    r.number(def, "defence", "goal_side_of_ball_m", f.goal_side_of_ball_m, 0.0, 20.0);
+    r.number(def, "defence", "deepest_line_x", f.deepest_line_x, -52.0, 0.0);
     if (f.line_max_x < f.line_min_x) r.fail("defence.line_max_x", "must not be below line_min_x");
+    if (f.deepest_line_x > f.line_min_x) r.fail("defence.deepest_line_x", "must not be above line_min_x");
 
     const YAML::Node players = r.child(root, "", "players");
     for (int unum = 2; unum <= 11; ++unum) {
@@ -154,6 +157,11 @@ core::Result<Formation> loadFormation(const std::string& path) {
     return f;
 }
 
+double defensiveLineX(const Formation& f, double ball_x) {
+    const double line = std::clamp(ball_x - f.line_behind_ball_m, f.line_min_x, f.line_max_x);
+    return std::min(line, std::max(ball_x - f.goal_side_of_ball_m, f.deepest_line_x));
+}
+
 PositionTarget positionTarget(const Formation& f, const PositioningFlc& flc,
                               const skills::WorldView& w, std::optional<double> offside_x,
                               bool ball_ours) {
@@ -172,11 +180,11 @@ PositionTarget positionTarget(const Formation& f, const PositioningFlc& flc,
         // Defenders hold one line and the rest defend behind the ball; the marked opponent
         // (one marker each) pulls the target to him, a defender leaving the line only for an
         // opponent near our goal.
-        const double line = std::clamp(ball.x() - f.line_behind_ball_m, f.line_min_x, f.line_max_x);
+        const double line = defensiveLineX(f, ball.x());
         if (slot.role == Role::Defender) p.x() = line;
         if (slot.role == Role::Midfielder) p.x() = std::min(p.x(), ball.x() - f.midfield_behind_ball_m);
         if (slot.role == Role::Forward) p.x() = std::min(p.x(), ball.x() + f.forward_ahead_of_ball_m);
-        p.x() = std::max(p.x(), f.line_min_x);
+        p.x() = std::max(p.x(), line);
         if (const auto mark = assignedMark(f, w)) {
             const Vec2 opp = w.opponents[*mark].pos;
             p = markPoint(f, opp, ball);

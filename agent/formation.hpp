@@ -54,6 +54,10 @@ struct Formation {
     double line_behind_ball_m = 14.0;
     double line_min_x = -44.0;
     double line_max_x = -8.0;
+    // A ball deeper than that: the line (and everyone) drops to goal_side_of_ball_m goal-side
+    // of the ball, down to deepest_line_x; a line upfield of the ball defends nothing.
+    double goal_side_of_ball_m = 2.0;
+    double deepest_line_x = -48.0;
     // The ball not ours: midfielders stay at least this far goal-side of the ball (x), and
     // forwards no further than this ahead of it, so the team defends as one block.
     double midfield_behind_ball_m = 3.0;
@@ -71,6 +75,9 @@ struct Formation {
 core::Result<Formation> loadFormation(const std::string& path);
 
 std::string_view roleName(Role r);
+
+// The x of the defensive line while the ball is not ours (team frame).
+double defensiveLineX(const Formation& f, double ball_x);
 
 // Where a field player stands in open play. `offside_x` is the team-frame offside line
 // (nothing: ignore offside); `ball_ours` turns off covering (we attack).

@@ -58,9 +58,14 @@ defence:
   line_behind_ball_m: 14.0
   line_min_x: -40.0
   line_max_x: -8.0
+  # A ball deeper than that never has the line upfield of it: the line (and with it the
+  # midfielders and forwards, who never stand deeper than the line) drops to
+  # goal_side_of_ball_m goal-side of the ball, but not below deepest_line_x.
+  goal_side_of_ball_m: 2.0
+  deepest_line_x: -48.0
   # The rest of the team defends as one block with them: midfielders at least
   # midfield_behind_ball_m goal-side of the ball's x, forwards at most forward_ahead_of_ball_m
-  # ahead of it (and nobody deeper than line_min_x).
+  # ahead of it (and nobody deeper than the line).
   midfield_behind_ball_m: 3.0
   # An opponent nearer our goal than this (m) is marked tightly: his marker leaves the line
   # for him (a free shooter there scores).

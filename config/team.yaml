@@ -106,8 +106,13 @@ stamina:
   min_position_power: 60.0
 
 goalie:
-  # Stand on the ball-goal line this far (m) in front of the goal line ...
+  # Guarding, the goalie stands on the bisector of the angle the posts make at the ball,
+  # line_depth_m (m) in front of the goal line, plus guard_advance_share of how much nearer
+  # than 40 m the ball is (nearer the shooter, less of the goal to cover), at most
+  # guard_max_depth_m out ...
   line_depth_m: 1.5
+  guard_advance_share: 0.15
+  guard_max_depth_m: 7.0
   # ... advancing toward the ball at most this far (m) from the goal centre.
   max_advance_m: 12.0
   # Leave the goal for a loose ball the goalie reaches this many cycles before any opponent.

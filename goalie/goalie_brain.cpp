@@ -38,7 +38,7 @@ std::optional<double> GoalieGeometry::goalLineCrossingY(const Vec2& pos, const V
 GoalieBrain::GoalieBrain(const AgentSetup& setup, const core::msg::InitReply& init)
     : agent::AgentBase(setup, init) {}
 
-Vec2 GoalieBrain::guardPoint(const Vec2& ball, double line_depth_m, double goal_width_m) {
+Vec2 GoalieBrain::guardPoint(const Vec2& ball, const agent::GoalieParams& g, double goal_width_m) {
     // The bisector of the angle the posts make at the ball meets the goal line where the
     // distances to the posts divide it (angle bisector theorem): the goalie stands on it.
     const double half = goal_width_m / 2.0;
@@ -47,11 +47,12 @@ Vec2 GoalieBrain::guardPoint(const Vec2& ball, double line_depth_m, double goal_
     const Vec2 foot(-field::kHalfLength, -half + 2.0 * half * da / std::max(1e-6, da + db));
     const Vec2 to_ball = ball - foot;
     const double d = to_ball.norm();
-    // Further out as the ball comes nearer: cut the angle, but stay in the goal area.
-    const double r = std::clamp(line_depth_m + 0.05 * std::min(d, 40.0), line_depth_m, 4.5);
-    Vec2 p = d < 1e-6 ? Vec2(foot.x() + line_depth_m, foot.y()) : Vec2(foot + to_ball * (std::min(r, d) / d));
-    p.x() = std::clamp(p.x(), -field::kHalfLength + 0.5,
-                       -field::kHalfLength + field::kGoalAreaLength - 0.3);
+    // Further out as the ball comes nearer: the nearer the goalie is to the shooter, the
+    // narrower the angle it has to cover.
+    const double r = std::clamp(g.line_depth_m + g.guard_advance_share * (40.0 - std::min(d, 40.0)),
+                                g.line_depth_m, std::max(g.line_depth_m, g.guard_max_depth_m));
+    Vec2 p = d < 1e-6 ? Vec2(foot.x() + g.line_depth_m, foot.y()) : Vec2(foot + to_ball * (std::min(r, d) / d));
+    p.x() = std::clamp(p.x(), -field::kHalfLength + 0.5, -field::kHalfLength + g.guard_max_depth_m);
     p.y() = std::clamp(p.y(), -(field::kGoalAreaHalfWidth - 2.5), field::kGoalAreaHalfWidth - 2.5);
     return p;
 }
@@ -209,7 +210,7 @@ std::optional<skills::BodyCommand> GoalieBrain::guard() {
     if (!w.ball.known) return skills::turnCommand(core::deg2rad(60.0));
     // Aim at where the ball will be shortly, so the goalie is ready when it arrives.
     const Vec2 ball_soon = skills::ballPositionAfter(w.ball.pos, w.ball.vel, w.params().ball_decay, 3);
-    const Vec2 p = guardPoint(ball_soon, config().goalie.line_depth_m, w.params().goal_width);
+    const Vec2 p = guardPoint(ball_soon, config().goalie, w.params().goal_width);
     skills::GoToOptions opt;
     opt.dist_tolerance_m = 0.4;
     opt.stamina_reserve = config().stamina.goalie_guard_reserve;

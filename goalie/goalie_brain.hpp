@@ -28,7 +28,7 @@ public:
     GoalieBrain(const AgentSetup& setup, const core::msg::InitReply& init);
 
     // The guard position for a ball at `ball` (team frame).
-    static core::Vec2 guardPoint(const core::Vec2& ball, double line_depth_m, double goal_width_m);
+    static core::Vec2 guardPoint(const core::Vec2& ball, const agent::GoalieParams& g, double goal_width_m);
 
 protected:
     void act(agent::ActionEffector& out) override;

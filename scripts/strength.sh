@@ -7,7 +7,7 @@
 #
 #   scripts/strength.sh --opponent baseline|'COMMAND' [--games N] [--server PATH] [--seed N]
 #                       [--bin-dir DIR] [--config FILE] [--out DIR] [--port N] [--timeout S]
-#                       [--no-heatmap]
+#                       [--no-heatmap] [--traces]
 #                       [server::NAME=VALUE ...]
 #
 #   --opponent  baseline: the scripted team; 'COMMAND': a team's start script, run with
@@ -18,13 +18,15 @@
 #   --bin-dir   where our binaries are (default build/bin); the team starts with scripts/start.sh
 #   --config    our team's configuration (default: config/team.yaml), as start.sh --config
 #   --out       folder for game logs, the CSV (games.csv) and heat maps (default out/strength)
+#   --traces    our players write their per-cycle traces into GAME_FOLDER/traces (start.sh
+#               --log-dir): what each one did, cycle by cycle
 #   server::... options for the server, e.g. server::half_time=20 for short test games.
 # Prints a progress line with an ETA after every game and the summary at the end.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-usage() { sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; }
 
-opponent=baseline games=5 server_bin="" seed="" port=6000 timeout_s=1800 heatmap=1
+opponent=baseline games=5 server_bin="" seed="" port=6000 timeout_s=1800 heatmap=1 traces=0
 bin_dir="$ROOT/build/bin" out_dir="$ROOT/out/strength"
 server_args=()
 team_config=""
@@ -40,6 +42,7 @@ while (($#)); do
     --port) port=${2:?--port needs a number}; shift 2 ;;
     --timeout) timeout_s=${2:?--timeout needs seconds}; shift 2 ;;
     --no-heatmap) heatmap=0; shift ;;
+    --traces) traces=1; shift ;;
     server::*) server_args+=("$1"); shift ;;
     -h|--help) usage; exit 0 ;;
     *) echo "strength.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -78,6 +81,8 @@ trap 'echo "strength.sh: interrupted" >&2; exit 130' INT TERM
 play_game() {
   local dir=$1 game_seed=$2
   mkdir -p "$dir"
+  local trace_args=()
+  ((traces)) && trace_args=(--log-dir "$dir/traces")
   local args=(server::port="$port" server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2))
               server::synch_mode=true server::auto_mode=true server::game_logging=true
               server::game_log_dir="$dir" server::text_logging=false "${server_args[@]}")
@@ -88,7 +93,8 @@ play_game() {
   for _ in $(seq 1 100); do udp_busy "$port" && break; sleep 0.05; done
   udp_busy "$port" || { cat "$dir/server.out" >&2; echo "strength.sh: no server on $port" >&2; return 1; }
   FUZZBALL_BIN_DIR="$bin_dir" setsid nice -n 10 "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$port" \
-    -t Fuzzball ${team_config:+--config "$team_config"} >"$dir/fuzzball.out" 2>&1 &
+    -t Fuzzball ${team_config:+--config "$team_config"} ${trace_args[@]+"${trace_args[@]}"} \
+    >"$dir/fuzzball.out" 2>&1 &
   local team_pid=$!
   group_pids+=("$team_pid")
   sleep 0.5

@@ -2,6 +2,7 @@
 # dribble, pass, shoot, clear, neck and view). Each returns commands; none sends anything.
 add_library(fuzzball_skills STATIC
   ball_options.cpp
+  ball_push.cpp
   body_ball.cpp
   body_intercept.cpp
   body_kick.cpp

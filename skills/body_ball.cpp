@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "skills/ball_push.hpp"
 #include "skills/body_intercept.hpp"
 #include "skills/body_model.hpp"
 #include "skills/body_move.hpp"
@@ -132,12 +133,15 @@ Vec2 bestShootPoint(const WorldView& w) {
     return best;
 }
 
-std::optional<KickPlan> clearBall(const WorldView& w) {
+namespace {
+
+// The forward direction (-90..90 degrees) whose 30 m line passes farthest from every
+// opponent, leaving the pitch counted half; straight ahead on ties.
+double roomiestClearDirection(const WorldView& w) {
     double best_dir = 0.0, best_room = -1.0;
     for (int k = -6; k <= 6; ++k) {
-        const double dir = k * kPi / 12.0;  // -90..90 degrees, forward
+        const double dir = k * kPi / 12.0;
         const Vec2 end = w.ball.pos + core::polar(30.0, dir);
-        // Room: distance of the nearest opponent to the clearing line, penalise leaving the pitch.
         double room = 30.0;
         for (const auto& o : w.opponents) {
             const Vec2 rel = o.pos - w.ball.pos;
@@ -146,13 +150,41 @@ std::optional<KickPlan> clearBall(const WorldView& w) {
             room = std::min(room, (o.pos - (w.ball.pos + u * along)).norm());
         }
         if (std::abs(end.y()) > core::field::kHalfWidth) room *= 0.5;
-        room -= 0.05 * std::abs(k);  // prefer straight ahead on ties
+        room -= 0.05 * std::abs(k);
         if (room > best_room) {
             best_room = room;
             best_dir = dir;
         }
     }
-    return planKick(w, w.ball.pos + core::polar(40.0, best_dir), w.params().ball_speed_max);
+    return best_dir;
+}
+
+}  // namespace
+
+std::optional<KickPlan> clearBall(const WorldView& w) {
+    // First choice: one kick, now, that a teammate collects before any opponent.
+    KickOptions one;
+    one.max_steps = 1;
+    std::optional<KickPlan> best;
+    double best_value = -1e9;
+    for (int k = -6; k <= 6; ++k) {
+        const Vec2 target = w.ball.pos + core::polar(40.0, k * kPi / 12.0);
+        auto plan = planKick(w, target, w.params().ball_speed_max, one);
+        if (!plan || plan->first_speed < 1.0) continue;
+        const PushJudgement j = judgePush(w, core::polar(plan->first_speed, k * kPi / 12.0));
+        if (j.ours && j.value > best_value) {
+            best_value = j.value;
+            best = plan;
+        }
+    }
+    if (best) return best;
+    // Else as far as possible through the most room: in one kick when an opponent can play
+    // the ball next cycle (a second kick would come too late), else at full speed.
+    const Vec2 target = w.ball.pos + core::polar(40.0, roomiestClearDirection(w));
+    if (w.intercepts().opponentCycles() <= 1) {
+        if (auto now = planKick(w, target, w.params().ball_speed_max, one)) return now;
+    }
+    return planKick(w, target, w.params().ball_speed_max);
 }
 
 }  // namespace fuzzball::skills

@@ -38,7 +38,9 @@ std::optional<KickPlan> shoot(const WorldView& w, const Vec2& goal_point);
 // (52.5, -6..6 step 1), the one with the widest angle from the opponents on the way.
 Vec2 bestShootPoint(const WorldView& w);
 
-// Clears the ball: the direction in the forward half-circle with the most room, full power.
+// Clears the ball: one kick now toward a teammate who collects it before any opponent
+// (judgePush); else through the most room in the forward half-circle, as fast as possible (in
+// one kick when an opponent can play the ball next cycle).
 std::optional<KickPlan> clearBall(const WorldView& w);
 
 // Opponents within a cone of half-angle `half_angle_rad` from `from` toward `to`, no farther

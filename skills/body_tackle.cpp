@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/tackle_rule.hpp"
+#include "skills/ball_push.hpp"
 
 namespace fuzzball::skills {
 
@@ -45,17 +46,14 @@ std::optional<TacklePlan> planTackle(const WorldView& w, double min_probability)
     const double p = tackleProbability(w);
     if (p < min_probability || opponentInTackleLine(w)) return std::nullopt;
     std::optional<TacklePlan> best;
-    double best_x = -1e9;
+    double best_value = -1e9;
     for (int k = -12; k <= 12; ++k) {
         const double dir_rel = k * core::kPi / 12.0;
         const Vec2 v = ballVelocityAfterTackle(w, dir_rel);
-        // Rank by where the ball comes to rest, off the pitch counted half.
-        const Vec2 rest = w.ball.pos + v / (1.0 - w.params().ball_decay);
-        double x = rest.x();
-        if (std::abs(rest.y()) > core::field::kHalfWidth) x -= 0.5 * std::abs(rest.x() - w.ball.pos.x());
         if (v.x() < 0.0 && w.ball.pos.x() < 0.0) continue;  // never toward our own goal
-        if (x > best_x) {
-            best_x = x;
+        const double value = judgePush(w, v).value;
+        if (value > best_value) {
+            best_value = value;
             best = TacklePlan{core::cmd::Tackle{core::rad2deg(dir_rel), std::nullopt}, p, v};
         }
     }

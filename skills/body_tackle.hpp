@@ -1,5 +1,5 @@
 // Tackle: the chance that a tackle now reaches the ball (the server's rule), and the tackle
-// that sends the ball furthest toward their goal. A successful tackle pushes the ball at up
+// that sends the ball to a teammate, or else furthest toward their goal. A successful tackle pushes the ball at up
 // to max_tackle_power * tackle_power_rate (2.7 m/cycle) and freezes the tackler for
 // tackle_cycles (10): worth it only against a ball an opponent is about to play.
 #pragma once
@@ -27,8 +27,9 @@ struct TacklePlan {
     Vec2 ball_vel{0.0, 0.0};  // if it succeeds
 };
 
-// The tackle whose ball goes furthest toward their goal (and never back toward ours), if its
-// probability reaches `min_probability` and no opponent is in the tackle line.
+// The tackle toward a teammate who reaches the ball before every opponent, the one furthest
+// toward their goal; else the one that goes furthest (never back toward our goal). Only if
+// its probability reaches `min_probability` and no opponent is in the tackle line.
 std::optional<TacklePlan> planTackle(const WorldView& w, double min_probability);
 
 }  // namespace fuzzball::skills

@@ -135,7 +135,7 @@ TEST_F(AgentFormation, DefendsAsOneBlockAndMarksNearGoalTightly) {
         w.self.pos = f.slot(unum).zone.centre;
         const PositionTarget p = positionTarget(f, flc, w, std::nullopt, false);
         EXPECT_LE(p.point.x(), w.ball.pos.x() - f.midfield_behind_ball_m + 1e-9) << unum;
-        EXPECT_GE(p.point.x(), f.line_min_x - 1e-9) << unum;
+        EXPECT_GE(p.point.x(), defensiveLineX(f, w.ball.pos.x()) - 1e-9) << unum;
     }
     for (int unum : {10, 11}) {
         w.unum = unum;
@@ -147,7 +147,8 @@ TEST_F(AgentFormation, DefendsAsOneBlockAndMarksNearGoalTightly) {
     w.unum = 3;
     w.self.pos = f.slot(3).zone.centre;
     w.ball.pos = core::Vec2(-22.0, -5.0);
-    const double line = std::clamp(w.ball.pos.x() - f.line_behind_ball_m, f.line_min_x, f.line_max_x);
+    const double line = defensiveLineX(f, w.ball.pos.x());
+    ASSERT_EQ(line, std::clamp(w.ball.pos.x() - f.line_behind_ball_m, f.line_min_x, f.line_max_x));
     wm::PlayerState opp;
     opp.side = core::msg::Side::Right;
     opp.age_cycles = 0;
@@ -165,6 +166,28 @@ TEST_F(AgentFormation, DefendsAsOneBlockAndMarksNearGoalTightly) {
     EXPECT_TRUE(p.covering);
     EXPECT_GT(p.point.x(), line + 1.0);
     EXPECT_NEAR((p.point - opp.pos).norm(), f.cover_distance_m, 1e-9);
+}
+
+// The ball deep in our half, beyond where the line may stand: nobody stays upfield of it;
+// defenders and midfielders drop goal-side of the ball (the line never deeper than its floor).
+TEST_F(AgentFormation, NobodyStaysUpfieldOfABallDeepInOurHalf) {
+    const PositioningFlc flc = f.flc();
+    w.ball.known = true;
+    for (double ball_x : {-44.0, -47.0, -51.0}) {
+        w.ball.pos = core::Vec2(ball_x, 6.0);
+        const double line = defensiveLineX(f, ball_x);
+        EXPECT_LE(line, std::max(ball_x - f.goal_side_of_ball_m, f.deepest_line_x) + 1e-9);
+        EXPECT_GE(line, f.deepest_line_x - 1e-9);
+        for (int unum = 2; unum <= 9; ++unum) {
+            w.unum = unum;
+            w.self.pos = f.slot(unum).zone.centre;
+            const PositionTarget p = positionTarget(f, flc, w, std::nullopt, false);
+            if (!p.covering) {
+                EXPECT_LE(p.point.x(), std::max(line, ball_x - 1.0) + 1e-9)
+                    << "unum " << unum << " ball x " << ball_x;
+            }
+        }
+    }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "skills/ball_push.hpp"
 #include "skills/body_ball.hpp"
 #include "skills/body_intercept.hpp"
 #include "skills/body_move.hpp"
@@ -131,6 +132,33 @@ TEST(SkillsBall, ClearGoesFarAndAwayFromOpponents) {
     EXPECT_GT((h.ball.pos - Vec2(-40.0, 0.0)).norm(), 15.0);
     // It did not go through the opponent at (-30, 0).
     EXPECT_GT(std::abs(h.ball.pos.y()), 3.0);
+}
+
+// Under pressure (an opponent next to the ball), with a teammate free out wide: one kick,
+// now, that he collects first; with nobody to collect it, one kick into the most room.
+TEST(SkillsBall, APressedClearGoesToAFreeTeammateInOneKick) {
+    for (bool with_mate : {true, false}) {
+        PhysicsHarness h(false);
+        h.addPlayer(Vec2(-40.0, 0.0), 0.0);
+        h.addPlayer(Vec2(-38.6, 0.6), core::kPi, true);  // can play the ball next cycle
+        for (double y : {-8.0, 0.0, 8.0}) h.addPlayer(Vec2(-22.0, y), core::kPi, true);
+        if (with_mate) h.addPlayer(Vec2(-34.0, -22.0), 0.0);
+        h.ball.pos = Vec2(-39.4, 0.0);
+        const auto plan = skills::clearBall(h.view());
+        ASSERT_TRUE(plan);
+        h.command(plan->command);
+        ASSERT_EQ(h.kicks, 1);
+        h.step();
+        EXPECT_FALSE(h.view().ballKickable()) << "no second kick with an opponent this close";
+        const skills::PushJudgement j = skills::judgePush(h.view(), h.ball.vel);
+        if (with_mate) {
+            EXPECT_TRUE(j.ours) << "ball velocity " << h.ball.vel.transpose();
+            EXPECT_LT(h.ball.vel.y(), -0.5);
+        } else {
+            EXPECT_FALSE(j.ours);
+            EXPECT_GT(h.ball.vel.norm(), 1.5);
+        }
+    }
 }
 
 TEST(SkillsBall, ConeCountsAndClearLine) {

@@ -70,5 +70,29 @@ TEST(SkillsTackle, AHitClearsTowardTheirGoal) {
     }
 }
 
+// Straight ahead three opponents wait for the ball; a teammate stands free to the left. The
+// tackle goes to him, and the same scene without him clears forward again.
+TEST(SkillsTackle, ToATeammateRatherThanToTheirDefenders) {
+    for (bool with_mate : {true, false}) {
+        PhysicsHarness h(false);
+        h.addPlayer(Vec2(0.0, 0.0), 0.0);
+        h.addPlayer(Vec2(2.0, 0.0), core::kPi, true);  // about to play the ball
+        h.ball.pos = Vec2(1.0, 0.0);
+        for (double y : {-6.0, 0.0, 6.0}) h.addPlayer(Vec2(18.0, y), core::kPi, true);
+        if (with_mate) h.addPlayer(Vec2(4.0, -15.0), core::kPi / 2.0);
+        const auto plan = skills::planTackle(h.view(), 0.8);
+        ASSERT_TRUE(plan);
+        const skills::WorldView w = h.view();
+        const wm::InterceptTable t =
+            w.interceptsFor(w.ball.pos + plan->ball_vel, plan->ball_vel * h.sp.ball_decay, false);
+        if (with_mate) {
+            EXPECT_LT(plan->ball_vel.y(), -0.5) << "toward the teammate";
+            EXPECT_LT(t.teammateCycles() + 1, t.opponentCycles());
+        } else {
+            EXPECT_GT(plan->ball_vel.x(), 2.0) << "as far forward as the push goes";
+        }
+    }
+}
+
 }  // namespace
 }  // namespace fuzzball
