@@ -91,12 +91,15 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.number(st, "stamina", "goalie_guard_reserve", c.stamina.goalie_guard_reserve, 0, 8000);
 
     const YAML::Node g = r.child(root, "", "goalie", false);
-    r.onlyKeys(g, "goalie", {"line_depth_m", "guard_advance_share", "guard_max_depth_m", "max_advance_m", "leave_goal_margin_cycles",
+    r.onlyKeys(g, "goalie", {"line_depth_m", "guard_advance_share", "guard_max_depth_m",
+                             "face_ball_within_m", "face_ball_tolerance_deg", "max_advance_m", "leave_goal_margin_cycles",
                              "kick_out_wait_cycles", "watch_ball_within_m", "no_recatch_cycles"});
     r.integer(g, "goalie", "no_recatch_cycles", c.goalie.no_recatch_cycles, 0, 100);
     r.number(g, "goalie", "line_depth_m", c.goalie.line_depth_m, 0, 5.5);
     r.number(g, "goalie", "guard_advance_share", c.goalie.guard_advance_share, 0, 1);
     r.number(g, "goalie", "guard_max_depth_m", c.goalie.guard_max_depth_m, 0, 16.0);
+    r.number(g, "goalie", "face_ball_within_m", c.goalie.face_ball_within_m, 0, 60.0);
+    r.number(g, "goalie", "face_ball_tolerance_deg", c.goalie.face_ball_tolerance_deg, 0, 180.0);
     r.number(g, "goalie", "max_advance_m", c.goalie.max_advance_m, 0, 16.5);
     r.number(g, "goalie", "watch_ball_within_m", c.goalie.watch_ball_within_m, 0, 120);
     r.number(g, "goalie", "leave_goal_margin_cycles", c.goalie.leave_goal_margin_cycles, 0, 20);

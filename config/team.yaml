@@ -113,6 +113,12 @@ goalie:
   line_depth_m: 1.5
   guard_advance_share: 0.15
   guard_max_depth_m: 7.0
+  # A guard move shorter than face_ball_within_m (m) toward a spot more than
+  # face_ball_tolerance_deg away from the ball's direction keeps the ball in front (back and
+  # side dashes, turning to the ball first when it is that far off the body); a goalie who
+  # turns to run there cannot see the shot that comes meanwhile.
+  face_ball_within_m: 8.0
+  face_ball_tolerance_deg: 70.0
   # ... advancing toward the ball at most this far (m) from the goal centre.
   max_advance_m: 12.0
   # Leave the goal for a loose ball the goalie reaches this many cycles before any opponent.

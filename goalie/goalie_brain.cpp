@@ -215,7 +215,17 @@ std::optional<skills::BodyCommand> GoalieBrain::guard() {
     opt.dist_tolerance_m = 0.4;
     opt.stamina_reserve = config().stamina.goalie_guard_reserve;
     opt.angle_tolerance_rad = 0.35;
-    if (auto go = skills::goToPoint(w, p, opt)) return go;
+    // A short move keeps the ball in front (back and side dashes): a goalie who turns to run
+    // back to its spot cannot see the shot that comes meanwhile.
+    const agent::GoalieParams& g = config().goalie;
+    const double off_ball = std::abs(core::normalizeAngle(core::angleOf(p - w.self.pos) -
+                                                          core::angleOf(w.ball.pos - w.self.pos)));
+    if ((p - w.self.pos).norm() < g.face_ball_within_m && off_ball > core::deg2rad(g.face_ball_tolerance_deg)) {
+        if (auto go = skills::goToPointFacing(w, p, w.ball.pos, core::deg2rad(g.face_ball_tolerance_deg), opt))
+            return go;
+    } else if (auto go = skills::goToPoint(w, p, opt)) {
+        return go;
+    }
     return skills::turnToPoint(w, w.ball.pos, 0.25);
 }
 

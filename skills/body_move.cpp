@@ -87,4 +87,26 @@ std::optional<BodyCommand> goToPoint(const WorldView& w, const Vec2& target, con
     return dashCommand(power);
 }
 
+std::optional<BodyCommand> goToPointFacing(const WorldView& w, const Vec2& target, const Vec2& face,
+                                           double face_tolerance_rad, const GoToOptions& opt) {
+    const Vec2 rel = target - w.self.pos;
+    const double dist = rel.norm();
+    if (dist <= opt.dist_tolerance_m) return std::nullopt;
+    const double face_diff = core::normalizeAngle(core::angleOf(face - w.self.pos) - w.self.body_rad);
+    if (std::abs(face_diff) > face_tolerance_rad) return turnToAngle(w, core::angleOf(face - w.self.pos), 0.0);
+    const core::PlayerType& t = w.type();
+    const double dir = core::normalizeAngle(core::angleOf(rel) - w.self.body_rad);
+    double power = opt.max_power;
+    if (opt.stop_at_target) {
+        // The speed after this dash, left to decay, carries the player about to the target.
+        const double wanted_v = (dist - opt.dist_tolerance_m * 0.5) * (1.0 - t.player_decay);
+        const double accel_needed = std::max(0.0, wanted_v - w.self.vel.dot(rel / dist));
+        const double rate = t.dash_power_rate * w.self.effort * dashDirRate(w.params(), dir);
+        power = std::min(power, accel_needed / std::max(1e-6, rate));
+    }
+    power = staminaAwarePower(w, power, opt.stamina_reserve);
+    if (power < 1.0) return std::nullopt;
+    return dashCommand(power, dir);
+}
+
 }  // namespace fuzzball::skills

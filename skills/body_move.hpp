@@ -39,6 +39,13 @@ struct GoToOptions {
 std::optional<BodyCommand> goToPoint(const WorldView& w, const Vec2& target,
                                      const GoToOptions& opt = {});
 
+// Go to a point without turning away from `face`: a dash toward the target relative to the
+// body (weaker sideways and backwards, the server's dash rates), braked before it. Turns to
+// `face` first when it is more than `face_tolerance_rad` off the body. Nothing when within
+// the distance tolerance (angle_tolerance_rad, steer_dash and allow_back_dash are not used).
+std::optional<BodyCommand> goToPointFacing(const WorldView& w, const Vec2& target, const Vec2& face,
+                                           double face_tolerance_rad, const GoToOptions& opt = {});
+
 // Dash power that keeps the stamina above the reserve (recovering stamina_inc_max per cycle).
 double staminaAwarePower(const WorldView& w, double wanted_power, double reserve);
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <random>
+#include <variant>
 #include <vector>
 
 #include "skills/body_intercept.hpp"
@@ -48,6 +49,48 @@ TEST(SkillsMove, GoToPointArrivesAndStops) {
         EXPECT_LT(arrived_at, 25) << "trial " << trial;
         EXPECT_LT((h.player().pos - target).norm(), 0.8) << "trial " << trial;
     }
+}
+
+// Backwards and sideways to a spot near the goal, the ball up the field: the player gets there
+// without once turning the ball out of sight (within 90 degrees of the body), where a plain
+// go-to-point turns its back on it. A ball far off the body is turned to first.
+TEST(SkillsMove, GoToPointFacingKeepsTheBallInFront) {
+    const Vec2 ball(-30.0, 0.0);
+    for (const Vec2& target : {Vec2(-51.0, 3.0), Vec2(-48.0, -4.0), Vec2(-50.5, 0.0)}) {
+        PhysicsHarness h(true, 7);
+        h.addPlayer(Vec2(-47.0, 0.0), 0.0);
+        h.ball.pos = ball;
+        double worst = 0.0;
+        int arrived_at = -1;
+        for (int c = 0; c < 30 && arrived_at < 0; ++c) {
+            auto cmd = skills::goToPointFacing(h.view(), target, ball, core::deg2rad(60.0));
+            if (!cmd) arrived_at = c;
+            else h.command(*cmd);
+            h.step();
+            worst = std::max(worst, std::abs(core::normalizeAngle(core::angleOf(ball - h.player().pos) -
+                                                                  h.player().body)));
+        }
+        EXPECT_GE(arrived_at, 0) << target.transpose();
+        EXPECT_LT(arrived_at, 15) << target.transpose();
+        EXPECT_LT((h.player().pos - target).norm(), 0.8) << target.transpose();
+        EXPECT_LT(worst, core::deg2rad(60.0)) << target.transpose();
+        // The plain skill turns toward the spot, away from the ball.
+        PhysicsHarness plain(false);
+        plain.addPlayer(Vec2(-47.0, 0.0), 0.0);
+        plain.ball.pos = ball;
+        skills::GoToOptions no_back;
+        no_back.allow_back_dash = false;
+        plain.command(*skills::goToPoint(plain.view(), target, no_back));
+        plain.step();
+        EXPECT_GT(std::abs(core::normalizeAngle(core::angleOf(ball - plain.player().pos) - plain.player().body)),
+                  core::deg2rad(90.0)) << target.transpose();
+    }
+    PhysicsHarness h(false);
+    h.addPlayer(Vec2(-47.0, 0.0), core::kPi);  // back to the ball
+    h.ball.pos = ball;
+    const auto first = skills::goToPointFacing(h.view(), Vec2(-50.0, 0.0), ball, core::deg2rad(60.0));
+    ASSERT_TRUE(first);
+    EXPECT_TRUE(std::holds_alternative<core::cmd::Turn>(*first));
 }
 
 TEST(SkillsMove, StaminaReserveIsKept) {
