@@ -59,7 +59,8 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
                                "max_teammate_age", "pressed_m", "own_area_clear_x", "pass_gain_m",
                                "pass_safety_cycles", "through_lead_m", "pass_end_speed",
                                "through_end_speed", "shot_safety_cycles",
-                               "dribble_safety_cycles", "dribble_kick_m"});
+                               "dribble_safety_cycles", "dribble_kick_m", "pass_min_end_speed",
+                               "multi_kick_delay_cycles"});
     BaselineParams& bp = c.baseline;
     skills::OptionParams& op = bp.options;
     r.number(b, "baseline", "shoot_distance_m", bp.shoot_distance_m, 0, 60);
@@ -74,6 +75,8 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.number(b, "baseline", "through_lead_m", op.through_lead_m, 0, 30);
     r.number(b, "baseline", "pass_end_speed", op.pass_end_speed, 0.1, 3.0);
     r.number(b, "baseline", "through_end_speed", op.through_end_speed, 0.1, 3.0);
+    r.number(b, "baseline", "pass_min_end_speed", op.min_end_speed, 0.0, 3.0);
+    r.integer(b, "baseline", "multi_kick_delay_cycles", op.multi_kick_delay_cycles, 0, 5);
     r.integer(b, "baseline", "shot_safety_cycles", op.shot_safety_cycles, -5, 20);
     r.integer(b, "baseline", "dribble_safety_cycles", op.dribble_safety_cycles, -5, 20);
     r.number(b, "baseline", "dribble_kick_m", op.dribble_kick_m, 0.5, 10);

@@ -36,7 +36,7 @@ struct TackleParams {
 
 struct GoalieParams {
     double line_depth_m = 1.5;        // stand this far in front of the goal line on the ball line
-    double guard_advance_share = 0.05;  // plus this share of how much nearer than 40 m the ball is
+    double guard_advance_share = 0.05;  // plus this share of the ball's distance (up to 40 m)
     double guard_max_depth_m = 4.5;   // but never further out than this from the goal line
     double face_ball_within_m = 8.0;  // guard moves shorter than this keep the ball in front
     double face_ball_tolerance_deg = 70.0;  // turning to it first when it is further off

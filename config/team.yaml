@@ -77,6 +77,11 @@ baseline:
   through_lead_m: 6.0
   pass_end_speed: 0.9
   through_end_speed: 1.4
+  # A pass one kick cannot send at that speed needs two or three kicks and leaves later: it
+  # must then be safe by multi_kick_delay_cycles more, unless the pass one kick can send now
+  # (slower, arriving at pass_min_end_speed m/cycle or faster) is safe; that one is preferred.
+  pass_min_end_speed: 0.4
+  multi_kick_delay_cycles: 2
   # Unpressed, a pass must move the ball at least this far (m) forward of us.
   pass_gain_m: 3.0
   # An opponent within this distance (m) of the ball presses the player.
@@ -107,12 +112,13 @@ stamina:
 
 goalie:
   # Guarding, the goalie stands on the bisector of the angle the posts make at the ball,
-  # line_depth_m (m) in front of the goal line, plus guard_advance_share of how much nearer
-  # than 40 m the ball is (nearer the shooter, less of the goal to cover), at most
-  # guard_max_depth_m out ...
+  # line_depth_m (m) in front of the goal line plus guard_advance_share of the ball's distance
+  # from there (up to 40 m), at most guard_max_depth_m out: near the line for a ball close
+  # in. (Measured against helios-base: standing further out for a near ball, 0.15 x (40 m -
+  # distance) up to 7 m, saved 35% of the shots on target where this saved 54%.) ...
   line_depth_m: 1.5
-  guard_advance_share: 0.15
-  guard_max_depth_m: 7.0
+  guard_advance_share: 0.05
+  guard_max_depth_m: 4.5
   # A guard move shorter than face_ball_within_m (m) toward a spot more than
   # face_ball_tolerance_deg away from the ball's direction keeps the ball in front (back and
   # side dashes, turning to the ball first when it is that far off the body); a goalie who

@@ -47,9 +47,9 @@ Vec2 GoalieBrain::guardPoint(const Vec2& ball, const agent::GoalieParams& g, dou
     const Vec2 foot(-field::kHalfLength, -half + 2.0 * half * da / std::max(1e-6, da + db));
     const Vec2 to_ball = ball - foot;
     const double d = to_ball.norm();
-    // Further out as the ball comes nearer: the nearer the goalie is to the shooter, the
-    // narrower the angle it has to cover.
-    const double r = std::clamp(g.line_depth_m + g.guard_advance_share * (40.0 - std::min(d, 40.0)),
+    // Further out the farther the ball is (time to come back); near the line for a ball
+    // close in, where a shot comes too fast to be reached from further out.
+    const double r = std::clamp(g.line_depth_m + g.guard_advance_share * std::min(d, 40.0),
                                 g.line_depth_m, std::max(g.line_depth_m, g.guard_max_depth_m));
     Vec2 p = d < 1e-6 ? Vec2(foot.x() + g.line_depth_m, foot.y()) : Vec2(foot + to_ball * (std::min(r, d) / d));
     p.x() = std::clamp(p.x(), -field::kHalfLength + 0.5, -field::kHalfLength + g.guard_max_depth_m);

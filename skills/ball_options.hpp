@@ -20,6 +20,8 @@ struct OptionParams {
     double through_lead_m = 6.0;      // a through pass aims this far ahead of the receiver
     double pass_end_speed = 0.9;      // arrival speed of a pass (m/cycle)
     double through_end_speed = 1.4;   // of a through pass: it rolls on for the receiver
+    double min_end_speed = 0.4;       // a one-kick pass, slower than wanted, arrives at least this fast
+    int multi_kick_delay_cycles = 2;  // a pass of more kicks than one leaves this much later
     int shot_safety_cycles = 1;       // the ball is over the line this many cycles before anyone
     int dribble_safety_cycles = 2;    // the dribbler is first to its next kick by this many
     double dribble_kick_m = 3.0;      // how far ahead each dribble kick goes

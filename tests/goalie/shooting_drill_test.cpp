@@ -1,7 +1,7 @@
-// The goalie shooting drill: a scripted shooter shoots 50 times from 15-25 m at
-// random points of the goal with the default noise (sensor and actuator), on the in-process
-// fuzzball-server simulation; our GoalieBrain (world model, skills) defends. Reports the save
-// rate over the shots on target (90% at this seed: 5 goals of 48 on target).
+// The goalie shooting drill: a scripted shooter shoots from 15-25 m at random points of the
+// goal with the default noise (sensor and actuator), on the in-process fuzzball-server
+// simulation; our GoalieBrain (world model, skills) defends. Reports the save rate over the
+// shots on target, 400 shots over eight seeds (docs/team.md has the figure).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,14 +119,24 @@ DrillResult runDrill(int shots, unsigned seed, bool with_goalie = true) {
     return r;
 }
 
-// 88-90% with this seed; the bound leaves room for a shot or two of noise.
-TEST(GoalieDrill, SavesAtLeastEightyFivePercentOfFiftyShots) {
-    const DrillResult r = runDrill(50, 2024);
-    ASSERT_EQ(r.shots, 50);
-    ASSERT_GT(r.on_target, 20);  // the drill must really test the goalie
-    const double save_rate = 1.0 - static_cast<double>(r.goals) / r.on_target;
-    std::printf("goalie drill: %d shots, %d on target, %d goals, %d catches, save rate %.0f%%\n",
-                r.shots, r.on_target, r.goals, r.catches, 100.0 * save_rate);
+// Eight drills of 50 shots (400 in all): one seed's rate wanders by several points with any
+// change of the goalie, the total is the figure. The bound leaves room for noise.
+TEST(GoalieDrill, SavesAtLeastEightyFivePercentOfFourHundredShots) {
+    DrillResult all;
+    for (unsigned seed = 1; seed <= 8; ++seed) {
+        const DrillResult r = runDrill(50, seed);
+        ASSERT_EQ(r.shots, 50);
+        std::printf("goalie drill, seed %u: %d on target, %d goals, %d catches\n", seed, r.on_target,
+                    r.goals, r.catches);
+        all.shots += r.shots;
+        all.on_target += r.on_target;
+        all.goals += r.goals;
+        all.catches += r.catches;
+    }
+    ASSERT_GT(all.on_target, 300);  // the drill must really test the goalie
+    const double save_rate = 1.0 - static_cast<double>(all.goals) / all.on_target;
+    std::printf("goalie drill: %d shots, %d on target, %d goals, %d catches, save rate %.1f%%\n",
+                all.shots, all.on_target, all.goals, all.catches, 100.0 * save_rate);
     RecordProperty("save_rate_percent", static_cast<int>(std::lround(100.0 * save_rate)));
     EXPECT_GE(save_rate, 0.85);
 }
