@@ -1,5 +1,5 @@
-// The learned decision on scripted situations: how it compares the activities, and for each
-// outcome type the reward and the update. Expected values are worked out here from the
+// The learned decision on scripted situations: for each outcome type the reward and the
+// update (the activity comparison and the heuristic have files of their own). Expected values are worked out here from the
 // thesis's equations (Q: eqs. 2.4-2.6; PHC: 3.1-3.6) with memberships computed by hand, never
 // by calling the learning library.
 #include <gtest/gtest.h>
@@ -11,88 +11,13 @@
 #include "agent/baseline_decision.hpp"
 #include "agent/learned/learned_decision.hpp"
 #include "learning/vector_file.hpp"
+#include "tests/learned/decision_scenes.hpp"
 #include "tests/learned/scene.hpp"
 
 namespace fuzzball::agent::learned {
 namespace {
 
-using test::labels3;
-using test::muOf;
-using test::Scene;
-using core::Vec2;
-
-// The thesis's candidate sets (no intercept filter): the scenes below are about values and
-// updates, and keep the same candidates whatever the filter would say.
-LearningConfig thesisConfig(const char* algorithm = "phc") {
-    LearningConfig c;
-    c.algorithm = algorithm;
-    c.pass.safe_margin_cycles = c.dribble.safe_margin_cycles = c.shoot.safe_margin_cycles = kNoMarginCheck;
-    c.dribble.max_goal_angle_deg = 180.0;
-    c.pass.through_passes = false;  // passes to the teammate: the thesis's set, states worked by hand
-    return c;
-}
-LearningConfig qConfig() { return thesisConfig("q"); }
-
-std::unique_ptr<LearnedDecision> make(const LearningConfig& c) {
-    auto d = LearnedDecision::create(c, 7);
-    EXPECT_TRUE(d) << (d ? "" : d.error().message);
-    return std::move(*d);
-}
-
-// A decision whose vectors make `activity` the choice: the other activities' q are lowered so
-// that their Q(s,a) = -50 everywhere, while `activity` keeps its fresh vectors (so the update
-// tests can work from fresh values). The vectors go through a file, as in a game.
-std::unique_ptr<LearnedDecision> favouring(Activity activity, LearningConfig c, const test::TempDir& dir) {
-    c.vectors_dir = dir.str();
-    learning::AgentVectors v = make(c)->vectors();
-    for (auto& [name, av] : v.activities)
-        if (name != activityName(activity))
-            for (double& q : av.q) q = -50.0 / (av.variables == 3 ? 9.0 : 3.0);
-    learning::saveVectors(dir.file("player_07.yaml"), v);
-    return make(c);
-}
-
-// Decides and executes at time t; the kick is sent in the same cycle.
-BallDecision play(LearnedDecision& d, Scene& s, int t) {
-    s.time(t);
-    d.observe(s.ctx());
-    const BallDecision b = d.decide(s.ctx());
-    d.executed(b, s.ctx());
-    s.events.last_kick_time = t;
-    return b;
-}
-
-// Pass scene: teammate 2 ten metres ahead with one opponent in the cone, teammate 3 twenty
-// metres square; far from the goal (no shot).
-void passScene(Scene& s) {
-    s.at(Vec2(10, 5));
-    s.opponent(Vec2(15, 6.5));
-    s.teammate(2, Vec2(20, 5));
-    s.teammate(3, Vec2(10, 25));
-}
-// Memberships of teammate 2's state (1 opponent, 10 m, +10 m) or 3's (0, 20 m, 0 m). Fresh
-// vectors value both the same (up to rounding), so the tests accept either choice.
-std::vector<double> muPassTo(int unum) {
-    if (unum == 2) return muOf({labels3(1, 0, 2), labels3(10, 5, 35), labels3(10, -20, 20)});
-    return muOf({labels3(0, 0, 2), labels3(20, 5, 35), labels3(0, -20, 20)});
-}
-
-// Fresh q(k): initial_return 20 over the membership mass 3^(N-1) (27 states: N = 3).
-double freshQ(std::size_t states) { return states == 27 ? 20.0 / 9.0 : 20.0 / 3.0; }
-
-// q after one Q-learning step from fresh vectors.
-std::vector<double> qAfter(const std::vector<double>& mu, double reward, double max_next) {
-    std::vector<double> q(mu.size(), freshQ(mu.size()));
-    const double Q = test::dot(q, mu);
-    const double delta = reward + 0.3 * max_next - Q;
-    for (size_t k = 0; k < q.size(); ++k) q[k] += 0.1 * delta * mu[k];
-    return q;
-}
-
-void expectVector(const std::vector<double>& got, const std::vector<double>& want) {
-    ASSERT_EQ(got.size(), want.size());
-    for (size_t k = 0; k < got.size(); ++k) EXPECT_NEAR(got[k], want[k], 1e-9) << "k = " << k;
-}
+using namespace scenes;
 
 TEST(LearnedDecision, FreshVectorsValueEveryActivityAtTheInitialReturn) {
     for (const char* algorithm : {"q", "phc", "wolf", "pdwolf"}) {
@@ -165,20 +90,6 @@ TEST(LearnedDecision, InterceptedPass) {
     expectVector(d->learner(Activity::Pass).vectors().q, qAfter(muPassTo(to), -30.0, 0.0));
 }
 
-// Shot scene: nobody to pass to, 15 m in front of the goal. The shot is forced in the tests
-// below by lowering the other activities' values (favouring); the 7 points tie up to
-// rounding; the chosen point's state, from features_test: opponents
-// in the cone 0 (y = 0, +-6) or 1 (y = +-2, +-4), |y - 3| to the goalie, sqrt(15^2 + y^2).
-void shotScene(Scene& s) {
-    s.at(Vec2(40, 0));
-    s.opponent(Vec2(52, 3), true);
-    s.opponent(Vec2(47, -1));
-}
-std::vector<double> muShot(int y) {
-    const double opp = (y == 0 || y == 6 || y == -6) ? 0.0 : 1.0;
-    return muOf({labels3(opp, 0, 2), labels3(std::abs(y - 3.0), 0, 8),
-                 labels3(std::sqrt(225.0 + y * y), 5, 35)});
-}
 
 TEST(LearnedDecision, GoalFromAShot) {
     Scene s;
@@ -227,16 +138,6 @@ TEST(LearnedDecision, ShotToOurCornerKickEarnsNothing) {
     expectVector(d->learner(Activity::Shoot).vectors().q, qAfter(muShot(y), 0.0, 0.0));
 }
 
-// Dribble scene: alone at (10, 5); fresh Q ties at 20 over the 8 directions (up to
-// rounding). Direction i is -90 + 45 i degrees; the goal path is at atan2(-5, 42.5).
-void dribbleScene(Scene& s) { s.at(Vec2(10, 5)); }
-double angleToGoalDeg(int i) {
-    double d = std::abs(-90.0 + 45.0 * i - std::atan2(-5.0, 42.5) * 180.0 / M_PI);
-    return d > 180.0 ? 360.0 - d : d;
-}
-std::vector<double> muDribble(int i, double opponents = 0.0) {
-    return muOf({labels3(opponents, 0, 2), labels3(angleToGoalDeg(i), 0, 180)});
-}
 
 TEST(LearnedDecision, DribbleKeptContinuesIntoTheNextDecision) {
     Scene s;
@@ -313,100 +214,6 @@ TEST(LearnedDecision, FieldPositionKeepsWhatADribbleLearnsToItsPartOfThePitch) {
     expectVector(d->learner(Activity::Dribble).vectors().q, qAfter(mu, -30.0, 0.0));
 }
 
-// With a heuristic bonus, fresh vectors (every Q level) play what the if-else decision plays,
-// learned as the candidate with its receiver, the nearest goal point or the dribble direction
-// within 22.5 degrees.
-// The kick is the if-else decision's own: its target and speed.
-void expectSameChoice(const BallDecision& b, const BallDecision& h, const Vec2& me, const char* scene) {
-    ASSERT_EQ(b.activity, h.activity) << scene;
-    EXPECT_NEAR((b.target - h.target).norm(), 0.0, 1e-9) << scene;
-    EXPECT_EQ(b.end_speed, h.end_speed) << scene;
-    if (h.activity == Activity::Pass) {
-        EXPECT_EQ(b.candidate, h.candidate) << scene;
-    } else if (h.activity == Activity::Shoot) {
-        EXPECT_LE(std::abs(b.target.y() - h.target.y()), 1.0) << scene;
-    } else {
-        const double gap = core::normalizeAngle(core::angleOf(b.target - me) - core::angleOf(h.target - me));
-        EXPECT_LE(std::abs(gap), core::deg2rad(22.5) + 1e-9) << scene;
-    }
-}
-
-TEST(LearnedDecision, HeuristicBonusStartsFromTheIfElseChoice) {
-    LearningConfig c;
-    c.heuristic_bonus = 10.0;
-    const std::pair<const char*, void (*)(Scene&)> scenes[] = {
-        {"pass", passScene}, {"dribble", dribbleScene},
-        {"shot", [](Scene& s) {
-             s.at(Vec2(38, -3));
-             s.opponent(Vec2(52, 3), true);
-         }},
-        {"forward pass", [](Scene& s) {
-             s.at(Vec2(-10, 0));
-             s.teammate(9, Vec2(8, 3));
-             s.teammate(4, Vec2(-18, -10));
-         }}};
-    std::set<Activity> played;
-    for (const auto& [name, build] : scenes) {
-        Scene s;
-        build(s);
-        auto d = make(c);
-        const BallDecision h = BaselineDecision(c.team).decide(s.ctx());
-        played.insert(h.activity);
-        const BallDecision b = play(*d, s, 100);
-        expectSameChoice(b, h, s.view.self.pos, name);
-        EXPECT_NEAR(b.value, 20.0, 1e-9) << name;  // the value recorded is Q, not Q + bonus
-    }
-    EXPECT_EQ(played, (std::set<Activity>{Activity::Pass, Activity::Dribble, Activity::Shoot}));
-}
-
-// When no candidate is near the if-else kick (here the filter leaves no dribble direction),
-// the kick joins the candidates with its own state, and its outcome is learned.
-TEST(LearnedDecision, HeuristicKickWithNoCandidateNearItIsLearnedWithItsOwnState) {
-    Scene s;
-    dribbleScene(s);
-    LearningConfig c = qConfig();
-    c.heuristic_bonus = 10.0;
-    c.dribble.max_goal_angle_deg = 1.0;  // the 8 fixed directions are all > 6 degrees off
-    auto d = make(c);
-    const BallDecision h = BaselineDecision(c.team).decide(s.ctx());
-    ASSERT_EQ(h.activity, Activity::Dribble);
-    const BallDecision b = play(*d, s, 300);
-    expectSameChoice(b, h, s.view.self.pos, "dribble");
-    s.time(303);
-    s.owner(BallOwner::Opponent, 9);
-    d->observe(s.ctx());
-    ASSERT_TRUE(d->lastRecord());
-    EXPECT_EQ(d->lastRecord()->candidate, 2);  // learned as the nearest direction, 0 degrees
-    const Vec2 me = s.view.self.pos;
-    const double angle = std::abs(core::rad2deg(core::normalizeAngle(
-        core::angleOf(h.target - me) - core::angleOf(skills::WorldView::theirGoal() - me))));
-    expectVector(d->learner(Activity::Dribble).vectors().q,
-                 qAfter(muOf({labels3(0, 0, 2), labels3(angle, 0, 180)}), -30.0, 0.0));
-}
-
-// The bonus is a head start, not a rule: a candidate whose learned Q is more than the bonus
-// above the if-else choice's is played instead.
-TEST(LearnedDecision, ALearnedValueAboveTheBonusOverridesTheHeuristic) {
-    for (const double bonus : {10.0, 80.0}) {
-        Scene s;
-        passScene(s);
-        LearningConfig c = thesisConfig();
-        c.heuristic_bonus = bonus;
-        const BallDecision h = BaselineDecision(c.team).decide(s.ctx());
-        ASSERT_TRUE(h.activity == Activity::Pass || h.activity == Activity::Dribble);
-        const Activity other = h.activity == Activity::Pass ? Activity::Dribble : Activity::Pass;
-        test::TempDir dir("decision");
-        auto d = favouring(other, c, dir);  // the if-else choice's activity at Q = -50
-        const BallDecision b = play(*d, s, 100);
-        // 20 > -50 + 10, but 20 < -50 + 80.
-        EXPECT_EQ(b.activity, bonus < 70.0 ? other : h.activity) << "bonus " << bonus;
-        s.time(103);
-        s.owner(BallOwner::Opponent, 9);
-        d->observe(s.ctx());
-        ASSERT_TRUE(d->lastRecord() && d->lastRecord()->heuristic);
-        EXPECT_EQ(*d->lastRecord()->heuristic, bonus > 70.0) << "the record says whose choice it was";
-    }
-}
 
 TEST(LearnedDecision, AChoiceThatWasNotKickedStartsNoPossession) {
     Scene s;
@@ -545,130 +352,6 @@ TEST(LearnedDecision, PhcStepByHand) {
     EXPECT_NE(chosen, greedy);  // the lost direction is no longer the greedy one
 }
 
-// A scene with all three activities: 30 m from their goal (shots), a free teammate ahead
-// (a pass), room to dribble.
-void allActivitiesScene(Scene& s) {
-    s.at(Vec2(25, 0));
-    s.teammate(9, Vec2(38, 8));
-}
-
-TEST(LearnedDecision, NoBuiltInPreferenceBetweenActivities) {
-    for (const char* algorithm : {"q", "phc"}) {
-        std::map<Activity, int> count;
-        const int n = 300;
-        for (int seed = 1; seed <= n; ++seed) {
-            Scene s;
-            allActivitiesScene(s);
-            LearningConfig c;
-            c.algorithm = algorithm;
-            c.seed = static_cast<unsigned>(seed);
-            ++count[play(*make(c), s, 100).activity];
-        }
-        // Equal values: each activity about a third of the time (binomial sd 8 of 300).
-        for (Activity a : {Activity::Pass, Activity::Dribble, Activity::Shoot})
-            EXPECT_GT(count[a], 70) << algorithm << " " << activityName(a);
-    }
-}
-
-// Pass to a free teammate 20 m ahead: fuzzy labels (opponents 0, distance medium, forward
-// large), state k = 0 + 1 * 3 + 2 * 9 = 21, every membership 1 there.
-void freeForwardPassScene(Scene& s) {
-    s.at(Vec2(-20, 5));
-    s.teammate(2, Vec2(0, 5));
-}
-// Pass 35 m back into two opponents: labels (2, 2, 0), sharing none with k = 21.
-void crowdedBackPassScene(Scene& s) {
-    s.at(Vec2(10, 5));
-    s.opponent(Vec2(-10, 9));
-    s.opponent(Vec2(-10, 1));
-    s.teammate(2, Vec2(-25, 5));
-}
-
-std::unique_ptr<LearnedDecision> withPassState21(LearningConfig c, const test::TempDir& dir,
-                                                 double raise) {
-    c.vectors_dir = dir.str();
-    learning::AgentVectors v = make(c)->vectors();
-    v.activities.at("pass").q[21] += raise;
-    learning::saveVectors(dir.file("player_07.yaml"), v);
-    return make(c);
-}
-
-TEST(LearnedDecision, RaisingAPassStateMakesPassTheChoiceThereOnly) {
-    for (const char* algorithm : {"q", "phc"}) {
-        int passes_there = 0, passes_elsewhere = 0;
-        const int n = 40;
-        for (int seed = 1; seed <= n; ++seed) {
-            test::TempDir dir("decision");
-            LearningConfig c = thesisConfig(algorithm);
-            c.seed = static_cast<unsigned>(seed);
-            Scene there;
-            freeForwardPassScene(there);
-            const BallDecision b = play(*withPassState21(c, dir, 5.0), there, 100);
-            passes_there += b.activity == Activity::Pass;
-            if (b.activity == Activity::Pass) {
-                EXPECT_NEAR(b.value, 25.0, 1e-9);
-            }
-            Scene elsewhere;
-            crowdedBackPassScene(elsewhere);
-            passes_elsewhere += play(*withPassState21(c, dir, 5.0), elsewhere, 100).activity == Activity::Pass;
-        }
-        EXPECT_EQ(passes_there, n) << algorithm;
-        // Unchanged values there: pass wins only its share of the draw (1/2: pass or dribble;
-        // binomial sd 3.2 of 40).
-        EXPECT_GT(passes_elsewhere, 10) << algorithm;
-        EXPECT_LT(passes_elsewhere, 30) << algorithm;
-    }
-}
-
-// The thesis's PHC value Pi(s,a) would rise after a single-candidate pass that earned less
-// than expected (the normalisation lifts its policy mass to 1); the expected return falls,
-// so the same state now prefers the untried dribble.
-TEST(LearnedDecision, ADisappointingPassIsNotChosenAgain) {
-    test::TempDir dir("decision");
-    Scene s;
-    freeForwardPassScene(s);
-    LearningConfig c;  // phc with the shipped filters
-    c.pass.through_passes = false;  // the pass goes to the teammate, whose state is worked out
-    auto d = withPassState21(c, dir, 1.0);  // pass Q = 21 here
-    const BallDecision first = play(*d, s, 100);
-    ASSERT_EQ(first.activity, Activity::Pass);
-    s.time(110);
-    s.view.ball.pos = Vec2(-20.0 + 20.0 / 3.0, 5);  // received 6.67 m ahead: reward +10
-    s.owner(BallOwner::Teammate, 2);
-    d->observe(s.ctx());
-    EXPECT_NEAR(*d->lastRecord()->reward, 10.0, 1e-9);
-    // Q += alpha (r - Q) sum_k mu_k^2, with sum_k mu_k^2 = 5 at the labels' centres.
-    s.at(Vec2(-20, 5));
-    s.owner(BallOwner::Self);
-    const BallDecision second = play(*d, s, 120);
-    EXPECT_EQ(second.activity, Activity::Dribble);
-    EXPECT_NEAR(second.value, 20.0, 1e-9);
-    const double q_pass = 21.0 + 0.1 * (10.0 - 21.0) * 5.0;  // 15.5
-    const std::vector<double> mu = muOf({labels3(0, 0, 2), labels3(20, 5, 35), labels3(20, -20, 20)});
-    EXPECT_NEAR(test::dot(d->learner(Activity::Pass).vectors().q, mu), q_pass, 1e-9);
-}
-
-// Pressed in our third (team.yaml: an opponent within 4 m, behind x = -17.5) with no safe
-// pass, the player clears, as the if-else decision does, and no learned possession starts;
-// with the opponent 10 m away it dribbles, a learned choice.
-TEST(LearnedDecision, PressedInOurThirdWithNoSafePassClears) {
-    for (double opponent_m : {2.5, 10.0}) {
-        Scene s;
-        s.at(Vec2(-30, 0));
-        s.opponent(Vec2(-30, opponent_m));
-        LearningConfig c = LearningConfig{};
-        c.learning = false;
-        auto d = make(c);
-        const BallDecision b = play(*d, s, 100);
-        if (opponent_m < 4.0) {
-            EXPECT_EQ(b.activity, Activity::Clear);
-            EXPECT_FALSE(d->pending());
-        } else {
-            EXPECT_EQ(b.activity, Activity::Dribble);
-            EXPECT_TRUE(d->pending());
-        }
-    }
-}
 
 // PD-WoLF keeps its slopes per domain action: a pass to teammate u is action u - 2 whatever
 // the order in which the teammates were seen.
