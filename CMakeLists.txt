@@ -128,7 +128,8 @@ install(DIRECTORY config/ DESTINATION ${FUZZBALL_SHARE_DIR}/config)
 # npm dev-dependency (node_modules is not installed): they stay in the checkout.
 install(PROGRAMS scripts/match.sh scripts/start.sh scripts/train.sh scripts/experiment.sh
         scripts/plot_training.sh scripts/view.sh scripts/strength.sh
-        scripts/campaign.py scripts/strength_summary.py scripts/ensure_packages.sh
+        scripts/campaign.py scripts/strength_summary.py scripts/compare_strength.py
+        scripts/ensure_packages.sh
         DESTINATION ${FUZZBALL_SHARE_DIR}/scripts)
 # match.sh always runs ROOT/scripts/setup.sh first (to install packages and build); in an
 # installed tree the package manager did the first and nothing is left to build, so the

@@ -31,7 +31,7 @@ for f in bin/fuzzball bin/fuzzball-server bin/fuzzball-player bin/fuzzball-goali
          bin/fuzzball-rcg-stats share/fuzzball/scripts/match.sh share/fuzzball/scripts/start.sh \
          share/fuzzball/scripts/train.sh share/fuzzball/scripts/experiment.sh \
          share/fuzzball/scripts/campaign.py share/fuzzball/scripts/strength.sh \
-         share/fuzzball/scripts/view.sh \
+         share/fuzzball/scripts/view.sh share/fuzzball/scripts/compare_strength.py \
          share/fuzzball/build/bin/fuzzball-server; do
   [ -x "$prefix/$f" ] || fail "$f is not installed as an executable"
 done
