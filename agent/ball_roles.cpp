@@ -61,4 +61,11 @@ ChaseJudgement judgeChase(const skills::WorldView& w, const RoleParams& p, bool 
     return j;
 }
 
+core::Vec2 shotBlockSpot(const core::Vec2& ball, double distance_m) {
+    const core::Vec2 to_goal = skills::WorldView::ourGoal() - ball;
+    const double d = to_goal.norm();
+    if (d < 1e-9) return ball;
+    return ball + to_goal * (std::min(distance_m, d) / d);
+}
+
 }  // namespace fuzzball::agent

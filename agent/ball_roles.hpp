@@ -25,4 +25,8 @@ struct ChaseJudgement {
 
 ChaseJudgement judgeChase(const skills::WorldView& w, const RoleParams& p, bool chasing_now);
 
+// Where a player blocks the shot of an opponent at `ball`: on the ball's line to our goal
+// centre, `distance_m` from the ball (at most the whole way).
+core::Vec2 shotBlockSpot(const core::Vec2& ball, double distance_m);
+
 }  // namespace fuzzball::agent

@@ -129,6 +129,10 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
             chase = false;
     }
     chasing_ = chase;
+    if (chasing_ && second && config().roles.second_presser_block_m > 0.0) {
+        setActivity("block");
+        return blockShot(w);
+    }
     if (chasing_) {
         setActivity("chase");
         say_ = "c" + std::to_string(std::min(j.self_cycles, 99));
@@ -143,6 +147,15 @@ bool PlayerBrain::secondPresser(const skills::WorldView& w, const ChaseJudgement
     const double near_goal = config().roles.second_presser_goal_dist_m;
     return j.better_teammates == 1 && w.intercepts().opponentCycles() <= 1 &&
            (w.ball.pos - skills::WorldView::ourGoal()).norm() < near_goal;
+}
+
+std::optional<skills::BodyCommand> PlayerBrain::blockShot(const skills::WorldView& w) const {
+    const Vec2 spot = shotBlockSpot(w.ball.pos, config().roles.second_presser_block_m);
+    skills::GoToOptions opt;
+    opt.dist_tolerance_m = 0.5;
+    opt.stamina_reserve = config().stamina.chase_reserve;
+    if (auto go = skills::goToPoint(w, spot, opt)) return go;
+    return skills::turnToPoint(w, w.ball.pos, 0.3);
 }
 
 std::optional<skills::BodyCommand> PlayerBrain::contestBall(const skills::WorldView& w) {

@@ -18,6 +18,9 @@ struct RoleParams {
     int max_teammate_age_cycles = 15;           // older teammate estimates do not compete
     // An opponent controls the ball this near our goal (m): the second best chaser presses too.
     double second_presser_goal_dist_m = 30.0;
+    // The second presser stands this far (m) from the ball on its line to our goal, blocking
+    // the shot, instead of running at the ball (0: runs at the ball).
+    double second_presser_block_m = 0.0;
     // With the ball kickable for an opponent too, behind this x we clear it at once.
     double contested_clear_x = 0.0;
 };

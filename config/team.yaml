@@ -36,6 +36,9 @@ roles:
   # With an opponent controlling the ball (he reaches it within a cycle) nearer our goal
   # than this (m), the second best scorer presses him too (0: one chaser only).
   second_presser_goal_dist_m: 30.0
+  # The second presser stands this far (m) from the ball on its line to our goal, blocking
+  # the shot, instead of running at the ball (0: runs at the ball).
+  second_presser_block_m: 2.0
   # The ball kickable for us and for an opponent at once, behind this x (team frame): clear
   # it at once (both kicks count, and a dribble there is lost); -52.5: never.
   contested_clear_x: 0.0

@@ -212,6 +212,18 @@ TEST_F(WorldFixture, OneSecondPresserWhenViewsAgree) {
     }
 }
 
+// The second presser's block: on the line from the ball to our goal centre, 2 m out, and
+// never beyond the goal.
+TEST_F(WorldFixture, ShotBlockSpotIsOnTheLineToOurGoal) {
+    const Vec2 goal = skills::WorldView::ourGoal();
+    for (const Vec2& ball : {Vec2(-40.0, 0.0), Vec2(-38.0, 9.0), Vec2(-45.0, -12.0)}) {
+        const Vec2 spot = shotBlockSpot(ball, 2.0);
+        EXPECT_NEAR((spot - ball).norm(), 2.0, 1e-9);
+        EXPECT_NEAR((spot - ball).norm() + (goal - spot).norm(), (goal - ball).norm(), 1e-9);
+    }
+    EXPECT_NEAR((shotBlockSpot(Vec2(-51.5, 0.0), 2.0) - goal).norm(), 0.0, 1e-9);
+}
+
 TEST_F(WorldFixture, PositionValuePrefersNearAndFacing) {
     const Vec2 ball(10.0, 0.0);
     EXPECT_GT(positionValue(Vec2(8.0, 0.0), 0.0, ball), positionValue(Vec2(8.0, 0.0), core::kPi, ball));
