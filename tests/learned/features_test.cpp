@@ -2,9 +2,11 @@
 // expected values are worked out by hand from the geometry in the comments.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "agent/learned/ball_features.hpp"
+#include "skills/body_kick.hpp"
 #include "tests/learned/scene.hpp"
 
 namespace fuzzball::agent::learned {
@@ -67,7 +69,11 @@ TEST(LearnedFeatures, PassCandidateIsTheEvaluatorsBestPassAndNeverOffside) {
     ASSERT_EQ(out.size(), 1u);
     EXPECT_EQ(out[0].id, 2);
     EXPECT_EQ(out[0].target, Vec2(20.0 + team.through_lead_m, 0));
-    EXPECT_DOUBLE_EQ(out[0].end_speed, team.through_end_speed);
+    // At the through speed, or, when one kick cannot send it that fast from where the ball
+    // lies, the pass one kick can send now (the evaluator's judgement).
+    const double dist = (out[0].target - s.view.ball.pos).norm();
+    const double one_kick_end = skills::oneKickMaxSpeed(s.view, out[0].target) - dist * (1.0 - s.view.params().ball_decay);
+    EXPECT_NEAR(out[0].end_speed, std::min(team.through_end_speed, one_kick_end), 1e-9);
     EXPECT_DOUBLE_EQ(out[0].crisp[1], 20.0 + team.through_lead_m);  // distance to the target
 
     PassConfig plain;
@@ -75,7 +81,8 @@ TEST(LearnedFeatures, PassCandidateIsTheEvaluatorsBestPassAndNeverOffside) {
     passCandidates(s.view, plain, team, out);
     ASSERT_EQ(out.size(), 1u);
     EXPECT_EQ(out[0].target, Vec2(20, 0));
-    EXPECT_DOUBLE_EQ(out[0].end_speed, team.pass_end_speed);
+    const double plain_end = skills::oneKickMaxSpeed(s.view, Vec2(20, 0)) - 20.0 * (1.0 - s.view.params().ball_decay);
+    EXPECT_NEAR(out[0].end_speed, std::min(team.pass_end_speed, plain_end), 1e-9);
 }
 
 // A pass back toward our goal that, missed, would roll over our goal line between the posts
