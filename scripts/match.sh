@@ -9,14 +9,15 @@
 #   --config    our team's configuration, as start.sh --config (default: the players'
 #               search, docs/install.md: $XDG_CONFIG_HOME/fuzzball/team.yaml, else shipped).
 #   --opponent  baseline (default): the scripted baseline team; self: a second Fuzzball;
-#               'COMMAND': any team's start script, run with "-h HOST -p PORT" appended.
+#               'COMMAND': any team's start script, run with "-h HOST -p PORT" appended;
+#               $FUZZBALL_OLCOACH_PORT holds the online coach's port (helios-base: -P).
 #   --server    another rcssserver-compatible binary (e.g. a real rcssserver 19); it gets the
 #               same server:: options (but not --seed, which only fuzzball-server knows).
 #   server::NAME=VALUE arguments go to the server, e.g. server::half_time=60 for a short game.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
-usage() { sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; }
 
 opponent=baseline
 realtime=0
@@ -144,7 +145,7 @@ done
 case "$opponent" in
   baseline) start Baseline "$BIN/fuzzball-scripted-team" -h 127.0.0.1 -p "$port" -t Baseline ;;
   self) start_team Fuzzball2 ;;
-  *) start opponent bash -c "$opponent -h 127.0.0.1 -p $port" ;;
+  *) FUZZBALL_OLCOACH_PORT=$((port + 2)) start opponent bash -c "$opponent -h 127.0.0.1 -p $port" ;;
 esac
 
 echo "match.sh: playing (server log: $log_dir)..."

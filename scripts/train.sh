@@ -16,7 +16,8 @@
 #   --opponent  baseline (default): Fuzzball with the if-else baseline decision (the
 #               thesis's "Dummy team"); self: Fuzzball with a frozen copy of the learners'
 #               current vectors; 'COMMAND': any team's start script, run with
-#               "-h HOST -p PORT" appended.
+#               "-h HOST -p PORT" appended ($FUZZBALL_OLCOACH_PORT: the online coach's
+#               port of that game, helios-base's -P).
 #   --opponents one opponent per game, comma-separated, the last repeats; an item in single
 #               quotes may hold commas: baseline,baseline,'../helios/start.sh -t H'
 #   --server    an rcssserver-compatible binary (default FUZZBALL_BIN_DIR/fuzzball-server).
@@ -371,7 +372,7 @@ play_on_port() {
         kill -0 "${pids[1]}" 2>/dev/null || break
         nap 0.01
       done
-      spawn bash -c "$opp -h 127.0.0.1 -p $p" >"$gdir/theirs.out" 2>&1 & ;;
+      FUZZBALL_OLCOACH_PORT=$((p + 2)) spawn bash -c "$opp -h 127.0.0.1 -p $p" >"$gdir/theirs.out" 2>&1 & ;;
   esac
   pids+=("$!")
   local -A exited=()

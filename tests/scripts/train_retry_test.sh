@@ -2,7 +2,8 @@
 # A game that fails is played again from its start: the opponent's start command fails the
 # first time it is run (as a team that falls over would), and train.sh plays the game again
 # with the same seed and vectors; the series ends with its one game, counted once. With
-# --retries 0 the same failure stops the run with exit 1 and commits nothing.
+# --retries 0 the same failure stops the run with exit 1 and commits nothing. The opponent's
+# command is told the game's online-coach port (FUZZBALL_OLCOACH_PORT).
 #   train_retry_test.sh SOURCE_DIR BIN_DIR
 set -uo pipefail
 src=${1:?source dir} bin=${2:?bin dir}
@@ -11,7 +12,9 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/fuzzball-retry-XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 cat >"$tmp/flaky.sh" <<SH
 #!/usr/bin/env bash
-# Fails once (no marker yet), then plays as the baseline team.
+# Fails once (no marker yet), then plays as the baseline team. Notes the online coach's
+# port it was given beside its arguments (-h HOST -p PORT).
+echo "\${FUZZBALL_OLCOACH_PORT:-unset} \$*" >"$tmp/ports"
 [ -e "$tmp/marker" ] || { touch "$tmp/marker"; echo "flaky team: falling over" >&2; exit 1; }
 exec "$src/scripts/start.sh" -t Flaky --config "\$FLAKY_CONFIG" "\$@"
 SH
@@ -34,4 +37,7 @@ grep -q 'run 1 game 1 failed (above); playing it again (2 of 2)' "$tmp/again.log
 [ -f "$tmp/again/runs/r1/done/g1/games.csv" ] || fail "the retried game was not committed"
 rows=$(($(wc -l <"$tmp/again/games.csv") - 1))
 ((rows == 1)) || fail "games.csv has $rows games, expected 1"
+read -r olcoach _ _ _ player_port <"$tmp/ports"
+[ "$olcoach" = "$((player_port + 2))" ] ||
+  fail "the opponent got FUZZBALL_OLCOACH_PORT=$olcoach for player port $player_port (want port + 2)"
 echo "PASS: a failed game is played again once (--retries 1) and counted once; --retries 0 stops"
