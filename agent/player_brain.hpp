@@ -27,9 +27,9 @@ protected:
 
 private:
     std::optional<skills::BodyCommand> openPlay(DecisionContext& ctx);
-    // Without the ball: tackle a ball an opponent plays before us (nothing if not worth it).
     // The second presser's spot: on the ball's line to our goal, blocking the shot.
     std::optional<skills::BodyCommand> blockShot(const skills::WorldView& w) const;
+    // Without the ball: tackle a ball an opponent plays before us (nothing if not worth it).
     std::optional<skills::BodyCommand> contestBall(const skills::WorldView& w);
     // The second best chaser presses too: an opponent controls the ball near our goal.
     bool secondPresser(const skills::WorldView& w, const ChaseJudgement& j) const;

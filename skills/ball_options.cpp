@@ -36,43 +36,43 @@ bool missedPassScores(const WorldView& w, const Vec2& target, double first_speed
     return to_line <= rolls && std::abs(from.y() + to_line * u.y()) < w.params().goal_width / 2.0 + 1.0;
 }
 
-std::optional<PassOption> judgePass(const WorldView& w, const OptionParams& p, size_t index,
-                                    const Vec2& target, double end_speed, bool through) {
-    const double dist = (target - w.ball.pos).norm();
-    if (dist < p.pass_min_m || dist > p.pass_max_m || !onPitch(target, 1.5)) return std::nullopt;
-    const double decay = w.params().ball_decay;
-    double v0 = std::min(w.params().ball_speed_max, firstSpeedFor(dist, end_speed, decay));
-    // A pass that needs more than one kick leaves kick_steps - 1 cycles later, and the
-    // opponents close in meanwhile: the pass one kick can send now, slower but still arriving
-    // at min_end_speed or faster, is judged first.
-    int delay = 0;
-    const double one_kick = oneKickMaxSpeed(w, target);
-    if (one_kick + 1e-6 < v0) {
-        const double slow_end = one_kick - dist * (1.0 - decay);
-        if (slow_end >= p.min_end_speed) {
-            const PassReach slow = passReach(w, w.ball.pos, target, one_kick, static_cast<int>(index));
-            if (slow.receiver_cycles + p.pass_safety_cycles <= slow.opponent_cycles) {
-                v0 = one_kick;
-                end_speed = slow_end;
-            } else {
-                delay = p.multi_kick_delay_cycles;
-            }
-        } else {
-            delay = p.multi_kick_delay_cycles;
-        }
-    }
-    if (missedPassScores(w, target, v0)) return std::nullopt;
-    const PassReach r = passReach(w, w.ball.pos, target, v0, static_cast<int>(index));
-    if (r.receiver_cycles + p.pass_safety_cycles + delay > r.opponent_cycles) return std::nullopt;
+PassOption passOption(const WorldView& w, size_t index, const Vec2& target, double first_speed,
+                      double end_speed, const PassReach& r, int delay, bool through) {
     PassOption o;
     o.target = target;
     o.unum = w.teammates[index].unum;
-    o.first_speed = v0;
+    o.first_speed = first_speed;
     o.end_speed = end_speed;
     o.margin_cycles = r.opponent_cycles - r.receiver_cycles - delay;
     o.through = through;
     o.value = passValue(w, o);
     return o;
+}
+
+std::optional<PassOption> judgePass(const WorldView& w, const OptionParams& p, size_t index,
+                                    const Vec2& target, double end_speed, bool through) {
+    const double dist = (target - w.ball.pos).norm();
+    if (dist < p.pass_min_m || dist > p.pass_max_m || !onPitch(target, 1.5)) return std::nullopt;
+    const double decay = w.params().ball_decay;
+    const double v0 = std::min(w.params().ball_speed_max, firstSpeedFor(dist, end_speed, decay));
+    // A pass that needs more than one kick leaves kick_steps - 1 cycles later, and the
+    // opponents close in meanwhile: the pass one kick can send now, slower but still arriving
+    // at min_end_speed or faster, is judged first.
+    const int receiver = static_cast<int>(index);
+    const double one_kick = oneKickMaxSpeed(w, target);
+    if (one_kick + 1e-6 < v0) {
+        const double slow_end = one_kick - dist * (1.0 - decay);
+        if (slow_end >= p.min_end_speed && !missedPassScores(w, target, one_kick)) {
+            const PassReach slow = passReach(w, w.ball.pos, target, one_kick, receiver);
+            if (slow.receiver_cycles + p.pass_safety_cycles <= slow.opponent_cycles)
+                return passOption(w, index, target, one_kick, slow_end, slow, 0, through);
+        }
+    }
+    const int delay = one_kick + 1e-6 < v0 ? p.multi_kick_delay_cycles : 0;
+    if (missedPassScores(w, target, v0)) return std::nullopt;
+    const PassReach r = passReach(w, w.ball.pos, target, v0, receiver);
+    if (r.receiver_cycles + p.pass_safety_cycles + delay > r.opponent_cycles) return std::nullopt;
+    return passOption(w, index, target, v0, end_speed, r, delay, through);
 }
 
 }  // namespace

@@ -41,6 +41,26 @@ double capacityPower(const WorldView& w, double reserve) {
     return (w.self.capacity + std::max(0.0, w.self.stamina - reserve)) / left;
 }
 
+namespace {
+
+// Full power, or (stop_at_target) braked so that the speed after this dash, left to decay,
+// carries the player about to the target and not past it; then within the stamina reserve.
+// `along_v`: the speed toward the target now; `dir_rate`: the dash direction's rate.
+double brakedDashPower(const WorldView& w, double dist, double along_v, double dir_rate,
+                       const GoToOptions& opt) {
+    double power = opt.max_power;
+    if (opt.stop_at_target) {
+        const core::PlayerType& t = w.type();
+        const double wanted_v = (dist - opt.dist_tolerance_m * 0.5) * (1.0 - t.player_decay);
+        const double accel_needed = std::max(0.0, wanted_v - along_v);
+        const double rate = t.dash_power_rate * w.self.effort * dir_rate;
+        power = std::min(power, accel_needed / std::max(1e-6, rate));
+    }
+    return staminaAwarePower(w, power, opt.stamina_reserve);
+}
+
+}  // namespace
+
 std::optional<BodyCommand> goToPoint(const WorldView& w, const Vec2& target, const GoToOptions& opt) {
     const core::PlayerType& t = w.type();
     const core::ServerParams& sp = w.params();
@@ -61,19 +81,9 @@ std::optional<BodyCommand> goToPoint(const WorldView& w, const Vec2& target, con
                                 std::asin(std::min(1.0, opt.dist_tolerance_m / dist)));
     if (!back && std::abs(diff) > tol) return turnToAngle(w, core::angleOf(rel), 0.0);
 
-    // Power: full, braked so that the speed after this dash does not carry us past the target.
-    double power = opt.max_power;
-    if (opt.stop_at_target) {
-        const Vec2 dir = back ? Vec2(-std::cos(w.self.body_rad), -std::sin(w.self.body_rad))
-                              : Vec2(std::cos(w.self.body_rad), std::sin(w.self.body_rad));
-        const double along_v = w.self.vel.dot(dir);
-        // After the dash the player covers about (v + a) / (1 - decay) if it then stops dashing.
-        const double wanted_v = (dist - opt.dist_tolerance_m * 0.5) * (1.0 - t.player_decay);
-        const double accel_needed = std::max(0.0, wanted_v - along_v);
-        const double rate = t.dash_power_rate * w.self.effort * (back ? sp.back_dash_rate : 1.0);
-        power = std::min(power, accel_needed / std::max(1e-6, rate));
-    }
-    power = staminaAwarePower(w, power, opt.stamina_reserve);
+    const Vec2 dir = back ? Vec2(-std::cos(w.self.body_rad), -std::sin(w.self.body_rad))
+                          : Vec2(std::cos(w.self.body_rad), std::sin(w.self.body_rad));
+    const double power = brakedDashPower(w, dist, w.self.vel.dot(dir), back ? sp.back_dash_rate : 1.0, opt);
     if (power < 1.0) return std::nullopt;
     if (back) return dashCommand(power, core::kPi);
     // Steer only near the target (a side component costs acceleration) and only when the
@@ -94,17 +104,8 @@ std::optional<BodyCommand> goToPointFacing(const WorldView& w, const Vec2& targe
     if (dist <= opt.dist_tolerance_m) return std::nullopt;
     const double face_diff = core::normalizeAngle(core::angleOf(face - w.self.pos) - w.self.body_rad);
     if (std::abs(face_diff) > face_tolerance_rad) return turnToAngle(w, core::angleOf(face - w.self.pos), 0.0);
-    const core::PlayerType& t = w.type();
     const double dir = core::normalizeAngle(core::angleOf(rel) - w.self.body_rad);
-    double power = opt.max_power;
-    if (opt.stop_at_target) {
-        // The speed after this dash, left to decay, carries the player about to the target.
-        const double wanted_v = (dist - opt.dist_tolerance_m * 0.5) * (1.0 - t.player_decay);
-        const double accel_needed = std::max(0.0, wanted_v - w.self.vel.dot(rel / dist));
-        const double rate = t.dash_power_rate * w.self.effort * dashDirRate(w.params(), dir);
-        power = std::min(power, accel_needed / std::max(1e-6, rate));
-    }
-    power = staminaAwarePower(w, power, opt.stamina_reserve);
+    const double power = brakedDashPower(w, dist, w.self.vel.dot(rel / dist), dashDirRate(w.params(), dir), opt);
     if (power < 1.0) return std::nullopt;
     return dashCommand(power, dir);
 }
