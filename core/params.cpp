@@ -140,6 +140,7 @@ Result<S> parseParamMessage(const Sexp& msg, std::string_view head,
 struct TypeField {
     std::string_view name;
     double PlayerType::*ptr;
+    int version = 0;  // sent to clients of this protocol and later (rcssserver's HeteroPlayer)
 };
 
 const std::vector<TypeField>& typeFields() {
@@ -158,21 +159,21 @@ const std::vector<TypeField>& typeFields() {
         {"kick_power_rate", &PlayerType::kick_power_rate},
         {"foul_detect_probability", &PlayerType::foul_detect_probability},
         {"catchable_area_l_stretch", &PlayerType::catchable_area_l_stretch},
-        {"unum_far_length", &PlayerType::unum_far_length},
-        {"unum_too_far_length", &PlayerType::unum_too_far_length},
-        {"team_far_length", &PlayerType::team_far_length},
-        {"team_too_far_length", &PlayerType::team_too_far_length},
-        {"player_max_observation_length", &PlayerType::player_max_observation_length},
-        {"ball_vel_far_length", &PlayerType::ball_vel_far_length},
-        {"ball_vel_too_far_length", &PlayerType::ball_vel_too_far_length},
-        {"ball_max_observation_length", &PlayerType::ball_max_observation_length},
-        {"flag_chg_far_length", &PlayerType::flag_chg_far_length},
-        {"flag_chg_too_far_length", &PlayerType::flag_chg_too_far_length},
-        {"flag_max_observation_length", &PlayerType::flag_max_observation_length},
-        {"dist_noise_rate", &PlayerType::dist_noise_rate},
-        {"focus_dist_noise_rate", &PlayerType::focus_dist_noise_rate},
-        {"land_dist_noise_rate", &PlayerType::land_dist_noise_rate},
-        {"land_focus_dist_noise_rate", &PlayerType::land_focus_dist_noise_rate},
+        {"unum_far_length", &PlayerType::unum_far_length, 18},
+        {"unum_too_far_length", &PlayerType::unum_too_far_length, 18},
+        {"team_far_length", &PlayerType::team_far_length, 18},
+        {"team_too_far_length", &PlayerType::team_too_far_length, 18},
+        {"player_max_observation_length", &PlayerType::player_max_observation_length, 18},
+        {"ball_vel_far_length", &PlayerType::ball_vel_far_length, 18},
+        {"ball_vel_too_far_length", &PlayerType::ball_vel_too_far_length, 18},
+        {"ball_max_observation_length", &PlayerType::ball_max_observation_length, 18},
+        {"flag_chg_far_length", &PlayerType::flag_chg_far_length, 18},
+        {"flag_chg_too_far_length", &PlayerType::flag_chg_too_far_length, 18},
+        {"flag_max_observation_length", &PlayerType::flag_max_observation_length, 18},
+        {"dist_noise_rate", &PlayerType::dist_noise_rate, 19},
+        {"focus_dist_noise_rate", &PlayerType::focus_dist_noise_rate, 19},
+        {"land_dist_noise_rate", &PlayerType::land_dist_noise_rate, 19},
+        {"land_focus_dist_noise_rate", &PlayerType::land_focus_dist_noise_rate, 19},
     };
     return f;
 }
@@ -254,9 +255,10 @@ std::string serializeServerParams(const ServerParams& sp, int max_version) {
     return out;
 }
 
-std::string serializePlayerParams(const PlayerParams& pp) {
+std::string serializePlayerParams(const PlayerParams& pp, int max_version) {
     std::string out = "(player_param ";
     for (const auto& f : playerFields()) {
+        if (f.info.version > max_version) continue;
         out += '(';
         out += f.info.name;
         out += ' ';
@@ -267,11 +269,12 @@ std::string serializePlayerParams(const PlayerParams& pp) {
     return out;
 }
 
-std::string serializePlayerType(const PlayerType& t) {
+std::string serializePlayerType(const PlayerType& t, int max_version) {
     std::string out = "(player_type (id ";
     out += std::to_string(t.id);
     out += ')';
     for (const auto& f : typeFields()) {
+        if (f.version > max_version) continue;
         out += '(';
         out += f.name;
         out += ' ';

@@ -107,8 +107,9 @@ std::string serverParamText(const ServerParams& sp, std::string_view name);
 
 // `(server_param (audio_cut_dist 50)...)`: parameters with version <= max_version.
 std::string serializeServerParams(const ServerParams& sp, int max_version = 19);
-std::string serializePlayerParams(const PlayerParams& pp);
-std::string serializePlayerType(const PlayerType& t);
+std::string serializePlayerParams(const PlayerParams& pp, int max_version = 19);
+// A client of protocol max_version gets the fields of its version and older.
+std::string serializePlayerType(const PlayerType& t, int max_version = 19);
 
 // Parsers of the server's messages. Unknown parameter names are skipped (newer servers add
 // some); malformed entries are errors with the offset.

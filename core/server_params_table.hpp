@@ -37,7 +37,7 @@
     X(Double, control_radius, 2.0, 0) \
     X(Double, dash_angle_step, 1.0, 0) \
     X(Double, dash_power_rate, 0.006, 0) \
-    X(Double, dist_noise_rate, 0.0125, 0) \
+    X(Double, dist_noise_rate, 0.0125, 19) \
     X(Int, drop_ball_time, 100, 0) \
     X(Double, effort_dec, 0.005, 0) \
     X(Double, effort_dec_thr, 0.3, 0) \
@@ -47,9 +47,9 @@
     X(Double, effort_min, 0.6, 0) \
     X(Int, extra_half_time, 100, 0) \
     X(Double, extra_stamina, 50.0, 0) \
-    X(String, fixed_teamname_l, std::string(""), 0) \
-    X(String, fixed_teamname_r, std::string(""), 0) \
-    X(Double, focus_dist_noise_rate, 0.0125, 0) \
+    X(String, fixed_teamname_l, std::string(""), 16) \
+    X(String, fixed_teamname_r, std::string(""), 16) \
+    X(Double, focus_dist_noise_rate, 0.0125, 19) \
     X(Bool, forbid_kick_off_offside, true, 0) \
     X(Int, foul_cycles, 5, 0) \
     X(Double, foul_detect_probability, 0.5, 0) \
@@ -74,10 +74,10 @@
     X(Int, hear_decay, 1, 0) \
     X(Int, hear_inc, 1, 0) \
     X(Int, hear_max, 1, 0) \
-    X(Double, illegal_defense_dist_x, 16.5, 0) \
-    X(Int, illegal_defense_duration, 20, 0) \
-    X(Int, illegal_defense_number, 0, 0) \
-    X(Double, illegal_defense_width, 40.32, 0) \
+    X(Double, illegal_defense_dist_x, 16.5, 16) \
+    X(Int, illegal_defense_duration, 20, 16) \
+    X(Int, illegal_defense_number, 0, 16) \
+    X(Double, illegal_defense_width, 40.32, 16) \
     X(Double, inertia_moment, 5.0, 0) \
     X(Bool, keepaway, false, 0) \
     X(Double, keepaway_length, 20.0, 0) \
@@ -94,13 +94,13 @@
     X(Double, kick_rand_factor_l, 1.0, 0) \
     X(Double, kick_rand_factor_r, 1.0, 0) \
     X(Double, kickable_margin, 0.7, 0) \
-    X(Double, land_dist_noise_rate, 0.00125, 0) \
-    X(Double, land_focus_dist_noise_rate, 0.00125, 0) \
+    X(Double, land_dist_noise_rate, 0.00125, 19) \
+    X(Double, land_focus_dist_noise_rate, 0.00125, 19) \
     X(String, landmark_file, std::string("~/.rcssserver-landmark.xml"), 0) \
     X(String, log_date_format, std::string("%Y%m%d%H%M%S-"), 0) \
     X(Bool, log_times, false, 0) \
     X(Double, max_back_tackle_power, 0.0, 0) \
-    X(Double, max_catch_angle, 90.0, 0) \
+    X(Double, max_catch_angle, 90.0, 17) \
     X(Double, max_dash_angle, 180.0, 0) \
     X(Double, max_dash_power, 100.0, 0) \
     X(Int, max_goal_kicks, 3, 0) \
@@ -110,7 +110,7 @@
     X(Double, maxneckang, 90.0, 0) \
     X(Double, maxneckmoment, 180.0, 0) \
     X(Double, maxpower, 100.0, 0) \
-    X(Double, min_catch_angle, -90.0, 0) \
+    X(Double, min_catch_angle, -90.0, 17) \
     X(Double, min_dash_angle, -180.0, 0) \
     X(Double, min_dash_power, 0.0, 0) \
     X(Double, minmoment, -180.0, 0) \

@@ -18,11 +18,12 @@ bool teamCharOk(char c) {
 
 }  // namespace
 
+// Each parameter goes to clients of its protocol version and later.
 void Simulation::sendInitBurst(ClientId id, double version, bool player) {
     const int v = static_cast<int>(version);
     send(id, core::serializeServerParams(world_.sp, v));
-    send(id, core::serializePlayerParams(world_.pp));
-    for (const core::PlayerType& t : world_.types) send(id, core::serializePlayerType(t));
+    send(id, core::serializePlayerParams(world_.pp, v));
+    for (const core::PlayerType& t : world_.types) send(id, core::serializePlayerType(t, v));
     if (!player) return;
     const Player& self = world_.players[clients_.at(id).player];
     for (const Player& p : world_.players) {
