@@ -33,6 +33,9 @@ void armTarget(const Player& p, double& dist, double& dir_rad) {
     dir_rad = normalizeAngle(core::angleOf(rel) - p.body.body - p.body.neck);
 }
 
+// The focus point (and its command count) came with protocol 18 (rcssserver's v18 serializer).
+bool hasFocusPoint(const Player& receiver) { return receiver.version >= 18.0; }
+
 }  // namespace
 
 std::string senseBodyMessage(const World& w, const Player& p) {
@@ -47,7 +50,9 @@ std::string senseBodyMessage(const World& w, const Player& p) {
     m.raw(" (kick").integer(c.kick).raw(") (dash").integer(c.dash).raw(") (turn").integer(c.turn);
     m.raw(") (say").integer(c.say).raw(") (turn_neck").integer(c.turn_neck);
     m.raw(") (catch").integer(c.catch_).raw(") (move").integer(c.move);
-    m.raw(") (change_view").integer(c.change_view).raw(") (change_focus").integer(c.change_focus).ch(')');
+    m.raw(") (change_view").integer(c.change_view);
+    if (hasFocusPoint(p)) m.raw(") (change_focus").integer(c.change_focus);
+    m.ch(')');
     double ad = 0.0, adir = 0.0;
     armTarget(p, ad, adir);
     m.raw(" (arm (movable").integer(p.arm_movable).raw(") (expires").integer(p.arm_expires);
@@ -73,7 +78,8 @@ std::string senseBodyMessage(const World& w, const Player& p) {
     m.ch(')');
     m.raw(" (foul (charged").integer(p.foul_cycles).raw(") (card ");
     m.raw((p.state & kRedCard) ? "red" : (p.state & kYellowCard) ? "yellow" : "none").raw("))");
-    m.raw(" (focus_point").num(p.focus_dist).num(rad2deg(p.focus_dir)).raw("))");
+    if (hasFocusPoint(p)) m.raw(" (focus_point").num(p.focus_dist).num(rad2deg(p.focus_dir)).ch(')');
+    m.ch(')');
     return m.take();
 }
 
@@ -92,8 +98,9 @@ std::string fullstateMessage(const World& w, const Player& self) {
     m.raw(" (vmode ").raw(self.view_high ? "high " : "low ").raw(widthName(self.view_width)).ch(')');
     const CommandCounts& c = self.count;
     m.raw(" (count").integer(c.kick).integer(c.dash).integer(c.turn).integer(c.catch_)
-        .integer(c.move).integer(c.turn_neck).integer(c.change_view).integer(c.say)
-        .integer(c.change_focus).ch(')');
+        .integer(c.move).integer(c.turn_neck).integer(c.change_view).integer(c.say);
+    if (hasFocusPoint(self)) m.integer(c.change_focus);
+    m.ch(')');
     double ad = 0.0, adir = 0.0;
     armTarget(self, ad, adir);
     m.raw(" (arm (movable").integer(self.arm_movable).raw(") (expires").integer(self.arm_expires);
@@ -115,11 +122,11 @@ std::string fullstateMessage(const World& w, const Player& self) {
             armTarget(p, d, dir);
             m.num(d).num(dir);
         }
-        m.raw(" (focus_point").num(p.focus_dist).num(rad2deg(p.focus_dir)).ch(')');
+        if (hasFocusPoint(self)) m.raw(" (focus_point").num(p.focus_dist).num(rad2deg(p.focus_dir)).ch(')');
         m.raw(" (stamina").num(p.body.stamina).num(p.body.effort).num(p.body.recovery)
             .num(p.body.capacity).ch(')');
         if (p.tackle_cycles > 0) m.raw(" t");
-        else if (p.state & (kKick | kKickFault)) m.raw(" k");
+        else if (p.kicked()) m.raw(" k");
         else if (p.foul_cycles > 0) m.raw(" f");
         if (p.state & kRedCard) m.raw(" r");
         else if (p.state & kYellowCard) m.raw(" y");
