@@ -99,7 +99,8 @@ public:
     }
     void operator()(const cmd::Done&) { sim_.clients_[id_].done = true; }
     void operator()(const cmd::SynchSee&) {
-        p_.synch_see = true;
+        p_.synch_see = true;  // the see counter runs on, now once a cycle
+        p_.view_high = true;
         send("(ok synch_see)");
     }
     void operator()(const cmd::GaussianSee&) {
@@ -252,9 +253,11 @@ void PlayerCommandExecutor::operator()(const cmd::Say& v) {
 }
 
 void PlayerCommandExecutor::operator()(const cmd::ChangeView& v) {
-    // v18+ clients are in synch-see mode: low quality is refused silently.
-    if (v.quality && *v.quality == cmd::ViewQuality::Low && p_.synch_see) return;
+    // In synch-see mode (v18+ clients, or on request) low quality is refused silently.
+    const bool low = v.quality && *v.quality == cmd::ViewQuality::Low;
+    if (low && p_.synch_see) return;
     p_.view_width = v.width;
+    p_.view_high = !low;
     ++p_.count.change_view;
     if (!v.quality) {
         const double half = viewAngle(w_, p_) / 2.0;

@@ -25,7 +25,7 @@ void body(MessageBuilder& m, const World& w) {
         const bool pointing = p.arm_pointing && p.arm_expires > 0;
         if (pointing) m.integer(irint(core::rad2deg(core::angleOf(p.arm_target - p.body.pos))));
         if (p.tackle_cycles > 0) m.raw(" t");
-        else if (p.state & (kKick | kKickFault)) m.raw(" k");
+        else if (p.kicked()) m.raw(" k");
         else if (p.foul_cycles > 0 && !pointing) m.raw(" f");  // rcssserver omits it when pointing
         if (p.state & kRedCard) m.raw(" r");
         else if (p.state & kYellowCard) m.raw(" y");

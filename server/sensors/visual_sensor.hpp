@@ -1,6 +1,7 @@
 // The player's `see` message (reference 2.2-2.6): landmarks, ball, players, lines, with the
-// v18+ observation model (quantisation around the focus point, probabilistic velocity and
-// uniform-number fields between the far and too-far lengths) or the Gaussian model.
+// observation model of the client's protocol (v18+: quantisation around the focus point, the
+// player type's far lengths; older: around the player, fixed far lengths) or the Gaussian one;
+// low quality (classic timing only) gives names and directions.
 #pragma once
 
 #include <random>
@@ -11,9 +12,9 @@
 namespace fuzzball::server {
 
 std::string seeMessage(const World& w, const Player& self, physics::Rng& rng);
-// View angle (radians) of a player in synch-see mode.
+// View angle (radians) of a player (synch-see or classic timing).
 double viewAngle(const World& w, const Player& p);
-// Cycles between two see messages in synch-see mode (1/2/3).
+// Between two see messages: cycles in synch-see mode (1/2/3), else visual ticks (1..8).
 int seeInterval(const Player& p);
 
 }  // namespace fuzzball::server

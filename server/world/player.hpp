@@ -53,6 +53,10 @@ struct Player {
     int goalie_moves = 0;
     bool substituted = false;  // got a type from a coach (kept at the automatic assignment)
     uint32_t state = 0;       // StateBit set of the current cycle
+    // The last step's kick / catch / tackle bits after the sensors: still shown to the see
+    // messages of the classic timing until the next step (rcssserver resets them in its step).
+    uint32_t shown_state = 0;
+    bool kicked() const { return ((state | shown_state) & (kKick | kKickFault)) != 0; }
     bool dashed = false;      // a dash reached this step (free-kick-fault rule)
     bool collided_ball = false, collided_player = false, collided_post = false;
 
