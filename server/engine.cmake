@@ -24,6 +24,7 @@ add_library(fuzzball_server STATIC
   ${CMAKE_CURRENT_LIST_DIR}/monitor/monitor.cpp
   ${CMAKE_CURRENT_LIST_DIR}/net/udp_server.cpp
   ${CMAKE_CURRENT_LIST_DIR}/timer/timer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/timer/visual_clock.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simulation.cpp
   ${CMAKE_CURRENT_LIST_DIR}/step.cpp
   ${CMAKE_CURRENT_LIST_DIR}/game_flow.cpp

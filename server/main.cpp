@@ -34,6 +34,9 @@ void printHelp() {
         "                      then step without pauses: a seeded game does not depend on\n"
         "                      when each player connected (docs/server.md)\n"
         "  --wait-for-players-s S  the longest wait for them, in seconds\n"
+        "  --classic-see-phase K  where (0..2) the first step of the game falls in the 300 ms\n"
+        "                      period of the visual ticks of players not in synch_see (default:\n"
+        "                      wherever the steps since the start put it, as in rcssserver)\n"
         "  --help              this text\n\n"
         "Ports: server::port (players, 6000), server::coach_port (trainer, 6001),\n"
         "server::olcoach_port (online coaches, 6002). Synchronous mode: server::synch_mode=1.\n\n"
@@ -67,7 +70,7 @@ int main(int argc, char** argv) {
             printHelp();
             return 0;
         }
-        if (a == "--wait-for-players" || a == "--wait-for-players-s") {
+        if (a == "--wait-for-players" || a == "--wait-for-players-s" || a == "--classic-see-phase") {
             int v = -1;
             try {
                 size_t used = 0;
@@ -76,13 +79,16 @@ int main(int argc, char** argv) {
             } catch (const std::exception&) {
                 v = -1;
             }
-            if (v < 0 || (a == "--wait-for-players" && v > 22)) {
+            const int max = a == "--wait-for-players" ? 22 : a == "--classic-see-phase" ? 2 : 1 << 30;
+            if (v < 0 || v > max) {
                 std::cerr << "fuzzball-server: " << a << " needs a number"
-                          << (a == "--wait-for-players" ? " of players (0..22)" : " of seconds") << '\n';
+                          << (a == "--wait-for-players" ? " of players (0..22)"
+                              : a == "--classic-see-phase" ? " 0..2" : " of seconds") << '\n';
                 return 2;
             }
             ++i;
-            if (a == "--wait-for-players") hold.players = v;
+            if (a == "--classic-see-phase") opt.classic_see_phase = v;
+            else if (a == "--wait-for-players") hold.players = v;
             else hold.limit = std::chrono::seconds(v);
             continue;
         }

@@ -20,7 +20,8 @@ using core::PlayMode;
 
 Simulation::Simulation(const SimulationOptions& options, Outbox& outbox)
     : world_(options.sp, options.pp, options.seed), outbox_(outbox),
-      order_commands_(options.order_commands) {
+      order_commands_(options.order_commands), visual_clock_(options.sp),
+      classic_see_phase_(options.classic_see_phase) {
     kick_off_wait_ = std::max(0, world_.sp.kick_off_wait);
     connect_wait_ = std::max(0, world_.sp.connect_wait);
     game_over_wait_ = world_.sp.game_over_wait;
@@ -256,7 +257,7 @@ void Simulation::sendSensors() {
         if (l.client != kNoClient) send(l.client, msg);
     });
     for (Player& p : w.players) {
-        if (!p.enabled || p.client == kNoClient) continue;
+        if (!p.enabled || p.client == kNoClient || !p.synch_see) continue;
         if (++p.see_counter >= seeInterval(p)) {
             p.see_counter = 0;
             physics::Rng rng = w.noise(Noise::See, World::index(p.side, p.unum));
@@ -265,10 +266,25 @@ void Simulation::sendSensors() {
     }
     for (const auto& [id, c] : clients_)
         if (c.kind != ClientKind::Player && c.eye) send(id, seeGlobalMessage(w));
-    // Per-cycle flags were reported; the next think phase starts clean.
+    // Per-cycle flags were reported; the next think phase starts clean (they stay visible to
+    // the visual ticks until the next step).
+    constexpr uint32_t per_cycle = kKick | kKickFault | kCatch | kCatchFault | kTackle | kTackleFault;
     for (Player& p : w.players) {
-        p.state &= ~(kKick | kKickFault | kCatch | kCatchFault | kTackle | kTackleFault);
+        p.shown_state = p.state & per_cycle;
+        p.state &= ~per_cycle;
         p.collided_ball = p.collided_player = p.collided_post = false;
+    }
+}
+
+void Simulation::sendVisualTick() {
+    World& w = world_;
+    for (Player& p : w.players) {
+        if (!p.enabled || p.client == kNoClient || p.synch_see) continue;
+        if (++p.see_counter >= seeInterval(p)) {
+            p.see_counter = 0;
+            physics::Rng rng = w.noise(Noise::See, World::index(p.side, p.unum));
+            send(p.client, seeMessage(w, p, rng));
+        }
     }
 }
 

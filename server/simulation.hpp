@@ -16,6 +16,7 @@
 #include "server/outbox.hpp"
 #include "server/referee/referee.hpp"
 #include "server/sensors/audio.hpp"
+#include "server/timer/visual_clock.hpp"
 #include "server/world/world.hpp"
 
 namespace fuzzball::server {
@@ -47,6 +48,9 @@ struct SimulationOptions {
     // each on arrival, so the order in which 22 processes happen to answer decides who kicks
     // first and which say is heard. fuzzball-server sets it in synch mode.
     bool order_commands = false;
+    // Where the first step of the game falls in the period of the classic visual ticks
+    // (VisualClock::pin); -1: where the steps since the start put it, as in rcssserver.
+    int classic_see_phase = -1;
 };
 
 class Simulation : private GameControl {
@@ -77,6 +81,12 @@ public:
     void step();         // Stadium::step (reference 4.1)
     void sendSensors();  // sense_body, fullstate, hear, synch see, see_global
     void sendThink();    // synch mode: (think) to everyone who must answer
+    // The classic see timing (players not in synch_see): the ticks of the last step, in ms
+    // after it, and one tick (a see to whoever's counter is due).
+    std::vector<int> visualTicks() const { return visual_clock_.ticksAfter(world_.steps); }
+    void sendVisualTick();
+    // Synch mode: every (done) is in; the held commands run before the ticks after the think.
+    void endThinkPhase() { releaseHeld(); }
     bool allDone() const;
     // While the synch timer waits for the players before the first step (StartHold): the
     // connected synch-see players get their (ok synch_see) again, which changes nothing for
@@ -157,6 +167,9 @@ private:
     };
     bool order_commands_ = false;
     std::vector<HeldDatagram> held_;
+    VisualClock visual_clock_;
+    int classic_see_phase_ = -1;
+    bool game_started_ = false;  // the clock has left 0 (pins the visual clock once)
 };
 
 }  // namespace fuzzball::server

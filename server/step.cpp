@@ -56,6 +56,7 @@ void Simulation::step() {
     const core::ServerParams& sp = w.sp;
     ++w.steps;
     w.trainer_moves = 0;
+    for (Player& p : w.players) p.shown_state = 0;
 
     // 1. dash effects, per-cycle command slots, arm ageing
     for (Player& p : w.players) {
@@ -110,6 +111,10 @@ void Simulation::step() {
         ++w.time;
         w.stoppage = 0;
         referee_.analyse(*this);
+    }
+    if (classic_see_phase_ >= 0 && !game_started_ && w.time > 0) {
+        game_started_ = true;
+        visual_clock_.pin(w.steps, classic_see_phase_);
     }
 
     // 4. stamina and bans

@@ -113,6 +113,9 @@ bool Simulation::connectPlayer(ClientId id, std::string_view text) {
     p.client = id;
     p.goalie = goalie;
     p.version = version;
+    // Only v18+ clients are switched to synch_see at once; older ones see on the classic
+    // timing until they send (synch_see).
+    p.synch_see = version >= 18.0;
     w.setType(p, 0);
     p.body.pos = parkingSpot(side, slot);
     p.body.vel = p.body.accel = core::Vec2::Zero();

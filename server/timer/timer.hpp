@@ -6,6 +6,7 @@
 #include <atomic>
 #include <boost/asio.hpp>
 #include <chrono>
+#include <vector>
 
 namespace fuzzball::server {
 
@@ -23,13 +24,17 @@ protected:
     std::atomic<bool> stop_{false};
 };
 
-// Real-time mode: a step every simulator_step ms, sensors right after it.
+// Real-time mode: a step every simulator_step ms, sensors right after it, classic see messages
+// on the visual ticks in between (VisualClock).
 class RealTimeTimer : public Timer {
 public:
     RealTimeTimer(boost::asio::io_context& io, Simulation& sim) : io_(io), sim_(sim) {}
     void run() override;
 
 private:
+    std::vector<std::chrono::steady_clock::time_point> tickTimes(
+        std::chrono::steady_clock::time_point step_time);
+
     boost::asio::io_context& io_;
     Simulation& sim_;
 };
@@ -77,6 +82,7 @@ public:
 
 private:
     Simulation& sim_;
+    bool started_ = false;
 };
 
 }  // namespace fuzzball::server
