@@ -503,11 +503,62 @@ def proper_goal_kicks():
     return scn
 
 
+# ---- older client protocols (15, 16, 17) ----------------------------------------------------
+
+def protocol(version):
+    """Players that (init ... (version V)) with V < 18: the v14 serializer (no change_focus,
+    no focus_point), no automatic synch_see (classic see timing on the 37.5 ms sub-ticks) unless
+    the client asks for it, parameters by version."""
+    players = [player('l1'), player('l2', True), player('r1'), player('r2')]
+    setup = [bmove(-9.3, 0), pmove('l', 1, -10, 0, 0), pmove('l', 2, -45, 0, 0),
+             pmove('r', 1, 5, 8, 180), pmove('r', 2, 15, -6, 180)]
+    trials = [
+        (0, [], {
+            # l1 asks for synch_see (its see then comes once a cycle, after sense_body)
+            'l1': {0: ['(change_view normal)'], 2: ['(kick 40 10)'], 3: ['(dash 60)'],
+                   6: ['(turn 30)'], 8: ['(change_view wide)'], 12: ['(change_view narrow low)'],
+                   15: ['(dash 80)', '(turn_neck 40)'], 20: ['(change_view narrow)'],
+                   24: ['(change_focus 5 10)'], 30: ['(change_view normal)'], 40: ['(kick 30 -20)']},
+            # l2 (goalie) stays on the classic timing: narrow-low (every sub-tick) at first, then
+            # normal, wide low, narrow high, wide high
+            'l2': {6: ['(change_view normal high)'], 10: ['(dash 50)'], 14: ['(turn 90)'],
+                   20: ['(change_view wide low)'], 28: ['(turn_neck -60)'],
+                   34: ['(change_view narrow)'], 44: ['(change_view wide)']},
+            'r1': {3: ['(change_view normal)'], 5: ['(turn 45)'], 9: ['(dash 100)'],
+                   16: ['(change_view narrow high)'], 25: ['(change_view wide)'],
+                   33: ['(change_view normal low)'], 38: ['(dash 70 90)']},
+            # r2 switches to synch_see in the middle of the game
+            'r2': {2: ['(change_view normal)'], 7: ['(dash 40)'], 11: ['(synch_see)'],
+                   13: ['(change_view wide low)'], 18: ['(change_view narrow)'], 26: ['(turn -50)'],
+                   36: ['(change_view wide)']},
+        }),
+        # the trainer changes r1's type (its goalie form is disabled in rcssserver 19)
+        (4, ['(change_player_type TeamR 1 2)'], {}),
+        (30, [bmove(-20, 10, 1.2, -0.4)], {}),
+    ]
+    scn = scenario(
+        'protocol_v%d' % version,
+        'Clients of protocol version %d, noise off: l1 asks for (synch_see) in the setup round, '
+        'l2 (goalie), r1 and r2 see on the classic timing (narrow low at first, every visual '
+        'sub-tick, to fix the see counters), r2 switches to synch_see at step 11; change_view in '
+        'every width and quality, dashes, turns, kicks, change_focus; the trainer changes r1 to '
+        'type 2 and places the ball.' % version,
+        players, 50, trials, setup)
+    scn['version'] = version
+    scn['setup']['players'] = {
+        'l1': ['(change_view narrow low)', '(synch_see)'],
+        'l2': ['(change_view narrow low)'],
+        'r1': ['(change_view narrow low)'],
+        'r2': ['(change_view narrow low)'],
+    }
+    return scn
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
                 last_touch(), goalie_holding(), restart_spots(),
-                proper_goal_kicks()):
+                proper_goal_kicks(), protocol(15), protocol(16), protocol(17)):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
