@@ -9,7 +9,13 @@ exactly the recorded round sequence) and compares, cycle by cycle,
   * the messages every recorded client received after the view-sync line: the same sequence
     of messages; sense_body / fullstate / hear / see / see_global field by field (integers
     and names exact, reals to print precision; in see messages the probabilistic fields of
-    the v18+ model between 20 and 40 m are compared only where both runs contain them);
+    the v18+ model between 20 and 40 m are compared only where both runs contain them, before
+    v18 also the team name between 40 and 60 m);
+  * every client's init burst (init reply, server_param, player_param, player_type; the port
+    numbers masked) and whether it got (ok synch_see) at connection;
+  * scenarios of protocol < 18: the server is told where the recording's first step fell in
+    rcssserver's 300 ms visual-tick period (classic_see_phase), and the see messages of time 0
+    (a counter since the connection decides them) are left out;
   * noisy scenarios (default noise; our draws are not rcssserver's), over the whole run:
     per cycle the same messages in the same order, hear / replies / think exact (the
     direction of a heard player masked), sense_body except speed, collision and arm target,
@@ -179,12 +185,34 @@ def obj_key(o):
     name = o[0]
     if name and name[0] == 'p' and len(name) >= 2:
         return ('p', name[1])  # team (unum may be hidden between 20 and 40 m)
+    if name and name[0] == 'p':
+        return ('p', '')  # no team shown (before protocol 18 it fades out from 40 m)
     return tuple(name)
 
 
-def compare_see(a, b):
+# Protocols before 18 hide the team name with a probability rising from 0 at 40 m to 1 at 60 m.
+TEAM_FADE_V14 = (40.0, 60.0)
+
+
+def hidden_team_allowed(x, y, team_fade):
+    """One of two seen players shows its team, the other not: only where the draw decides (low
+    quality gives no distance, so there any distance may be the reason)."""
+    nums = [v for v in x[1:] if is_num(v)]
+    if len(nums) < 2:
+        return True
+    return team_fade[0] <= float(nums[0]) <= team_fade[1]
+
+
+def compare_see(a, b, team_fade=None):
     """Returns a problem string or None."""
     oa, ob = see_objects(a), see_objects(b)
+    if team_fade is not None and len(oa) == len(ob):
+        for i, (x, y) in enumerate(zip(oa, ob)):
+            if x[0][:1] != ['p'] or y[0][:1] != ['p'] or (len(x[0]) == 1) == (len(y[0]) == 1):
+                continue
+            if not hidden_team_allowed(x, y, team_fade):
+                return 'team %s vs %s' % (x[0], y[0])
+            oa[i], ob[i] = [['p']] + x[1:], [['p']] + y[1:]
     if [obj_key(o) for o in oa] != [obj_key(o) for o in ob]:
         return 'objects %s vs %s' % ([' '.join(map(str, o[0])) for o in oa][:60],
                                      [' '.join(map(str, o[0])) for o in ob][:60])
@@ -232,9 +260,15 @@ def kind(msg):
     return m.group(1) if m else '?'
 
 
-def compare_log(rec_lines, our_lines, name, stats, problems, fullstate_tol):
-    ra = [m for (_, d, m) in rec_lines if d == 'RECV']
-    oa = [m for (_, d, m) in our_lines if d == 'RECV']
+def classic_see(t, msg, version):
+    """A see message of time 0 in a scenario of protocol < 18: on the classic timing it depends
+    on a counter that runs since the connection (the recorder aligns it in the setup round)."""
+    return version < 18 and t == 0 and msg.startswith('(see ')
+
+
+def compare_log(rec_lines, our_lines, name, stats, problems, fullstate_tol, version=19):
+    ra = [m for (t, d, m) in rec_lines if d == 'RECV' and not classic_see(t, m, version)]
+    oa = [m for (t, d, m) in our_lines if d == 'RECV' and not classic_see(t, m, version)]
     n = min(len(ra), len(oa))
     bad = 0
     for i in range(n):
@@ -248,7 +282,8 @@ def compare_log(rec_lines, our_lines, name, stats, problems, fullstate_tol):
             problem = 'message %d: %s vs %s' % (i, a[:80], b[:80])
         elif k == 'see':
             ta, tb = parse(a), parse(b)
-            problem = compare_see(ta, tb) if ta and tb else 'unparsable'
+            problem = compare_see(ta, tb, TEAM_FADE_V14 if version < 18 else None) if ta and tb \
+                else 'unparsable'
         elif k in ('fullstate', 'see_global'):
             if not same_tree(parse(a), parse(b), fullstate_tol):
                 problem = '%s differs: %s | %s' % (k, a[:200], b[:200])
@@ -262,6 +297,52 @@ def compare_log(rec_lines, our_lines, name, stats, problems, fullstate_tol):
                 problems.append('%s %s' % (name, problem))
     if len(ra) != len(oa):
         problems.append('%s: %d recorded messages, %d ours' % (name, len(ra), len(oa)))
+        bad += 1
+    return bad
+
+
+# ---- connection: the init burst --------------------------------------------------------------
+
+_BURST = ('init', 'server_param', 'player_param', 'player_type')
+
+
+def init_burst(lines):
+    """The parameter messages at the top of a log (init reply, server_param, player_param,
+    player_type), the three port numbers masked (each run has its own)."""
+    burst = []
+    for (_, d, m) in lines:
+        if d != 'RECV':
+            continue
+        if kind(m) not in _BURST:
+            break
+        burst.append(re.sub(r'\(((?:olcoach_|coach_)?port) \d+\)', r'(\1 PORT)', m))
+    return burst
+
+
+def compare_init(rec_lines, our_lines, sync, ours_sync, name, problems):
+    """What a client is told at connection depends on its protocol version: the same parameter
+    messages, field by field, and (ok synch_see) before the recorded rounds or not."""
+    rb, ob = init_burst(rec_lines), init_burst(our_lines)
+    bad = 0
+    if len(rb) != len(ob):
+        problems.append('%s: init burst of %d messages recorded, %d ours' % (name, len(rb), len(ob)))
+        bad += 1
+    for a, b in zip(rb, ob):
+        if a != b:
+            bad += 1
+            if bad > 2:
+                continue
+            ta, tb = parse(a), parse(b)
+            names_a = [x[0] for x in ta[1:] if isinstance(x, list)] if ta else []
+            names_b = [x[0] for x in tb[1:] if isinstance(x, list)] if tb else []
+            extra = [n for n in names_b if n not in names_a]
+            missing = [n for n in names_a if n not in names_b]
+            problems.append('%s: %s differs (ours also %s, not %s): %s | %s' % (
+                name, kind(a), extra[:6], missing[:6], a[:80], b[:80]))
+    synch = [any(m == '(ok synch_see)' for (_, d, m) in ls[:n - 1] if d == 'RECV')
+             for ls, n in ((rec_lines, sync), (our_lines, ours_sync))]
+    if synch[0] != synch[1]:
+        problems.append('%s: (ok synch_see) at connection: recorded %s, ours %s' % (name, synch[0], synch[1]))
         bad += 1
     return bad
 
@@ -499,7 +580,11 @@ def run(args, scn_name, rcsstrace, base_port):
     scn = json.load(open(os.path.join(scn_dir, 'scenario.json')))
     rmeta = json.load(open(os.path.join(scn_dir, 'meta.json')))
     out = os.path.join(args.out, scn_name)
-    meta = rcsstrace.run_scenario(scn, out, args.server, base_port)
+    server = args.server
+    phase = classic_see_phase(scn_dir, rmeta, int(scn.get('version', 19)))
+    if phase is not None:
+        server = phased_server(args.server, phase, args.out, scn_name)
+    meta = rcsstrace.run_scenario(scn, out, server, base_port)
     problems = list(meta.get('warnings', []))
     notes = []
     worst = Worst()
@@ -519,15 +604,17 @@ def run(args, scn_name, rcsstrace, base_port):
         if marginal:
             notes.append('stretches after ball placements %s: whether the ball leaves the pitch '
                          'depends on the noise' % sorted(ball_placements(scn)[m - 1] for m in marginal))
+    version = int(scn.get('version', 19))
     for logname, sync in rmeta['log_sync_line'].items():
         ours_sync = meta['sync_line'].get(logname)
-        rec = read_log(os.path.join(scn_dir, logname))[sync - 1:]
-        mine = read_log(os.path.join(out, logname))[ours_sync - 1:]
+        rec_all, mine_all = read_log(os.path.join(scn_dir, logname)), read_log(os.path.join(out, logname))
+        msg_bad += compare_init(rec_all, mine_all, sync, ours_sync, logname, problems)
+        rec, mine = rec_all[sync - 1:], mine_all[ours_sync - 1:]
         if noisy:
             msg_bad += compare_noisy_log(rec, mine, logname, problems)
             msg_bad += compare_noisy_calls(scn, rec, mine, logname, problems, notes, marginal)
         else:
-            msg_bad += compare_log(rec, mine, logname, stats, problems, 1e-5)
+            msg_bad += compare_log(rec, mine, logname, stats, problems, 1e-5, version)
     if noisy:
         msg_bad += compare_noisy_play_modes(scn, os.path.join(scn_dir, 'truth.jsonl'),
                                             os.path.join(out, 'truth.jsonl'), problems, notes, marginal)
@@ -535,6 +622,38 @@ def run(args, scn_name, rcsstrace, base_port):
         worst.v.get('flags', 0)
     return {'name': scn_name, 'cycles': cycles, 'worst': worst, 'msg_bad': msg_bad, 'stats': stats,
             'problems': problems, 'failed': failed, 'noisy': noisy, 'notes': notes}
+
+
+# rcssserver's classic visual ticks (every 37.5 ms of a 300 ms period) per step of the period,
+# the first step at the period's start: a client seeing on every tick (narrow, low quality)
+# gets this many see messages per cycle.
+TICKS_PER_STEP = (3, 3, 2)
+
+
+def classic_see_phase(scn_dir, rmeta, version):
+    """Where in rcssserver's 300 ms period the recording's first step (time 1) fell: it depends
+    on how many steps ran before kick-off (wall-clock). Read off a client that saw on every tick
+    at times 1..3 (see counts 3,3,2 in some rotation); None for v18+ scenarios."""
+    if version >= 18:
+        return None
+    for logname in rmeta['log_sync_line']:
+        lines = read_log(os.path.join(scn_dir, logname))
+        counts = [sum(1 for (_, d, m) in lines if d == 'RECV' and m.startswith('(see %d ' % t))
+                  for t in (1, 2, 3)]
+        n = len(TICKS_PER_STEP)
+        fits = [k for k in range(n) if counts == [TICKS_PER_STEP[(k + i) % n] for i in range(3)]]
+        if len(fits) == 1:
+            return fits[0]
+    raise SystemExit('%s: no client saw on every visual tick at times 1..3' % scn_dir)
+
+
+def phased_server(server, phase, out, name):
+    """The server told where the recording's first step fell in the visual-tick period."""
+    path = os.path.join(out, 'fuzzball-server-%s' % name)
+    with open(path, 'w') as f:
+        f.write('#!/bin/sh\nexec "%s" --classic-see-phase %d "$@"\n' % (server, phase))
+    os.chmod(path, 0o755)
+    return path
 
 
 def seeded_server(server, seed, out):

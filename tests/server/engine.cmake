@@ -7,7 +7,8 @@ add_executable(fuzzball_server_tests
   ${CMAKE_CURRENT_LIST_DIR}/command_slots_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/simulation_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/reliability_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/synch_timer_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/synch_timer_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/protocol_version_test.cpp)
 target_link_libraries(fuzzball_server_tests PRIVATE fuzzball_server GTest::gtest GTest::gtest_main
   Threads::Threads)
 set_target_properties(fuzzball_server_tests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
@@ -51,7 +52,7 @@ set(_scenarios dash_straight dash_variants goalie_catch kick_power noisy_long no
     noisy_walk stamina_long tackle turn_inertia turn_neck_view
     player_collisions post_collision referee_sequence offside_placement tackle_fouls
     free_kick_faults back_passes halves last_touch goalie_holding restart_spots
-    proper_goal_kicks)
+    proper_goal_kicks protocol_v15 protocol_v16 protocol_v17)
 set(_port 17100)
 foreach(scn ${_scenarios})
   add_test(NAME server_conformance_${scn}
