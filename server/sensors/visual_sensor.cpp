@@ -158,9 +158,9 @@ struct See {
 void See::landmark(const core::field::Landmark& lm) {
     const Vec2 rel = lm.pos - o.self.body.pos;
     const double d = rel.norm();
-    const long long dir = irint(rad2deg(normalizeAngle(core::angleOf(rel) - o.head)));
-    const bool seen = inView(normalizeAngle(core::angleOf(rel) - o.head), d,
-                             o.self.body.type->flag_max_observation_length);
+    const double ang = normalizeAngle(core::angleOf(rel) - o.head);
+    const long long dir = irint(rad2deg(ang));
+    const bool seen = inView(ang, d, o.self.body.type->flag_max_observation_length);
     if (!seen && d > o.w.sp.visible_distance) return;
     m.raw(seen ? " ((" : (lm.is_goal ? " ((G" : " ((F"));
     if (seen) m.raw(lm.name);
