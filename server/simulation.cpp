@@ -198,7 +198,7 @@ void Simulation::releaseHeld() {
 }
 
 // Online coach: (done), (say ...) freeform (heard by the players as
-// (hear T online_coach_left|right "MSG")), (change_player_type UNUM TYPE) for its own team,
+// (hear T online_coach_left|right "MSG")), (change_player_type UNUM TYPE|goalie) for its own team,
 // (eye on|off); CLANG messages are refused politely.
 void Simulation::receiveOnlineCoach(ClientId id, ClientInfo& info, std::string_view text) {
     auto doc = core::SexpDocument::parse(text.substr(0, text.find('\0')));
@@ -224,6 +224,8 @@ void Simulation::receiveOnlineCoach(ClientId id, ClientInfo& info, std::string_v
             send(id, "(ok say)");
         } else if (h == "say") {
             send(id, "(warning clang_not_supported)");  // CLANG advice / info / define ...
+        } else if (h == "change_player_type" && e.size() == 3 && e[2].is("goalie")) {
+            coachChangeToGoalie(id, info, e[1]);
         } else if (h == "change_player_type" && e.size() == 3) {
             auto unum = e[1].toInt();
             auto type = e[2].toInt();

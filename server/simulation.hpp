@@ -122,6 +122,9 @@ private:
     bool connectMonitor(ClientId id, const core::Sexp& e);
     void receiveMonitor(ClientId id, std::string_view text);
     void receiveOnlineCoach(ClientId id, ClientInfo& info, std::string_view text);
+    // (change_player_type UNUM goalie) of an online coach (protocol/coach_goalie.cpp)
+    void coachChangeToGoalie(ClientId id, const ClientInfo& info, const core::Sexp& unum_atom);
+    void broadcastGoalieChange(const Player& p);
     void sendMonitors();  // after each step (reference 4.1 step 5)
     // player commands (protocol/player_commands.cpp)
     void executePlayer(ClientId id, Player& p, const ClientInfo& info,

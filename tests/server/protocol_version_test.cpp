@@ -96,5 +96,25 @@ TEST(ServerProtocolVersion, V19KeepsTheFocusPointAndSynchSee) {
     EXPECT_NE(m[0].find("(focus_point 0 0)"), std::string::npos);
 }
 
+TEST(ServerProtocolVersion, GoalieChangeReachesV16AndLaterOnly) {
+    Recorder out;
+    Simulation sim(synchMode(), out);
+    ASSERT_TRUE(sim.connectPlayer(1, "(init TeamA (version 15))"));
+    ASSERT_TRUE(sim.connectPlayer(2, "(init TeamA (version 16))"));
+    ASSERT_TRUE(sim.connectPlayer(3, "(init TeamB (version 19))"));
+    ASSERT_TRUE(sim.connectOnlineCoach(4, "(init TeamA (version 19))"));
+    for (ClientId c = 1; c <= 4; ++c) out.take(c);
+    sim.receive(4, "(change_player_type 2 goalie)");
+    const std::string msg = "(change_player_type l 2 goalie)";
+    EXPECT_EQ(count(out.take(1), msg), 0) << "v15";
+    EXPECT_EQ(count(out.take(2), msg), 1) << "v16";
+    EXPECT_EQ(count(out.take(3), msg), 1) << "v19, other team";
+    const auto coach = out.take(4);
+    EXPECT_EQ(count(coach, msg), 1);
+    EXPECT_EQ(count(coach, "(ok change_player_type 2 goalie)"), 1);
+    sim.receive(4, "(change_player_type 1 goalie)");
+    EXPECT_EQ(count(out.take(4), "(error goalie_already_exists)"), 1);
+}
+
 }  // namespace
 }  // namespace fuzzball::server
