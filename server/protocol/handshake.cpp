@@ -18,11 +18,12 @@ bool teamCharOk(char c) {
 
 }  // namespace
 
+// Each parameter goes to clients of its protocol version and later.
 void Simulation::sendInitBurst(ClientId id, double version, bool player) {
     const int v = static_cast<int>(version);
     send(id, core::serializeServerParams(world_.sp, v));
-    send(id, core::serializePlayerParams(world_.pp));
-    for (const core::PlayerType& t : world_.types) send(id, core::serializePlayerType(t));
+    send(id, core::serializePlayerParams(world_.pp, v));
+    for (const core::PlayerType& t : world_.types) send(id, core::serializePlayerType(t, v));
     if (!player) return;
     const Player& self = world_.players[clients_.at(id).player];
     for (const Player& p : world_.players) {
@@ -112,6 +113,9 @@ bool Simulation::connectPlayer(ClientId id, std::string_view text) {
     p.client = id;
     p.goalie = goalie;
     p.version = version;
+    // Only v18+ clients are switched to synch_see at once; older ones see on the classic
+    // timing until they send (synch_see).
+    p.synch_see = version >= 18.0;
     w.setType(p, 0);
     p.body.pos = parkingSpot(side, slot);
     p.body.vel = p.body.accel = core::Vec2::Zero();
