@@ -7,39 +7,17 @@
 #include <cstdio>
 #include <string>
 
-#include "agent/decision.hpp"
-#include "agent/player_brain.hpp"
-#include "agent/team_config.hpp"
-#include "tests/agent/inprocess_game.hpp"
+#include "tests/agent/field_player_scene.hpp"
 
 namespace fuzzball {
 namespace {
 
 // The nearest our number 7 came to the ball in 25 cycles of play_on.
 double nearestApproach(bool teammate_claims) {
-    auto config = agent::loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
-    EXPECT_TRUE(config) << (config ? "" : config.error().message);
-    server::SimulationOptions opt;
-    opt.sp.coach = true;
-    opt.sp.synch_mode = true;
-    opt.sp.drop_ball_time = 1000;
-    opt.sp.player_rand = 0.0;
-    opt.sp.ball_rand = 0.0;
-    opt.sp.kick_rand = 0.0;
-    opt.write_logs = false;
-    opt.seed = 3;
-    test::InProcessGame game(opt);
+    test::InProcessGame game(test::noiselessSynchOptions(3));
     int claimer = -1;
     for (int u = 1; u <= 6; ++u) claimer = game.addScripted("Fuzzball", u == 1);
-    agent::AgentSetup setup;
-    setup.config = *config;
-    setup.team = "Fuzzball";
-    const int me = game.addPlayer("Fuzzball", false, [&](const core::msg::InitReply& init) {
-        auto d = agent::makeDecision("baseline", setup.config, init.unum);
-        EXPECT_TRUE(d);
-        return std::make_unique<agent::PlayerBrain>(setup, init, std::move(*d));
-    });
-    EXPECT_GT(me, 0);
+    test::addFieldPlayer(game, test::shippedTeamConfig());
     EXPECT_TRUE(game.addTrainer());
     game.trainer("(start)");
     for (int c = 0; c < 3; ++c) game.cycle();

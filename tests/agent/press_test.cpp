@@ -10,19 +10,12 @@
 #include <string>
 
 #include "agent/ball_roles.hpp"
-#include "agent/decision.hpp"
-#include "agent/player_brain.hpp"
-#include "agent/team_config.hpp"
-#include "tests/agent/inprocess_game.hpp"
+#include "tests/agent/field_player_scene.hpp"
 
 namespace fuzzball {
 namespace {
 
-const server::Player* find(const server::World& w, int side, int unum) {
-    for (const server::Player& p : w.players)
-        if (p.enabled && p.side == side && p.unum == unum) return &p;
-    return nullptr;
-}
+using test::findPlayer;
 
 struct Outcome {
     int goal_side_cycles = 0;  // cycles number 7 stood between ball and goal, within 2 m
@@ -30,29 +23,12 @@ struct Outcome {
 };
 
 Outcome pressAHolder(double press_m) {
-    auto config = agent::loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
-    EXPECT_TRUE(config) << (config ? "" : config.error().message);
-    config->roles.press_goal_side_m = press_m;
-    config->roles.press_goal_side_max_x = 0.0;
-    server::SimulationOptions opt;
-    opt.sp.coach = true;
-    opt.sp.synch_mode = true;
-    opt.sp.drop_ball_time = 1000;
-    opt.sp.player_rand = 0.0;
-    opt.sp.ball_rand = 0.0;
-    opt.sp.kick_rand = 0.0;
-    opt.write_logs = false;
-    opt.seed = 5;
-    test::InProcessGame game(opt);
+    agent::TeamConfig config = test::shippedTeamConfig();
+    config.roles.press_goal_side_m = press_m;
+    config.roles.press_goal_side_max_x = 0.0;
+    test::InProcessGame game(test::noiselessSynchOptions(5));
     for (int u = 1; u <= 6; ++u) game.addScripted("Fuzzball", u == 1);
-    agent::AgentSetup setup;
-    setup.config = *config;
-    setup.team = "Fuzzball";
-    EXPECT_GT(game.addPlayer("Fuzzball", false, [&](const core::msg::InitReply& init) {
-        auto d = agent::makeDecision("baseline", setup.config, init.unum);
-        EXPECT_TRUE(d);
-        return std::make_unique<agent::PlayerBrain>(setup, init, std::move(*d));
-    }), 0);
+    test::addFieldPlayer(game, config);
     const int holder = game.addScripted("Them", false);
     EXPECT_TRUE(game.addTrainer());
     game.trainer("(start)");
@@ -67,7 +43,7 @@ Outcome pressAHolder(double press_m) {
     const server::World& w = game.world();
     Outcome out;
     for (int c = 0; c < 30; ++c) {
-        const server::Player* me = find(w, 1, 7);
+        const server::Player* me = findPlayer(w, 1, 7);
         if (!me) break;
         const core::Vec2 mine = me->body.pos - w.ball.pos;
         if (mine.x() < -0.3 && mine.norm() < 2.0) ++out.goal_side_cycles;
@@ -93,30 +69,12 @@ TEST(AgentPress, TheChaserGoesRoundAHolderToTheGoalSideAndTackles) {
 // goal-side of the ball, on its line to our goal centre. Returns the cycles either of them
 // stood within 0.7 m of that spot.
 int cyclesOnTheBlockSpot(double block_m) {
-    auto config = agent::loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
-    EXPECT_TRUE(config) << (config ? "" : config.error().message);
-    config->roles.second_presser_block_m = block_m;
-    config->roles.press_goal_side_m = 0.0;
-    server::SimulationOptions opt;
-    opt.sp.coach = true;
-    opt.sp.synch_mode = true;
-    opt.sp.drop_ball_time = 1000;
-    opt.sp.player_rand = 0.0;
-    opt.sp.ball_rand = 0.0;
-    opt.sp.kick_rand = 0.0;
-    opt.write_logs = false;
-    opt.seed = 5;
-    test::InProcessGame game(opt);
+    agent::TeamConfig config = test::shippedTeamConfig();
+    config.roles.second_presser_block_m = block_m;
+    config.roles.press_goal_side_m = 0.0;
+    test::InProcessGame game(test::noiselessSynchOptions(5));
     for (int u = 1; u <= 6; ++u) game.addScripted("Fuzzball", u == 1);
-    agent::AgentSetup setup;
-    setup.config = *config;
-    setup.team = "Fuzzball";
-    for (int k = 0; k < 2; ++k)
-        EXPECT_GT(game.addPlayer("Fuzzball", false, [&](const core::msg::InitReply& init) {
-            auto d = agent::makeDecision("baseline", setup.config, init.unum);
-            EXPECT_TRUE(d);
-            return std::make_unique<agent::PlayerBrain>(setup, init, std::move(*d));
-        }), 0);
+    for (int k = 0; k < 2; ++k) test::addFieldPlayer(game, config);
     const int holder = game.addScripted("Them", false);
     EXPECT_TRUE(game.addTrainer());
     game.trainer("(start)");
@@ -133,7 +91,7 @@ int cyclesOnTheBlockSpot(double block_m) {
     for (int c = 0; c < 20; ++c) {
         const core::Vec2 spot = agent::shotBlockSpot(w.ball.pos, 2.0);
         for (int u : {7, 8})
-            if (const server::Player* p = find(w, 1, u); p && (p->body.pos - spot).norm() < 0.7) ++on_spot;
+            if (const server::Player* p = findPlayer(w, 1, u); p && (p->body.pos - spot).norm() < 0.7) ++on_spot;
         game.scripted(holder, "(turn 0)");
         game.trainer("(move (ball) -34.7 0)");  // he keeps it, whoever kicks it
         game.cycle();
