@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "skills/body_model.hpp"
-
 
 namespace fuzzball::agent {
 
@@ -68,30 +66,6 @@ core::Vec2 shotBlockSpot(const core::Vec2& ball, double distance_m) {
     const double d = to_goal.norm();
     if (d < 1e-9) return ball;
     return ball + to_goal * (std::min(distance_m, d) / d);
-}
-
-core::Vec2 aroundPlayer(const core::Vec2& from, const core::Vec2& to, const core::Vec2& player, double clearance_m) {
-    const core::Vec2 seg = to - from;
-    const double len = seg.norm();
-    if (len < 1e-6) return to;
-    const core::Vec2 u = seg / len;
-    const double along = (player - from).dot(u);
-    const core::Vec2 off = player - from - u * along;  // from the line to the player
-    if (along <= 0.0 || along >= len || off.norm() >= clearance_m) return to;
-    // Pass him on the side of the line we are already on (away from him).
-    core::Vec2 side = off.norm() > 1e-6 ? core::Vec2(-off / off.norm()) : core::Vec2(-u.y(), u.x());
-    return player + side * clearance_m;
-}
-
-core::Vec2 pressSpot(const skills::WorldView& w, const core::Vec2& drift, double distance_m) {
-    core::Vec2 spot = shotBlockSpot(w.ball.pos, distance_m);
-    for (int n = 0; n <= 30; ++n) {
-        spot = shotBlockSpot(w.ball.pos + drift * n, distance_m);
-        const auto r = skills::cyclesToReach(w.type(), w.params(), w.self.pos, w.self.vel, w.self.body_rad,
-                                             w.self.effort, spot, 0.5, n);
-        if (r.cycles <= n) break;
-    }
-    return spot;
 }
 
 }  // namespace fuzzball::agent

@@ -29,13 +29,4 @@ ChaseJudgement judgeChase(const skills::WorldView& w, const RoleParams& p, bool 
 // centre, `distance_m` from the ball (at most the whole way).
 core::Vec2 shotBlockSpot(const core::Vec2& ball, double distance_m);
 
-// The next point on the way from `from` to `to` that keeps `clearance_m` off `player`: `to`
-// itself when the straight line passes him by that much, else a point beside him on our side.
-// Where the chaser meets an opponent dribbling the ball at `drift` (m/cycle): the first
-// spot `distance_m` goal-side of the ball's future position that self reaches in time
-// (the last one looked at, 30 cycles ahead, when none is).
-core::Vec2 aroundPlayer(const core::Vec2& from, const core::Vec2& to, const core::Vec2& player, double clearance_m);
-
-core::Vec2 pressSpot(const skills::WorldView& w, const core::Vec2& drift, double distance_m);
-
 }  // namespace fuzzball::agent

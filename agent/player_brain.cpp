@@ -134,15 +134,11 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
     chasing_ = chase && !second;
     if (chase && second && config().roles.second_presser_block_m > 0.0) {
         setActivity("block");
-        return blockAt(w, config().roles.second_presser_block_m);
+        return blockShot(w);
     }
     if (chase && second) {
         setActivity("chase");
         return skills::interceptCommand(w, config().stamina.chase_reserve);
-    }
-    if (chasing_ && pressGoalSide(w)) {
-        setActivity("press");
-        return pressDribbler(w);
     }
     if (chasing_) {
         setActivity("chase");
@@ -160,35 +156,8 @@ bool PlayerBrain::secondPresser(const skills::WorldView& w, const ChaseJudgement
            (w.ball.pos - skills::WorldView::ourGoal()).norm() < near_goal;
 }
 
-bool PlayerBrain::pressGoalSide(const skills::WorldView& w) const {
-    const RoleParams& r = config().roles;
-    const wm::InterceptTable& table = w.intercepts();
-    return r.press_goal_side_m > 0.0 && w.ball.pos.x() < r.press_goal_side_max_x &&
-           table.opponentCycles() <= r.press_opponent_cycles && table.opponentCycles() < table.selfCycles();
-}
-
-std::optional<skills::BodyCommand> PlayerBrain::pressDribbler(const skills::WorldView& w) const {
-    // The dribbler's own velocity when measured, else the ball's; never faster than a player.
-    const wm::InterceptTable& table = w.intercepts();
-    Vec2 drift = w.ball.vel;
-    if (table.fastest_opponent >= 0) {
-        const wm::PlayerState& o = w.opponents[static_cast<size_t>(table.fastest_opponent)];
-        if (o.vel_known && o.age_cycles <= 2) drift = o.vel;
-    }
-    const double top = w.type().player_speed_max;
-    if (drift.norm() > top) drift = drift.normalized() * top;
-    Vec2 spot = pressSpot(w, drift, config().roles.press_goal_side_m);
-    if (table.fastest_opponent >= 0)
-        spot = aroundPlayer(w.self.pos, spot, w.opponents[static_cast<size_t>(table.fastest_opponent)].pos, 1.5);
-    skills::GoToOptions opt;
-    opt.dist_tolerance_m = 0.5;
-    opt.stamina_reserve = config().stamina.chase_reserve;
-    if (auto go = skills::goToPoint(w, spot, opt)) return go;
-    return skills::turnToPoint(w, w.ball.pos, 0.3);
-}
-
-std::optional<skills::BodyCommand> PlayerBrain::blockAt(const skills::WorldView& w, double distance_m) const {
-    const Vec2 spot = shotBlockSpot(w.ball.pos, distance_m);
+std::optional<skills::BodyCommand> PlayerBrain::blockShot(const skills::WorldView& w) const {
+    const Vec2 spot = shotBlockSpot(w.ball.pos, config().roles.second_presser_block_m);
     skills::GoToOptions opt;
     opt.dist_tolerance_m = 0.5;
     opt.stamina_reserve = config().stamina.chase_reserve;

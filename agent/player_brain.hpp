@@ -27,13 +27,8 @@ protected:
 
 private:
     std::optional<skills::BodyCommand> openPlay(DecisionContext& ctx);
-    // To the spot distance_m from the ball on its line to our goal, facing the ball: the
-    // second presser blocks the shot there, the first presser tackles from there.
-    std::optional<skills::BodyCommand> blockAt(const skills::WorldView& w, double distance_m) const;
-    // The chaser cannot reach the ball before the opponent who controls it: get goal-side.
-    bool pressGoalSide(const skills::WorldView& w) const;
-    // ... to the spot goal-side of the dribbled ball that self reaches in time.
-    std::optional<skills::BodyCommand> pressDribbler(const skills::WorldView& w) const;
+    // The second presser's spot: on the ball's line to our goal, blocking the shot.
+    std::optional<skills::BodyCommand> blockShot(const skills::WorldView& w) const;
     // Without the ball: tackle a ball an opponent plays before us (nothing if not worth it).
     std::optional<skills::BodyCommand> contestBall(const skills::WorldView& w);
     // The second best chaser presses too: an opponent controls the ball near our goal.

@@ -35,14 +35,10 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.onlyKeys(roles, "roles", {"position_value_weight_cycles", "tie_margin_cycles",
                                 "keep_bonus_cycles", "max_teammate_age_cycles",
                                 "second_presser_goal_dist_m", "second_presser_block_m",
-                                "press_goal_side_m", "press_goal_side_max_x", "press_opponent_cycles",
                                 "contested_clear_x"});
     r.number(roles, "roles", "contested_clear_x", c.roles.contested_clear_x, -52.5, 52.5);
     r.number(roles, "roles", "second_presser_goal_dist_m", c.roles.second_presser_goal_dist_m, 0, 120);
     r.number(roles, "roles", "second_presser_block_m", c.roles.second_presser_block_m, 0, 10);
-    r.number(roles, "roles", "press_goal_side_m", c.roles.press_goal_side_m, 0, 5);
-    r.number(roles, "roles", "press_goal_side_max_x", c.roles.press_goal_side_max_x, -52.5, 52.5);
-    r.integer(roles, "roles", "press_opponent_cycles", c.roles.press_opponent_cycles, 0, 10);
     r.number(roles, "roles", "position_value_weight_cycles", c.roles.position_value_weight_cycles, 0, 50);
     r.number(roles, "roles", "tie_margin_cycles", c.roles.tie_margin_cycles, 0, 20);
     r.number(roles, "roles", "keep_bonus_cycles", c.roles.keep_bonus_cycles, 0, 20);

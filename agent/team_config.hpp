@@ -21,13 +21,6 @@ struct RoleParams {
     // The second presser stands this far (m) from the ball on its line to our goal, blocking
     // the shot, instead of running at the ball (0: runs at the ball).
     double second_presser_block_m = 0.0;
-    // The chaser who cannot reach the ball before the opponent controlling it stands this
-    // far (m) goal-side of the ball, facing it, and tackles from there (0: runs at the ball).
-    double press_goal_side_m = 0.0;
-    // ... only with the ball behind this x (team frame).
-    double press_goal_side_max_x = 0.0;
-    // ... when the opponent reaches the ball within this many cycles.
-    int press_opponent_cycles = 2;
     // With the ball kickable for an opponent too, behind this x we clear it at once.
     double contested_clear_x = 0.0;
 };

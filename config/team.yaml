@@ -39,14 +39,6 @@ roles:
   # The second presser stands this far (m) from the ball on its line to our goal, blocking
   # the shot, instead of running at the ball (0: runs at the ball).
   second_presser_block_m: 2.0
-  # The chaser who cannot reach the ball before an opponent (who reaches it within
-  # press_opponent_cycles) runs to the first spot this far (m) goal-side of the dribbled
-  # ball's future position that he reaches in time, and tackles from there
-  # (tackle.min_probability); with the ball behind press_goal_side_max_x (team frame).
-  # 0: runs at the ball's path like any chase.
-  press_goal_side_m: 0.0
-  press_goal_side_max_x: 0.0
-  press_opponent_cycles: 2
   # The ball kickable for us and for an opponent at once, behind this x (team frame): clear
   # it at once (both kicks count, and a dribble there is lost); -52.5: never.
   contested_clear_x: 0.0

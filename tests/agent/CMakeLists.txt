@@ -13,8 +13,8 @@ fuzzball_add_gtest(agent_client_test SOURCES client_test.cpp LIBS fuzzball_agent
 if(TARGET fuzzball_server)
   fuzzball_add_gtest(agent_chase_claim_test SOURCES chase_claim_test.cpp
     LIBS fuzzball_agent fuzzball_server)
-  # Pressing a dribbler goal-side, on the in-process server.
-  fuzzball_add_gtest(agent_press_test SOURCES press_test.cpp
+  # The second presser's block, on the in-process server.
+  fuzzball_add_gtest(agent_second_presser_test SOURCES second_presser_test.cpp
     LIBS fuzzball_agent fuzzball_server)
 endif()
 # Whole games from the built binaries (skipped when fuzzball-server is not built).
