@@ -47,7 +47,8 @@ positioning:
   mark_ball_side_share: 0.3
   mark_zone_margin_m: 4.0
   # No two players on one spot: a target closer than this to a teammate who is nearer to it
-  # moves away to this distance from him.
+  # (or, when we are nearer our own, who has the lower number) moves away to this distance
+  # from him.
   spacing_m: 4.0
 
 defence:
