@@ -89,12 +89,8 @@ Vec2 keepSpacing(const Formation& f, const skills::WorldView& w, const Vec2& p) 
         if (t.age_cycles > f.cover_max_age_cycles) continue;
         const Vec2 rel = out - t.pos;
         const double d = rel.norm();
-        // The teammate is on the spot already (nearer than we are): we step aside. Both
-        // settled on spots too close together, neither is nearer the other's: the higher
-        // number steps aside, which both views agree on.
-        if (d >= f.spacing_m) continue;
-        const bool nearer = (w.self.pos - p).norm() < d;
-        if (nearer && !(t.unum > 0 && t.unum < w.unum)) continue;
+        // The teammate is on the spot already (nearer than we are): we step aside.
+        if (d >= f.spacing_m || (w.self.pos - p).norm() < d) continue;
         const Vec2 away = d > 1e-6 ? Vec2(rel / d) : Vec2(0.0, t.unum < w.unum ? 1.0 : -1.0);
         out = t.pos + away * f.spacing_m;
     }

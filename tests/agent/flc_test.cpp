@@ -5,7 +5,6 @@
 #include <algorithm>
 
 #include "agent/formation.hpp"
-#include "agent/marking.hpp"
 #include "agent/positioning_flc.hpp"
 #include "agent/team_config.hpp"
 
@@ -189,30 +188,6 @@ TEST_F(AgentFormation, NobodyStaysUpfieldOfABallDeepInOurHalf) {
             }
         }
     }
-}
-
-TEST_F(AgentFormation, TwoPlayersSettledTooCloseTogetherPartByNumber) {
-    // Number 4 stands on his spot, number 5 on his own 1.5 m away: each is nearer his own spot
-    // than the other is, and before the rule neither stepped aside.
-    w.ball.known = true;
-    w.ball.pos = core::Vec2(0.0, 0.0);
-    const core::Vec2 spot4(-40.0, 5.0), spot5(-40.0, 6.5);
-    wm::PlayerState other;
-    other.side = core::msg::Side::Left;
-    other.age_cycles = 0;
-    w.unum = 5;
-    w.self.pos = spot5;
-    other.unum = 4;
-    other.pos = spot4;
-    w.teammates = {other};
-    const core::Vec2 five = keepSpacing(f, w, spot5);
-    EXPECT_GE((five - spot4).norm(), f.spacing_m - 1e-9);  // the higher number moves
-    w.unum = 4;
-    w.self.pos = spot4;
-    other.unum = 5;
-    other.pos = spot5;
-    w.teammates = {other};
-    EXPECT_EQ(keepSpacing(f, w, spot4), spot4);  // the lower one stays
 }
 
 }  // namespace
