@@ -47,8 +47,7 @@ positioning:
   mark_ball_side_share: 0.3
   mark_zone_margin_m: 4.0
   # No two players on one spot: a target closer than this to a teammate who is nearer to it
-  # (or, when we are nearer our own, who has the lower number) moves away to this distance
-  # from him.
+  # moves away to this distance from him.
   spacing_m: 4.0
 
 defence:
