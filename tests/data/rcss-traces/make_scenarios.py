@@ -554,11 +554,83 @@ def protocol(version):
     return scn
 
 
+# ---- extra time and the penalty shoot-out ------------------------------------------------
+
+PENALTY_PARAMS = {
+    'server::half_time': 5, 'server::extra_half_time': 3, 'server::nr_extra_halfs': 2,
+    'server::penalty_shoot_outs': 'true', 'server::pen_nr_kicks': 2, 'server::pen_max_extra_kicks': 1,
+    'server::pen_dist_x': 11, 'server::pen_setup_wait': 8, 'server::pen_ready_wait': 5,
+    'server::pen_taken_wait': 15, 'server::pen_before_setup_wait': 5,
+    'server::pen_random_winner': 'false', 'server::pen_allow_mult_kicks': 'true',
+    'server::pen_coach_moves_players': 'true', 'server::golden_goal': 'false',
+}
+
+# (setup step, ready step, taker, kick, trainer moves at the setup step beside the taker's,
+# other players' commands from the ready step on)
+# for the drawn penalty_onfield_l with the left team kicking first: every kick at the left
+# goal, the ball at (-41.5, 0); the taker 1.5 m behind it, facing the goal, dashes once
+# (the ball is then kickable) and kicks.
+PENALTY_KICKS = [
+    (166, 174, 'l2', '(kick 100 -25)', [], {}),                         # scores
+    (188, 197, 'r2', '(kick 60 0)', [pmove('l', 1, -51, 0, 0)],         # caught by l1
+     {'l1': {9: ['(catch 0)']}}),
+    (212, 221, 'l3', '(kick 100 45)', [], {}),                          # wide: missed
+    (237, 246, 'r3', '(kick 100 20)', [], {}),                          # scores: 1-1
+    (260, 269, 'l4', '(kick 100 -15)', [], {}),                         # scores
+    (283, 292, 'r4', '(kick 15 0)', [], {}),                            # stops short: missed
+]
+
+
+def extra_time_penalties():
+    def kick_off(k, kicker, direction):
+        side, unum = kicker[0], int(kicker[1:])
+        body = 0 if side == 'l' else 180
+        return (k, [pmove(side, unum, -0.5 if side == 'l' else 0.5, 0, body)],
+                {kicker: {1: ['(kick 20 %d)' % direction]}})
+    trials = [
+        # half time at time 50 (step 49), the trainer's (start): kick_off_r, r2 kicks off
+        (52, ['(start)'], {}), kick_off(53, 'r2', 90),
+        # 0-0 at time 100: time_extended (before_kick_off), the first extra half: kick_off_l
+        (104, ['(start)'], {}), kick_off(105, 'l2', 90),
+        # time 130: the second extra half, kick_off_r
+        (136, ['(start)'], {}), kick_off(137, 'r2', -90),
+    ]
+    previous = None
+    for n, (setup, ready, taker, kick, moves, others) in enumerate(PENALTY_KICKS):
+        side, unum = taker[0], int(taker[1:])
+        # the last taker away from the spot: the referee would put every taker on the same
+        # point of the centre circle, and players on one spot are separated at random
+        away = [pmove(previous[0], int(previous[1:]), -30, (n + 1) // 2 * 8 * (-1) ** n)] if previous else []
+        trials.append((setup, [pmove(side, unum, -40, 0, 180)] + moves + away, {}))
+        previous = taker
+        trials.append((ready, [], dict(others, **{taker: {0: ['(dash 100)'], 1: [kick]}})))
+    scn = scenario(
+        'extra_time_penalties',
+        'Extra time and the penalty shoot-out, noise off, server::half_time=5, extra_half_time=3 '
+        '(50 and 30 cycles), two extra halves, pen_nr_kicks 2, pen_max_extra_kicks 1, pen_dist_x '
+        '11, short waits, the referee placing players (pen_coach_moves_players): 0-0 after '
+        'normal time and both extra halves (time_extended, kick-offs r, l, r); penalty_onfield_l '
+        'and the left team first (drawn by rcssserver); l2 scores, the goalie l1 catches r2\'s '
+        'kick, l3 shoots wide, r3 scores, l4 scores, r4\'s kick stops short (penalty_taken times '
+        'out): penalty_winner_l, time_over.',
+        [player('l1', True), player('l2'), player('l3'), player('l4'),
+         player('r1', True), player('r2'), player('r3'), player('r4')], 320, trials,
+        [bmove(0, 0), pmove('l', 1, -50, 0, 0), pmove('l', 2, -10, 5, 0), pmove('l', 3, -20, -10, 0),
+         pmove('l', 4, -5, 20, 0), pmove('r', 1, 50, 0, 180), pmove('r', 2, 10, -5, 180),
+         pmove('r', 3, 20, 10, 180), pmove('r', 4, 5, -20, 180)])
+    scn['server_params'] = dict(PENALTY_PARAMS)
+    # rcssserver draws the goal and the first taker from its clock-seeded generator
+    scn['draws'] = {'log': 'player_l_1.log', 'lines': ['(hear 160 referee penalty_onfield_l)',
+                                                       '(hear 160 referee penalty_setup_l)']}
+    return scn
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
                 last_touch(), goalie_holding(), restart_spots(),
-                proper_goal_kicks(), protocol(15), protocol(16), protocol(17)):
+                proper_goal_kicks(), protocol(15), protocol(16), protocol(17),
+                extra_time_penalties()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:

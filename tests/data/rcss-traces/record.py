@@ -2,7 +2,8 @@
 """Records a scenario of this folder with the real rcssserver 19 through rcsstrace (from
 ../shared/tools/rcsstrace), twice, and writes the recording beside its scenario.json:
 client logs, game.rcg / game.rcl, truth.jsonl and meta.json (as in ../shared/rcss-traces),
-with the determinism check of the second run.
+with the determinism check of the second run. A scenario whose script fits only one outcome
+of rcssserver's clock-seeded draws (`draws` in scenario.json) is run until two runs drew it.
 
     python3 tests/data/rcss-traces/record.py --server PATH/TO/rcssserver SCENARIO [...]
 """
@@ -29,14 +30,33 @@ def after_sync(path, line):
         return [l for l in f.readlines()[line - 1:] if '\t(see ' not in l]
 
 
-def record(rcsstrace, server, name, port):
+def drew(scn, out):
+    """Whether a run drew what the scenario is scripted for: rcssserver 19 seeds its generator
+    from the clock (server::random_seed cannot be set), so draws such as the penalty shoot-out's
+    goal and first taker differ between runs; `draws` names the lines of a client log that
+    show them."""
+    want = scn.get('draws')
+    if not want:
+        return True
+    with open(os.path.join(out, want['log'])) as f:
+        got = [l.rstrip('\n') for l in f if any(w in l for w in want['lines'])]
+    return [l.split('\t')[-1] for l in got[:len(want['lines'])]] == want['lines']
+
+
+def record(rcsstrace, server, name, port, tries):
     d = os.path.join(HERE, name)
     scn = json.load(open(os.path.join(d, 'scenario.json')))
     tmp = tempfile.mkdtemp(prefix='record-' + name + '-')
     runs = []
-    for i in range(2):
+    for i in range(tries):
         out = os.path.join(tmp, str(i))
-        runs.append((out, rcsstrace.run_scenario(scn, out, server, port)))  # same ports: same rcg
+        meta = rcsstrace.run_scenario(scn, out, server, port)  # same ports: same rcg
+        if drew(scn, out):
+            runs.append((out, meta))
+        if len(runs) == 2:
+            break
+    if len(runs) < 2:
+        raise SystemExit('%s: %d of %d runs drew %s' % (name, len(runs), tries, scn['draws']['lines']))
     (out, meta), (out2, meta2) = runs
     for m in (meta, meta2):
         if m['warnings']:
@@ -64,6 +84,8 @@ def record(rcsstrace, server, name, port):
         'log_sync_line': meta['sync_line'],
         'determinism_second_run': same,
     }
+    if scn.get('draws'):
+        rmeta['runs_until_two_drew_the_script'] = i + 1
     with open(os.path.join(d, 'meta.json'), 'w') as f:
         json.dump(rmeta, f, indent=1)
         f.write('\n')
@@ -78,12 +100,14 @@ def main():
     ap.add_argument('--shared', default=os.environ.get('FUZZBALL_SHARED_DIR') or
                     os.path.join(HERE, '..', '..', '..', '..', 'shared'))
     ap.add_argument('--port', type=int, default=16600)
+    ap.add_argument('--tries', type=int, default=40,
+                    help='runs at most, for a scenario with draws, until two drew what it is scripted for')
     ap.add_argument('scenarios', nargs='+')
     a = ap.parse_args()
     rcsstrace = load_rcsstrace(a.shared)
     ok = True
     for i, n in enumerate(a.scenarios):
-        ok &= record(rcsstrace, os.path.abspath(a.server), n, a.port + 40 * i)
+        ok &= record(rcsstrace, os.path.abspath(a.server), n, a.port + 40 * i, a.tries)
     return 0 if ok else 1
 
 
