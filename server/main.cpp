@@ -37,6 +37,8 @@ void printHelp() {
         "  --classic-see-phase K  where (0..2) the first step of the game falls in the 300 ms\n"
         "                      period of the visual ticks of players not in synch_see (default:\n"
         "                      wherever the steps since the start put it, as in rcssserver)\n"
+        "  --penalty-draw G,F  the penalty shoot-out's goal and first taker, l or r each\n"
+        "                      (default: drawn), to replay a recording of rcssserver\n"
         "  --help              this text\n\n"
         "Ports: server::port (players, 6000), server::coach_port (trainer, 6001),\n"
         "server::olcoach_port (online coaches, 6002). Synchronous mode: server::synch_mode=1.\n\n"
@@ -53,6 +55,18 @@ void printHelp() {
         if (++col % 3 == 0) std::cout << '\n';
     }
     std::cout << '\n';
+}
+
+// --penalty-draw G,F: the shoot-out's goal and first taker, l or r each.
+bool parsePenaltyDraw(const std::string& v, server::SimulationOptions& opt) {
+    auto side = [](char c) { return c == 'l' ? 1 : c == 'r' ? -1 : 0; };
+    if (v.size() != 3 || v[1] != ',' || !side(v[0]) || !side(v[2])) {
+        std::cerr << "fuzzball-server: --penalty-draw needs G,F (l or r each), got '" << v << "'\n";
+        return false;
+    }
+    opt.penalty_goal = side(v[0]);
+    opt.penalty_first = side(v[2]);
+    return true;
 }
 
 }  // namespace
@@ -90,6 +104,10 @@ int main(int argc, char** argv) {
             if (a == "--classic-see-phase") opt.classic_see_phase = v;
             else if (a == "--wait-for-players") hold.players = v;
             else hold.limit = std::chrono::seconds(v);
+            continue;
+        }
+        if (a == "--penalty-draw") {
+            if (!parsePenaltyDraw(i + 1 < argc ? argv[++i] : "", opt)) return 2;
             continue;
         }
         if (a == "--seed" || a == "--bind") {

@@ -22,6 +22,8 @@ Simulation::Simulation(const SimulationOptions& options, Outbox& outbox)
     : world_(options.sp, options.pp, options.seed), outbox_(outbox),
       order_commands_(options.order_commands), visual_clock_(options.sp),
       classic_see_phase_(options.classic_see_phase) {
+    world_.penalty_goal = options.penalty_goal;
+    world_.penalty_first = options.penalty_first;
     kick_off_wait_ = std::max(0, world_.sp.kick_off_wait);
     connect_wait_ = std::max(0, world_.sp.connect_wait);
     game_over_wait_ = world_.sp.game_over_wait;

@@ -51,6 +51,9 @@ struct SimulationOptions {
     // Where the first step of the game falls in the period of the classic visual ticks
     // (VisualClock::pin); -1: where the steps since the start put it, as in rcssserver.
     int classic_see_phase = -1;
+    // The penalty shoot-out's goal and first taker (World::penalty_goal / penalty_first).
+    int penalty_goal = 0;
+    int penalty_first = 0;
 };
 
 class Simulation : private GameControl {

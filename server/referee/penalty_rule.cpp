@@ -60,10 +60,12 @@ void PenaltyRule::start(GameControl& g) {
     std::uniform_real_distribution<double> coin(0.0, 1.0);
     physics::Rng rng = w.noise(Noise::Penalty, -1, 0);
     field_side_ = coin(rng) < 0.5 ? 1 : -1;
+    if (w.penalty_goal != 0) field_side_ = w.penalty_goal;
     w.ball_holder = -1;
     g.refereeSay(field_side_ > 0 ? "penalty_onfield_l" : "penalty_onfield_r");
     // nextKick() switches sides first, so this is the opposite of the first taker.
     taker_side_ = coin(rng) < 0.5 ? 1 : -1;
+    if (w.penalty_first != 0) taker_side_ = -w.penalty_first;
     // The keeper defending the penalty goal starts near it.
     for (Player& p : w.players)
         if (p.enabled && p.goalie && p.side == -field_side_)

@@ -45,6 +45,10 @@ struct World {
     // The side taking the current or next kick-off / set play (+1, -1; 0 after a drop ball):
     // the other side is kept 9.15 m away (rcssserver's kick-off side, left at start).
     int kick_off_side = 1;
+    // The penalty shoot-out's goal and first taker (+1 left, -1 right) given from outside, to
+    // replay an rcssserver recording (its draws come from a clock-seeded generator); 0: drawn.
+    int penalty_goal = 0;
+    int penalty_first = 0;
 
     World(const core::ServerParams& s, const core::PlayerParams& p, unsigned seed);
     // Bodies point into `types`: a world stays where it was built.

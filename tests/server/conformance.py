@@ -13,6 +13,8 @@ exactly the recorded round sequence) and compares, cycle by cycle,
     v18 also the team name between 40 and 60 m);
   * every client's init burst (init reply, server_param, player_param, player_type; the port
     numbers masked) and whether it got (ok synch_see) at connection;
+  * a penalty shoot-out: the server is told the goal and the first taker rcssserver drew
+    (its generator is seeded from the clock), read off the referee's messages;
   * scenarios of protocol < 18: the server is told where the recording's first step fell in
     rcssserver's 300 ms visual-tick period (classic_see_phase), and the see messages of time 0
     (a counter since the connection decides them) are left out;
@@ -584,6 +586,9 @@ def run(args, scn_name, rcsstrace, base_port):
     phase = classic_see_phase(scn_dir, rmeta, int(scn.get('version', 19)))
     if phase is not None:
         server = phased_server(args.server, phase, args.out, scn_name)
+    draw = penalty_draw(scn_dir, rmeta)
+    if draw is not None:
+        server = wrapped_server(server, ['--penalty-draw', draw], args.out, scn_name + '-penalties')
     meta = rcsstrace.run_scenario(scn, out, server, base_port)
     problems = list(meta.get('warnings', []))
     notes = []
@@ -652,6 +657,27 @@ def phased_server(server, phase, out, name):
     path = os.path.join(out, 'fuzzball-server-%s' % name)
     with open(path, 'w') as f:
         f.write('#!/bin/sh\nexec "%s" --classic-see-phase %d "$@"\n' % (server, phase))
+    os.chmod(path, 0o755)
+    return path
+
+
+def penalty_draw(scn_dir, rmeta):
+    """The penalty shoot-out's goal and first taker as rcssserver drew them (from its clock-
+    seeded generator): the referee's first penalty_onfield_X and penalty_setup_X, as 'X,Y';
+    None without a shoot-out."""
+    first_log = next(iter(rmeta['log_sync_line']))
+    heard = [m.split()[-1].rstrip(')') for (_, d, m) in read_log(os.path.join(scn_dir, first_log))
+             if d == 'RECV' and ' referee penalty_' in m]
+    goal = next((h[-1] for h in heard if h.startswith('penalty_onfield_')), None)
+    first = next((h[-1] for h in heard if h.startswith('penalty_setup_')), None)
+    return '%s,%s' % (goal, first) if goal and first else None
+
+
+def wrapped_server(server, extra, out, name):
+    """The server started with `extra` arguments before the recording's parameters."""
+    path = os.path.join(out, 'fuzzball-server-%s' % name)
+    with open(path, 'w') as f:
+        f.write('#!/bin/sh\nexec "%s" %s "$@"\n' % (server, ' '.join(extra)))
     os.chmod(path, 0o755)
     return path
 
