@@ -625,12 +625,71 @@ def extra_time_penalties():
     return scn
 
 
+# The shoot-out without the referee's help (pen_coach_moves_players off): the trainer places
+# everyone for each kick, at its setup step: the taker by the ball, his team's goalie beside
+# the pitch, the defending goalie on his goal line, the others at their spots in the centre
+# circle. For the drawn penalty_onfield_l with the left team first, as above.
+CIRCLE = {'l2': (-3, 3), 'l3': (-3, -3), 'l4': (-5, 0), 'r2': (3, 3), 'r3': (3, -3), 'r4': (5, 0)}
+
+
+def penalty_placement(taker, taker_pos=(-40, 0), goalie_on_pitch=False):
+    side = taker[0]
+    other = 'r' if side == 'l' else 'l'
+    waiting = (-51.5, 3) if goalie_on_pitch else (-53, 25 if side == 'l' else -25)
+    moves = [pmove(side, 1, waiting[0], waiting[1], 0), pmove(other, 1, -51.5, 0 if not goalie_on_pitch else -3, 0)]
+    # the taker last: the last one may still stand on his spot, and a player moved onto
+    # another is pushed away in a random direction
+    moves += [pmove(pid[0], int(pid[1:]), x, y, 0) for pid, (x, y) in CIRCLE.items() if pid != taker]
+    return moves + [pmove(side, int(taker[1:]), taker_pos[0], taker_pos[1], 180)]
+
+
+def penalty_fouls():
+    trials = [
+        # l2 kicks in penalty_setup_l: penalty_foul_l, penalty_miss_l
+        (0, [], {'l2': {2: ['(kick 50 0)']}}),
+        # r2 taps the ball, then kicks it again (pen_allow_mult_kicks off): penalty_foul_r
+        (9, penalty_placement('r2', (-40.9, 0)), {}),
+        (18, [], {'r2': {0: ['(kick 10 0)'], 1: ['(kick 10 0)']}}),
+        # while l3 is ready, the trainer puts r3 outside the centre circle: penalty_foul_r,
+        # penalty_score_l
+        (26, penalty_placement('l3'), {}),
+        (35, [pmove('r', 3, -20, 0, 0)], {}),
+        # the same for r3's kick with l2 outside the circle: penalty_score_r
+        (42, penalty_placement('r3'), {}),
+        (51, [pmove('l', 2, -20, 5, 0)], {}),
+        # l4's team's goalie stays on the pitch: at the end of setup penalty_foul_l, miss
+        (58, penalty_placement('l4', goalie_on_pitch=True), {}),
+        # r4 scores: 1-2 with every kick of the left team taken, penalty_winner_r and
+        # time_over in the same cycle
+        (73, penalty_placement('r4'), {}),
+        (81, [], {'r4': {0: ['(dash 100)'], 1: ['(kick 100 -25)']}}),
+    ]
+    scn = scenario(
+        'penalty_fouls',
+        'A penalty shoot-out straight away (nr_normal_halfs 0, nr_extra_halfs 0), noise off, '
+        'pen_coach_moves_players off, pen_allow_mult_kicks off, pen_nr_kicks 3, pen_dist_x 11; '
+        'the trainer places everyone for each kick; penalty_onfield_l and the left team first '
+        '(drawn by rcssserver): l2 kicks in penalty_setup_l (penalty_foul_l, miss); r2 kicks '
+        'twice (penalty_foul_r); r3 outside the centre circle while l3 is ready (penalty_foul_r, '
+        'score_l); l2 outside while r3 is ready (score_r); the left goalie on the pitch at the '
+        'end of l4\'s setup (penalty_foul_l); r4 scores: penalty_winner_r and time_over at once.',
+        [player('l1', True), player('l2'), player('l3'), player('l4'),
+         player('r1', True), player('r2'), player('r3'), player('r4')], 95, trials,
+        penalty_placement('l2', (-41, 0)))
+    scn['server_params'] = dict(PENALTY_PARAMS, **{
+        'server::nr_normal_halfs': 0, 'server::nr_extra_halfs': 0, 'server::pen_nr_kicks': 3,
+        'server::pen_coach_moves_players': 'false', 'server::pen_allow_mult_kicks': 'false'})
+    scn['draws'] = {'log': 'player_l_1.log', 'lines': ['(hear 1 referee penalty_onfield_l)',
+                                                       '(hear 1 referee penalty_setup_l)']}
+    return scn
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
                 last_touch(), goalie_holding(), restart_spots(),
                 proper_goal_kicks(), protocol(15), protocol(16), protocol(17),
-                extra_time_penalties()):
+                extra_time_penalties(), penalty_fouls()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
