@@ -52,7 +52,8 @@ set(_scenarios dash_straight dash_variants goalie_catch kick_power noisy_long no
     noisy_walk stamina_long tackle turn_inertia turn_neck_view
     player_collisions post_collision referee_sequence offside_placement tackle_fouls
     free_kick_faults back_passes halves last_touch goalie_holding restart_spots
-    proper_goal_kicks protocol_v15 protocol_v16 protocol_v17 extra_time_penalties penalty_fouls)
+    proper_goal_kicks protocol_v15 protocol_v16 protocol_v17 extra_time_penalties penalty_fouls
+    penalty_saves)
 set(_port 17100)
 foreach(scn ${_scenarios})
   add_test(NAME server_conformance_${scn}

@@ -684,12 +684,58 @@ def penalty_fouls():
     return scn
 
 
+def penalty_saves():
+    # the last taker is moved away before the next one is put on his spot (see above)
+    trials = [
+        # l2 plays the ball back out of the area; the trainer puts the goalie r1 in front of
+        # it and he catches outside his area: penalty_foul_r, score_l
+        (8, [], {'l2': {0: ['(kick 25 0)']}}),
+        (21, [pmove('r', 1, -34.6, 0, 180)], {'r1': {0: ['(catch 0)']}}),
+        # before r2 kicks, the trainer puts l3 (a defending field player) by the ball and he
+        # kicks it: penalty_foul_l, score_r
+        (29, [pmove('r', 2, -40, 0, 180)], {}),
+        (36, [pmove('l', 3, -41.5, 0.7, -90)], {'l3': {0: ['(kick 50 0)']}}),
+        # l3 kicks; then the trainer puts r3 (a defender) by the rolling ball and he kicks it:
+        # a second player touching the ball after the taker is the taking team's foul in
+        # rcssserver (penalty_foul_l, miss_l), whichever team he plays for
+        (43, [pmove('r', 2, -20, 8), pmove('l', 3, -40, 0, 180)], {}),
+        (51, [], {'l3': {0: ['(dash 100)'], 1: ['(kick 30 0)']}}),
+        (56, [pmove('r', 3, -44.2, 0.5, -90)], {'r3': {0: ['(kick 50 90)']}}),
+        # r3 kicks; the trainer puts his own goalie r1 by the rolling ball and he catches it:
+        # penalty_foul_r, miss_r; 1-1 after the extra kicks
+        (63, [pmove('l', 3, -20, -8), pmove('r', 3, -40, 0, 180)], {}),
+        (71, [], {'r3': {0: ['(dash 100)'], 1: ['(kick 30 0)']}}),
+        (76, [pmove('r', 1, -44.9, 0, 0)], {'r1': {0: ['(catch 0)']}}),
+        # kick 5 (more than 2 * (pen_nr_kicks + pen_max_extra_kicks)): whatever it gives,
+        # penalty_draw (pen_random_winner off), time_over; l4 does not kick (ready times out)
+    ]
+    scn = scenario(
+        'penalty_saves',
+        'A penalty shoot-out straight away (nr_normal_halfs 0, nr_extra_halfs 0), noise off, '
+        'the referee placing players, pen_nr_kicks 1, pen_max_extra_kicks 1, pen_dist_x 11; '
+        'penalty_onfield_l and the left team first (drawn by rcssserver): the goalie r1 catches '
+        'l2\'s back-played ball outside his area (penalty_foul_r, score_l); the defender l3 '
+        'kicks r2\'s rolling ball (penalty_foul_l, score_r); l4 kicks after his teammate l3 '
+        '(penalty_foul_l, miss_l); r3 kicks over the touch line (miss_r); a fifth kick, not '
+        'taken: penalty_draw, time_over.',
+        [player('l1', True), player('l2'), player('l3'), player('l4'),
+         player('r1', True), player('r2'), player('r3'), player('r4')], 105, trials,
+        [pmove('l', 1, -53, 25), pmove('r', 1, -51.5, 0, 0), pmove('l', 2, -42, 0, 0),
+         pmove('l', 3, -3, -3), pmove('l', 4, -5, 0), pmove('r', 2, 3, 3), pmove('r', 3, 3, -3),
+         pmove('r', 4, 5, 0)])
+    scn['server_params'] = dict(PENALTY_PARAMS, **{
+        'server::nr_normal_halfs': 0, 'server::nr_extra_halfs': 0, 'server::pen_nr_kicks': 1})
+    scn['draws'] = {'log': 'player_l_1.log', 'lines': ['(hear 1 referee penalty_onfield_l)',
+                                                       '(hear 1 referee penalty_setup_l)']}
+    return scn
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
                 last_touch(), goalie_holding(), restart_spots(),
                 proper_goal_kicks(), protocol(15), protocol(16), protocol(17),
-                extra_time_penalties(), penalty_fouls()):
+                extra_time_penalties(), penalty_fouls(), penalty_saves()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
