@@ -36,7 +36,8 @@ uint32_t displayState(const Player& p) {
     if (!p.enabled) return 0;
     uint32_t state = p.state | kStand;
     if (p.goalie) state |= kGoalieBit;
-    if (p.collided_ball) state |= kBallCollide;
+    // rcssserver marks every player-ball collision with both bits
+    if (p.collided_ball) state |= kBallCollide | kBallToPlayer;
     if (p.collided_player) state |= kPlayerCollide;
     if (p.collided_post) state |= kPostCollide;
     if (p.tackle_cycles > 0) state |= kTackle;
