@@ -11,6 +11,7 @@ exactly the recorded round sequence) and compares, cycle by cycle,
     and names exact, reals to print precision; in see messages the probabilistic fields of
     the v18+ model between 20 and 40 m are compared only where both runs contain them, before
     v18 also the team name between 40 and 60 m);
+  * noise-off scenarios: every player's collision state bits in every (show ...) of game.rcg;
   * every client's init burst (init reply, server_param, player_param, player_type; the port
     numbers masked) and whether it got (ok synch_see) at connection;
   * a penalty shoot-out: the server is told the goal and the first taker rcssserver drew
@@ -88,6 +89,39 @@ class Worst:
 
 TOL = {'pos': 1e-3, 'vel': 1e-3, 'angle': 0.1, 'stamina': 1.0, 'effort': 1e-4,
        'recovery': 1e-4, 'capacity': 1e-4}
+
+
+SHOW_PLAYER = re.compile(r'\(\(([lr]) (\d+)\) \d+ (0x[0-9a-f]+|0) ')
+
+
+# The state bits compared: the collisions (ball_to_player 0x40 with ball_collide 0x400,
+# player 0x800, post 0x10000). Not yet the others: rcssserver also sets kick 0x2 with
+# kick_fault, catch 0x10 with catch_fault, keeps tackle 0x1000 while a tackle lasts, and sets
+# back_pass 0x4000 and free_kick_fault 0x8000 on the offender; fuzzball-server does not.
+RCG_STATE_BITS = 0x40 | 0x400 | 0x800 | 0x10000
+
+
+def show_states(path):
+    """Per (show ...) line of a game log: its time and every player's compared state bits."""
+    with open(path, encoding='latin-1') as f:
+        return [(line.split(' ', 2)[1], [(side, unum, '0x%x' % (int(st, 16) & RCG_STATE_BITS))
+                                         for side, unum, st in SHOW_PLAYER.findall(line)])
+                for line in f if line.startswith('(show ')]
+
+
+def compare_rcg_states(rec_path, mine_path, problems):
+    """The players' collision bits in every (show ...) of the game logs (sense_body's
+    collision field has no ball_to_player)."""
+    rec, mine = show_states(rec_path), show_states(mine_path)
+    if len(rec) != len(mine):
+        problems.append('game.rcg: %d show lines vs %d' % (len(rec), len(mine)))
+    bad = [(r, m) for r, m in zip(rec, mine) if r != m]
+    if bad:
+        (t, a), (_, b) = bad[0]
+        diff = [(x, y) for x, y in zip(a, b) if x != y]
+        problems.append('game.rcg: player states differ in %d shows, first at time %s: %s vs %s'
+                        % (len(bad), t, ['%s%s %s' % x for x, _ in diff[:3]], [y[2] for _, y in diff[:3]]))
+    return len(bad)
 
 
 def compare_truth(rec_path, our_path, worst, problems):
@@ -598,6 +632,7 @@ def run(args, scn_name, rcsstrace, base_port):
     if not noisy:
         cycles = compare_truth(os.path.join(scn_dir, 'truth.jsonl'), os.path.join(out, 'truth.jsonl'),
                                worst, problems)
+        compare_rcg_states(os.path.join(scn_dir, 'game.rcg'), os.path.join(out, 'game.rcg'), problems)
     else:
         cycles = len(open(os.path.join(out, 'truth.jsonl')).readlines())
     msg_bad = 0
