@@ -17,9 +17,9 @@ constexpr ClientId kNoClient = -1;
 // PlayerState bits of rcssserver (monitor/rcg STATE field).
 enum StateBit : uint32_t {
     kStand = 0x1, kKick = 0x2, kKickFault = 0x4, kGoalieBit = 0x8, kCatch = 0x10,
-    kCatchFault = 0x20, kBallToPlayer = 0x40, kBallCollide = 0x400, kPlayerCollide = 0x800, kTackle = 0x1000,
-    kTackleFault = 0x2000, kBackPass = 0x4000, kFreeKickFault = 0x8000, kPostCollide = 0x10000,
-    kFoulCharged = 0x20000, kYellowCard = 0x40000, kRedCard = 0x80000,
+    kCatchFault = 0x20, kBallToPlayer = 0x40, kBallCollide = 0x400, kPlayerCollide = 0x800,
+    kTackle = 0x1000, kTackleFault = 0x2000, kBackPass = 0x4000, kFreeKickFault = 0x8000,
+    kPostCollide = 0x10000, kFoulCharged = 0x20000, kYellowCard = 0x40000, kRedCard = 0x80000,
 };
 
 struct CommandCounts {
