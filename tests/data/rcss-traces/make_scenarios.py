@@ -554,11 +554,188 @@ def protocol(version):
     return scn
 
 
+# ---- extra time and the penalty shoot-out ------------------------------------------------
+
+PENALTY_PARAMS = {
+    'server::half_time': 5, 'server::extra_half_time': 3, 'server::nr_extra_halfs': 2,
+    'server::penalty_shoot_outs': 'true', 'server::pen_nr_kicks': 2, 'server::pen_max_extra_kicks': 1,
+    'server::pen_dist_x': 11, 'server::pen_setup_wait': 8, 'server::pen_ready_wait': 5,
+    'server::pen_taken_wait': 15, 'server::pen_before_setup_wait': 5,
+    'server::pen_random_winner': 'false', 'server::pen_allow_mult_kicks': 'true',
+    'server::pen_coach_moves_players': 'true', 'server::golden_goal': 'false',
+}
+
+# (setup step, ready step, taker, kick, trainer moves at the setup step beside the taker's,
+# other players' commands from the ready step on)
+# for the drawn penalty_onfield_l with the left team kicking first: every kick at the left
+# goal, the ball at (-41.5, 0); the taker 1.5 m behind it, facing the goal, dashes once
+# (the ball is then kickable) and kicks.
+PENALTY_KICKS = [
+    (166, 174, 'l2', '(kick 100 -25)', [], {}),                         # scores
+    (188, 197, 'r2', '(kick 60 0)', [pmove('l', 1, -51, 0, 0)],         # caught by l1
+     {'l1': {9: ['(catch 0)']}}),
+    (212, 221, 'l3', '(kick 100 45)', [], {}),                          # wide: missed
+    (237, 246, 'r3', '(kick 100 20)', [], {}),                          # scores: 1-1
+    (260, 269, 'l4', '(kick 100 -15)', [], {}),                         # scores
+    (283, 292, 'r4', '(kick 15 0)', [], {}),                            # stops short: missed
+]
+
+
+def extra_time_penalties():
+    def kick_off(k, kicker, direction):
+        side, unum = kicker[0], int(kicker[1:])
+        body = 0 if side == 'l' else 180
+        return (k, [pmove(side, unum, -0.5 if side == 'l' else 0.5, 0, body)],
+                {kicker: {1: ['(kick 20 %d)' % direction]}})
+    trials = [
+        # half time at time 50 (step 49), the trainer's (start): kick_off_r, r2 kicks off
+        (52, ['(start)'], {}), kick_off(53, 'r2', 90),
+        # 0-0 at time 100: time_extended (before_kick_off), the first extra half: kick_off_l
+        (104, ['(start)'], {}), kick_off(105, 'l2', 90),
+        # time 130: the second extra half, kick_off_r
+        (136, ['(start)'], {}), kick_off(137, 'r2', -90),
+    ]
+    previous = None
+    for n, (setup, ready, taker, kick, moves, others) in enumerate(PENALTY_KICKS):
+        side, unum = taker[0], int(taker[1:])
+        # the last taker away from the spot: the referee would put every taker on the same
+        # point of the centre circle, and players on one spot are separated at random
+        away = [pmove(previous[0], int(previous[1:]), -30, (n + 1) // 2 * 8 * (-1) ** n)] if previous else []
+        trials.append((setup, [pmove(side, unum, -40, 0, 180)] + moves + away, {}))
+        previous = taker
+        trials.append((ready, [], dict(others, **{taker: {0: ['(dash 100)'], 1: [kick]}})))
+    scn = scenario(
+        'extra_time_penalties',
+        'Extra time and the penalty shoot-out, noise off, server::half_time=5, extra_half_time=3 '
+        '(50 and 30 cycles), two extra halves, pen_nr_kicks 2, pen_max_extra_kicks 1, pen_dist_x '
+        '11, short waits, the referee placing players (pen_coach_moves_players): 0-0 after '
+        'normal time and both extra halves (time_extended, kick-offs r, l, r); penalty_onfield_l '
+        'and the left team first (drawn by rcssserver); l2 scores, the goalie l1 catches r2\'s '
+        'kick, l3 shoots wide, r3 scores, l4 scores, r4\'s kick stops short (penalty_taken times '
+        'out): penalty_winner_l, time_over.',
+        [player('l1', True), player('l2'), player('l3'), player('l4'),
+         player('r1', True), player('r2'), player('r3'), player('r4')], 320, trials,
+        [bmove(0, 0), pmove('l', 1, -50, 0, 0), pmove('l', 2, -10, 5, 0), pmove('l', 3, -20, -10, 0),
+         pmove('l', 4, -5, 20, 0), pmove('r', 1, 50, 0, 180), pmove('r', 2, 10, -5, 180),
+         pmove('r', 3, 20, 10, 180), pmove('r', 4, 5, -20, 180)])
+    scn['server_params'] = dict(PENALTY_PARAMS)
+    # rcssserver draws the goal and the first taker from its clock-seeded generator
+    scn['draws'] = {'log': 'player_l_1.log', 'lines': ['(hear 160 referee penalty_onfield_l)',
+                                                       '(hear 160 referee penalty_setup_l)']}
+    return scn
+
+
+# The shoot-out without the referee's help (pen_coach_moves_players off): the trainer places
+# everyone for each kick, at its setup step: the taker by the ball, his team's goalie beside
+# the pitch, the defending goalie on his goal line, the others at their spots in the centre
+# circle. For the drawn penalty_onfield_l with the left team first, as above.
+CIRCLE = {'l2': (-3, 3), 'l3': (-3, -3), 'l4': (-5, 0), 'r2': (3, 3), 'r3': (3, -3), 'r4': (5, 0)}
+
+
+def penalty_placement(taker, taker_pos=(-40, 0), goalie_on_pitch=False):
+    side = taker[0]
+    other = 'r' if side == 'l' else 'l'
+    waiting = (-51.5, 3) if goalie_on_pitch else (-53, 25 if side == 'l' else -25)
+    moves = [pmove(side, 1, waiting[0], waiting[1], 0), pmove(other, 1, -51.5, 0 if not goalie_on_pitch else -3, 0)]
+    # the taker last: the last one may still stand on his spot, and a player moved onto
+    # another is pushed away in a random direction
+    moves += [pmove(pid[0], int(pid[1:]), x, y, 0) for pid, (x, y) in CIRCLE.items() if pid != taker]
+    return moves + [pmove(side, int(taker[1:]), taker_pos[0], taker_pos[1], 180)]
+
+
+def penalty_fouls():
+    trials = [
+        # l2 kicks in penalty_setup_l: penalty_foul_l, penalty_miss_l
+        (0, [], {'l2': {2: ['(kick 50 0)']}}),
+        # r2 taps the ball, then kicks it again (pen_allow_mult_kicks off): penalty_foul_r
+        (9, penalty_placement('r2', (-40.9, 0)), {}),
+        (18, [], {'r2': {0: ['(kick 10 0)'], 1: ['(kick 10 0)']}}),
+        # while l3 is ready, the trainer puts r3 outside the centre circle: penalty_foul_r,
+        # penalty_score_l
+        (26, penalty_placement('l3'), {}),
+        (35, [pmove('r', 3, -20, 0, 0)], {}),
+        # the same for r3's kick with l2 outside the circle: penalty_score_r
+        (42, penalty_placement('r3'), {}),
+        (51, [pmove('l', 2, -20, 5, 0)], {}),
+        # l4's team's goalie stays on the pitch: at the end of setup penalty_foul_l, miss
+        (58, penalty_placement('l4', goalie_on_pitch=True), {}),
+        # r4 scores: 1-2 with every kick of the left team taken, penalty_winner_r and
+        # time_over in the same cycle
+        (73, penalty_placement('r4'), {}),
+        (81, [], {'r4': {0: ['(dash 100)'], 1: ['(kick 100 -25)']}}),
+    ]
+    scn = scenario(
+        'penalty_fouls',
+        'A penalty shoot-out straight away (nr_normal_halfs 0, nr_extra_halfs 0), noise off, '
+        'pen_coach_moves_players off, pen_allow_mult_kicks off, pen_nr_kicks 3, pen_dist_x 11; '
+        'the trainer places everyone for each kick; penalty_onfield_l and the left team first '
+        '(drawn by rcssserver): l2 kicks in penalty_setup_l (penalty_foul_l, miss); r2 kicks '
+        'twice (penalty_foul_r); r3 outside the centre circle while l3 is ready (penalty_foul_r, '
+        'score_l); l2 outside while r3 is ready (score_r); the left goalie on the pitch at the '
+        'end of l4\'s setup (penalty_foul_l); r4 scores: penalty_winner_r and time_over at once.',
+        [player('l1', True), player('l2'), player('l3'), player('l4'),
+         player('r1', True), player('r2'), player('r3'), player('r4')], 95, trials,
+        penalty_placement('l2', (-41, 0)))
+    scn['server_params'] = dict(PENALTY_PARAMS, **{
+        'server::nr_normal_halfs': 0, 'server::nr_extra_halfs': 0, 'server::pen_nr_kicks': 3,
+        'server::pen_coach_moves_players': 'false', 'server::pen_allow_mult_kicks': 'false'})
+    scn['draws'] = {'log': 'player_l_1.log', 'lines': ['(hear 1 referee penalty_onfield_l)',
+                                                       '(hear 1 referee penalty_setup_l)']}
+    return scn
+
+
+def penalty_saves():
+    # the last taker is moved away before the next one is put on his spot (see above)
+    trials = [
+        # l2 plays the ball back out of the area; the trainer puts the goalie r1 in front of
+        # it and he catches outside his area: penalty_foul_r, score_l
+        (8, [], {'l2': {0: ['(kick 25 0)']}}),
+        (21, [pmove('r', 1, -34.6, 0, 180)], {'r1': {0: ['(catch 0)']}}),
+        # before r2 kicks, the trainer puts l3 (a defending field player) by the ball and he
+        # kicks it: penalty_foul_l, score_r
+        (29, [pmove('r', 2, -40, 0, 180)], {}),
+        (36, [pmove('l', 3, -41.5, 0.7, -90)], {'l3': {0: ['(kick 50 0)']}}),
+        # l3 kicks; then the trainer puts r3 (a defender) by the rolling ball and he kicks it:
+        # a second player touching the ball after the taker is the taking team's foul in
+        # rcssserver (penalty_foul_l, miss_l), whichever team he plays for
+        (43, [pmove('r', 2, -20, 8), pmove('l', 3, -40, 0, 180)], {}),
+        (51, [], {'l3': {0: ['(dash 100)'], 1: ['(kick 30 0)']}}),
+        (56, [pmove('r', 3, -44.2, 0.5, -90)], {'r3': {0: ['(kick 50 90)']}}),
+        # r3 kicks; the trainer puts his own goalie r1 by the rolling ball and he catches it:
+        # penalty_foul_r, miss_r; 1-1 after the extra kicks
+        (63, [pmove('l', 3, -20, -8), pmove('r', 3, -40, 0, 180)], {}),
+        (71, [], {'r3': {0: ['(dash 100)'], 1: ['(kick 30 0)']}}),
+        (76, [pmove('r', 1, -44.9, 0, 0)], {'r1': {0: ['(catch 0)']}}),
+        # kick 5 (more than 2 * (pen_nr_kicks + pen_max_extra_kicks)): whatever it gives,
+        # penalty_draw (pen_random_winner off), time_over; l4 does not kick (ready times out)
+    ]
+    scn = scenario(
+        'penalty_saves',
+        'A penalty shoot-out straight away (nr_normal_halfs 0, nr_extra_halfs 0), noise off, '
+        'the referee placing players, pen_nr_kicks 1, pen_max_extra_kicks 1, pen_dist_x 11; '
+        'penalty_onfield_l and the left team first (drawn by rcssserver): the goalie r1 catches '
+        'l2\'s back-played ball outside his area (penalty_foul_r, score_l); the defender l3 '
+        'kicks r2\'s rolling ball (penalty_foul_l, score_r); l4 kicks after his teammate l3 '
+        '(penalty_foul_l, miss_l); r3 kicks over the touch line (miss_r); a fifth kick, not '
+        'taken: penalty_draw, time_over.',
+        [player('l1', True), player('l2'), player('l3'), player('l4'),
+         player('r1', True), player('r2'), player('r3'), player('r4')], 105, trials,
+        [pmove('l', 1, -53, 25), pmove('r', 1, -51.5, 0, 0), pmove('l', 2, -42, 0, 0),
+         pmove('l', 3, -3, -3), pmove('l', 4, -5, 0), pmove('r', 2, 3, 3), pmove('r', 3, 3, -3),
+         pmove('r', 4, 5, 0)])
+    scn['server_params'] = dict(PENALTY_PARAMS, **{
+        'server::nr_normal_halfs': 0, 'server::nr_extra_halfs': 0, 'server::pen_nr_kicks': 1})
+    scn['draws'] = {'log': 'player_l_1.log', 'lines': ['(hear 1 referee penalty_onfield_l)',
+                                                       '(hear 1 referee penalty_setup_l)']}
+    return scn
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
                 last_touch(), goalie_holding(), restart_spots(),
-                proper_goal_kicks(), protocol(15), protocol(16), protocol(17)):
+                proper_goal_kicks(), protocol(15), protocol(16), protocol(17),
+                extra_time_penalties(), penalty_fouls(), penalty_saves()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
