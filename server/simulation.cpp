@@ -260,14 +260,7 @@ void Simulation::sendSensors() {
         const Player& l = w.players[li];
         if (l.client != kNoClient) send(l.client, msg);
     });
-    for (Player& p : w.players) {
-        if (!p.enabled || p.client == kNoClient || !p.synch_see) continue;
-        if (++p.see_counter >= seeInterval(p)) {
-            p.see_counter = 0;
-            physics::Rng rng = w.noise(Noise::See, World::index(p.side, p.unum));
-            send(p.client, seeMessage(w, p, rng));
-        }
-    }
+    sendDueSees(true);
     for (const auto& [id, c] : clients_)
         if (c.kind != ClientKind::Player && c.eye) send(id, seeGlobalMessage(w));
     // Per-cycle flags were reported; the next think phase starts clean (they stay visible to
@@ -280,10 +273,14 @@ void Simulation::sendSensors() {
     }
 }
 
-void Simulation::sendVisualTick() {
+void Simulation::sendVisualTick() { sendDueSees(false); }
+
+// The players on one see timing (synch_see after the sensors, or the classic visual ticks)
+// count one more step or tick; those whose counter reaches their interval get a see.
+void Simulation::sendDueSees(bool synch_see) {
     World& w = world_;
     for (Player& p : w.players) {
-        if (!p.enabled || p.client == kNoClient || p.synch_see) continue;
+        if (!p.enabled || p.client == kNoClient || p.synch_see != synch_see) continue;
         if (++p.see_counter >= seeInterval(p)) {
             p.see_counter = 0;
             physics::Rng rng = w.noise(Noise::See, World::index(p.side, p.unum));

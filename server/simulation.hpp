@@ -128,6 +128,7 @@ private:
     // (change_player_type UNUM goalie) of an online coach (protocol/coach_goalie.cpp)
     void coachChangeToGoalie(ClientId id, const ClientInfo& info, const core::Sexp& unum_atom);
     void broadcastGoalieChange(const Player& p);
+    void sendDueSees(bool synch_see);
     void sendMonitors();  // after each step (reference 4.1 step 5)
     // player commands (protocol/player_commands.cpp)
     void executePlayer(ClientId id, Player& p, const ClientInfo& info,
