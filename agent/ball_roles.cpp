@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "worldmodel/intercept.hpp"
+
 
 namespace fuzzball::agent {
 
@@ -54,18 +56,43 @@ ChaseJudgement judgeChase(const skills::WorldView& w, const RoleParams& p, bool 
         else if (std::abs(score - j.self_score) <= p.tie_margin_cycles && t.unum > 0 &&
                  t.unum < w.unum && !chasing_now)
             better = true;
-        if (better) ++j.better_teammates;
         beaten = beaten || better;
     }
     j.chase = !beaten;
     return j;
 }
 
-core::Vec2 shotBlockSpot(const core::Vec2& ball, double distance_m) {
-    const core::Vec2 to_goal = skills::WorldView::ourGoal() - ball;
-    const double d = to_goal.norm();
-    if (d < 1e-9) return ball;
-    return ball + to_goal * (std::min(distance_m, d) / d);
+DribbleBlock judgeDribbleBlock(const skills::WorldView& w, const RoleParams& p, int chaser_unum) {
+    DribbleBlock b;
+    const core::Vec2 to_goal = skills::WorldView::ourGoal() - w.ball.pos;
+    const double dist = to_goal.norm();
+    const double speed = p.second_presser_run_speed;
+    if (!w.ball.known || speed <= 0.0 || dist < 1e-6) return b;
+    const core::Vec2 run = to_goal * (speed / dist);
+    const int horizon = static_cast<int>(std::ceil(dist / speed));
+    auto meet = [&](const core::Vec2& pos, const core::Vec2& vel, const core::PlayerType& type) {
+        wm::InterceptQuery q;
+        q.pos = pos;
+        q.vel = vel;
+        q.effort = type.effort_max;
+        q.control_radius = p.second_presser_reach_m;
+        const wm::InterceptResult r = wm::interceptPath(q, type, w.params(), w.ball.pos, run, horizon);
+        return r;
+    };
+    const wm::InterceptResult self = meet(w.self.pos, w.self.vel, w.type());
+    if (self.cycles < 0) return b;
+    for (const wm::PlayerState& t : w.teammates) {
+        if (t.goalie || t.unum == chaser_unum || t.age_cycles > p.max_teammate_age_cycles) continue;
+        const wm::InterceptResult r =
+            meet(t.pos, t.vel_known ? t.vel : core::Vec2::Zero(), w.typeOf(t.type_id));
+        if (r.cycles < 0) continue;
+        if (r.cycles < self.cycles || (r.cycles == self.cycles && t.unum > 0 && t.unum < w.unum))
+            return b;
+    }
+    b.self_blocks = true;
+    b.point = self.point;
+    b.cycles = self.cycles;
+    return b;
 }
 
 }  // namespace fuzzball::agent

@@ -20,13 +20,19 @@ struct ChaseJudgement {
     double best_other_score = 1e9;
     int best_other_unum = 0;
     int self_cycles = 0;
-    int better_teammates = 0;  // teammates whose score beats ours (0 when we chase)
 };
 
 ChaseJudgement judgeChase(const skills::WorldView& w, const RoleParams& p, bool chasing_now);
 
-// Where a player blocks the shot of an opponent at `ball`: on the ball's line to our goal
-// centre, `distance_m` from the ball (at most the whole way).
-core::Vec2 shotBlockSpot(const core::Vec2& ball, double distance_m);
+// The second presser against a dribble: with an opponent holding the ball, who of us (but
+// the chaser `chaser_unum` and the goalies) first reaches the holder's run from the ball
+// straight at our goal centre at `run_speed` m/cycle, and where. Every player rates itself
+// and its teammates alike (no turns), so the views agree.
+struct DribbleBlock {
+    bool self_blocks = false;
+    core::Vec2 point = core::Vec2::Zero();  // self's meeting point on the run
+    int cycles = -1;                        // self's cycles to it (-1: never)
+};
+DribbleBlock judgeDribbleBlock(const skills::WorldView& w, const RoleParams& p, int chaser_unum);
 
 }  // namespace fuzzball::agent

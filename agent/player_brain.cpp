@@ -132,13 +132,9 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
     // would rate himself first, hear the first chaser's claim, give way, and so flip between
     // pressing and positioning every cycle.
     chasing_ = chase && !second;
-    if (chase && second && config().roles.second_presser_block_m > 0.0) {
-        setActivity("block");
-        return blockShot(w);
-    }
     if (chase && second) {
-        setActivity("chase");
-        return skills::interceptCommand(w, config().stamina.chase_reserve);
+        setActivity("block");
+        return blockRun(w);
     }
     if (chasing_) {
         setActivity("chase");
@@ -150,14 +146,18 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
     return position(ball_ours);
 }
 
-bool PlayerBrain::secondPresser(const skills::WorldView& w, const ChaseJudgement& j) const {
-    const double near_goal = config().roles.second_presser_goal_dist_m;
-    return j.better_teammates == 1 && w.intercepts().opponentCycles() <= 1 &&
-           (w.ball.pos - skills::WorldView::ourGoal()).norm() < near_goal;
+bool PlayerBrain::secondPresser(const skills::WorldView& w, const ChaseJudgement& j) {
+    const RoleParams& p = config().roles;
+    if (w.intercepts().opponentCycles() > 1 ||
+        (w.ball.pos - skills::WorldView::ourGoal()).norm() >= p.second_presser_goal_dist_m)
+        return false;
+    const DribbleBlock b = judgeDribbleBlock(w, p, j.best_other_unum);
+    block_spot_ = b.point;
+    return b.self_blocks;
 }
 
-std::optional<skills::BodyCommand> PlayerBrain::blockShot(const skills::WorldView& w) const {
-    const Vec2 spot = shotBlockSpot(w.ball.pos, config().roles.second_presser_block_m);
+std::optional<skills::BodyCommand> PlayerBrain::blockRun(const skills::WorldView& w) const {
+    const Vec2 spot = block_spot_;
     skills::GoToOptions opt;
     opt.dist_tolerance_m = 0.5;
     opt.stamina_reserve = config().stamina.chase_reserve;

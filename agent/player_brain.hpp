@@ -27,12 +27,13 @@ protected:
 
 private:
     std::optional<skills::BodyCommand> openPlay(DecisionContext& ctx);
-    // The second presser's spot: on the ball's line to our goal, blocking the shot.
-    std::optional<skills::BodyCommand> blockShot(const skills::WorldView& w) const;
+    // The second presser: to where he meets the holder's run at our goal, in his way.
+    std::optional<skills::BodyCommand> blockRun(const skills::WorldView& w) const;
     // Without the ball: tackle a ball an opponent plays before us (nothing if not worth it).
     std::optional<skills::BodyCommand> contestBall(const skills::WorldView& w);
-    // The second best chaser presses too: an opponent controls the ball near our goal.
-    bool secondPresser(const skills::WorldView& w, const ChaseJudgement& j) const;
+    // An opponent controls the ball near our goal, and we meet his run at our goal first
+    // (but the chaser): sets block_spot_.
+    bool secondPresser(const skills::WorldView& w, const ChaseJudgement& j);
     std::optional<skills::BodyCommand> ballAction(DecisionContext& ctx);
     std::optional<skills::BodyCommand> execute(const BallDecision& d);
     std::optional<skills::BodyCommand> position(bool ball_ours);
@@ -49,6 +50,7 @@ private:
     Claim heardClaim() const;
 
     bool chasing_ = false;
+    core::Vec2 block_spot_ = core::Vec2::Zero();  // where the second presser blocks
     std::string say_;  // said at the end of act() (one message per cycle)
     // A decision being carried out over several kicks.
     std::optional<BallDecision> committed_;

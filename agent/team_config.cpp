@@ -34,11 +34,13 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     const YAML::Node roles = r.child(root, "", "roles", false);
     r.onlyKeys(roles, "roles", {"position_value_weight_cycles", "tie_margin_cycles",
                                 "keep_bonus_cycles", "max_teammate_age_cycles",
-                                "second_presser_goal_dist_m", "second_presser_block_m",
+                                "second_presser_goal_dist_m", "second_presser_run_speed",
+                                "second_presser_reach_m",
                                 "contested_clear_x"});
     r.number(roles, "roles", "contested_clear_x", c.roles.contested_clear_x, -52.5, 52.5);
     r.number(roles, "roles", "second_presser_goal_dist_m", c.roles.second_presser_goal_dist_m, 0, 120);
-    r.number(roles, "roles", "second_presser_block_m", c.roles.second_presser_block_m, 0, 10);
+    r.number(roles, "roles", "second_presser_run_speed", c.roles.second_presser_run_speed, 0, 3);
+    r.number(roles, "roles", "second_presser_reach_m", c.roles.second_presser_reach_m, 0.1, 5);
     r.number(roles, "roles", "position_value_weight_cycles", c.roles.position_value_weight_cycles, 0, 50);
     r.number(roles, "roles", "tie_margin_cycles", c.roles.tie_margin_cycles, 0, 20);
     r.number(roles, "roles", "keep_bonus_cycles", c.roles.keep_bonus_cycles, 0, 20);

@@ -16,11 +16,12 @@ struct RoleParams {
     double tie_margin_cycles = 1.0;             // within this, the lower unum goes
     double keep_bonus_cycles = 1.5;             // the current chaser keeps going unless beaten by this
     int max_teammate_age_cycles = 15;           // older teammate estimates do not compete
-    // An opponent controls the ball this near our goal (m): the second best chaser presses too.
+    // An opponent controls the ball this near our goal (m): a second player presses too, the
+    // one who first meets the holder's run straight at our goal at second_presser_run_speed
+    // (m/cycle; 0: nobody), and he goes to that meeting point (within second_presser_reach_m).
     double second_presser_goal_dist_m = 30.0;
-    // The second presser stands this far (m) from the ball on its line to our goal, blocking
-    // the shot, instead of running at the ball (0: runs at the ball).
-    double second_presser_block_m = 0.0;
+    double second_presser_run_speed = 0.8;
+    double second_presser_reach_m = 0.5;
     // With the ball kickable for an opponent too, behind this x we clear it at once.
     double contested_clear_x = 0.0;
 };

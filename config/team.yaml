@@ -34,11 +34,14 @@ roles:
   # Teammates not seen for this many cycles do not compete for the ball.
   max_teammate_age_cycles: 15
   # With an opponent controlling the ball (he reaches it within a cycle) nearer our goal
-  # than this (m), the second best scorer presses him too (0: one chaser only).
+  # than this (m), a second player presses him too (0: one chaser only): of all but the
+  # chaser and the goalie, the one who first meets the holder's run from the ball straight
+  # at our goal centre, assumed at second_presser_run_speed (m/cycle; helios-base dribbles
+  # at about 0.7-1.0; 0: no second presser). He goes to that meeting point, within
+  # second_presser_reach_m (m), and stands in the holder's way.
   second_presser_goal_dist_m: 30.0
-  # The second presser stands this far (m) from the ball on its line to our goal, blocking
-  # the shot, instead of running at the ball (0: runs at the ball).
-  second_presser_block_m: 2.0
+  second_presser_run_speed: 0.8
+  second_presser_reach_m: 0.5
   # The ball kickable for us and for an opponent at once, behind this x (team frame): clear
   # it at once (both kicks count, and a dribble there is lost); -52.5: never.
   contested_clear_x: 0.0

@@ -50,13 +50,16 @@ double dashDistance(const core::PlayerType& type, const core::ServerParams& sp, 
     return r.dist;
 }
 
-InterceptResult interceptCycles(const InterceptQuery& q, const core::PlayerType& type,
-                                const core::ServerParams& sp, const Vec2& ball_pos,
-                                const Vec2& ball_vel, int max_cycles) {
+namespace {
+
+// The meeting with something at `pos` moving by `vel`, which decays by `decay` a cycle.
+InterceptResult meet(const InterceptQuery& q, const core::PlayerType& type,
+                     const core::ServerParams& sp, const Vec2& pos, const Vec2& vel,
+                     double decay, int max_cycles) {
     InterceptResult res;
     const double accel = sp.maxpower * type.dash_power_rate * q.effort;
-    Vec2 bpos = ball_pos;
-    Vec2 bvel = ball_vel;
+    Vec2 bpos = pos;
+    Vec2 bvel = vel;
     // The player's own drift if it did nothing: sum of its decaying velocity.
     Vec2 drift = Vec2::Zero();
     Vec2 pvel = q.vel;
@@ -87,11 +90,25 @@ InterceptResult interceptCycles(const InterceptQuery& q, const core::PlayerType&
             }
         }
         bpos += bvel;
-        bvel *= sp.ball_decay;
+        bvel *= decay;
         drift += pvel;
         pvel *= type.player_decay;
     }
     return res;
+}
+
+}  // namespace
+
+InterceptResult interceptCycles(const InterceptQuery& q, const core::PlayerType& type,
+                                const core::ServerParams& sp, const Vec2& ball_pos,
+                                const Vec2& ball_vel, int max_cycles) {
+    return meet(q, type, sp, ball_pos, ball_vel, sp.ball_decay, max_cycles);
+}
+
+InterceptResult interceptPath(const InterceptQuery& q, const core::PlayerType& type,
+                              const core::ServerParams& sp, const Vec2& start, const Vec2& vel,
+                              int max_cycles) {
+    return meet(q, type, sp, start, vel, 1.0, max_cycles);
 }
 
 }  // namespace fuzzball::wm

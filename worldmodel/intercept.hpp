@@ -29,6 +29,12 @@ InterceptResult interceptCycles(const InterceptQuery& q, const core::PlayerType&
                                 const core::ServerParams& sp, const Vec2& ball_pos,
                                 const Vec2& ball_vel, int max_cycles = 100);
 
+// Cycles for a player to meet something moving from `start` by `vel` every cycle, without
+// decay: a dribbler running with the ball. The point is where the two meet.
+InterceptResult interceptPath(const InterceptQuery& q, const core::PlayerType& type,
+                              const core::ServerParams& sp, const Vec2& start, const Vec2& vel,
+                              int max_cycles);
+
 // Distance a player covers in n cycles of full dashes from `speed0` along its direction.
 double dashDistance(const core::PlayerType& type, const core::ServerParams& sp, double effort,
                     double speed0, int n);

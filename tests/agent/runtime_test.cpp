@@ -181,47 +181,45 @@ TEST_F(WorldFixture, OneChaserWhenViewsAgree) {
     (void)ball;
 }
 
-// The ranking behind the second presser: with the same view everywhere, the players beaten
-// by exactly one teammate are exactly one, and the chaser is beaten by none.
-TEST_F(WorldFixture, OneSecondPresserWhenViewsAgree) {
+// The second presser against a dribble: with the same view everywhere, exactly one player
+// but the chaser meets the holder's run at our goal first, one standing goal-side of the
+// ball, and his meeting point is on that run, between ball and goal.
+TEST_F(WorldFixture, OneDribbleBlockerGoalSideWhenViewsAgree) {
+    ASSERT_GT(config.roles.second_presser_run_speed, 0.0);  // the shipped value
     const std::vector<std::pair<int, Vec2>> team = {{2, Vec2(-30.0, -8.0)}, {3, Vec2(-36.0, -2.0)},
-                                                    {4, Vec2(-36.0, 6.0)}, {7, Vec2(-20.0, 0.0)}};
+                                                    {4, Vec2(-36.0, 6.0)}, {7, Vec2(-27.0, 1.0)}};
+    const int chaser = 7;
+    const Vec2 goal = skills::WorldView::ourGoal();
     for (double by : {-6.0, 0.0, 4.0}) {
-        int chasers = 0, seconds = 0;
+        std::vector<int> blockers;
+        Vec2 blocker_pos = Vec2::Zero();
         for (const auto& [unum, pos] : team) {
             skills::WorldView v = w;
             v.unum = unum;
             v.self.pos = pos;
-            v.self.body_rad = 0.0;
             v.ball.pos = Vec2(-28.0, by);
             v.teammates.clear();
-            for (const auto& [u2, p2] : team) {
-                if (u2 == unum) continue;
-                v.teammates.push_back(player(core::msg::Side::Left, u2, p2));
-                v.teammates.back().body_rad = 0.0;  // seen as self sees itself
-            }
-            const ChaseJudgement j = judgeChase(v, config.roles, false);
-            if (j.chase) {
-                ++chasers;
-                EXPECT_EQ(j.better_teammates, 0);
-            }
-            if (j.better_teammates == 1) ++seconds;
+            for (const auto& [u2, p2] : team)
+                if (u2 != unum) v.teammates.push_back(player(core::msg::Side::Left, u2, p2));
+            const DribbleBlock b = judgeDribbleBlock(v, config.roles, chaser);
+            if (!b.self_blocks) continue;
+            blockers.push_back(unum);
+            blocker_pos = pos;
+            const Vec2 to_goal = (goal - v.ball.pos).normalized();
+            const Vec2 rel = b.point - v.ball.pos;
+            EXPECT_NEAR(rel.x() * to_goal.y() - rel.y() * to_goal.x(), 0.0, 1e-9);  // on the run
+            EXPECT_GT(rel.dot(to_goal), 0.0);
+            EXPECT_LT(rel.norm(), (goal - v.ball.pos).norm());
         }
-        EXPECT_EQ(chasers, 1) << "ball y " << by;
-        EXPECT_EQ(seconds, 1) << "ball y " << by;
+        ASSERT_EQ(blockers.size(), 1u) << "ball y " << by;
+        EXPECT_NE(blockers[0], chaser);
+        EXPECT_LT((blocker_pos - goal).norm(), (Vec2(-28.0, by) - goal).norm()) << "ball y " << by;
     }
-}
-
-// The second presser's block: on the line from the ball to our goal centre, 2 m out, and
-// never beyond the goal.
-TEST_F(WorldFixture, ShotBlockSpotIsOnTheLineToOurGoal) {
-    const Vec2 goal = skills::WorldView::ourGoal();
-    for (const Vec2& ball : {Vec2(-40.0, 0.0), Vec2(-38.0, 9.0), Vec2(-45.0, -12.0)}) {
-        const Vec2 spot = shotBlockSpot(ball, 2.0);
-        EXPECT_NEAR((spot - ball).norm(), 2.0, 1e-9);
-        EXPECT_NEAR((spot - ball).norm() + (goal - spot).norm(), (goal - ball).norm(), 1e-9);
-    }
-    EXPECT_NEAR((shotBlockSpot(Vec2(-51.5, 0.0), 2.0) - goal).norm(), 0.0, 1e-9);
+    // Without a run speed nobody blocks the run.
+    config.roles.second_presser_run_speed = 0.0;
+    w.self.pos = Vec2(-36.0, -2.0);
+    w.ball.pos = Vec2(-28.0, 0.0);
+    EXPECT_FALSE(judgeDribbleBlock(w, config.roles, chaser).self_blocks);
 }
 
 TEST_F(WorldFixture, PositionValuePrefersNearAndFacing) {

@@ -38,5 +38,29 @@ TEST(worldmodel_Intercept, KickableNowAndRollingTowardUs) {
     EXPECT_GT(interceptCycles(q, t, sp, Vec2(10, 0), Vec2(2.5, 0)).cycles, 40);
 }
 
+// A dribbler's run (no decay): a player 10 m up the run, standing, meets it where the two
+// close: 0.8 m/cycle plus his dashes (0.6, 1.44, 2.376, 3.350, 4.340 m) over the 9.5 m gap
+// beyond his 0.5 m reach: after 5 cycles (4.0 + 4.34 = 8.34 < 9.5), 6 (4.8 + 5.336 >= 9.5).
+TEST(worldmodel_Intercept, ADribblersRunIsMetOnTheRun) {
+    core::ServerParams sp;
+    const core::PlayerType t = core::defaultPlayerType(sp);
+    InterceptQuery q;
+    q.pos = Vec2(-10.0, 0.0);
+    q.control_radius = 0.5;
+    const Vec2 start(0.0, 0.0), run(-0.8, 0.0);
+    const InterceptResult r = interceptPath(q, t, sp, start, run, 40);
+    EXPECT_EQ(r.cycles, 6);
+    EXPECT_NEAR((r.point - (start + run * r.cycles)).norm(), 0.0, 1e-9);
+    // The same run treated as a rolling ball would slow down and be met later.
+    EXPECT_GT(interceptCycles(q, t, sp, start, run, 40).cycles, r.cycles);
+    // From behind, at 2 m, he catches a 0.8 m/cycle run only with his 1.05 m/cycle cap.
+    q.pos = Vec2(2.0, 0.0);
+    const InterceptResult behind = interceptPath(q, t, sp, start, run, 40);
+    EXPECT_GT(behind.cycles, r.cycles);
+    // Too far behind for the horizon: never.
+    q.pos = Vec2(30.0, 0.0);
+    EXPECT_EQ(interceptPath(q, t, sp, start, run, 20).cycles, -1);
+}
+
 }  // namespace
 }  // namespace fuzzball::wm
