@@ -4,6 +4,7 @@
 #   OUT/sexp/      the same plus every distinct command the clients sent (SEND lines)
 #   OUT/rcg/       a sample of game-log lines (show / playmode / team / msg)
 #   OUT/config/    team.yaml seeds for team_config_fuzz (from config/, not the traces)
+#   OUT/vectors/   a saved-vector file for vector_file_fuzz
 #   OUT/messages.dict  a libFuzzer dictionary of protocol words
 # Usage: fuzz/make_corpus.sh [SHARED_DIR] [OUT_DIR]
 #   SHARED_DIR defaults to $FUZZBALL_SHARED_DIR or <repo>/../shared, OUT_DIR to build-fuzz/corpus.
@@ -95,5 +96,32 @@ printf 'client: {server_wait_seconds: 2, see_wait_ms: 10}\nroles: {tie_margin_cy
   printf '%s\n' '"- "' '"{"' '"}"' '"["' '"]"' '"? "' '"&a "' '"*a"' '"!!str "' '"~"' '".inf"' \
     '"1e999"' '"0x10"' '"\x0a  "' '"learned"' '"baseline"'; } >"$out/config.dict"
 
-echo "corpus: $(ls "$out/config" | wc -l) configs, $(ls "$out/messages" | wc -l) messages, $(ls "$out/sexp" | wc -l) sexp seeds," \
+# Seed of vector_file_fuzz: a version-2 file with a PHC and a Q activity, as the learning
+# library writes them.
+mkdir -p "$out/vectors"
+cat >"$out/vectors/v2.yaml" <<'VEC'
+# Learned fuzzy-state-aggregation vectors of one agent; see docs/learning.md, section Vector files.
+format: fuzzball-vectors/2
+team: Fuzzball
+unum: 2
+games: 5
+activities:
+  dribble:
+    algorithm: phc
+    labels: 2
+    variables: 2
+    total_reward: 17.96966144962046
+    updates: 153
+    q: [-1.8291023833472506, 3.5711364000217, 4.469492582624232, -4.41883932540028]
+    pi: [0.25, 0.5, 0.125, 0.125]
+  shoot:
+    algorithm: q
+    labels: 2
+    variables: 2
+    total_reward: 0
+    updates: 0
+    q: [2.2222222222222223, 2.2222222222222223, 2.2222222222222223, 2.2222222222222223]
+activity_count: 2
+VEC
+echo "corpus: $(ls "$out/config" | wc -l) configs, $(ls "$out/vectors" | wc -l) vector files, $(ls "$out/messages" | wc -l) messages, $(ls "$out/sexp" | wc -l) sexp seeds," \
      "$(ls "$out/rcg" | wc -l) rcg lines in $out"
