@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <functional>
+#include <optional>
 #include <random>
 #include <variant>
 #include <vector>
@@ -112,11 +115,27 @@ TEST(SkillsMove, StaminaReserveIsKept) {
 
 struct ChaseRun {
     int predicted = -1;  // the table's cycles at the start (-1: unreachable)
-    int taken = -1;      // cycles until the ball was kickable (-1: not within 60)
+    int taken = -1;      // cycles until the ball was kickable (-1: not within the horizon)
 };
 
-// A random rolling ball (8..20 m away, 1..2 m/cycle across or away) chased by the skill.
-std::vector<ChaseRun> chaseRolledBalls(bool noise, int trials) {
+// A chaser: the body command for this cycle (nothing: wait).
+using Chaser = std::function<std::optional<skills::BodyCommand>(const skills::WorldView&)>;
+
+std::optional<skills::BodyCommand> interceptSkill(const skills::WorldView& w) {
+    return skills::interceptCommand(w);
+}
+
+// The naive chaser: turn to where the ball is now, then dash at it at full power.
+std::optional<skills::BodyCommand> turnThenDashAtTheBall(const skills::WorldView& w) {
+    constexpr double kAimToleranceRad = 0.25;  // goToPoint's default: a turn only when well off
+    if (auto turn = skills::turnToPoint(w, w.ball.pos, kAimToleranceRad)) return turn;
+    return skills::dashCommand(100.0);
+}
+
+// A random rolling ball (8..20 m away, 1..2 m/cycle across or away) chased by `chaser`. The
+// balls and the player's start depend on the trial only, not on the chaser.
+std::vector<ChaseRun> chaseRolledBalls(bool noise, int trials,
+                                       const Chaser& chaser = interceptSkill, int horizon = 60) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> ang(-core::kPi, core::kPi);
     std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -129,13 +148,13 @@ std::vector<ChaseRun> chaseRolledBalls(bool noise, int trials) {
         const auto plan0 = skills::selfIntercept(h.view());
         ChaseRun r;
         r.predicted = plan0.reachable ? plan0.cycles : -1;
-        for (int c = 0; c < 60 && r.taken < 0; ++c) {
+        for (int c = 0; c < horizon && r.taken < 0; ++c) {
             auto w = h.view();
             if (w.ballKickable()) {
                 r.taken = c;
                 break;
             }
-            if (auto cmd = skills::interceptCommand(w)) h.command(*cmd);
+            if (auto cmd = chaser(w)) h.command(*cmd);
             h.step();
         }
         runs.push_back(r);
@@ -179,6 +198,30 @@ TEST(SkillsIntercept, PredictedCycleHoldsUnderNoise) {
     EXPECT_GE(predicted, 20);
     EXPECT_GE(reached, predicted - 1);
     EXPECT_GE(on_time, (reached * 9 + 9) / 10) << on_time << " of " << reached << " on time";
+}
+
+// The skill against the naive chaser (turn to the ball, dash at it), on the same 30 balls
+// without noise, a ball not reached within 100 cycles counting as 100: the skill takes at
+// most 75 % of the naive chaser's cycles in all (measured 698 of 1017, 69 %; faster on every
+// ball, by 2 to 25 cycles) and is never more than a cycle slower on any ball.
+TEST(SkillsIntercept, BeatsTurningAndDashingAtTheBall) {
+    constexpr int kBalls = 30, kHorizon = 100;
+    const auto skill = chaseRolledBalls(false, kBalls, interceptSkill, kHorizon);
+    const auto naive = chaseRolledBalls(false, kBalls, turnThenDashAtTheBall, kHorizon);
+    auto cycles = [](const ChaseRun& r) { return r.taken < 0 ? kHorizon : r.taken; };
+    int skill_total = 0, naive_total = 0, skill_faster = 0;
+    for (int i = 0; i < kBalls; ++i) {
+        const int s = cycles(skill[i]), n = cycles(naive[i]);
+        skill_total += s;
+        naive_total += n;
+        if (s < n) ++skill_faster;
+        EXPECT_LE(s, n + 1) << "ball " << i << ": the skill took " << s
+                            << " cycles, the naive chaser " << n;
+    }
+    std::printf(
+        "intercept skill %d cycles in all, naive chaser %d; the skill faster on %d of %d balls\n",
+        skill_total, naive_total, skill_faster, kBalls);
+    EXPECT_LE(skill_total * 100, naive_total * 75);
 }
 
 // Who is first: the table's ranking matches a race between two players running the skill.
