@@ -33,6 +33,10 @@ set_tests_properties(agent_strength_script PROPERTIES TIMEOUT 600)
 # real-time games through tools/lossy_relay at 10 % and 30 % loss each way.
 add_test(NAME agent_server_gone
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/server_gone_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+# Exit statuses: fuzzball-player and start.sh with no server (1), start.sh -n.
+add_test(NAME agent_exit_status
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(agent_exit_status PROPERTIES TIMEOUT 180)
 add_test(NAME agent_start_sigterm
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/start_sigterm_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 add_test(NAME agent_lossy_game_10

@@ -143,5 +143,63 @@ TEST(AgentClient, ErrorAndWarningRepliesAreNotFatal) {
     EXPECT_EQ(*reason, ShutdownReason::TimeOver);
 }
 
+// Nobody answers the init (a socket that reads and never replies): the client sends its
+// init init_attempts times, never builds a brain, and ends with NoServer (the player
+// program's exit status 1, agent_exit_status).
+TEST(AgentClient, NoServerListeningEndsWithNoServer) {
+    UdpSocket deaf;
+    ASSERT_TRUE(deaf.ok());
+    ClientOptions o;
+    o.port = deaf.port();
+    o.init_attempts = 3;
+    o.init_first_wait_ms = 50;
+    o.init_max_wait_ms = 100;
+    bool brain_built = false;
+    const ClientExit exit = runClient(o, [&](const core::msg::InitReply&) {
+        brain_built = true;
+        return std::unique_ptr<Brain>();
+    });
+    EXPECT_EQ(exit, ClientExit::NoServer);
+    EXPECT_EQ(static_cast<int>(exit), 1);
+    EXPECT_FALSE(brain_built);
+    int inits = 0;
+    sockaddr_in from{};
+    while (auto m = deaf.receive(&from)) {
+        if (m->rfind("(init ", 0) == 0) ++inits;
+        if (inits == 3) break;
+    }
+    EXPECT_EQ(inits, 3);
+}
+
+// The server answers the init, then falls silent: after server_wait_seconds the client
+// shuts the brain down (ServerSilent) and ends with ServerSilent (exit status 2).
+TEST(AgentClient, SilentServerEndsWithServerSilent) {
+    UdpSocket init_port, peer;
+    ASSERT_TRUE(init_port.ok() && peer.ok());
+    auto server = std::async(std::launch::async, [&]() {
+        sockaddr_in client{};
+        const auto init = init_port.receive(&client);
+        if (init && init->rfind("(init ", 0) == 0) peer.send("(init l 3 before_kick_off)", client);
+    });
+    ClientOptions o;
+    o.port = init_port.port();
+    o.server_wait_seconds = 1;
+    int messages = 0, decisions = 0;
+    std::optional<ShutdownReason> reason;
+    const ClientExit exit = runClient(o, [&](const core::msg::InitReply&) {
+        auto b = std::make_unique<StubBrain>();
+        b->messages = &messages;
+        b->decisions = &decisions;
+        b->reason = &reason;
+        return b;
+    });
+    server.get();
+    EXPECT_EQ(exit, ClientExit::ServerSilent);
+    EXPECT_EQ(static_cast<int>(exit), 2);
+    ASSERT_TRUE(reason);
+    EXPECT_EQ(*reason, ShutdownReason::ServerSilent);
+    EXPECT_EQ(decisions, 0);
+}
+
 }  // namespace
 }  // namespace fuzzball::agent
