@@ -44,19 +44,23 @@ TEST(referee_Offside, CandidatePlaysTheBall) {
     EXPECT_NEAR(s.world().ball.pos.x(), 20.0, 1e-9);
 }
 
+// TeamB's second-last player at x = 20, TeamA 3 beyond him at (30, 2), TeamA 2 at the ball
+// on the centre spot, in play_on.
+void placeOffsideScene(Scenario& s) {
+    s.trainer("(change_mode play_on)");
+    s.trainer("(move (player TeamB 1) 50 0 180 0 0)");
+    s.trainer("(move (player TeamB 2) 20 5 180 0 0)");
+    s.trainer("(move (player TeamB 3) 10 -5 180 0 0)");
+    s.trainer("(move (player TeamA 2) -0.5 0 0 0 0)");
+    s.trainer("(move (player TeamA 3) 30 2 0 0 0)");
+    s.trainer("(move (ball) 0 0)");
+}
+
 // Not offside: a player level with the ball's line when played, a candidate after an
 // opponent played the ball, a kick-in, and use_offside=0. A missed kick within
 // offside_active_area_size of the ball by a candidate is offside.
 TEST(referee_Offside, ResetsExceptionsAndAttempts) {
-    auto setUp = [](Scenario& s) {
-        s.trainer("(change_mode play_on)");
-        s.trainer("(move (player TeamB 1) 50 0 180 0 0)");
-        s.trainer("(move (player TeamB 2) 20 5 180 0 0)");
-        s.trainer("(move (player TeamB 3) 10 -5 180 0 0)");
-        s.trainer("(move (player TeamA 2) -0.5 0 0 0 0)");
-        s.trainer("(move (player TeamA 3) 30 2 0 0 0)");
-        s.trainer("(move (ball) 0 0)");
-    };
+    const auto setUp = placeOffsideScene;
     {   // An opponent plays the ball in between: TeamA 3 is no candidate any more.
         Scenario s;
         setUp(s);
@@ -100,6 +104,44 @@ TEST(referee_Offside, ResetsExceptionsAndAttempts) {
         s.player(leftId(3), "(kick 20 0)");
         EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
     }
+}
+
+// A goal kick is no offside restart: TeamA 3, beyond the second-last defender when TeamA 2
+// takes the goal kick, plays the ball once it is out of the area and is not offside (the
+// same pass in play_on is: CandidatePlaysTheBall).
+TEST(referee_Offside, NoOffsideStraightFromAGoalKick) {
+    Scenario s;
+    placeOffsideScene(s);
+    s.trainer("(change_mode goal_kick_l)");
+    s.trainer("(move (player TeamA 2) -47.6 9 0 0 0)");
+    s.trainer("(move (ball) -47 9)");
+    s.player(leftId(2), "(kick 100 0)");
+    for (int c = 0; c < 10 && s.world().mode == PlayMode::GoalKick_L; ++c) s.cycle();
+    ASSERT_EQ(s.world().mode, PlayMode::PlayOn) << "the goal kick did not leave the penalty area";
+    s.cycle();
+    s.trainer("(move (ball) 30.5 2)");
+    s.player(leftId(3), "(kick 20 0)");
+    EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+    EXPECT_FALSE(s.heardMessage(rightId(2), "offside_l"));
+}
+
+// A corner kick is no offside restart either: TeamA 3 stands on the goal line's edge (x =
+// 52.2), beyond the ball at the corner (x = 51.5) and the second-last defender, when TeamA 2
+// takes the corner; the ball played to him there is not offside.
+TEST(referee_Offside, NoOffsideStraightFromACornerKick) {
+    Scenario s;
+    placeOffsideScene(s);
+    s.trainer("(change_mode corner_kick_l)");
+    s.trainer("(move (player TeamA 3) 52.2 0 180 0 0)");
+    s.trainer("(move (player TeamA 2) 51.5 33.6 -90 0 0)");
+    s.trainer("(move (ball) 51.5 33)");
+    s.player(leftId(2), "(kick 20 0)");
+    ASSERT_EQ(s.world().mode, PlayMode::PlayOn);
+    s.cycle();
+    s.trainer("(move (ball) 51.7 0)");
+    s.player(leftId(3), "(kick 20 0)");
+    EXPECT_EQ(s.world().mode, PlayMode::PlayOn);
+    EXPECT_FALSE(s.heardMessage(rightId(2), "offside_l"));
 }
 
 }  // namespace
