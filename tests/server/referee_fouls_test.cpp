@@ -87,6 +87,33 @@ TEST(referee_Foul, SecondYellowIsRedAndRemovesThePlayer) {
     EXPECT_LT((s.left(3).body.pos - parkingSpot(1, 3)).norm(), 1e-9);
 }
 
+// A sent-off player stays off: his (reconnect TeamA 3) from a new address is refused with
+// (error red_carded_player) and he stays disabled; a new (init) for his team gets the next
+// free number, not his.
+TEST(referee_Foul, RedCardedPlayerCannotReconnect) {
+    Scenario s(foulOptions(1.0));
+    setUpFoul(s);
+    setUpRunIntoTackle(s);
+    s.player(leftId(3), "(tackle 0 on)");
+    s.cycle(6);
+    setUpRunIntoTackle(s);
+    s.player(leftId(3), "(tackle 0 on)");
+    ASSERT_TRUE(s.left(3).state & kRedCard);
+    ASSERT_NE(s.world().mode, PlayMode::PlayOn);  // a reconnect in play_on is refused anyway
+    constexpr ClientId kComeback = 60, kNewcomer = 61;
+    EXPECT_FALSE(s.sim().connectPlayer(kComeback, "(reconnect TeamA 3)"));
+    ASSERT_EQ(s.sent(kComeback).size(), 1u) << s.sent(kComeback).front();
+    EXPECT_EQ(s.sent(kComeback).front(), "(error red_carded_player)");
+    EXPECT_FALSE(s.left(3).enabled);
+    EXPECT_FALSE(s.sim().isClient(kComeback));
+    s.cycle();
+    EXPECT_FALSE(s.left(3).enabled);
+    EXPECT_TRUE(s.sim().connectPlayer(kNewcomer, "(init TeamA (version 19))"));
+    ASSERT_FALSE(s.sent(kNewcomer).empty());
+    EXPECT_EQ(s.sent(kNewcomer).front().rfind("(init l 4 ", 0), 0u) << s.sent(kNewcomer).front();
+    EXPECT_FALSE(s.left(3).enabled);
+}
+
 // Only a successful tackle is judged: one that cannot reach the ball charges nobody.
 TEST(referee_Foul, FailedTackleIsNotJudged) {
     Scenario s(foulOptions(1.0));

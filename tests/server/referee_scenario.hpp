@@ -70,6 +70,8 @@ public:
             if (h.substr(h.find(' ') + 1) == msg) return true;
         return false;
     }
+    // Every message the server sent to client `id` so far.
+    const std::vector<std::string>& sent(ClientId id) { return out_.got[id]; }
     const World& world() const { return sim_.world(); }
     const Player& left(int u) const { return sim_.world().players[u - 1]; }
     const Player& right(int u) const { return sim_.world().players[11 + u - 1]; }
