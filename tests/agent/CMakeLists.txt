@@ -25,6 +25,10 @@ endif()
 if(TARGET fuzzball-scripted-team)
   add_dependencies(agent_game_test fuzzball-scripted-team)
 endif()
+# ... and with the binaries missing: a failure naming them in CI, a skip outside.
+add_test(NAME agent_game_missing_binaries_in_ci
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/game_test_in_ci.sh $<TARGET_FILE:agent_game_test>)
+set_tests_properties(agent_game_missing_binaries_in_ci PROPERTIES TIMEOUT 60)
 # scripts/strength.sh end to end: one short game against the scripted baseline (no peers).
 add_test(NAME agent_strength_script
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/strength_script_test.sh ${CMAKE_BINARY_DIR}/bin)

@@ -3,8 +3,9 @@
 // server::half_time=60. Checks: the game reaches time over without a crash or a stall, every
 // process ends normally, no player is left behind, our set plays never run into the
 // referee's drop ball, two of our players do not chase the ball together for long, and
-// against the baseline we win by three goals or more. Skipped (with a message) when
-// fuzzball-server is not built.
+// against the baseline we win by three goals or more. A binary that is not built skips the
+// game with a message naming it, and fails it in CI (CI=true): CI never skips to green.
+// FUZZBALL_BIN_DIR names another folder of binaries (default: this build's bin/).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/socket.h>
@@ -15,6 +16,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -24,6 +26,7 @@
 
 #include "core/play_mode.hpp"
 #include "core/rcg/rcg_reader.hpp"
+#include "tests/core/shared_data.hpp"
 
 namespace fuzzball {
 namespace {
@@ -31,7 +34,11 @@ namespace {
 namespace fs = std::filesystem;
 using core::PlayMode;
 
-const std::string kBin = std::string(FUZZBALL_BINARY_DIR) + "/bin";
+std::string binDir() {
+    if (const char* env = std::getenv("FUZZBALL_BIN_DIR"); env && *env) return env;
+    return std::string(FUZZBALL_BINARY_DIR) + "/bin";
+}
+const std::string kBin = binDir();
 const std::string kSource = FUZZBALL_SOURCE_DIR;
 constexpr int kHalfTime = 60;  // seconds of game time: 600 cycles per half
 // Goals by which we must beat the scripted baseline in those 1200 cycles.
@@ -173,9 +180,15 @@ class WholeGame : public ::testing::Test {
 protected:
     void SetUp() override {
         for (const char* b : {"fuzzball-server", "fuzzball-player", "fuzzball-goalie"}) {
-            if (!fs::exists(kBin + "/" + b))
-                GTEST_SKIP() << kBin << "/" << b << " is not built; build the targets "
-                             << "fuzzball-server, fuzzball-player and fuzzball-goalie to run whole games";
+            if (!fs::exists(kBin + "/" + b)) {
+                const std::string why =
+                    kBin + "/" + b +
+                    " is not built; build the targets "
+                    "fuzzball-server, fuzzball-player and fuzzball-goalie to run whole games";
+                if (test::runningInCi())
+                    GTEST_FAIL() << why << " (CI: a missing binary is a failure)";
+                GTEST_SKIP() << why;
+            }
         }
         dir_ = (fs::temp_directory_path() / ("fuzzball_game_" + std::to_string(getpid()) + "_" +
                                              ::testing::UnitTest::GetInstance()->current_test_info()->name()))
@@ -302,8 +315,11 @@ protected:
 };
 
 TEST_F(WholeGame, OursAgainstTheScriptedBaseline) {
-    if (!fs::exists(kBin + "/fuzzball-scripted-team"))
-        GTEST_SKIP() << "fuzzball-scripted-team is not built";
+    if (!fs::exists(kBin + "/fuzzball-scripted-team")) {
+        const std::string why = kBin + "/fuzzball-scripted-team is not built";
+        if (test::runningInCi()) GTEST_FAIL() << why << " (CI: a missing binary is a failure)";
+        GTEST_SKIP() << why;
+    }
     play("baseline");
     if (HasFatalFailure()) return;
     checkGame({{"Fuzzball", "ours"}});
