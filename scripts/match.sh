@@ -14,10 +14,11 @@
 #   --server    another rcssserver-compatible binary (e.g. a real rcssserver 19); it gets the
 #               same server:: options (but not --seed, which only fuzzball-server knows).
 #   server::NAME=VALUE arguments go to the server, e.g. server::half_time=60 for a short game.
+# FUZZBALL_BIN_DIR: use the binaries in that folder (then nothing is built).
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
-usage() { sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
 
 opponent=baseline
 realtime=0
@@ -44,8 +45,15 @@ while (($#)); do
   esac
 done
 
-"$ROOT/scripts/setup.sh"
-BIN="$ROOT/build/bin"
+# FUZZBALL_BIN_DIR: binaries built elsewhere (as start.sh, train.sh), used as they are;
+# otherwise setup.sh installs what is missing and builds this checkout into build/.
+if [ -n "${FUZZBALL_BIN_DIR:-}" ]; then
+  BIN=$FUZZBALL_BIN_DIR
+  export FUZZBALL_BIN_DIR
+else
+  "$ROOT/scripts/setup.sh"
+  BIN="$ROOT/build/bin"
+fi
 [ -n "$server_bin" ] || server_bin="$BIN/fuzzball-server"
 if [ ! -x "$server_bin" ]; then
   echo "match.sh: server binary '$server_bin' not found or not executable" >&2

@@ -25,3 +25,11 @@ add_test(NAME scripts_train_determinism
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_determinism_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(scripts_determinism_baseline scripts_determinism_self scripts_train_determinism
   PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# scripts/match.sh from the checkout: a short game against the baseline (the build's binaries).
+add_test(NAME scripts_match_short_game
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/match_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(scripts_match_short_game PROPERTIES TIMEOUT 300)
+# setup.sh / ensure_packages.sh say nothing when nothing is missing.
+add_test(NAME scripts_quiet_setup
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quiet_setup_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts_quiet_setup PROPERTIES TIMEOUT 60)
