@@ -13,6 +13,9 @@ fuzzball_add_gtest(agent_client_test SOURCES client_test.cpp LIBS fuzzball_agent
 if(TARGET fuzzball_server)
   fuzzball_add_gtest(agent_chase_claim_test SOURCES chase_claim_test.cpp
     LIBS fuzzball_agent fuzzball_server)
+  # The client at protocols 15-19 over loopback UDP against the server's own code.
+  fuzzball_add_gtest(agent_client_protocol_test SOURCES client_protocol_test.cpp
+    LIBS fuzzball_agent fuzzball_server)
   # The second presser's block, on the in-process server.
   fuzzball_add_gtest(agent_second_presser_test SOURCES second_presser_test.cpp
     LIBS fuzzball_agent fuzzball_server)
@@ -25,6 +28,10 @@ endif()
 if(TARGET fuzzball-scripted-team)
   add_dependencies(agent_game_test fuzzball-scripted-team)
 endif()
+# ... and with the binaries missing: a failure naming them in CI, a skip outside.
+add_test(NAME agent_game_missing_binaries_in_ci
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/game_test_in_ci.sh $<TARGET_FILE:agent_game_test>)
+set_tests_properties(agent_game_missing_binaries_in_ci PROPERTIES TIMEOUT 60)
 # scripts/strength.sh end to end: one short game against the scripted baseline (no peers).
 add_test(NAME agent_strength_script
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/strength_script_test.sh ${CMAKE_BINARY_DIR}/bin)
@@ -33,6 +40,10 @@ set_tests_properties(agent_strength_script PROPERTIES TIMEOUT 600)
 # real-time games through tools/lossy_relay at 10 % and 30 % loss each way.
 add_test(NAME agent_server_gone
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/server_gone_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+# Exit statuses: fuzzball-player and start.sh with no server (1), start.sh -n.
+add_test(NAME agent_exit_status
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_status_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(agent_exit_status PROPERTIES TIMEOUT 180)
 add_test(NAME agent_start_sigterm
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/start_sigterm_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 add_test(NAME agent_lossy_game_10
