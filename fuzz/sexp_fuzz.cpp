@@ -20,9 +20,11 @@ void check(bool ok) {
     if (!ok) __builtin_trap();
 }
 
+// `depth` counts the lists down to s: at most kMaxDepth of them (an atom in the deepest list
+// is one deeper).
 void print(const Sexp& s, std::string& out, int depth) {
-    check(depth <= static_cast<int>(SexpDocument::kMaxDepth));
     if (s.isList()) {
+        check(depth <= static_cast<int>(SexpDocument::kMaxDepth));
         out += '(';
         bool first = true;
         size_t n = 0;

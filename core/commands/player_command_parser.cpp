@@ -28,7 +28,8 @@ Result<int> integer(const Sexp& list, size_t i, size_t base) {
     auto d = number(list, i, base);
     if (!d) return d.error();
     const double v = *d;
-    if (v != static_cast<double>(static_cast<long long>(v)) || v < -1e9 || v > 1e9)
+    // The range first: casting a double beyond long long's range is undefined.
+    if (v < -1e9 || v > 1e9 || v != static_cast<double>(static_cast<long long>(v)))
         return bad(list[i], base, "expected an integer");
     return static_cast<int>(v);
 }

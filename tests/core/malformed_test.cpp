@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "core/commands/player_command.hpp"
 #include "core/messages/server_message.hpp"
 #include "core/rcg/rcg_reader.hpp"
 #include "tests/core/shared_data.hpp"
@@ -141,6 +142,18 @@ TEST(MalformedSynthetic, HugeIntegersInIntegerFields) {
     EXPECT_TRUE(parses("(see 1 ((b) 1.00000000000000000000000000000000000000000001 2))"));
     EXPECT_TRUE(parses("(see 1 ((b) 1e308 -1e-320))"));
     EXPECT_FALSE(parses("(see 1 ((b) " + std::string(400, '9') + " 2))"));
+}
+
+// Found by command_parser_fuzz: an integer argument beyond long long's range was cast before
+// its range was checked (undefined; the sanitized build of these tests reports it).
+TEST(MalformedSynthetic, HugeIntegersInPlayerCommands) {
+    for (const char* c : {"(attentionto our 2222222222222222222222222222222222222222222221)",
+                          "(attentionto opp -1e300)", "(attentionto our 1e19)"}) {
+        const ParsedCommands p = parsePlayerCommands(c);
+        EXPECT_TRUE(p.error) << c;
+        EXPECT_TRUE(p.commands.empty()) << c;
+    }
+    EXPECT_FALSE(parsePlayerCommands("(attentionto our 2)").error);
 }
 
 TEST(MalformedSynthetic, DeepNestingGarbageAndOversize) {
