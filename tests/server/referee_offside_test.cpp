@@ -7,12 +7,9 @@ namespace {
 
 using namespace referee_test;
 
-// Offside (reference 5.8): TeamA 2 plays the ball at the centre while TeamA 3 stands beyond
-// TeamB's second-last player (x = 20): TeamA 3 becomes a candidate at (20, 2). When he plays
-// the ball -> offside_l for 30 cycles, TeamA 3 moved behind the spot, then free_kick_r at it
-// (the placement itself is checked against rcssserver by the offside_placement recording).
-TEST(referee_Offside, CandidatePlaysTheBall) {
-    Scenario s;
+// TeamB's second-last player at x = 20, TeamA 3 beyond him at (30, 2), TeamA 2 at the ball
+// on the centre spot, in play_on.
+void placeOffsideScene(Scenario& s) {
     s.trainer("(change_mode play_on)");
     s.trainer("(move (player TeamB 1) 50 0 180 0 0)");
     s.trainer("(move (player TeamB 2) 20 5 180 0 0)");
@@ -20,6 +17,15 @@ TEST(referee_Offside, CandidatePlaysTheBall) {
     s.trainer("(move (player TeamA 2) -0.5 0 0 0 0)");
     s.trainer("(move (player TeamA 3) 30 2 0 0 0)");
     s.trainer("(move (ball) 0 0)");
+}
+
+// Offside (reference 5.8): TeamA 2 plays the ball at the centre while TeamA 3 stands beyond
+// TeamB's second-last player (x = 20): TeamA 3 becomes a candidate at (20, 2). When he plays
+// the ball -> offside_l for 30 cycles, TeamA 3 moved behind the spot, then free_kick_r at it
+// (the placement itself is checked against rcssserver by the offside_placement recording).
+TEST(referee_Offside, CandidatePlaysTheBall) {
+    Scenario s;
+    placeOffsideScene(s);
     s.player(leftId(2), "(kick 20 0)");
     s.cycle();
     s.trainer("(move (ball) 30.5 2)");
@@ -42,18 +48,6 @@ TEST(referee_Offside, CandidatePlaysTheBall) {
     ASSERT_EQ(s.world().mode, PlayMode::FreeKick_R);
     EXPECT_TRUE(s.heardMessage(leftId(2), "free_kick_r"));
     EXPECT_NEAR(s.world().ball.pos.x(), 20.0, 1e-9);
-}
-
-// TeamB's second-last player at x = 20, TeamA 3 beyond him at (30, 2), TeamA 2 at the ball
-// on the centre spot, in play_on.
-void placeOffsideScene(Scenario& s) {
-    s.trainer("(change_mode play_on)");
-    s.trainer("(move (player TeamB 1) 50 0 180 0 0)");
-    s.trainer("(move (player TeamB 2) 20 5 180 0 0)");
-    s.trainer("(move (player TeamB 3) 10 -5 180 0 0)");
-    s.trainer("(move (player TeamA 2) -0.5 0 0 0 0)");
-    s.trainer("(move (player TeamA 3) 30 2 0 0 0)");
-    s.trainer("(move (ball) 0 0)");
 }
 
 // Not offside: a player level with the ball's line when played, a candidate after an
