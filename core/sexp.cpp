@@ -112,6 +112,11 @@ Result<long long> Sexp::toInt() const {
     return static_cast<long long>(*d);
 }
 
+std::optional<int> wholeInt(double v) {
+    if (!(v >= -1e9 && v <= 1e9) || std::trunc(v) != v) return std::nullopt;
+    return static_cast<int>(v);
+}
+
 // ---- SexpDocument ----------------------------------------------------------------------
 
 SexpDocument::SexpDocument(SexpDocument&& o) noexcept

@@ -108,5 +108,8 @@ private:
 
 // Parses a number atom text with the same rules as Sexp::toDouble.
 std::optional<double> parseNumber(std::string_view text);
+// v as an int when it is a whole number within +-1e9 (the commands' integer arguments); the
+// range comes first, since casting a double beyond an integer type's range is undefined.
+std::optional<int> wholeInt(double v);
 
 }  // namespace fuzzball::core

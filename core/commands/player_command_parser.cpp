@@ -27,11 +27,9 @@ Result<double> number(const Sexp& list, size_t i, size_t base) {
 Result<int> integer(const Sexp& list, size_t i, size_t base) {
     auto d = number(list, i, base);
     if (!d) return d.error();
-    const double v = *d;
-    // The range first: casting a double beyond long long's range is undefined.
-    if (v < -1e9 || v > 1e9 || v != static_cast<double>(static_cast<long long>(v)))
-        return bad(list[i], base, "expected an integer");
-    return static_cast<int>(v);
+    const std::optional<int> v = wholeInt(*d);
+    if (!v) return bad(list[i], base, "expected an integer");
+    return *v;
 }
 
 bool sayCharOk(char c) {

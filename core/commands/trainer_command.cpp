@@ -24,9 +24,8 @@ std::optional<double> numAt(const Sexp& e, size_t i) {
 
 std::optional<int> intAt(const Sexp& e, size_t i) {
     auto v = numAt(e, i);
-    if (!v || *v != static_cast<double>(static_cast<long long>(*v)) || *v < -1e9 || *v > 1e9)
-        return std::nullopt;
-    return static_cast<int>(*v);
+    if (!v) return std::nullopt;
+    return wholeInt(*v);
 }
 
 bool onOff(const Sexp& e, bool& out) {

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/commands/player_command.hpp"
+#include "core/commands/trainer_command.hpp"
 #include "core/messages/server_message.hpp"
 #include "core/rcg/rcg_reader.hpp"
 #include "tests/core/shared_data.hpp"
@@ -154,6 +155,14 @@ TEST(MalformedSynthetic, HugeIntegersInPlayerCommands) {
         EXPECT_TRUE(p.commands.empty()) << c;
     }
     EXPECT_FALSE(parsePlayerCommands("(attentionto our 2)").error);
+    // The same in the trainer's commands (also found by command_parser_fuzz).
+    for (const char* c : {"(change_player_type loo -88888888888888888888888888885 5)",
+                          "(change_player_type loo 1e19 5)"}) {
+        const ParsedTrainerCommands p = parseTrainerCommands(c);
+        EXPECT_TRUE(p.error) << c;
+        EXPECT_TRUE(p.commands.empty()) << c;
+    }
+    EXPECT_FALSE(parseTrainerCommands("(change_player_type loo 2 5)").error);
 }
 
 TEST(MalformedSynthetic, DeepNestingGarbageAndOversize) {
