@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -199,6 +200,30 @@ void validateSlopes(const Reader& r, const ActivityVectors& a, const std::string
     checkVector(r, a.slope2, path + ".slope2", k * a.actions, shape);
 }
 
+// Activity names are identifiers: YAML would re-encode other bytes (invalid UTF-8 becomes
+// U+FFFD), so a saved file would not read back as the one loaded.
+bool isNameChar(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+}
+
+// A name for an error message: other bytes as \xHH, cut at 40.
+std::string printable(const std::string& text) {
+    std::string out;
+    for (char c : text.substr(0, 40)) {
+        if (c >= 0x20 && c < 0x7f) {
+            out += c;
+        } else {
+            static const char* hex = "0123456789abcdef";
+            const auto b = static_cast<unsigned char>(c);
+            out += "\\x";
+            out += hex[b >> 4];
+            out += hex[b & 15];
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
 VectorFileError::VectorFileError(std::string file, std::string field, const std::string& problem)
@@ -208,6 +233,8 @@ VectorFileError::VectorFileError(std::string file, std::string field, const std:
 
 void validateVectors(const AgentVectors& v, const std::string& source) {
     const Reader r(source);
+    if (!std::all_of(v.team.begin(), v.team.end(), [](char c) { return c >= 0x20 && c < 0x7f; }))
+        r.fail("team", "must be printable ASCII, not '" + printable(v.team) + "'");
     if (v.unum < 0) r.fail("unum", "must not be negative");
     if (v.games < 0) r.fail("games", "must not be negative");
     for (const auto& entry : v.activities) {  // not a structured binding: the lambda uses a
@@ -215,6 +242,9 @@ void validateVectors(const AgentVectors& v, const std::string& source) {
         const ActivityVectors& a = entry.second;
         const std::string path = "activities." + name;
         if (name.empty()) r.fail("activities", "activity name is empty");
+        if (name.size() > 64 || !std::all_of(name.begin(), name.end(), isNameChar))
+            r.fail("activities", "activity name '" + printable(name) +
+                                     "' is not 1-64 letters, digits, '_' or '-'");
         if (!isKnownAlgorithm(a.algorithm)) r.fail(path + ".algorithm", "unknown '" + a.algorithm + "'");
         if (a.labels < 2 || a.labels > 64) r.fail(path + ".labels", "must be in 2..64");
         if (a.variables < 1) r.fail(path + ".variables", "must be at least 1");

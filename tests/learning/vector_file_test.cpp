@@ -190,6 +190,11 @@ TEST(VectorFile, EveryLoadErrorNamesFileAndField) {
     expectLoadError(dir, replace(v, "    labels: 2", "    {labels: 2}: 2"), "activities.pass");
     expectLoadError(dir, replace(v, "games: 3", "games: 3\n[x]: 1"), "");
     expectLoadError(dir, v.substr(0, v.find("0.3, 0.4]")), "activities.pass.pi");
+    // Names that would not read back as written (YAML re-encodes invalid UTF-8; found by
+    // vector_file_fuzz): activity names are identifiers, the team name printable ASCII.
+    expectLoadError(dir, replace(v, "  pass:", "  \"pa\\xffss\":"), "activities");
+    expectLoadError(dir, replace(v, "  pass:", "  pa ss:"), "activities");
+    expectLoadError(dir, replace(v, "team: Fuzzball", "team: \"Fuzz\\tball\""), "team");
     try {
         fl::loadVectors(dir.file("missing.yaml"));
         ADD_FAILURE();
