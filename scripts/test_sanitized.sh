@@ -21,7 +21,7 @@ declare -A LAYER_TARGETS=(
   [server]="fuzzball_server_tests fuzzball_referee_tests server_physics_player_types_test
             server_physics_replay_test server_physics_formulas_test fuzzball-server"
 )
-LAYERS=${FUZZBALL_SANITIZED_LAYERS:-core learning}
+LAYERS=${FUZZBALL_SANITIZED_LAYERS:-core learning worldmodel}
 TARGETS=() prefixes=()
 for layer in $LAYERS; do
   [ -n "${LAYER_TARGETS[$layer]:-}" ] || { echo "test_sanitized: no layer '$layer' (core, learning, worldmodel, server)" >&2; exit 2; }
