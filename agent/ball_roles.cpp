@@ -6,7 +6,6 @@
 
 #include "worldmodel/intercept.hpp"
 
-
 namespace fuzzball::agent {
 
 double positionValue(const core::Vec2& pos, std::optional<double> body_rad, const core::Vec2& ball) {
@@ -76,8 +75,7 @@ DribbleBlock judgeDribbleBlock(const skills::WorldView& w, const RoleParams& p, 
         q.vel = vel;
         q.effort = type.effort_max;
         q.control_radius = p.second_presser_reach_m;
-        const wm::InterceptResult r = wm::interceptPath(q, type, w.params(), w.ball.pos, run, horizon);
-        return r;
+        return wm::interceptPath(q, type, w.params(), w.ball.pos, run, horizon);
     };
     const wm::InterceptResult self = meet(w.self.pos, w.self.vel, w.type());
     if (self.cycles < 0) return b;
@@ -91,7 +89,6 @@ DribbleBlock judgeDribbleBlock(const skills::WorldView& w, const RoleParams& p, 
     }
     b.self_blocks = true;
     b.point = self.point;
-    b.cycles = self.cycles;
     return b;
 }
 

@@ -26,12 +26,11 @@ ChaseJudgement judgeChase(const skills::WorldView& w, const RoleParams& p, bool 
 
 // The second presser against a dribble: with an opponent holding the ball, who of us (but
 // the chaser `chaser_unum` and the goalies) first reaches the holder's run from the ball
-// straight at our goal centre at `run_speed` m/cycle, and where. Every player rates itself
+// straight at our goal centre at p.second_presser_run_speed m/cycle, and where. Every player rates itself
 // and its teammates alike (no turns), so the views agree.
 struct DribbleBlock {
     bool self_blocks = false;
     core::Vec2 point = core::Vec2::Zero();  // self's meeting point on the run
-    int cycles = -1;                        // self's cycles to it (-1: never)
 };
 DribbleBlock judgeDribbleBlock(const skills::WorldView& w, const RoleParams& p, int chaser_unum);
 

@@ -40,18 +40,6 @@ int turnCycles(const InterceptQuery& q, const core::PlayerType& type, const Vec2
     return turns;
 }
 
-}  // namespace
-
-double dashDistance(const core::PlayerType& type, const core::ServerParams& sp, double effort,
-                    double speed0, int n) {
-    Runner r{speed0, sp.maxpower * type.dash_power_rate * effort, type.player_speed_max,
-             type.player_decay};
-    for (int i = 0; i < n; ++i) r.step();
-    return r.dist;
-}
-
-namespace {
-
 // The meeting with something at `pos` moving by `vel`, which decays by `decay` a cycle.
 InterceptResult meet(const InterceptQuery& q, const core::PlayerType& type,
                      const core::ServerParams& sp, const Vec2& pos, const Vec2& vel,
@@ -98,6 +86,14 @@ InterceptResult meet(const InterceptQuery& q, const core::PlayerType& type,
 }
 
 }  // namespace
+
+double dashDistance(const core::PlayerType& type, const core::ServerParams& sp, double effort,
+                    double speed0, int n) {
+    Runner r{speed0, sp.maxpower * type.dash_power_rate * effort, type.player_speed_max,
+             type.player_decay};
+    for (int i = 0; i < n; ++i) r.step();
+    return r.dist;
+}
 
 InterceptResult interceptCycles(const InterceptQuery& q, const core::PlayerType& type,
                                 const core::ServerParams& sp, const Vec2& ball_pos,
