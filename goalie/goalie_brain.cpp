@@ -193,12 +193,14 @@ std::optional<skills::BodyCommand> GoalieBrain::playOn() {
         opt.angle_tolerance_rad = 0.6;  // a side dash beats a turn when time is short
         if (auto go = skills::goToPoint(w, line_pt, opt)) return go;
     }
-    // A loose ball near our goal that we reach clearly first: go out and get it.
+    // A loose ball near our goal that we reach clearly before their players, and before ours
+    // (a teammate who gets there first plays it, and the goal is not left empty for it).
     const skills::InterceptPlan mine = skills::selfIntercept(w);
     const int opp_best = w.intercepts().opponentCycles();
     if (mine.reachable && GoalieGeometry::inOurPenaltyArea(mine.point, 0.5) &&
         (mine.point - Vec2(-field::kHalfLength, 0.0)).norm() <= config().goalie.max_advance_m + 4.0 &&
-        mine.cycles + config().goalie.leave_goal_margin_cycles < opp_best) {
+        mine.cycles + config().goalie.leave_goal_margin_cycles < opp_best &&
+        mine.cycles <= w.intercepts().teammateCycles()) {
         setActivity("leave_goal");
         return skills::interceptCommand(w, config().stamina.chase_reserve);
     }

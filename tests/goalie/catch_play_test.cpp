@@ -93,7 +93,8 @@ struct BackBallOutcome {
 
 // The goalie at (-50, 0) facing the field; `passer` (our left 2 or their right 1) at
 // (-40, 0) facing our goal with the ball at his feet. The goalie watches him for ten cycles
-// (he sees who has the ball; he may come out toward it), then the passer rolls it to him.
+// (he sees who has the ball; he may come out toward it), then the passer rolls it to him and
+// steps aside.
 // Up to 60 cycles after.
 BackBallOutcome playTheBallBack(GoalieCatchScene& s, const std::string& passer) {
     const std::string idle = passer == kUs ? kThem : kUs;
@@ -107,6 +108,8 @@ BackBallOutcome playTheBallBack(GoalieCatchScene& s, const std::string& passer) 
     BackBallOutcome r;
     for (int c = 0; c < 60; ++c) {
         s.cycles(1);
+        // The passer steps out of the way, so a ball played back out does not stop at his feet.
+        if (c == 0) s.move(passer, passer == kUs ? 2 : 1, Vec2(-40.0, 15.0), 180.0);
         const server::World& w = s.world();
         if (w.mode == PlayMode::BackPass_L) r.back_pass = true;
         if (w.ball_holder == kGoalieIndex && !r.caught) {
@@ -139,6 +142,29 @@ TEST(GoalieBackPass, TheSameBallFromAnOpponentIsCaught) {
     EXPECT_TRUE(r.caught);
     EXPECT_FALSE(r.back_pass);
     EXPECT_EQ(s.world().mode, PlayMode::FreeKick_L);
+}
+
+// A ball at a teammate's feet in our penalty area is his: the goalie stays on his guard spot
+// (measured: 8.1 m from the ball) and does not run out to it and leave the goal empty,
+// although he would reach it long before any opponent.
+TEST(GoalieLeaveGoal, ABallAtATeammatesFeetIsLeftToHim) {
+    GoalieCatchScene s(3);
+    s.trainer("(change_mode play_on)");
+    s.move(kUs, 1, Vec2(-50.0, 0.0), 0.0);
+    s.move(kUs, 2, Vec2(-44.0, 6.0), 0.0);
+    s.move(kThem, 1, Vec2(-10.0, 30.0), 0.0);
+    s.moveBall(Vec2(-43.4, 6.0));
+    const server::World& w = s.world();
+    const server::Player& goalie = w.players[kGoalieIndex];
+    double closest = 1e9;
+    for (int c = 0; c < 20; ++c) {
+        s.cycles(1);
+        closest = std::min(closest, (w.ball.pos - goalie.body.pos).norm());
+    }
+    std::printf("the goalie came within %.2f m of the ball; he stands at (%.1f, %.1f)\n", closest,
+                goalie.body.pos.x(), goalie.body.pos.y());
+    EXPECT_EQ(w.mode, PlayMode::PlayOn);
+    EXPECT_GT(closest, 4.0) << "the goalie ran out to his teammate's ball";
 }
 
 // After a catch the goalie waits for his team to spread out (goalie.kick_out_wait_cycles),
