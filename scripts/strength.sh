@@ -106,8 +106,15 @@ play_game() {
       >"$dir/opponent.out" 2>&1 &
   fi
   group_pids+=("$!")
-  local waited=0
-  while kill -0 "$server_pid" 2>/dev/null && ((waited < timeout_s)); do sleep 1; waited=$((waited + 1)); done
+  local waited=0 team_left=-1
+  while kill -0 "$server_pid" 2>/dev/null && ((waited < timeout_s)); do
+    sleep 1; waited=$((waited + 1))
+    # Our team leaves at time over. An opponent that leaves without (bye) keeps the server
+    # waiting 20 silent cycles (25 s) for it, so a second later it is closed (SIGINT: it
+    # writes its logs first).
+    ((team_left < 0)) && ! kill -0 "$team_pid" 2>/dev/null && team_left=$waited
+    if ((team_left >= 0 && waited > team_left)); then kill -INT "$server_pid" 2>/dev/null || true; fi
+  done
   # A team that stopped with an error (players that could not connect) made the game void.
   local team_rc=0
   if ! kill -0 "$team_pid" 2>/dev/null; then wait "$team_pid" || team_rc=$?; fi

@@ -376,7 +376,7 @@ play_on_port() {
   esac
   pids+=("$!")
   local -A exited=()
-  local start=$SECONDS t=0 pid code polls=0 server_code=0
+  local start=$SECONDS t=0 pid code polls=0 server_code=0 ours_left=-1
   local who=("" "the Fuzzball team" "the opponent ($opp)") logs=("" "$gdir/ours.out" "$gdir/theirs.out")
   while kill -0 "$server_pid" 2>/dev/null; do
     # Polled every 20 ms with builtins, so that the next game starts soon after this one
@@ -392,6 +392,11 @@ play_on_port() {
         team_failed "${who[$i]}" "${logs[$i]}" "$code" "$src"; stop_all; return 1
       fi
     done
+    # Our players leave at time over, their vectors saved. An opponent that leaves without
+    # (bye) keeps the server waiting 20 silent cycles (25 s) for it: close it a second later
+    # (SIGINT: it writes its logs first).
+    [ "${exited[1]:-}" = 0 ] && ((ours_left < 0)) && ours_left=$polls
+    if ((ours_left >= 0 && polls - ours_left == 50)); then kill -INT "$server_pid" 2>/dev/null || true; fi
     if ((t == 0 && polls % 25 == 0)) || ((polls % 100 == 0)); then t=$(game_time "$gdir"); t=${t:-0}; fi
     if ((t == 0 && SECONDS - start >= kickoff_wait)); then
       echo "train.sh: run $r game $g: no kick-off within $kickoff_wait s (game time still 0) on $server_bin; logs in $gdir" >&2
