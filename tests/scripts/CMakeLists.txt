@@ -9,11 +9,13 @@ add_test(NAME scripts_train_retry
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/train_retry_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 add_test(NAME scripts_slurm_campaign
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_campaign_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+add_test(NAME scripts_learning_samples
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/learning_samples_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts_reward_over_time
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reward_over_time_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts_compare_strength
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_strength_test.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(scripts_campaign_spec scripts_reward_over_time scripts_compare_strength PROPERTIES TIMEOUT 60)
+set_tests_properties(scripts_campaign_spec scripts_learning_samples scripts_reward_over_time scripts_compare_strength PROPERTIES TIMEOUT 60)
 set_tests_properties(scripts_train_resume scripts_train_retry scripts_slurm_campaign PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 # Determinism (docs/training.md): a seeded game over UDP twice, against the scripted baseline
 # and against ourselves; a seeded campaign with --jobs 1 and --jobs 2.

@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""How much experience each learner gets: rewarded decisions per player and game, and how
+often each of a player's actions (a receiver, a dribble direction, a goal point) was
+updated over its run.
+
+    scripts/learning_samples.py OUT
+
+Reads OUT/decisions.csv (train.sh's rows: run,game,cycle,unum,activity,candidate,...,
+outcome,reward) and prints, for pass, dribble and shoot:
+
+- decisions: the rewarded decisions (every outcome but `unresolved`) of one player in one
+  game, mean and range over the (run, game, player) triples of the file, counting a player
+  with none as 0;
+- actions: the distinct candidates one player tried over his whole run, mean over the
+  (run, player) pairs that tried the activity at all;
+- updates per action: how many of those decisions each tried action got, mean over the same
+  pairs.
+
+Exit status: 0 on success, 1 when OUT/decisions.csv is missing or malformed (the message names
+the file and the line), 2 on bad arguments.
+"""
+import argparse
+import collections
+import csv
+import os
+import statistics
+import sys
+
+ACTIVITIES = ("pass", "dribble", "shoot")
+NEEDED = ("run", "game", "unum", "activity", "candidate", "outcome")
+
+
+def read_rows(path):
+    """The rewarded decisions as (run, game, unum, activity, candidate) tuples, and every
+    (run, game, unum) seen, rewarded or not."""
+    rows, seen = [], set()
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        missing = [c for c in NEEDED if c not in (reader.fieldnames or [])]
+        if missing:
+            raise ValueError(f"{path}: line 1: missing column(s) {', '.join(missing)}")
+        for line, r in enumerate(reader, start=2):
+            try:
+                key = (int(r["run"]), int(r["game"]), int(r["unum"]))
+            except (TypeError, ValueError):
+                raise ValueError(f"{path}: line {line}: run, game and unum must be integers")
+            if r["activity"] not in ACTIVITIES:
+                raise ValueError(f"{path}: line {line}: unknown activity '{r['activity']}'")
+            seen.add(key)
+            if r["outcome"] in ("", "unresolved"):
+                continue
+            rows.append(key + (r["activity"], r["candidate"]))
+    return rows, seen
+
+
+def summarise(rows, seen):
+    per_game = collections.defaultdict(collections.Counter)  # (run, game, unum) -> activity
+    per_action = collections.defaultdict(collections.Counter)  # (run, unum, activity) -> cand
+    for run, game, unum, activity, cand in rows:
+        per_game[(run, game, unum)][activity] += 1
+        per_action[(run, unum, activity)][cand] += 1
+    out = {}
+    for a in ACTIVITIES:
+        counts = [per_game[k][a] for k in sorted(seen)]
+        pairs = [c for (run, unum, act), c in per_action.items() if act == a]
+        out[a] = {
+            "decisions": statistics.mean(counts) if counts else 0.0,
+            "min": min(counts) if counts else 0,
+            "max": max(counts) if counts else 0,
+            "actions": statistics.mean(len(c) for c in pairs) if pairs else 0.0,
+            "updates": statistics.mean(statistics.mean(c.values()) for c in pairs) if pairs else 0.0,
+        }
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("out", help="a train.sh output folder (holds decisions.csv)")
+    args = ap.parse_args()
+    path = os.path.join(args.out, "decisions.csv")
+    try:
+        rows, seen = read_rows(path)
+    except (OSError, ValueError) as e:
+        print(f"learning_samples.py: {e}", file=sys.stderr)
+        return 1
+    runs = len({k[0] for k in seen})
+    games = len({k[:2] for k in seen})
+    print(f"{path}: {runs} run(s), {games} game(s), {len(rows)} rewarded decisions")
+    print("activity,decisions_per_player_game,min,max,actions_per_player_run,updates_per_action")
+    for a, s in summarise(rows, seen).items():
+        print(f"{a},{s['decisions']:.1f},{s['min']},{s['max']},{s['actions']:.1f},{s['updates']:.1f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
