@@ -1,7 +1,5 @@
 #!/usr/bin/env python3
-"""How much experience each learner gets: rewarded decisions per player and game, and how
-often each of a player's actions (a receiver, a dribble direction, a goal point) was
-updated over its run.
+"""How much experience each learner gets: rewarded decisions per player and game.
 
     scripts/learning_samples.py OUT
 
@@ -10,11 +8,9 @@ outcome,reward) and prints, for pass, dribble and shoot:
 
 - decisions: the rewarded decisions (every outcome but `unresolved`) of one player in one
   game, mean and range over the (run, game, player) triples of the file, counting a player
-  with none as 0;
-- actions: the distinct candidates one player tried over his whole run, mean over the
-  (run, player) pairs that tried the activity at all;
-- updates per action: how many of those decisions each tried action got, mean over the same
-  pairs.
+  with none as 0; each is one update of that activity's learner (of the fuzzy states the
+  candidate's state variables touch);
+- without: the share of those triples with no rewarded decision of the activity at all.
 
 Exit status: 0 on success, 1 when OUT/decisions.csv is missing or malformed (the message names
 the file and the line), 2 on bad arguments.
@@ -55,20 +51,16 @@ def read_rows(path):
 
 def summarise(rows, seen):
     per_game = collections.defaultdict(collections.Counter)  # (run, game, unum) -> activity
-    per_action = collections.defaultdict(collections.Counter)  # (run, unum, activity) -> cand
-    for run, game, unum, activity, cand in rows:
+    for run, game, unum, activity, _ in rows:
         per_game[(run, game, unum)][activity] += 1
-        per_action[(run, unum, activity)][cand] += 1
     out = {}
     for a in ACTIVITIES:
-        counts = [per_game[k][a] for k in sorted(seen)]
-        pairs = [c for (run, unum, act), c in per_action.items() if act == a]
+        counts = [per_game[k][a] for k in sorted(seen)] or [0]
         out[a] = {
-            "decisions": statistics.mean(counts) if counts else 0.0,
-            "min": min(counts) if counts else 0,
-            "max": max(counts) if counts else 0,
-            "actions": statistics.mean(len(c) for c in pairs) if pairs else 0.0,
-            "updates": statistics.mean(statistics.mean(c.values()) for c in pairs) if pairs else 0.0,
+            "decisions": statistics.mean(counts),
+            "min": min(counts),
+            "max": max(counts),
+            "without": sum(1 for c in counts if c == 0) / len(counts),
         }
     return out
 
@@ -86,9 +78,9 @@ def main():
     runs = len({k[0] for k in seen})
     games = len({k[:2] for k in seen})
     print(f"{path}: {runs} run(s), {games} game(s), {len(rows)} rewarded decisions")
-    print("activity,decisions_per_player_game,min,max,actions_per_player_run,updates_per_action")
+    print("activity,decisions_per_player_game,min,max,share_without")
     for a, s in summarise(rows, seen).items():
-        print(f"{a},{s['decisions']:.1f},{s['min']},{s['max']},{s['actions']:.1f},{s['updates']:.1f}")
+        print(f"{a},{s['decisions']:.1f},{s['min']},{s['max']},{s['without']:.2f}")
     return 0
 
 

@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # scripts/learning_samples.py on a hand-made decisions.csv: decisions per player and game
-# (a player without any of an activity counts 0), actions tried and updates per action over
-# a run, unresolved possessions left out, and a malformed row named by file and line.
+# (a player without any of an activity counts 0), the share without any, unresolved
+# possessions left out, and a malformed row named by file and line.
 #   learning_samples_test.sh SOURCE_DIR
 set -uo pipefail
 src=${1:?source dir}
 . "$src/tests/scripts/lib.sh"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/fuzzball-samples-XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-# Player 2 passes to 3 twice and to 5 once (games 1 and 2) and dribbles once; player 4
+# Player 2 passes twice in game 1 and once in game 2 and dribbles once; player 4
 # dribbles once and has one unresolved shot. Pass: 2, 0, 1 in the three (game, player)
-# pairs; player 2 tried 2 receivers, 1.5 updates each.
+# pairs, one of three without; dribble 1, 1, 0; no shot counts.
 cat >"$tmp/decisions.csv" <<'CSV'
 run,game,cycle,unum,activity,candidate,value,outcome,reward
 1,1,10,2,pass,3,0,teammate,10
@@ -22,10 +22,10 @@ run,game,cycle,unum,activity,candidate,value,outcome,reward
 CSV
 got=$(python3 "$src/scripts/learning_samples.py" "$tmp") || fail "exit $? on a good file"
 expected="$tmp/decisions.csv: 1 run(s), 2 game(s), 5 rewarded decisions
-activity,decisions_per_player_game,min,max,actions_per_player_run,updates_per_action
-pass,1.0,0,2,2.0,1.5
-dribble,0.7,0,1,1.0,1.0
-shoot,0.0,0,0,0.0,0.0"
+activity,decisions_per_player_game,min,max,share_without
+pass,1.0,0,2,0.33
+dribble,0.7,0,1,0.33
+shoot,0.0,0,0,1.00"
 [ "$got" = "$expected" ] || fail "printed:
 $got
 expected:
