@@ -169,7 +169,7 @@ std::optional<skills::BodyCommand> PlayerBrain::contestBall(const skills::WorldV
     // An opponent plays the ball before we can: knock it away if the tackle is likely to hit.
     const wm::InterceptTable& table = w.intercepts();
     if (table.opponentCycles() > 1 || table.opponentCycles() > table.selfCycles()) return std::nullopt;
-    const auto plan = skills::planTackle(w, config().tackle.min_probability);
+    const auto plan = skills::planTackle(w, config().tackle.min_probability, config().tackle.through_opponent);
     if (!plan) return std::nullopt;
     setActivity("tackle");
     return plan->command;

@@ -55,8 +55,13 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
         r.fail("set_plays.taker_wait_cycles", "must be below set_plays.taker_timeout_cycles");
 
     const YAML::Node tk = r.child(root, "", "tackle", false);
-    r.onlyKeys(tk, "tackle", {"min_probability"});
+    r.onlyKeys(tk, "tackle", {"min_probability", "through_opponent"});
     r.number(tk, "tackle", "min_probability", c.tackle.min_probability, 0.0, 1.01);
+    std::string through = "never";
+    r.text(tk, "tackle", "through_opponent", through, {"never", "outside_our_area", "always"});
+    c.tackle.through_opponent = through == "always"             ? skills::TackleThrough::Always
+                                : through == "outside_our_area" ? skills::TackleThrough::OutsideOurArea
+                                                                : skills::TackleThrough::Never;
 
     const YAML::Node b = r.child(root, "", "baseline", false);
     r.onlyKeys(b, "baseline", {"shoot_distance_m", "pass_min_m", "pass_max_m", "pass_back_m",

@@ -8,6 +8,7 @@
 #include "agent/baseline_decision.hpp"
 #include "agent/formation.hpp"
 #include "core/result.hpp"
+#include "skills/body_tackle.hpp"
 
 namespace fuzzball::agent {
 
@@ -36,6 +37,9 @@ struct SetPlayParams {
 // to 2.7 m/cycle but freezes the tackler for 10 cycles).
 struct TackleParams {
     double min_probability = 0.8;  // tackle only when it succeeds at least this often
+    // Where a tackle may go through an opponent standing in its line (the referee may call
+    // that an unintentional foul: a free kick for them, no card).
+    skills::TackleThrough through_opponent = skills::TackleThrough::Never;
 };
 
 struct GoalieParams {

@@ -60,9 +60,13 @@ tackle:
   # when the tackle succeeds at least this often: 1 - (x/tackle_dist)^6 - (y/tackle_width)^6
   # for the ball at (x, y) in the body frame. A tackle pushes the ball at up to 2.7 m/cycle
   # (toward their goal, never toward ours) and freezes the tackler for 10 cycles, hit or
-  # miss. Never with an opponent in the line to the ball (an unintentional foul). Above 1:
-  # never tackle.
+  # miss. Through an opponent in the line to the ball only where through_opponent says.
+  # Above 1: never tackle.
   min_probability: 0.6
+  # A tackle through an opponent standing in the line to the ball: the referee may call it
+  # an unintentional foul (foul_detect_probability, 0.5 by default: a free kick for them,
+  # indirect in our penalty area; no card). never | outside_our_area | always.
+  through_opponent: never
 
 baseline:
   # Shoot from closer than this (m) to the centre of their goal, at the goal point the

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/field.hpp"
 #include "core/tackle_rule.hpp"
 #include "skills/ball_push.hpp"
 
@@ -13,6 +14,17 @@ namespace {
 
 // The ball relative to self, in the body frame.
 Vec2 ballInBodyFrame(const WorldView& w) { return core::rotate(w.ball.pos - w.self.pos, -w.self.body_rad); }
+
+bool tackleThroughAllowed(const WorldView& w, TackleThrough through) {
+    switch (through) {
+        case TackleThrough::Never: return false;
+        case TackleThrough::Always: return true;
+        case TackleThrough::OutsideOurArea:
+            return !(w.ball.pos.x() < -core::field::kHalfLength + core::field::kPenaltyAreaLength &&
+                     std::abs(w.ball.pos.y()) < core::field::kPenaltyAreaHalfWidth);
+    }
+    return false;
+}
 
 }  // namespace
 
@@ -42,9 +54,10 @@ bool opponentInTackleLine(const WorldView& w) {
     return false;
 }
 
-std::optional<TacklePlan> planTackle(const WorldView& w, double min_probability) {
+std::optional<TacklePlan> planTackle(const WorldView& w, double min_probability, TackleThrough through) {
     const double p = tackleProbability(w);
-    if (p < min_probability || opponentInTackleLine(w)) return std::nullopt;
+    if (p < min_probability || (opponentInTackleLine(w) && !tackleThroughAllowed(w, through)))
+        return std::nullopt;
     std::optional<TacklePlan> best;
     double best_value = -1e9;
     for (int k = -12; k <= 12; ++k) {

@@ -27,9 +27,15 @@ struct TacklePlan {
     Vec2 ball_vel{0.0, 0.0};  // if it succeeds
 };
 
+// Where a tackle through an opponent in its line is allowed: the referee may call it an
+// unintentional foul (a free kick for them; indirect in our penalty area).
+enum class TackleThrough { Never, OutsideOurArea, Always };
+
 // The tackle toward a teammate who reaches the ball before every opponent, the one furthest
 // toward their goal; else the one that goes furthest (never back toward our goal). Only if
-// its probability reaches `min_probability` and no opponent is in the tackle line.
-std::optional<TacklePlan> planTackle(const WorldView& w, double min_probability);
+// its probability reaches `min_probability`, and with an opponent in the tackle line only
+// where `through` allows it.
+std::optional<TacklePlan> planTackle(const WorldView& w, double min_probability,
+                                     TackleThrough through = TackleThrough::Never);
 
 }  // namespace fuzzball::skills

@@ -49,6 +49,23 @@ TEST(SkillsTackle, NeverThroughAnOpponentInTheLine) {
     EXPECT_FALSE(skills::planTackle(h.view(), 0.5));
 }
 
+// Through an opponent only where allowed: anywhere, or (the foul there is an indirect free
+// kick in front of our goal) outside our penalty area; never when told never.
+TEST(SkillsTackle, ThroughAnOpponentWhereAllowed) {
+    for (const double x : {0.0, -45.0}) {
+        SCOPED_TRACE(x);
+        PhysicsHarness h(false);
+        h.addPlayer(Vec2(x, 0.0), 0.0);
+        h.addPlayer(Vec2(x + 0.7, 0.1), core::kPi, true);
+        h.ball.pos = Vec2(x + 1.4, 0.0);
+        ASSERT_TRUE(skills::opponentInTackleLine(h.view()));
+        EXPECT_FALSE(skills::planTackle(h.view(), 0.5, skills::TackleThrough::Never));
+        EXPECT_TRUE(skills::planTackle(h.view(), 0.5, skills::TackleThrough::Always));
+        EXPECT_EQ(skills::planTackle(h.view(), 0.5, skills::TackleThrough::OutsideOurArea).has_value(),
+                  x > -36.0);
+    }
+}
+
 // Facing our own goal in our half, with the ball in front: the tackle still sends the ball
 // away from our goal (the power falls with the angle, but never backwards).
 TEST(SkillsTackle, AHitClearsTowardTheirGoal) {
