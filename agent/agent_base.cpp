@@ -81,6 +81,8 @@ void AgentBase::buildView() {
     }
     v.catch_ban_cycles = std::max(0, catch_ban_until_ - wm_.time());
     v.player_types = &wm_.playerTypes();
+    v.unknown_type = config().opponents.fastest_unknown_type ? core::fastestType(wm_.playerTypes(), wm_.serverParams())
+                                                             : nullptr;
     v.intercept_cache.reset();
     v.offside_x = offsideLine();
 }

@@ -17,7 +17,7 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     TeamConfig c;
     c.file = path;
     r.onlyKeys(root, "", {"decision", "formation", "log_level", "client", "roles", "set_plays",
-                          "baseline", "stamina", "goalie", "tackle", "coach"});
+                          "baseline", "stamina", "goalie", "tackle", "opponents", "coach"});
     // coach: read and validated by fuzzball-coach (coach/coach_config.cpp).
     r.text(root, "", "decision", c.decision, decisionNames(), true);
     std::string formation = "formation.yaml";
@@ -53,6 +53,12 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.number(sp, "set_plays", "clearance_m", c.set_plays.clearance_m, 9.15, 30.0);
     if (c.set_plays.taker_wait_cycles >= c.set_plays.taker_timeout_cycles)
         r.fail("set_plays.taker_wait_cycles", "must be below set_plays.taker_timeout_cycles");
+
+    const YAML::Node opp = r.child(root, "", "opponents", false);
+    r.onlyKeys(opp, "opponents", {"unknown_type"});
+    std::string unknown_type = "default";
+    r.text(opp, "opponents", "unknown_type", unknown_type, {"default", "fastest"});
+    c.opponents.fastest_unknown_type = unknown_type == "fastest";
 
     const YAML::Node tk = r.child(root, "", "tackle", false);
     r.onlyKeys(tk, "tackle", {"min_probability", "through_opponent"});

@@ -66,6 +66,13 @@ struct StaminaParams {
     double min_position_power = 30.0;  // ... but never below this
 };
 
+// What we assume of opponents we cannot see all of.
+struct OpponentModel {
+    // The type of an opponent we were not told the type of: type 0, or the server's type with
+    // the highest top speed (the worst case for our passes and chases).
+    bool fastest_unknown_type = false;
+};
+
 struct TeamConfig {
     std::string file;  // where it was loaded from
     std::string decision = "baseline";
@@ -79,6 +86,7 @@ struct TeamConfig {
     BaselineParams baseline;
     GoalieParams goalie;
     StaminaParams stamina;
+    OpponentModel opponents;
     Formation formation;
     // Command-line settings of the learned decision (--learning on|off, --vectors DIR); they
     // win over config/learning.yaml and the FUZZBALL_* environment variables.

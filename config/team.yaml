@@ -68,6 +68,14 @@ tackle:
   # indirect in our penalty area; no card). never | outside_our_area | always.
   through_opponent: never
 
+opponents:
+  # The player type assumed for an opponent whose type we are not told (the server tells
+  # each player only his teammates' types): default (type 0) or fastest (of the server's
+  # types, the one with the highest top speed, min(player_speed_max, max_dash_power *
+  # dash_power_rate * effort_max / (1 - player_decay)): the worst case for our passes and
+  # chases).
+  unknown_type: default
+
 baseline:
   # Shoot from closer than this (m) to the centre of their goal, at the goal point the
   # opponents (their goalie above all) reach last, if the ball crosses the line at least
@@ -105,17 +113,19 @@ baseline:
 
 stamina:
   # Stamina each kind of run keeps in reserve (the dash power falls so it never goes below).
-  # The recovery drops for good below recover_dec_thr * stamina_max = 2400: stay above it.
+  # The recovery drops below recover_dec_thr * stamina_max = 2400 (until the next half):
+  # stay above it.
   # Going for the ball (chase, intercept, the dribbler's runs):
   chase_reserve: 2600
   # Positioning in open play and around set plays:
   position_reserve: 4000
   # The goalie's guard moves (a save spends whatever it needs):
   goalie_guard_reserve: 2600
-  # Every stamina point spent is recovered from the stamina capacity (130600 a game), which
-  # never comes back: positioning with the ball farther than urgent_ball_dist_m (m) from
-  # the player and from our goal dashes at capacity_share times the power the capacity
-  # affords for the rest of the game, but at least min_position_power.
+  # Every stamina point spent is recovered from the stamina capacity (130600, restored at
+  # the second half's kick-off): positioning with the ball farther than urgent_ball_dist_m
+  # (m) from the player and from our goal dashes at capacity_share times the power the
+  # capacity affords over the rest of the game, but at least min_position_power. (Over the
+  # rest of the half instead, at share 1.5, 2 or 3, measured worse: docs/strength.md.)
   urgent_ball_dist_m: 20.0
   capacity_share: 3.0
   min_position_power: 60.0

@@ -212,6 +212,13 @@ PlayerType defaultPlayerType(const ServerParams& sp) {
     return t;
 }
 
+const PlayerType* fastestType(const std::vector<PlayerType>& types, const ServerParams& sp) {
+    const PlayerType* best = nullptr;
+    for (const PlayerType& t : types)
+        if (!best || t.terminalSpeed(sp.max_dash_power) > best->terminalSpeed(sp.max_dash_power)) best = &t;
+    return best;
+}
+
 const std::vector<ParamInfo>& serverParamInfo() {
     static const std::vector<ParamInfo> v = infos(serverFields());
     return v;

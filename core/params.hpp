@@ -82,10 +82,21 @@ struct PlayerType {
     double kickableArea(const ServerParams& sp) const {
         return player_size + kickable_margin + sp.ball_size;
     }
+    // Terminal speed of a dash of `power` every cycle: v = v * decay + accel, accel = power *
+    // dash_power_rate * effort_max, so v = accel / (1 - decay), capped at player_speed_max.
+    double terminalSpeed(double power) const {
+        const double decay_gap = 1.0 - player_decay > 1e-6 ? 1.0 - player_decay : 1e-6;
+        const double v = power * dash_power_rate * effort_max / decay_gap;
+        return v < player_speed_max ? v : player_speed_max;
+    }
 };
 
 // Type 0: the server's own parameters (rcssserver's default player type).
 PlayerType defaultPlayerType(const ServerParams& sp);
+
+// Of `types`, the one with the highest top speed (terminalSpeed(max_dash_power)); the first
+// of equals; null when there are none.
+const PlayerType* fastestType(const std::vector<PlayerType>& types, const ServerParams& sp);
 
 // ---- reflection: name -> field, for command lines and messages ------------------------
 

@@ -94,10 +94,16 @@ play_game() {
   udp_busy "$port" || { cat "$dir/server.out" >&2; echo "strength.sh: no server on $port" >&2; return 1; }
   FUZZBALL_BIN_DIR="$bin_dir" setsid nice -n 10 "$ROOT/scripts/start.sh" -h 127.0.0.1 -p "$port" \
     -t Fuzzball ${team_config:+--config "$team_config"} ${trace_args[@]+"${trace_args[@]}"} \
-    >"$dir/fuzzball.out" 2>&1 &
+    --goalie-ready "$dir/ours.goalie" >"$dir/fuzzball.out" 2>&1 &
   local team_pid=$!
   group_pids+=("$team_pid")
-  sleep 0.5
+  # The first team to connect plays on the left: the opponent starts once our goalie is in
+  # (at most 10 s), so that the sides do not depend on the machine's load.
+  for _ in $(seq 1 200); do
+    [ -s "$dir/ours.goalie" ] && break
+    kill -0 "$team_pid" 2>/dev/null || break
+    sleep 0.05
+  done
   if [ "$opponent" = baseline ]; then
     setsid nice -n 10 "$bin_dir/fuzzball-scripted-team" -h 127.0.0.1 -p "$port" -t Baseline \
       >"$dir/opponent.out" 2>&1 &

@@ -49,9 +49,12 @@ std::optional<BodyCommand> goToPointFacing(const WorldView& w, const Vec2& targe
 // Dash power that keeps the stamina above the reserve (recovering stamina_inc_max per cycle).
 double staminaAwarePower(const WorldView& w, double wanted_power, double reserve);
 
-// The dash power the player can afford on average for the rest of the game: every point of
-// stamina it spends is recovered from its capacity, which does not come back (stamina
-// capacity + stamina above the reserve, over the cycles left).
+// The dash power the player's stamina capacity affords on average over the rest of the game
+// (stamina capacity + stamina above the reserve, over the cycles left): every point of
+// stamina spent is recovered from the capacity. The server restores the capacity at the
+// second half's kick-off, so this is half the half's budget in the first half: measured
+// against helios-base, budgeting each half on its own (twice the power in the first half)
+// played worse (docs/strength.md).
 double capacityPower(const WorldView& w, double reserve);
 
 }  // namespace fuzzball::skills

@@ -20,6 +20,7 @@ const wm::PlayerState* nearest(const std::vector<wm::PlayerState>& ps, const Vec
 
 const core::PlayerType& WorldView::typeOf(int type_id) const {
     if (!player_types || player_types->empty()) return *self_type;
+    if (type_id < 0 && unknown_type) return *unknown_type;
     const size_t id = type_id >= 0 ? static_cast<size_t>(type_id) : 0;
     return id < player_types->size() ? (*player_types)[id] : (*player_types)[0];
 }

@@ -55,6 +55,8 @@ struct WorldView {
     int catch_ban_cycles = 0;                // goalie: cycles until a catch is allowed again
     // Player types by id (the server's); null: every other player counted as our own type.
     const std::vector<core::PlayerType>* player_types = nullptr;
+    // The type assumed for a player whose type we were not told (opponents); null: type 0.
+    const core::PlayerType* unknown_type = nullptr;
     InterceptCache intercept_cache;
     // Their offside line (team-frame x) as the world model has it; nothing: unknown.
     std::optional<double> offside_x;

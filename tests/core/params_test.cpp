@@ -24,6 +24,26 @@ TEST(Params, DefaultsAreV19) {
     EXPECT_DOUBLE_EQ(t.player_speed_max, sp.player_speed_max);
 }
 
+// Top speed: type 0 reaches 100 * 0.006 * 1 / (1 - 0.4) = 1.0 m/cycle, under its 1.05 cap; a
+// type whose dashes would carry it past its cap stops at the cap. The fastest of a list is
+// the one with the highest top speed, the first of equals.
+TEST(Params, TerminalSpeedAndTheFastestType) {
+    const ServerParams sp;
+    PlayerType slow = defaultPlayerType(sp);
+    EXPECT_NEAR(slow.terminalSpeed(sp.max_dash_power), 1.0, 1e-12);
+    EXPECT_NEAR(slow.terminalSpeed(45.0), 0.45, 1e-12);
+    PlayerType capped = slow;
+    capped.id = 1;
+    capped.dash_power_rate = 0.008;  // 1.33 uncapped
+    EXPECT_NEAR(capped.terminalSpeed(sp.max_dash_power), 1.05, 1e-12);
+    PlayerType same = capped;
+    same.id = 2;
+    const std::vector<PlayerType> types{slow, capped, same};
+    ASSERT_NE(fastestType(types, sp), nullptr);
+    EXPECT_EQ(fastestType(types, sp)->id, 1);
+    EXPECT_EQ(fastestType({}, sp), nullptr);
+}
+
 TEST(Params, SetServerParamByName) {
     ServerParams sp;
     ASSERT_TRUE(setServerParam(sp, "synch_mode", "true"));

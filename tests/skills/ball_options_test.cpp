@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "skills/ball_options.hpp"
 #include "skills/body_ball.hpp"
@@ -66,6 +68,36 @@ TEST(SkillsPassOptions, APassOfSeveralKicksMustBeSafeForLonger) {
     const auto later = skills::bestPassTo(w, p, 0);
     ASSERT_TRUE(now) << "safe if it could leave at once";
     EXPECT_FALSE(later) << "margin " << now->margin_cycles;
+}
+
+// An opponent of unknown type is judged as the type the view assumes for him: assumed the
+// fastest of the server's types (here 1.2 m/cycle against type 0's 1.0) he reaches the pass
+// sooner, so the same pass is safe by fewer cycles.
+TEST(SkillsPassOptions, AnOpponentOfUnknownTypeIsJudgedAsTheAssumedType) {
+    skills::OptionParams p;
+    p.through_passes = false;
+    PhysicsHarness h(false);
+    h.addPlayer(Vec2(0.0, 0.0), 0.0);
+    h.addPlayer(Vec2(20.0, 0.0), core::kPi);
+    h.addPlayer(Vec2(10.0, 9.0), -core::kPi / 2.0, true);
+    h.ball.pos = Vec2(0.7, 0.0);
+    core::PlayerType fast = h.type;
+    fast.id = 1;
+    fast.dash_power_rate = 0.0072;
+    fast.player_speed_max = 1.2;
+    const std::vector<core::PlayerType> types{h.type, fast};
+    skills::WorldView w = h.view();
+    w.player_types = &types;
+    ASSERT_EQ(w.opponents.at(0).type_id, -1);
+    const auto as_default = skills::bestPassTo(w, p, 0);
+    w.unknown_type = core::fastestType(types, h.sp);
+    ASSERT_EQ(w.unknown_type->id, 1);
+    const auto as_fastest = skills::bestPassTo(w, p, 0);
+    ASSERT_TRUE(as_default);
+    const int fastest_margin = as_fastest ? as_fastest->margin_cycles : -1;
+    std::printf("margin: %d cycles against type 0, %d against the fastest\n", as_default->margin_cycles,
+                fastest_margin);
+    EXPECT_LT(fastest_margin, as_default->margin_cycles);
 }
 
 }  // namespace
