@@ -730,12 +730,79 @@ def penalty_saves():
     return scn
 
 
+# ---- illegal defense ------------------------------------------------------------------------
+
+ILLEGAL_DEFENSE_PARAMS = {
+    'server::illegal_defense_number': 3, 'server::illegal_defense_duration': 8,
+    'server::illegal_defense_dist_x': 16.5, 'server::illegal_defense_width': 40.32,
+}
+
+
+def illegal_defense():
+    """rcssserver's IllegalDefenseRef: in play_on, with the other team the last to kick and the
+    ball in a team's half, at least illegal_defense_number of its players (the goalie too)
+    with x beyond its goal line + dist_x and |y| < width / 2 for illegal_defense_duration
+    cycles in a row: illegal_defense_X, the ball at (-+41.5, 0), 30 cycles, free_kick."""
+    def left(l2, l3, l4, l1=(-50, 0)):
+        return [pmove('l', 1, l1[0], l1[1], 0), pmove('l', 2, l2[0], l2[1], 0),
+                pmove('l', 3, l3[0], l3[1], 0), pmove('l', 4, l4[0], l4[1], 0)]
+    r_kicks = [bmove(-25.5, 0), pmove('r', 1, -25, 0, 180), pmove('r', 2, 10, 20, 180),
+               pmove('r', 3, 20, -20, 180)]
+    trials = [
+        # the goalie l1, l2 and l3 in the zone, r1 kicks softly: the call 8 cycles on, the ball
+        # to (-41.5, 0), l2 (3.9 m from it) cleared to 5.5 m in the last 5 cycles of the wait
+        (0, r_kicks + left((-44, 3), (-45, -6), (-30, 10)), {'r1': {1: ['(kick 10 0)']}}),
+        # free_kick_r at (-41.5, 0): r2 takes it
+        (45, [pmove('r', 2, -40.9, 0, 180)], {'r2': {1: ['(kick 30 0)']}}),
+        # one fewer (at once: after r2's kick the cleared defenders are still in the zone): l3
+        # just short of the zone's x (-35.9), l4 just outside its width (20.3)
+        (48, r_kicks + left((-40, 5), (-35.9, -5), (-45, 20.3)), {'r1': {1: ['(kick 10 0)']}}),
+        # the counter reset: three in the zone, l3 out of it for one cycle after 5, back in;
+        # the call 8 cycles after his return
+        (75, r_kicks + left((-40, 5), (-45, -5), (-30, 10)), {'r1': {1: ['(kick 10 0)']}}),
+        (81, [pmove('l', 3, -30, -5, 0)], {}),
+        (82, [pmove('l', 3, -45, -5, 0)], {}),
+        # the defending team kicked last: no count; l4 and r1 kick in the same cycle: nobody
+        # kicked last (no count); r1 alone: the call
+        (130, ['(change_mode play_on)', bmove(-30, 0), pmove('l', 4, -30.6, 0, 0), pmove('r', 1, -29.4, 0, 180)]
+         + left((-40, 5), (-45, -5), (-30.6, 0))[:3], {'l4': {1: ['(kick 10 60)']}}),
+        (145, [bmove(-30, 0), pmove('l', 4, -30.6, 0, 0), pmove('r', 1, -29.4, 0, 180)],
+         {'l4': {1: ['(kick 10 90)']}, 'r1': {1: ['(kick 10 90)']}}),
+        (160, [bmove(-30, 0), pmove('l', 4, -25, 10, 0), pmove('r', 1, -29.4, 0, 180)],
+         {'r1': {1: ['(kick 10 0)']}}),
+        # the right team's zone: r1, r2, r3 beyond x = 36 after l2's kick: illegal_defense_r,
+        # the ball at (41.5, 0), free_kick_l
+        (210, ['(change_mode play_on)', bmove(25.5, 0), pmove('l', 2, 25, 0, 0), pmove('l', 3, -10, 0, 0),
+               pmove('r', 1, 50, 0, 180), pmove('r', 2, 40, 8, 180), pmove('r', 3, 44, -10, 180)],
+         {'l2': {1: ['(kick 10 0)']}}),
+    ]
+    scn = scenario(
+        'illegal_defense',
+        'Illegal defense, noise off, server::illegal_defense_number=3, illegal_defense_duration=8 '
+        '(dist_x 16.5, width 40.32): the goalie l1, l2, l3 in the left zone after r1\'s kick '
+        '(illegal_defense_l after 8 cycles, the ball at (-41.5, 0), l2 cleared to 5.5 m, '
+        'free_kick_r, r2 takes it); only two in the zone (one 0.1 m short of its x, one 0.14 m '
+        'outside its width): no call; three in, one out for a cycle: the counter starts again; the '
+        'defending team kicking last, and kicks of both teams in one cycle: no count; the right '
+        'team\'s zone after l2\'s kick (illegal_defense_r, free_kick_l).',
+        [player('l1', True), player('l2'), player('l3'), player('l4'), player('r1'), player('r2'),
+         player('r3')], 255, trials, r_kicks_setup())
+    scn['server_params'] = dict(ILLEGAL_DEFENSE_PARAMS)
+    return scn
+
+
+def r_kicks_setup():
+    return [bmove(-25.5, 0), pmove('l', 1, -50, 0, 0), pmove('l', 2, -44, 3, 0), pmove('l', 3, -45, -6, 0),
+            pmove('l', 4, -30, 10, 0), pmove('r', 1, -25, 0, 180), pmove('r', 2, 10, 20, 180),
+            pmove('r', 3, 20, -20, 180)]
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
                 last_touch(), goalie_holding(), restart_spots(),
                 proper_goal_kicks(), protocol(15), protocol(16), protocol(17),
-                extra_time_penalties(), penalty_fouls(), penalty_saves()):
+                extra_time_penalties(), penalty_fouls(), penalty_saves(), illegal_defense()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
