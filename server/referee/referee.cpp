@@ -8,6 +8,7 @@
 #include "server/referee/catch_rule.hpp"
 #include "server/referee/foul_rule.hpp"
 #include "server/referee/free_kick_fault_rule.hpp"
+#include "server/referee/illegal_defense_rule.hpp"
 #include "server/referee/penalty_rule.hpp"
 #include "server/referee/rules.hpp"
 #include "server/referee/time_rule.hpp"
@@ -15,7 +16,8 @@
 namespace fuzzball::server {
 
 Referee::Referee() {
-    // rcssserver order: Time, BallStuck, Offside, FreeKick, Touch, Catch, Foul, ...
+    // rcssserver order: Time, BallStuck, Offside, FreeKick, Touch, Catch, Foul, IllegalDefense,
+    // (Keepaway,) Penalty
     rules_.push_back(std::make_unique<TimeRule>());
     rules_.push_back(std::make_unique<BallStuckRule>());
     rules_.push_back(std::make_unique<KickOffRule>());
@@ -27,6 +29,7 @@ Referee::Referee() {
     rules_.push_back(std::make_unique<TouchRule>());
     rules_.push_back(std::make_unique<CatchRule>());
     rules_.push_back(std::make_unique<FoulRule>());
+    rules_.push_back(std::make_unique<IllegalDefenseRule>());
     rules_.push_back(std::make_unique<PenaltyRule>());
 }
 
