@@ -797,12 +797,72 @@ def r_kicks_setup():
             pmove('r', 3, 20, -20, 180)]
 
 
+# ---- wind -------------------------------------------------------------------------------------
+
+WIND = {'server::wind_none': 'false', 'server::wind_force': 40, 'server::wind_dir': 60,
+        'server::wind_random': 'false'}
+
+
+def wind_trial(k0, body_r2=90):
+    """The ball rolling at 2.0 along +x, l1 dashing 100 along +x, r2 dashing 100 along +y, r1
+    backing off (dash -100 facing -x)."""
+    return (k0, [bmove(-20, 0, 2.0, 0), pmove('l', 1, -20, 10, 0), pmove('r', 1, 20, 10, 180),
+                 pmove('r', 2, 20, -10, body_r2)],
+            {'l1': repeat('(dash 100)', 0, 14), 'r2': repeat('(dash 100)', 0, 9),
+             'r1': repeat('(dash -100)', 0, 9)})
+
+
+def wind():
+    """rcssserver 19 blows only with wind_rand >= 1e-10 (MPObject::wind); wind_rand = 1e-9
+    makes its random part (speed * 1e-9 / (weight * 10000) a cycle) far below print precision,
+    so the recording is deterministic. The wind is inverted at half time (Weather::halfTime)."""
+    trials = [
+        wind_trial(0),
+        # the other way, slower: the ball from (10, 20) rolling at (-1.5, -1.0)
+        (25, [bmove(10, 20, -1.5, -1.0)], {}),
+        # everyone in his own half for half time (at time 50)
+        (40, [pmove('l', 1, -10, 10, 0), pmove('r', 1, 20, 10, 180), pmove('r', 2, 20, -5, 90)], {}),
+        (55, ['(start)'], {}),
+        # the second half: the same trial under the inverted wind
+        (57, ['(change_mode play_on)'], {}),
+        wind_trial(58),
+        (83, [bmove(10, 20, -1.5, -1.0)], {}),
+    ]
+    scn = scenario(
+        'wind',
+        'Wind, noise off otherwise, server::wind_none=false, wind_force=40, wind_dir=60, '
+        'wind_rand=1e-9 (wind only blows with wind_rand >= 1e-10; this one is deterministic to '
+        'print precision), half_time=5: the ball rolling at 2.0 along +x while l1 dashes along +x, '
+        'r2 along +y and r1 backs off; the ball rolling at (-1.5, -1.0); half time at time 50 (the '
+        'wind turns round), the trainer\'s (start), play_on, the same two trials again.',
+        [player('l1'), player('l2'), player('r1'), player('r2')], 100, trials,
+        [bmove(-20, 0), pmove('l', 1, -20, 10, 0), pmove('l', 2, -30, -10, 0), pmove('r', 1, 20, 10, 180),
+         pmove('r', 2, 20, -10, 90)])
+    scn['server_params'] = dict(WIND, **{'server::wind_rand': 1e-9, 'server::half_time': 5})
+    return scn
+
+
+def wind_calm():
+    """wind_rand = 0 with a wind_force: rcssserver adds no wind at all."""
+    scn = scenario(
+        'wind_calm',
+        'Wind parameters without wind_rand, noise off: server::wind_none=false, wind_force=40, '
+        'wind_dir=60, wind_rand=0: rcssserver adds no wind (MPObject::wind needs wind_rand >= '
+        '1e-10): the ball rolling at 2.0 along +x, l1 dashing along +x, r2 along +y, r1 backing off.',
+        [player('l1'), player('l2'), player('r1'), player('r2')], 30, [wind_trial(0)],
+        [bmove(-20, 0), pmove('l', 1, -20, 10, 0), pmove('l', 2, -30, -10, 0), pmove('r', 1, 20, 10, 180),
+         pmove('r', 2, 20, -10, 90)])
+    scn['server_params'] = dict(WIND, **{'server::wind_rand': 0})
+    return scn
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
                 last_touch(), goalie_holding(), restart_spots(),
                 proper_goal_kicks(), protocol(15), protocol(16), protocol(17),
-                extra_time_penalties(), penalty_fouls(), penalty_saves(), illegal_defense()):
+                extra_time_penalties(), penalty_fouls(), penalty_saves(), illegal_defense(),
+                wind(), wind_calm()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
