@@ -81,6 +81,8 @@ void Simulation::callHalfTime(int kick_off_side, int half_count) {
     }
     // Extra time starts with the stamina capacity restored, nothing else.
     if (half_count == sp.nr_normal_halfs) recoverAll(false);
+    // The teams change ends, the wind does not (rcssserver's Weather::halfTime).
+    w.wind.vector = -w.wind.vector;
 }
 
 void Simulation::checkAutoMode() {

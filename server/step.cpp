@@ -74,12 +74,12 @@ void Simulation::step() {
     // 3. movement by play mode
     auto moveAll = [&]() {
         physics::Rng ball_rng = w.noise(Noise::MoveBall);
-        physics::moveBall(w.ball, sp, ball_rng);
+        physics::moveBall(w.ball, sp, w.wind, ball_rng);
         for (Player& p : w.players) {
             if (!p.enabled) continue;
             bool post = false;
             physics::Rng rng = w.noise(Noise::MovePlayer, World::index(p.side, p.unum));
-            physics::movePlayer(p.body, sp, rng, &post);
+            physics::movePlayer(p.body, sp, w.wind, rng, &post);
             if (post) p.collided_post = true;
             keepInPitchArea(p.body.pos);
         }

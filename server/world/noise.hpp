@@ -23,6 +23,7 @@ enum class Noise : std::uint32_t {
     Penalty,          // shoot-out coin tosses (sub: which)
     See,              // a see message: observer's index
     Hear,             // which of several says a player hears: listener's index
+    Weather,          // the match's wind, drawn once at the start with wind_random
 };
 
 }  // namespace fuzzball::server

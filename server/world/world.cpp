@@ -13,6 +13,8 @@ World::World(const core::ServerParams& s, const core::PlayerParams& p, unsigned 
     const unsigned type_seed = pp.random_seed >= 0 ? static_cast<unsigned>(pp.random_seed) : game_seed;
     types = physics::generatePlayerTypes(sp, pp, type_seed);
     if (pp.random_seed < 0) pp.random_seed = static_cast<int>(type_seed & 0x7fffffff);
+    physics::Rng weather = noise(Noise::Weather);
+    wind = physics::makeWind(sp, weather);
     for (int si = 0; si < 2; ++si) {
         for (int u = 1; u <= 11; ++u) {
             Player& pl = players[si * 11 + u - 1];

@@ -12,6 +12,7 @@
 #include "core/params.hpp"
 #include "core/play_mode.hpp"
 #include "server/physics/bodies.hpp"
+#include "server/physics/physics.hpp"
 #include "server/physics/random.hpp"
 #include "server/world/noise.hpp"
 #include "server/world/player.hpp"
@@ -49,6 +50,9 @@ struct World {
     // replay an rcssserver recording (its draws come from a clock-seeded generator); 0: drawn.
     int penalty_goal = 0;
     int penalty_first = 0;
+    // The match's weather (rcssserver's Weather): wind_force / wind_dir / wind_rand, or drawn
+    // once with wind_random; turned round at every half time.
+    physics::Wind wind;
 
     World(const core::ServerParams& s, const core::PlayerParams& p, unsigned seed);
     // Bodies point into `types`: a world stays where it was built.

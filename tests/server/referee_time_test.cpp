@@ -108,5 +108,60 @@ TEST(referee_Time, GoldenGoalEndsExtraTime) {
     }
 }
 
+// The wind (rcssserver's Weather): wind_force 40 at wind_dir 60 is (20, 34.64); every half
+// time turns it round (half time at 10, the first extra half at 20 turns it back).
+TEST(referee_Time, WindTurnsRoundAtEveryHalfTime) {
+    SimulationOptions o = Scenario::options();
+    o.sp.half_time = 1;
+    o.sp.extra_half_time = 1;
+    o.sp.wind_force = 40;
+    o.sp.wind_dir = 60;
+    o.sp.wind_rand = 1e-9;
+    Scenario s(o);
+    const core::Vec2 wind(20.0, 40.0 * std::sqrt(3.0) / 2.0);
+    EXPECT_NEAR((s.world().wind.vector - wind).norm(), 0.0, 1e-12);
+    EXPECT_EQ(s.world().wind.rand, 1e-9);
+    s.trainer("(start)");
+    s.trainer("(change_mode play_on)");
+    s.cycle(10);
+    ASSERT_EQ(s.world().mode, PlayMode::BeforeKickOff);
+    EXPECT_NEAR((s.world().wind.vector + wind).norm(), 0.0, 1e-12);
+    s.trainer("(start)");
+    s.trainer("(change_mode play_on)");
+    s.cycle(10);
+    ASSERT_TRUE(s.heardMessage(leftId(1), "time_extended"));
+    EXPECT_NEAR((s.world().wind.vector - wind).norm(), 0.0, 1e-12);
+}
+
+// wind_random: drawn once for the match from the game's seed (force in [0, 100], rand in
+// [0, 0.5]); the same seed gives the same wind; wind_none wins over it.
+TEST(referee_Time, RandomWindIsDrawnOncePerMatchFromTheSeed) {
+    auto windOf = [](unsigned seed, bool none) {
+        SimulationOptions o = Scenario::options();
+        o.seed = seed;
+        o.sp.wind_random = true;
+        o.sp.wind_none = none;
+        Scenario s(o);
+        const physics::Wind first = s.world().wind;
+        s.trainer("(change_mode play_on)");
+        s.cycle(5);
+        EXPECT_EQ(s.world().wind.vector, first.vector);  // not drawn again
+        return first;
+    };
+    const physics::Wind a = windOf(9, false), b = windOf(9, false), c = windOf(10, false);
+    EXPECT_EQ(a.vector, b.vector);
+    EXPECT_EQ(a.rand, b.rand);
+    EXPECT_NE(a.vector, c.vector);
+    for (const physics::Wind& w : {a, c}) {
+        EXPECT_LE(w.vector.norm(), 100.0);
+        EXPECT_GE(w.rand, 0.0);
+        EXPECT_LE(w.rand, 0.5);
+        EXPECT_GT(w.rand, 0.0);
+    }
+    const physics::Wind none = windOf(9, true);
+    EXPECT_EQ(none.vector, core::Vec2::Zero());
+    EXPECT_EQ(none.rand, 0.0);
+}
+
 }  // namespace
 }  // namespace fuzzball::server
