@@ -856,13 +856,66 @@ def wind_calm():
     return scn
 
 
+# ---- keepaway --------------------------------------------------------------------------------
+
+def keepaway():
+    """rcssserver's KeepawayRef (server::keepaway): the first play_on resets the field; in
+    play_on an episode ends when the ball leaves the keepaway area or after the takers had the
+    ball (within kickable_area) for 4 analyses with no keeper having it alone; at the end the
+    referee says `training Keepaway 1`, puts the keepers near the corners and the takers near
+    (-length/2, width/2) at random, the ball at (-length/2 + 4, -width/2 + 4), and recovers
+    everyone. The random spots come from rcssserver's clock-seeded generator: the replay
+    gives them to fuzzball-server (read off the recorded truth), and every trial starts with
+    the trainer placing all five players."""
+    def place(l1, l2=(2, -2), r1=(-2, 2)):
+        return [pmove('l', 1, l1[0], l1[1], -90), pmove('l', 2, l2[0], l2[1], -90),
+                pmove('l', 3, 5, 5, 0), pmove('r', 1, r1[0], r1[1], 90), pmove('r', 2, 0, 5, 0)]
+    near_r1 = (-6, -6.7)
+    near_l = (-6, -5.3)
+    away = (-2, 2)
+    trials = [
+        # l1 kicks the ball out of the area along +x ('o'); l3 runs meanwhile (stamina used,
+        # recovered at the reset)
+        (0, [], {'l1': {1: ['(kick 60 0)']}, 'l3': repeat('(dash 100)', 0, 3)}),
+        # r1 and l1 both have the ball: the takers' time runs, the reset 4 analyses on ('t')
+        (10, place(near_l, r1=near_r1), {}),
+        # r1 has it for 2, nobody for 2 (the time stays), r1 again for 2: the reset
+        (20, place((-2, -2), r1=near_r1), {}),
+        (22, [pmove('r', 1, away[0], away[1], 90)], {}),
+        (24, [pmove('r', 1, near_r1[0], near_r1[1], 90)], {}),
+        # r1 for 3, then the keeper l2 alone (the time back to 0), then r1 for 4: the reset
+        (32, place((-2, -2), r1=near_r1), {}),
+        (35, [pmove('r', 1, away[0], away[1], 90), pmove('l', 2, near_l[0], near_l[1], -90)], {}),
+        (36, [pmove('r', 1, near_r1[0], near_r1[1], 90), pmove('l', 2, 2, -2, -90)], {}),
+        # the trainer puts the ball out of the area
+        (46, place((-2, -2)) + [bmove(15, 0)], {}),
+    ]
+    scn = scenario(
+        'keepaway',
+        'Keepaway (server::keepaway, 20 x 20, offside off), noise off, keepers l1-l3, takers r1, '
+        'r2: the first play_on resets the field; l1 kicks the ball out of the area (episode end, '
+        'training Keepaway 1, reset, everyone recovered); r1 and l1 both have the ball (the '
+        'takers\' time, reset after 4); r1 for 2, nobody for 2, r1 for 2 (reset); r1 for 3, the '
+        'keeper l2 alone, r1 for 4 (reset); the trainer puts the ball out of the area (reset). '
+        'The reset spots are drawn by rcssserver at random; every trial places all five players.',
+        [player('l1'), player('l2'), player('l3'), player('r1'), player('r2')], 55, trials,
+        [bmove(7, -6), pmove('l', 1, 6.3, -6, 0), pmove('l', 2, 8, -8, 0), pmove('l', 3, 5, 5, 0),
+         pmove('r', 1, -8, 8, 0), pmove('r', 2, 0, 5, 0)])
+    scn['server_params'] = {'server::keepaway': 'true', 'server::keepaway_length': 20,
+                            'server::keepaway_width': 20, 'server::keepaway_logging': 'false',
+                            'server::use_offside': 'false'}
+    # rcssserver's reset spots are random: the determinism check leaves out the players'
+    # positions and velocities (everything else must agree)
+    scn['random_player_placement'] = True
+    return scn
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
                 last_touch(), goalie_holding(), restart_spots(),
                 proper_goal_kicks(), protocol(15), protocol(16), protocol(17),
                 extra_time_penalties(), penalty_fouls(), penalty_saves(), illegal_defense(),
-                wind(), wind_calm()):
+                wind(), wind_calm(), keepaway()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:

@@ -43,6 +43,27 @@ def drew(scn, out):
     return [l.split('\t')[-1] for l in got[:len(want['lines'])]] == want['lines']
 
 
+def placed_at_random_same(out, out2, meta, meta2):
+    """The determinism check of a scenario in which rcssserver places players at random (its
+    generator is seeded from the clock; keepaway's resets): truth.jsonl without the players'
+    positions and velocities, and every client's hear messages (the referee's calls among
+    them), must agree."""
+    def truth(d):
+        rows = [json.loads(l) for l in open(os.path.join(d, 'truth.jsonl'))]
+        for r in rows:
+            for p in r['players']:
+                for k in ('x', 'y', 'vx', 'vy'):
+                    p.pop(k, None)
+        return rows
+
+    def heard(d, log, line):
+        return [l for l in after_sync(os.path.join(d, log), line) if '\t(hear ' in l]
+    same = {'truth.jsonl (no player positions)': truth(out) == truth(out2)}
+    for log, line in meta['sync_line'].items():
+        same[log + ' (hear)'] = heard(out, log, line) == heard(out2, log, meta2['sync_line'][log])
+    return same
+
+
 def record(rcsstrace, server, name, port, tries):
     d = os.path.join(HERE, name)
     scn = json.load(open(os.path.join(d, 'scenario.json')))
@@ -61,14 +82,17 @@ def record(rcsstrace, server, name, port, tries):
     for m in (meta, meta2):
         if m['warnings']:
             raise SystemExit('%s: %s' % (name, m['warnings']))
-    same = {
-        'truth.jsonl': filecmp.cmp(os.path.join(out, 'truth.jsonl'), os.path.join(out2, 'truth.jsonl'),
-                                   shallow=False),
-        'game.rcg': filecmp.cmp(os.path.join(out, 'game.rcg'), os.path.join(out2, 'game.rcg'), shallow=False),
-    }
-    for log, line in meta['sync_line'].items():
-        same[log + ' (no see)'] = after_sync(os.path.join(out, log), line) == \
-            after_sync(os.path.join(out2, log), meta2['sync_line'][log])
+    if scn.get('random_player_placement'):
+        same = placed_at_random_same(out, out2, meta, meta2)
+    else:
+        same = {
+            'truth.jsonl': filecmp.cmp(os.path.join(out, 'truth.jsonl'), os.path.join(out2, 'truth.jsonl'),
+                                       shallow=False),
+            'game.rcg': filecmp.cmp(os.path.join(out, 'game.rcg'), os.path.join(out2, 'game.rcg'), shallow=False),
+        }
+        for log, line in meta['sync_line'].items():
+            same[log + ' (no see)'] = after_sync(os.path.join(out, log), line) == \
+                after_sync(os.path.join(out2, log), meta2['sync_line'][log])
     banner = re.search(r'rcssserver-[0-9.]+', meta['server_stdout'])
     for f in os.listdir(out):
         if f != 'scenario.json':
