@@ -11,6 +11,7 @@ add_library(fuzzball_server STATIC
   ${CMAKE_CURRENT_LIST_DIR}/referee/foul_rule.cpp
   ${CMAKE_CURRENT_LIST_DIR}/referee/free_kick_fault_rule.cpp
   ${CMAKE_CURRENT_LIST_DIR}/referee/illegal_defense_rule.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/referee/keepaway_rule.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sensors/body_sensor.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sensors/visual_sensor.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sensors/audio.cpp

@@ -47,6 +47,11 @@ void Simulation::assignPlayerTypes() {
 void Simulation::kickOff() {
     World& w = world_;
     const core::ServerParams& sp = w.sp;
+    // Keepaway has no kick-offs: straight to play_on (its first play_on resets the field).
+    if (sp.keepaway) {
+        changePlayMode(PlayMode::PlayOn);
+        return;
+    }
     const int half = sp.halfTimeCycles(), extra = sp.extraHalfTimeCycles();
     const int normal_time = half * sp.nr_normal_halfs;
     // Only at the start of a half (or with no clock at all).

@@ -6,6 +6,7 @@
 #include <boost/asio.hpp>
 #include <csignal>
 #include <ctime>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -39,6 +40,8 @@ void printHelp() {
         "                      wherever the steps since the start put it, as in rcssserver)\n"
         "  --penalty-draw G,F  the penalty shoot-out's goal and first taker, l or r each\n"
         "                      (default: drawn), to replay a recording of rcssserver\n"
+        "  --keepaway-spots FILE  keepaway's reset spots, lines 'TIME l|r UNUM X Y' (default:\n"
+        "                      drawn), to replay a recording of rcssserver\n"
         "  --help              this text\n\n"
         "Ports: server::port (players, 6000), server::coach_port (trainer, 6001),\n"
         "server::olcoach_port (online coaches, 6002). Synchronous mode: server::synch_mode=1.\n\n"
@@ -66,6 +69,27 @@ bool parsePenaltyDraw(const std::string& v, server::SimulationOptions& opt) {
     }
     opt.penalty_goal = side(v[0]);
     opt.penalty_first = side(v[2]);
+    return true;
+}
+
+// --keepaway-spots FILE: lines "TIME SIDE UNUM X Y", SIDE l or r.
+bool readKeepawaySpots(const std::string& path, server::SimulationOptions& opt) {
+    std::ifstream in(path);
+    if (!in) {
+        std::cerr << "fuzzball-server: --keepaway-spots: cannot read '" << path << "'\n";
+        return false;
+    }
+    int time = 0, unum = 0;
+    std::string side;
+    double x = 0.0, y = 0.0;
+    while (in >> time >> side >> unum >> x >> y) {
+        if ((side != "l" && side != "r") || unum < 1 || unum > 11) break;
+        opt.keepaway_spots[time][server::World::index(side == "l" ? 1 : -1, unum)] = core::Vec2(x, y);
+    }
+    if (!in.eof()) {
+        std::cerr << "fuzzball-server: --keepaway-spots: bad line in '" << path << "'\n";
+        return false;
+    }
     return true;
 }
 
@@ -104,6 +128,10 @@ int main(int argc, char** argv) {
             if (a == "--classic-see-phase") opt.classic_see_phase = v;
             else if (a == "--wait-for-players") hold.players = v;
             else hold.limit = std::chrono::seconds(v);
+            continue;
+        }
+        if (a == "--keepaway-spots") {
+            if (!readKeepawaySpots(i + 1 < argc ? argv[++i] : "", opt)) return 2;
             continue;
         }
         if (a == "--penalty-draw") {

@@ -24,6 +24,7 @@ Simulation::Simulation(const SimulationOptions& options, Outbox& outbox)
       classic_see_phase_(options.classic_see_phase) {
     world_.penalty_goal = options.penalty_goal;
     world_.penalty_first = options.penalty_first;
+    world_.keepaway_spots = options.keepaway_spots;
     kick_off_wait_ = std::max(0, world_.sp.kick_off_wait);
     connect_wait_ = std::max(0, world_.sp.connect_wait);
     game_over_wait_ = world_.sp.game_over_wait;

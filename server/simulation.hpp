@@ -54,6 +54,8 @@ struct SimulationOptions {
     // The penalty shoot-out's goal and first taker (World::penalty_goal / penalty_first).
     int penalty_goal = 0;
     int penalty_first = 0;
+    // Keepaway's reset spots (World::keepaway_spots).
+    std::map<int, std::map<int, core::Vec2>> keepaway_spots;
 };
 
 class Simulation : private GameControl {

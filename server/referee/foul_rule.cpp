@@ -51,7 +51,8 @@ core::Vec2 moveOutOfGoalAreas(core::Vec2 pos) {
 
 void FoulRule::tackleTaken(GameControl& g, RefereeMemory&, const Player& tackler, bool intentional) {
     World& w = g.gameWorld();
-    if (isPenaltyMode(w.mode)) return;
+    // No fouls in a shoot-out nor in keepaway.
+    if (isPenaltyMode(w.mode) || w.sp.keepaway) return;
     const core::ServerParams& sp = w.sp;
     const double detect = tackler.body.type->foul_detect_probability;
     bool charge = false, yellow = false, red = false;

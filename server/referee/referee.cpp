@@ -9,6 +9,7 @@
 #include "server/referee/foul_rule.hpp"
 #include "server/referee/free_kick_fault_rule.hpp"
 #include "server/referee/illegal_defense_rule.hpp"
+#include "server/referee/keepaway_rule.hpp"
 #include "server/referee/penalty_rule.hpp"
 #include "server/referee/rules.hpp"
 #include "server/referee/time_rule.hpp"
@@ -17,7 +18,7 @@ namespace fuzzball::server {
 
 Referee::Referee() {
     // rcssserver order: Time, BallStuck, Offside, FreeKick, Touch, Catch, Foul, IllegalDefense,
-    // (Keepaway,) Penalty
+    // Keepaway, Penalty
     rules_.push_back(std::make_unique<TimeRule>());
     rules_.push_back(std::make_unique<BallStuckRule>());
     rules_.push_back(std::make_unique<KickOffRule>());
@@ -30,6 +31,7 @@ Referee::Referee() {
     rules_.push_back(std::make_unique<CatchRule>());
     rules_.push_back(std::make_unique<FoulRule>());
     rules_.push_back(std::make_unique<IllegalDefenseRule>());
+    rules_.push_back(std::make_unique<KeepawayRule>());
     rules_.push_back(std::make_unique<PenaltyRule>());
 }
 

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,6 +54,10 @@ struct World {
     // The match's weather (rcssserver's Weather): wind_force / wind_dir / wind_rand, or drawn
     // once with wind_random; turned round at every half time.
     physics::Wind wind;
+    // Keepaway's reset spots given from outside, to replay an rcssserver recording (its spots
+    // come from a clock-seeded generator): per game time of a reset, the spot of each player
+    // index listed (the others are drawn). Empty: every spot drawn.
+    std::map<int, std::map<int, core::Vec2>> keepaway_spots;
 
     World(const core::ServerParams& s, const core::PlayerParams& p, unsigned seed);
     // Bodies point into `types`: a world stays where it was built.

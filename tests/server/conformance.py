@@ -16,6 +16,8 @@ exactly the recorded round sequence) and compares, cycle by cycle,
     numbers masked) and whether it got (ok synch_see) at connection;
   * a penalty shoot-out: the server is told the goal and the first taker rcssserver drew
     (its generator is seeded from the clock), read off the referee's messages;
+  * keepaway: the server is told where rcssserver put every player at each reset (drawn
+    from the same generator), read off the recorded truth at each `training Keepaway 1`;
   * scenarios of protocol < 18: the server is told where the recording's first step fell in
     rcssserver's 300 ms visual-tick period (classic_see_phase), and the see messages of time 0
     (a counter since the connection decides them) are left out;
@@ -623,6 +625,9 @@ def run(args, scn_name, rcsstrace, base_port):
     draw = penalty_draw(scn_dir, rmeta)
     if draw is not None:
         server = wrapped_server(server, ['--penalty-draw', draw], args.out, scn_name + '-penalties')
+    spots = keepaway_spots(scn, scn_dir, rmeta, args.out, scn_name)
+    if spots is not None:
+        server = wrapped_server(server, ['--keepaway-spots', spots], args.out, scn_name + '-keepaway')
     meta = rcsstrace.run_scenario(scn, out, server, base_port)
     problems = list(meta.get('warnings', []))
     notes = []
@@ -706,6 +711,27 @@ def penalty_draw(scn_dir, rmeta):
     goal = next((h[-1] for h in heard if h.startswith('penalty_onfield_')), None)
     first = next((h[-1] for h in heard if h.startswith('penalty_setup_')), None)
     return '%s,%s' % (goal, first) if goal and first else None
+
+
+def keepaway_spots(scn, scn_dir, rmeta, out, name):
+    """Keepaway's reset spots as rcssserver drew them (from its clock-seeded generator): the
+    players' positions in the recorded truth at the time of every `training Keepaway 1`, as a
+    file for --keepaway-spots; None without keepaway."""
+    if str(scn.get('server_params', {}).get('server::keepaway', 'false')).lower() not in ('true', '1', 'on'):
+        return None
+    first_log = next(iter(rmeta['log_sync_line']))
+    times = {int(m.split()[1]) for (_, d, m) in read_log(os.path.join(scn_dir, first_log))
+             if d == 'RECV' and m.startswith('(hear ') and ' referee training Keepaway' in m}
+    path = os.path.join(out, 'keepaway-spots-%s.txt' % name)
+    os.makedirs(out, exist_ok=True)
+    with open(path, 'w') as f:
+        for line in open(os.path.join(scn_dir, 'truth.jsonl')):
+            row = json.loads(line)
+            if row['time'] in times:
+                times.discard(row['time'])  # the first row of that time: no stopped cycles here
+                for p in row['players']:
+                    f.write('%d %s %d %r %r\n' % (row['time'], p['side'], p['unum'], p['x'], p['y']))
+    return path
 
 
 def wrapped_server(server, extra, out, name):

@@ -30,6 +30,7 @@ add_executable(fuzzball_referee_tests
   ${CMAKE_CURRENT_LIST_DIR}/referee_offside_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/referee_fouls_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/referee_illegal_defense_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/referee_keepaway_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/monitor_test.cpp)
 target_include_directories(fuzzball_referee_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fuzzball_referee_tests PRIVATE fuzzball_server fuzzball_scripted
@@ -54,7 +55,7 @@ set(_scenarios dash_straight dash_variants goalie_catch kick_power noisy_long no
     player_collisions post_collision referee_sequence offside_placement tackle_fouls
     free_kick_faults back_passes halves last_touch goalie_holding restart_spots
     proper_goal_kicks protocol_v15 protocol_v16 protocol_v17 extra_time_penalties penalty_fouls
-    penalty_saves illegal_defense wind wind_calm)
+    penalty_saves illegal_defense wind wind_calm keepaway)
 set(_port 17100)
 foreach(scn ${_scenarios})
   add_test(NAME server_conformance_${scn}
