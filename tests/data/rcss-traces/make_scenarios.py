@@ -909,13 +909,49 @@ def keepaway():
     scn['random_player_placement'] = True
     return scn
 
+# ---- the trainer's say ---------------------------------------------------------------------
+
+def trainer_say():
+    """rcssserver's offline coach (the trainer) `(say MSG)`: every player hears
+    `(hear T referee MSG)` at once; MSG is what the scan format takes ([-0-9a-zA-Z ().+*/?<>_]),
+    cut to freeform_msg_size, the last closing parenthesis dropped. The online coach (heard as
+    online_coach_left / _right) cannot be recorded: rcsstrace connects no online coach. A
+    refused say ((say "quoted"), (say): illegal_command_form) stops rcsstrace, so it is left
+    out."""
+    long_msg = 'a' * 140
+    edge_msg = 'b' * 127
+    trials = [
+        (2, ['(say hello)'], {}),
+        (4, ['(say hello world 1+2=3? <a/b> x_y.z*)'], {}),
+        (6, ['(say (nested) parens)'], {}),
+        (8, ['(say %s)' % long_msg], {}),
+        (10, ['(say %s)' % edge_msg], {}),
+        # the trainer and a player in one cycle, then the other player (two players' says in
+        # one cycle reach the trainer in the order their datagrams arrive)
+        (14, ['(say coach)'], {'l1': {0: ['(say "from l1")']}, 'r1': {1: ['(say "from r1")']}}),
+        # in another play mode
+        (16, ['(change_mode free_kick_l)', '(say in free kick)'], {}),
+        (18, ['(change_mode play_on)'], {}),
+    ]
+    scn = scenario(
+        'trainer_say',
+        'The trainer\'s say, noise off, trainer ear on: plain words; the characters the server '
+        'takes; nested parentheses; 140 characters (cut to freeform_msg_size 128); 127 characters '
+        'and the closing parenthesis; the trainer and '
+        'l1 saying in one cycle, r1 in the next; a say in free_kick_l.',
+        [player('l1'), player('r1')], 22, trials,
+        [bmove(0, 0), pmove('l', 1, -10, 0, 0), pmove('r', 1, 10, 0, 180)])
+    scn['trainer'] = {'ear': True}
+    return scn
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
                 last_touch(), goalie_holding(), restart_spots(),
                 proper_goal_kicks(), protocol(15), protocol(16), protocol(17),
                 extra_time_penalties(), penalty_fouls(), penalty_saves(), illegal_defense(),
-                wind(), wind_calm(), keepaway()):
+                wind(), wind_calm(), keepaway(), trainer_say()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
