@@ -137,6 +137,9 @@ private:
                        const core::PlayerCommand& c);
     // trainer commands (protocol/trainer_commands.cpp)
     void executeTrainer(ClientId id, ClientInfo& info, const core::TrainerCommand& c);
+    // (say MSG): what rcssserver's scan keeps goes to the players (next sensor phase) and,
+    // with ear on, to the trainer at once.
+    void trainerSay(ClientId id, const ClientInfo& info, std::string_view message);
     void trainerMovePlayer(ClientId id, const core::trainer::MovePlayer& m);
     void changePlayerType(Player& p, int type);
     void assignPlayerTypes();

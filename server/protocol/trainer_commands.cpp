@@ -45,6 +45,17 @@ void Simulation::trainerMovePlayer(ClientId id, const tr::MovePlayer& m) {
     send(id, "(ok move)");
 }
 
+void Simulation::trainerSay(ClientId id, const ClientInfo& info, std::string_view message) {
+    const std::string msg = Audio::trainerSayText(message, world_.sp.say_coach_msg_size);
+    if (msg.empty()) {
+        send(id, "(error illegal_command_form)");
+        return;
+    }
+    audio_.trainerSaid(msg);
+    if (info.ear) send(id, Audio::trainerToItself(world_.time, msg));
+    send(id, "(ok say)");
+}
+
 void Simulation::executeTrainer(ClientId id, ClientInfo& info, const core::TrainerCommand& c) {
     World& w = world_;
     std::visit(
@@ -94,8 +105,7 @@ void Simulation::executeTrainer(ClientId id, ClientInfo& info, const core::Train
                     where = "out_of_field";
                 send(id, "(ok check_ball " + std::to_string(w.time) + " " + where + ")");
             } else if constexpr (std::is_same_v<T, tr::Say>) {
-                audio_.trainerSaid(v.message);
-                send(id, "(ok say)");
+                trainerSay(id, info, v.message);
             } else if constexpr (std::is_same_v<T, tr::Ear>) {
                 info.ear = v.on;
                 send(id, v.on ? "(ok ear on)" : "(ok ear off)");

@@ -2,11 +2,34 @@
 #include "server/sensors/audio.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 
 #include "core/geometry.hpp"
 
 namespace fuzzball::server {
+
+std::string Audio::trainerSayText(std::string_view msg, int max_size) {
+    auto taken = [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("- ().+*/?<>_", c) != nullptr;
+    };
+    std::string s;
+    for (char c : std::string(msg) + ")") {
+        if (c == '\0' || !taken(c)) break;
+        s += c;
+    }
+    if (static_cast<int>(s.size()) > max_size) {
+        s.resize(static_cast<size_t>(std::max(0, max_size)));
+    } else if (!s.empty() && s.back() == ')') {
+        s.pop_back();
+    }
+    return s;
+}
+
+std::string Audio::trainerToItself(int time, std::string_view msg) {
+    return "(hear " + std::to_string(time) + " referee \"" + std::string(msg) + "\")";
+}
 
 std::string Audio::refereeToPlayer(int time, std::string_view msg) {
     return "(hear " + std::to_string(time) + " referee " + std::string(msg) + ")";

@@ -22,6 +22,13 @@ public:
     void deliver(const World& w,
                  const std::function<void(int, const std::string&)>& send);
 
+    // What rcssserver makes of the trainer's (say MSG), given MSG: the longest prefix of the
+    // characters its scan takes ([-0-9a-zA-Z ().+*/?<>_], the command's closing parenthesis
+    // included), cut to `max_size` (say_coach_msg_size), else without a last ')'. Empty: the
+    // scan took nothing (illegal_command_form).
+    static std::string trainerSayText(std::string_view msg, int max_size);
+    // The trainer hears its own say (ear on) at once, in the players' form with "referee".
+    static std::string trainerToItself(int time, std::string_view msg);
     static std::string refereeToPlayer(int time, std::string_view msg);
     static std::string refereeToTrainer(int time, std::string_view msg);
     static std::string playerToTrainer(int time, const World& w, const Player& speaker,

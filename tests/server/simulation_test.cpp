@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "server/sensors/audio.hpp"
 #include "server/simulation.hpp"
 #include "tests/server/recording_outbox.hpp"
 #include "server/timer/timer.hpp"
@@ -92,6 +93,28 @@ TEST(ServerSimulation, TrainerNeedsCoachMode) {
     EXPECT_EQ(out.take(2).at(0), "(init ok)");
     EXPECT_FALSE(sim2.connectTrainer(3, "(init (version 19))"));
     EXPECT_EQ(out.take(3).at(0), "(error already_have_offline_coach)");
+}
+
+// The trainer's (say MSG) as rcssserver scans it: the characters [-0-9a-zA-Z ().+*/?<>_] up
+// to the first other one, the command's closing parenthesis included; longer than
+// say_coach_msg_size: cut there, else a last ')' dropped; nothing taken: an error.
+TEST(ServerSimulation, TrainerSayKeepsWhatRcssserverScans) {
+    EXPECT_EQ(Audio::trainerSayText("hello world 1+2=3?", 128), "hello world 1+2");
+    EXPECT_EQ(Audio::trainerSayText("(nested) parens", 128), "(nested) parens");
+    EXPECT_EQ(Audio::trainerSayText("x)=y", 128), "x");
+    EXPECT_EQ(Audio::trainerSayText(std::string(140, 'a'), 128), std::string(128, 'a'));
+    EXPECT_EQ(Audio::trainerSayText(std::string(127, 'b'), 128), std::string(127, 'b'));
+    EXPECT_EQ(Audio::trainerSayText(std::string(128, 'b'), 128), std::string(128, 'b'));  // cut: ')' gone
+    EXPECT_EQ(Audio::trainerSayText("=x", 128), "");
+    Recorder out;
+    Simulation sim(noiseOff(), out);
+    ASSERT_TRUE(sim.connectTrainer(1, "(init (version 19))"));
+    sim.receive(1, std::string("(ear on)") + '\0');
+    out.take(1);
+    sim.receive(1, std::string("(say =x)") + '\0');
+    EXPECT_EQ(out.take(1), std::vector<std::string>{"(error illegal_command_form)"});
+    sim.receive(1, std::string("(say go on=now)") + '\0');
+    EXPECT_EQ(out.take(1), (std::vector<std::string>{"(hear 0 referee \"go on\")", "(ok say)"}));
 }
 
 // One player dashing in play_on: hand-computed from reference 3.3 / 4.2 (type 0, dash 100:
