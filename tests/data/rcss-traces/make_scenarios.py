@@ -730,12 +730,228 @@ def penalty_saves():
     return scn
 
 
+# ---- illegal defense ------------------------------------------------------------------------
+
+ILLEGAL_DEFENSE_PARAMS = {
+    'server::illegal_defense_number': 3, 'server::illegal_defense_duration': 8,
+    'server::illegal_defense_dist_x': 16.5, 'server::illegal_defense_width': 40.32,
+}
+
+
+def illegal_defense():
+    """rcssserver's IllegalDefenseRef: in play_on, with the other team the last to kick and the
+    ball in a team's half, at least illegal_defense_number of its players (the goalie too)
+    with x beyond its goal line + dist_x and |y| < width / 2 for illegal_defense_duration
+    cycles in a row: illegal_defense_X, the ball at (-+41.5, 0), 30 cycles, free_kick."""
+    def left(l2, l3, l4, l1=(-50, 0)):
+        return [pmove('l', 1, l1[0], l1[1], 0), pmove('l', 2, l2[0], l2[1], 0),
+                pmove('l', 3, l3[0], l3[1], 0), pmove('l', 4, l4[0], l4[1], 0)]
+    r_kicks = [bmove(-25.5, 0), pmove('r', 1, -25, 0, 180), pmove('r', 2, 10, 20, 180),
+               pmove('r', 3, 20, -20, 180)]
+    trials = [
+        # the goalie l1, l2 and l3 in the zone, r1 kicks softly: the call 8 cycles on, the ball
+        # to (-41.5, 0), l2 (3.9 m from it) cleared to 5.5 m in the last 5 cycles of the wait
+        (0, r_kicks + left((-44, 3), (-45, -6), (-30, 10)), {'r1': {1: ['(kick 10 0)']}}),
+        # free_kick_r at (-41.5, 0): r2 takes it
+        (45, [pmove('r', 2, -40.9, 0, 180)], {'r2': {1: ['(kick 30 0)']}}),
+        # one fewer (at once: after r2's kick the cleared defenders are still in the zone): l3
+        # just short of the zone's x (-35.9), l4 just outside its width (20.3)
+        (48, r_kicks + left((-40, 5), (-35.9, -5), (-45, 20.3)), {'r1': {1: ['(kick 10 0)']}}),
+        # the counter reset: three in the zone, l3 out of it for one cycle after 5, back in;
+        # the call 8 cycles after his return
+        (75, r_kicks + left((-40, 5), (-45, -5), (-30, 10)), {'r1': {1: ['(kick 10 0)']}}),
+        (81, [pmove('l', 3, -30, -5, 0)], {}),
+        (82, [pmove('l', 3, -45, -5, 0)], {}),
+        # the defending team kicked last: no count; l4 and r1 kick in the same cycle: nobody
+        # kicked last (no count); r1 alone: the call
+        (130, ['(change_mode play_on)', bmove(-30, 0), pmove('l', 4, -30.6, 0, 0), pmove('r', 1, -29.4, 0, 180)]
+         + left((-40, 5), (-45, -5), (-30.6, 0))[:3], {'l4': {1: ['(kick 10 60)']}}),
+        (145, [bmove(-30, 0), pmove('l', 4, -30.6, 0, 0), pmove('r', 1, -29.4, 0, 180)],
+         {'l4': {1: ['(kick 10 90)']}, 'r1': {1: ['(kick 10 90)']}}),
+        (160, [bmove(-30, 0), pmove('l', 4, -25, 10, 0), pmove('r', 1, -29.4, 0, 180)],
+         {'r1': {1: ['(kick 10 0)']}}),
+        # the right team's zone: r1, r2, r3 beyond x = 36 after l2's kick: illegal_defense_r,
+        # the ball at (41.5, 0), free_kick_l
+        (210, ['(change_mode play_on)', bmove(25.5, 0), pmove('l', 2, 25, 0, 0), pmove('l', 3, -10, 0, 0),
+               pmove('r', 1, 50, 0, 180), pmove('r', 2, 40, 8, 180), pmove('r', 3, 44, -10, 180)],
+         {'l2': {1: ['(kick 10 0)']}}),
+    ]
+    scn = scenario(
+        'illegal_defense',
+        'Illegal defense, noise off, server::illegal_defense_number=3, illegal_defense_duration=8 '
+        '(dist_x 16.5, width 40.32): the goalie l1, l2, l3 in the left zone after r1\'s kick '
+        '(illegal_defense_l after 8 cycles, the ball at (-41.5, 0), l2 cleared to 5.5 m, '
+        'free_kick_r, r2 takes it); only two in the zone (one 0.1 m short of its x, one 0.14 m '
+        'outside its width): no call; three in, one out for a cycle: the counter starts again; the '
+        'defending team kicking last, and kicks of both teams in one cycle: no count; the right '
+        'team\'s zone after l2\'s kick (illegal_defense_r, free_kick_l).',
+        [player('l1', True), player('l2'), player('l3'), player('l4'), player('r1'), player('r2'),
+         player('r3')], 255, trials, r_kicks_setup())
+    scn['server_params'] = dict(ILLEGAL_DEFENSE_PARAMS)
+    return scn
+
+
+def r_kicks_setup():
+    return [bmove(-25.5, 0), pmove('l', 1, -50, 0, 0), pmove('l', 2, -44, 3, 0), pmove('l', 3, -45, -6, 0),
+            pmove('l', 4, -30, 10, 0), pmove('r', 1, -25, 0, 180), pmove('r', 2, 10, 20, 180),
+            pmove('r', 3, 20, -20, 180)]
+
+
+# ---- wind -------------------------------------------------------------------------------------
+
+WIND = {'server::wind_none': 'false', 'server::wind_force': 40, 'server::wind_dir': 60,
+        'server::wind_random': 'false'}
+
+
+def wind_trial(k0, body_r2=90):
+    """The ball rolling at 2.0 along +x, l1 dashing 100 along +x, r2 dashing 100 along +y, r1
+    backing off (dash -100 facing -x)."""
+    return (k0, [bmove(-20, 0, 2.0, 0), pmove('l', 1, -20, 10, 0), pmove('r', 1, 20, 10, 180),
+                 pmove('r', 2, 20, -10, body_r2)],
+            {'l1': repeat('(dash 100)', 0, 14), 'r2': repeat('(dash 100)', 0, 9),
+             'r1': repeat('(dash -100)', 0, 9)})
+
+
+def wind():
+    """rcssserver 19 blows only with wind_rand >= 1e-10 (MPObject::wind); wind_rand = 1e-9
+    makes its random part (speed * 1e-9 / (weight * 10000) a cycle) far below print precision,
+    so the recording is deterministic. The wind is inverted at half time (Weather::halfTime)."""
+    trials = [
+        wind_trial(0),
+        # the other way, slower: the ball from (10, 20) rolling at (-1.5, -1.0)
+        (25, [bmove(10, 20, -1.5, -1.0)], {}),
+        # everyone in his own half for half time (at time 50)
+        (40, [pmove('l', 1, -10, 10, 0), pmove('r', 1, 20, 10, 180), pmove('r', 2, 20, -5, 90)], {}),
+        (55, ['(start)'], {}),
+        # the second half: the same trial under the inverted wind
+        (57, ['(change_mode play_on)'], {}),
+        wind_trial(58),
+        (83, [bmove(10, 20, -1.5, -1.0)], {}),
+    ]
+    scn = scenario(
+        'wind',
+        'Wind, noise off otherwise, server::wind_none=false, wind_force=40, wind_dir=60, '
+        'wind_rand=1e-9 (wind only blows with wind_rand >= 1e-10; this one is deterministic to '
+        'print precision), half_time=5: the ball rolling at 2.0 along +x while l1 dashes along +x, '
+        'r2 along +y and r1 backs off; the ball rolling at (-1.5, -1.0); half time at time 50 (the '
+        'wind turns round), the trainer\'s (start), play_on, the same two trials again.',
+        [player('l1'), player('l2'), player('r1'), player('r2')], 100, trials,
+        [bmove(-20, 0), pmove('l', 1, -20, 10, 0), pmove('l', 2, -30, -10, 0), pmove('r', 1, 20, 10, 180),
+         pmove('r', 2, 20, -10, 90)])
+    scn['server_params'] = dict(WIND, **{'server::wind_rand': 1e-9, 'server::half_time': 5})
+    return scn
+
+
+def wind_calm():
+    """wind_rand = 0 with a wind_force: rcssserver adds no wind at all."""
+    scn = scenario(
+        'wind_calm',
+        'Wind parameters without wind_rand, noise off: server::wind_none=false, wind_force=40, '
+        'wind_dir=60, wind_rand=0: rcssserver adds no wind (MPObject::wind needs wind_rand >= '
+        '1e-10): the ball rolling at 2.0 along +x, l1 dashing along +x, r2 along +y, r1 backing off.',
+        [player('l1'), player('l2'), player('r1'), player('r2')], 30, [wind_trial(0)],
+        [bmove(-20, 0), pmove('l', 1, -20, 10, 0), pmove('l', 2, -30, -10, 0), pmove('r', 1, 20, 10, 180),
+         pmove('r', 2, 20, -10, 90)])
+    scn['server_params'] = dict(WIND, **{'server::wind_rand': 0})
+    return scn
+
+
+# ---- keepaway --------------------------------------------------------------------------------
+
+def keepaway():
+    """rcssserver's KeepawayRef (server::keepaway): the first play_on resets the field; in
+    play_on an episode ends when the ball leaves the keepaway area or after the takers had the
+    ball (within kickable_area) for 4 analyses with no keeper having it alone; at the end the
+    referee says `training Keepaway 1`, puts the keepers near the corners and the takers near
+    (-length/2, width/2) at random, the ball at (-length/2 + 4, -width/2 + 4), and recovers
+    everyone. The random spots come from rcssserver's clock-seeded generator: the replay
+    gives them to fuzzball-server (read off the recorded truth), and every trial starts with
+    the trainer placing all five players."""
+    def place(l1, l2=(2, -2), r1=(-2, 2)):
+        return [pmove('l', 1, l1[0], l1[1], -90), pmove('l', 2, l2[0], l2[1], -90),
+                pmove('l', 3, 5, 5, 0), pmove('r', 1, r1[0], r1[1], 90), pmove('r', 2, 0, 5, 0)]
+    near_r1 = (-6, -6.7)
+    near_l = (-6, -5.3)
+    away = (-2, 2)
+    trials = [
+        # l1 kicks the ball out of the area along +x ('o'); l3 runs meanwhile (stamina used,
+        # recovered at the reset)
+        (0, [], {'l1': {1: ['(kick 60 0)']}, 'l3': repeat('(dash 100)', 0, 3)}),
+        # r1 and l1 both have the ball: the takers' time runs, the reset 4 analyses on ('t')
+        (10, place(near_l, r1=near_r1), {}),
+        # r1 has it for 2, nobody for 2 (the time stays), r1 again for 2: the reset
+        (20, place((-2, -2), r1=near_r1), {}),
+        (22, [pmove('r', 1, away[0], away[1], 90)], {}),
+        (24, [pmove('r', 1, near_r1[0], near_r1[1], 90)], {}),
+        # r1 for 3, then the keeper l2 alone (the time back to 0), then r1 for 4: the reset
+        (32, place((-2, -2), r1=near_r1), {}),
+        (35, [pmove('r', 1, away[0], away[1], 90), pmove('l', 2, near_l[0], near_l[1], -90)], {}),
+        (36, [pmove('r', 1, near_r1[0], near_r1[1], 90), pmove('l', 2, 2, -2, -90)], {}),
+        # the trainer puts the ball out of the area
+        (46, place((-2, -2)) + [bmove(15, 0)], {}),
+    ]
+    scn = scenario(
+        'keepaway',
+        'Keepaway (server::keepaway, 20 x 20, offside off), noise off, keepers l1-l3, takers r1, '
+        'r2: the first play_on resets the field; l1 kicks the ball out of the area (episode end, '
+        'training Keepaway 1, reset, everyone recovered); r1 and l1 both have the ball (the '
+        'takers\' time, reset after 4); r1 for 2, nobody for 2, r1 for 2 (reset); r1 for 3, the '
+        'keeper l2 alone, r1 for 4 (reset); the trainer puts the ball out of the area (reset). '
+        'The reset spots are drawn by rcssserver at random; every trial places all five players.',
+        [player('l1'), player('l2'), player('l3'), player('r1'), player('r2')], 55, trials,
+        [bmove(7, -6), pmove('l', 1, 6.3, -6, 0), pmove('l', 2, 8, -8, 0), pmove('l', 3, 5, 5, 0),
+         pmove('r', 1, -8, 8, 0), pmove('r', 2, 0, 5, 0)])
+    scn['server_params'] = {'server::keepaway': 'true', 'server::keepaway_length': 20,
+                            'server::keepaway_width': 20, 'server::keepaway_logging': 'false',
+                            'server::use_offside': 'false'}
+    # rcssserver's reset spots are random: the determinism check leaves out the players'
+    # positions and velocities (everything else must agree)
+    scn['random_player_placement'] = True
+    return scn
+
+# ---- the trainer's say ---------------------------------------------------------------------
+
+def trainer_say():
+    """rcssserver's offline coach (the trainer) `(say MSG)`: every player hears
+    `(hear T referee MSG)` at once; MSG is what the scan format takes ([-0-9a-zA-Z ().+*/?<>_]),
+    cut to freeform_msg_size, the last closing parenthesis dropped. The online coach (heard as
+    online_coach_left / _right) cannot be recorded: rcsstrace connects no online coach. A
+    refused say ((say "quoted"), (say): illegal_command_form) stops rcsstrace, so it is left
+    out."""
+    long_msg = 'a' * 140
+    edge_msg = 'b' * 127
+    trials = [
+        (2, ['(say hello)'], {}),
+        (4, ['(say hello world 1+2=3? <a/b> x_y.z*)'], {}),
+        (6, ['(say (nested) parens)'], {}),
+        (8, ['(say %s)' % long_msg], {}),
+        (10, ['(say %s)' % edge_msg], {}),
+        # the trainer and a player in one cycle, then the other player (two players' says in
+        # one cycle reach the trainer in the order their datagrams arrive)
+        (14, ['(say coach)'], {'l1': {0: ['(say "from l1")']}, 'r1': {1: ['(say "from r1")']}}),
+        # in another play mode
+        (16, ['(change_mode free_kick_l)', '(say in free kick)'], {}),
+        (18, ['(change_mode play_on)'], {}),
+    ]
+    scn = scenario(
+        'trainer_say',
+        'The trainer\'s say, noise off, trainer ear on: plain words; the characters the server '
+        'takes; nested parentheses; 140 characters (cut to freeform_msg_size 128); 127 characters '
+        'and the closing parenthesis; the trainer and '
+        'l1 saying in one cycle, r1 in the next; a say in free_kick_l.',
+        [player('l1'), player('r1')], 22, trials,
+        [bmove(0, 0), pmove('l', 1, -10, 0, 0), pmove('r', 1, 10, 0, 180)])
+    scn['trainer'] = {'ear': True}
+    return scn
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
                 last_touch(), goalie_holding(), restart_spots(),
                 proper_goal_kicks(), protocol(15), protocol(16), protocol(17),
-                extra_time_penalties(), penalty_fouls(), penalty_saves()):
+                extra_time_penalties(), penalty_fouls(), penalty_saves(), illegal_defense(),
+                wind(), wind_calm(), keepaway(), trainer_say()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
