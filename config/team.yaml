@@ -65,7 +65,8 @@ tackle:
   min_probability: 0.6
   # A tackle through an opponent standing in the line to the ball: the referee may call it
   # an unintentional foul (foul_detect_probability, 0.5 by default: a free kick for them,
-  # indirect in our penalty area; no card). never | outside_our_area | always.
+  # indirect in our penalty area; no card). never | outside_our_area | always. (always:
+  # 1.7 goals a game more against helios-base, p = 0.22: docs/strength.md.)
   through_opponent: never
 
 opponents:
@@ -73,7 +74,8 @@ opponents:
   # each player only his teammates' types): default (type 0) or fastest (of the server's
   # types, the one with the highest top speed, min(player_speed_max, max_dash_power *
   # dash_power_rate * effort_max / (1 - player_decay)): the worst case for our passes and
-  # chases).
+  # chases). (fastest: 2.2 goals a game more against helios-base, p = 0.15:
+  # docs/strength.md.)
   unknown_type: default
 
 baseline:
