@@ -36,6 +36,10 @@ set_tests_properties(agent_game_missing_binaries_in_ci PROPERTIES TIMEOUT 60)
 add_test(NAME agent_strength_script
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/strength_script_test.sh ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(agent_strength_script PROPERTIES TIMEOUT 600)
+# strength.sh closes the server when the opponent leaves without (bye).
+add_test(NAME agent_strength_silent_opponent
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/strength_silent_opponent_test.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(agent_strength_silent_opponent PROPERTIES TIMEOUT 300)
 # Reliability (`ctest -L reliability`): the server going away, SIGTERM to start.sh, and
 # real-time games through tools/lossy_relay at 10 % and 30 % loss each way.
 add_test(NAME agent_server_gone

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(1, 11))
         ->capture_default_str();
     app.add_flag("!--no-goalie", opt.goalie, "connect the first player as a field player");
+    app.add_flag("!--no-bye", opt.bye, "leave at time over without (bye), as helios-base's players do");
     app.add_option("--version", opt.version, "protocol version (15..19)")
         ->check(CLI::Range(15, 19))
         ->capture_default_str();

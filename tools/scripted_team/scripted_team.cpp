@@ -98,7 +98,7 @@ private:
         const bool think = std::holds_alternative<msg::ThinkMessage>(*parsed);
         const bool sense = std::holds_alternative<msg::SenseBodyMessage>(*parsed);
         if (player_->timeOver()) {
-            send("(bye)", peer_);
+            if (opt_.bye) send("(bye)", peer_);
             finished_ = true;
             return;
         }

@@ -13,6 +13,7 @@ struct ScriptedTeamOptions {
     std::string team = "Scripted";
     int players = 11;        // the first one is the goalie when `goalie` is set
     bool goalie = true;
+    bool bye = true;  // say (bye) at time over; without it the players just go, as helios-base's do
     int version = 19;
     double silence_timeout_s = 10.0;  // give up when the server says nothing this long
 };
