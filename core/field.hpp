@@ -25,6 +25,13 @@ constexpr double kCornerArcRadius = 1.0;
 constexpr double kGoalPostRadius = 0.06;
 constexpr double kFlagLineOffset = 5.0;  // the outer flags stand 5 m outside the lines
 
+// In our penalty area (team frame: our goal at x = -52.5), shrunk by `margin` (m) on the
+// field sides (negative: grown); up to 1 m behind the goal line counts.
+inline bool inOurPenaltyArea(const Vec2& p, double margin = 0.0) {
+    return p.x() <= -kHalfLength + kPenaltyAreaLength - margin && p.x() >= -kHalfLength - 1.0 &&
+           std::abs(p.y()) <= kPenaltyAreaHalfWidth - margin;
+}
+
 enum class LineId { Left, Right, Top, Bottom };
 
 struct Landmark {

@@ -19,12 +19,6 @@ using agent::Situation;
 using core::Vec2;
 namespace field = core::field;
 
-bool GoalieGeometry::inOurPenaltyArea(const Vec2& p, double margin) {
-    return p.x() <= -field::kHalfLength + field::kPenaltyAreaLength - margin &&
-           p.x() >= -field::kHalfLength - 1.0 &&
-           std::abs(p.y()) <= field::kPenaltyAreaHalfWidth - margin;
-}
-
 std::optional<double> GoalieGeometry::goalLineCrossingY(const Vec2& pos, const Vec2& vel,
                                                         double decay) {
     if (vel.x() >= -1e-3) return std::nullopt;
@@ -98,7 +92,7 @@ void GoalieBrain::act(agent::ActionEffector& out) {
             }
             break;
         case Situation::FreeKick:
-            if (s.ours && w.ball.known && GoalieGeometry::inOurPenaltyArea(w.ball.pos) &&
+            if (s.ours && w.ball.known && field::inOurPenaltyArea(w.ball.pos) &&
                 w.ballKickable()) {
                 setActivity("kick_out");
                 body = kickOut(true);
@@ -133,7 +127,7 @@ std::optional<skills::BodyCommand> GoalieBrain::tryCatch() {
     const skills::WorldView& w = view();
     if (!w.ball.known || w.catch_ban_cycles > 0 || teammate_touched_last_ || self_kicked_last_)
         return std::nullopt;
-    if (!GoalieGeometry::inOurPenaltyArea(w.ball.pos, 0.3)) return std::nullopt;
+    if (!field::inOurPenaltyArea(w.ball.pos, 0.3)) return std::nullopt;
     const Vec2 rel = w.ball.pos - w.self.pos;
     const double d = rel.norm();
     const auto& sp = w.params();
@@ -197,7 +191,7 @@ std::optional<skills::BodyCommand> GoalieBrain::playOn() {
     // (a teammate who gets there first plays it, and the goal is not left empty for it).
     const skills::InterceptPlan mine = skills::selfIntercept(w);
     const int opp_best = w.intercepts().opponentCycles();
-    if (mine.reachable && GoalieGeometry::inOurPenaltyArea(mine.point, 0.5) &&
+    if (mine.reachable && field::inOurPenaltyArea(mine.point, 0.5) &&
         (mine.point - Vec2(-field::kHalfLength, 0.0)).norm() <= config().goalie.max_advance_m + 4.0 &&
         mine.cycles + config().goalie.leave_goal_margin_cycles < opp_best &&
         mine.cycles <= w.intercepts().teammateCycles()) {

@@ -17,7 +17,6 @@ using agent::AgentSetup;
 
 // Geometry the goalie needs, in the team frame.
 struct GoalieGeometry {
-    static bool inOurPenaltyArea(const core::Vec2& p, double margin = 0.0);
     // Where the ball crosses our goal line (x = -52.5) on its current path, if it does.
     static std::optional<double> goalLineCrossingY(const core::Vec2& pos, const core::Vec2& vel,
                                                    double decay);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "core/params.hpp"
@@ -79,16 +80,20 @@ bool readKeepawaySpots(const std::string& path, server::SimulationOptions& opt) 
         std::cerr << "fuzzball-server: --keepaway-spots: cannot read '" << path << "'\n";
         return false;
     }
-    int time = 0, unum = 0;
-    std::string side;
-    double x = 0.0, y = 0.0;
-    while (in >> time >> side >> unum >> x >> y) {
-        if ((side != "l" && side != "r") || unum < 1 || unum > 11) break;
+    std::string text;
+    for (int line = 1; std::getline(in, text); ++line) {
+        std::istringstream fields(text);
+        int time = 0, unum = 0;
+        std::string side, rest;
+        double x = 0.0, y = 0.0;
+        if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
+        if (!(fields >> time >> side >> unum >> x >> y) || (fields >> rest) || (side != "l" && side != "r") ||
+            unum < 1 || unum > 11) {
+            std::cerr << "fuzzball-server: --keepaway-spots: " << path << ":" << line
+                      << ": expected 'TIME l|r UNUM X Y' (UNUM 1..11), got '" << text << "'\n";
+            return false;
+        }
         opt.keepaway_spots[time][server::World::index(side == "l" ? 1 : -1, unum)] = core::Vec2(x, y);
-    }
-    if (!in.eof()) {
-        std::cerr << "fuzzball-server: --keepaway-spots: bad line in '" << path << "'\n";
-        return false;
     }
     return true;
 }

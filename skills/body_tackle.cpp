@@ -20,8 +20,7 @@ bool tackleThroughAllowed(const WorldView& w, TackleThrough through) {
         case TackleThrough::Never: return false;
         case TackleThrough::Always: return true;
         case TackleThrough::OutsideOurArea:
-            return !(w.ball.pos.x() < -core::field::kHalfLength + core::field::kPenaltyAreaLength &&
-                     std::abs(w.ball.pos.y()) < core::field::kPenaltyAreaHalfWidth);
+            return !core::field::inOurPenaltyArea(w.ball.pos);
     }
     return false;
 }

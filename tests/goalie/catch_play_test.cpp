@@ -117,7 +117,7 @@ BackBallOutcome playTheBallBack(GoalieCatchScene& s, const std::string& passer) 
             r.catch_time = w.time;
         }
         if (w.mode == PlayMode::PlayOn &&
-            !goalie::GoalieGeometry::inOurPenaltyArea(w.ball.pos, -w.sp.ball_size))
+            !core::field::inOurPenaltyArea(w.ball.pos, -w.sp.ball_size))
             r.left_the_area = true;
         if (r.caught || r.back_pass || r.left_the_area) break;
     }

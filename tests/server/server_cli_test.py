@@ -2,8 +2,9 @@
 """The fuzzball-server binary from outside, as a user starts it.
 
   server_cli_test.py --server BIN unknown-option
-      an unknown server:: (or player::) option exits 2 and names the option, before any
-      port is opened or log is written;
+      an unknown server:: (or player::) option, or a --keepaway-spots file with a bad line,
+      exits 2 and names the option (the file and line), before any port is opened or log is
+      written;
   server_cli_test.py --server BIN signal INT|TERM
       a running server (logging, not dated, not fixed names: incomplete.rcg / .rcl while it
       runs) closes its logs on SIGINT / SIGTERM: it exits 0, the incomplete files are gone
@@ -39,6 +40,17 @@ def unknown_option(server):
             if os.listdir(cwd):
                 return fail('%s: wrote %s before rejecting the option' % (arg, os.listdir(cwd)))
             print('ok: %s -> exit 2: %s' % (arg, r.stderr.strip()))
+        # A keepaway spots file with a bad second line: exit 2 naming the file and the line.
+        spots = os.path.join(cwd, 'spots.txt')
+        with open(spots, 'w') as f:
+            f.write('10 l 1 -6 -6\n10 x 2 -5 -5\n')
+        r = subprocess.run([server, '--keepaway-spots', spots], cwd=cwd, capture_output=True,
+                           text=True, timeout=30)
+        if r.returncode != 2 or 'spots.txt:2:' not in r.stderr:
+            return fail('--keepaway-spots with a bad line 2: exit %d, %r' % (r.returncode, r.stderr))
+        if sorted(os.listdir(cwd)) != ['spots.txt']:
+            return fail('--keepaway-spots: wrote %s before rejecting the file' % os.listdir(cwd))
+        print('ok: --keepaway-spots bad line -> exit 2: %s' % r.stderr.strip())
     return 0
 
 
