@@ -28,7 +28,15 @@ void ActionEffector::setNeck(const core::cmd::TurnNeck& n) {
     neck_ = n;
 }
 
-void ActionEffector::say(const std::string& text) { other_.push_back(core::cmd::Say{text, true}); }
+void ActionEffector::say(const std::string& text) {
+    for (auto& c : other_) {
+        if (auto* s = std::get_if<core::cmd::Say>(&c)) {
+            *s = core::cmd::Say{text, true};
+            return;
+        }
+    }
+    other_.push_back(core::cmd::Say{text, true});
+}
 
 void ActionEffector::add(const core::PlayerCommand& c) {
     if (isBodyCommand(c)) {

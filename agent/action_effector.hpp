@@ -21,6 +21,7 @@ public:
     void setNeck(const core::cmd::TurnNeck& n);
     bool hasNeck() const { return neck_.has_value(); }
     void setView(const core::cmd::ChangeView& v) { view_ = v; }
+    // One say a cycle (the server's rule): a later one replaces the earlier.
     void say(const std::string& text);
     // Any command, put in the right slot (body kinds through setBody).
     void add(const core::PlayerCommand& c);

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "agent/log.hpp"
+#include "core/messages/team_say.hpp"
 
 namespace fuzzball::agent {
 
@@ -12,6 +13,7 @@ namespace msg = core::msg;
 AgentBase::AgentBase(const AgentSetup& setup, const msg::InitReply& init)
     : setup_(setup), side_(init.side.value_or(msg::Side::Left)), unum_(init.unum) {
     wm_.setTeamName(setup.team);
+    wm_.setFullstateParts(setup.config.fullstate);
     wm_.onInit(init);
     events_.mode = last_mode_ = init.play_mode;
     if (!setup.log_dir.empty()) {
@@ -83,6 +85,7 @@ void AgentBase::buildView() {
     v.player_types = &wm_.playerTypes();
     v.unknown_type = config().opponents.fastest_unknown_type ? core::fastestType(wm_.playerTypes(), wm_.serverParams())
                                                              : nullptr;
+    v.opponent_reach_per_age_m = config().opponents.reach_per_age_m;
     v.intercept_cache.reset();
     v.offside_x = offsideLine();
 }
@@ -128,7 +131,17 @@ void AgentBase::decide(ActionEffector& out) {
     updateEvents();
     activity_ = "idle";
     act(out);
+    if (config().announce_kicks) announceKick(out);
     writeTrace(out);
+}
+
+// A teammate's eyes tell him of a kick a see or two late (a see every second cycle, the
+// velocity only from the ball's change between sees); the kicker knows it as he kicks.
+void AgentBase::announceKick(ActionEffector& out) const {
+    if (!out.body()) return;
+    const auto* kick = std::get_if<core::cmd::Kick>(&*out.body());
+    if (!kick) return;
+    if (const auto ball = wm_.ballAfterKick(*kick)) out.say(core::msg::encodeBallSay(*ball));
 }
 
 void AgentBase::writeTrace(const ActionEffector& out) {

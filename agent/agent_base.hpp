@@ -58,6 +58,7 @@ private:
     void buildView();
     void updateEvents();
     void writeTrace(const ActionEffector& out);
+    void announceKick(ActionEffector& out) const;
 
     AgentSetup setup_;
     core::msg::Side side_;

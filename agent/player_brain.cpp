@@ -7,6 +7,7 @@
 #include "agent/ball_fallback.hpp"
 #include "agent/ball_roles.hpp"
 #include "agent/formation.hpp"
+#include "core/messages/team_say.hpp"
 #include "skills/body_ball.hpp"
 #include "skills/body_intercept.hpp"
 #include "skills/body_move.hpp"
@@ -80,16 +81,10 @@ void PlayerBrain::act(ActionEffector& out) {
 PlayerBrain::Claim PlayerBrain::heardClaim() const {
     Claim best;
     for (const auto& h : worldModel().heardThisCycle()) {
-        if (h.sender != core::msg::HearSender::Teammate || h.text.size() < 2 || h.text[0] != 'c')
-            continue;
-        int cycles = 0;
-        bool ok = true;
-        for (size_t i = 1; i < h.text.size(); ++i) {
-            if (h.text[i] < '0' || h.text[i] > '9') ok = false;
-            else cycles = cycles * 10 + (h.text[i] - '0');
-        }
-        if (!ok || cycles > 99) continue;
-        cycles = std::max(0, cycles - 1);  // said last cycle
+        if (h.sender != core::msg::HearSender::Teammate) continue;
+        const std::optional<int> said = core::msg::decodeClaim(h.text);
+        if (!said) continue;
+        const int cycles = std::max(0, *said - 1);  // said last cycle
         if (cycles < best.cycles) best = {h.unum, cycles};
     }
     return best;
@@ -111,7 +106,7 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
                            ctx.events.owner_since <= set_plays_.lastTakeTime();
     if (w.ballKickable(0.05) && !just_took) {
         chasing_ = true;
-        say_ = "c0";  // the ball is mine: nobody else needs to come
+        say_ = core::msg::encodeClaim(0);  // the ball is mine: nobody else needs to come
         return ballAction(ctx);
     }
     committed_.reset();
@@ -138,7 +133,7 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
     }
     if (chasing_) {
         setActivity("chase");
-        say_ = "c" + std::to_string(std::min(j.self_cycles, 99));
+        say_ = core::msg::encodeClaim(j.self_cycles);
         return skills::interceptCommand(w, config().stamina.chase_reserve);
     }
     const bool ball_ours = ctx.events.owner == BallOwner::Self ||

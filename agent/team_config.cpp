@@ -17,7 +17,7 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     TeamConfig c;
     c.file = path;
     r.onlyKeys(root, "", {"decision", "formation", "log_level", "client", "roles", "set_plays",
-                          "baseline", "stamina", "goalie", "tackle", "opponents", "coach"});
+                          "baseline", "stamina", "goalie", "tackle", "opponents", "fullstate", "coach"});
     // coach: read and validated by fuzzball-coach (coach/coach_config.cpp).
     r.text(root, "", "decision", c.decision, decisionNames(), true);
     std::string formation = "formation.yaml";
@@ -25,11 +25,12 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.text(root, "", "log_level", c.log_level, {"trace", "debug", "info", "warn", "error", "off"});
 
     const YAML::Node client = r.child(root, "", "client", false);
-    r.onlyKeys(client, "client", {"server_wait_seconds", "see_wait_ms", "silence_timeout_s"});
+    r.onlyKeys(client, "client", {"server_wait_seconds", "see_wait_ms", "announce_kicks", "silence_timeout_s"});
     if (client.IsMap() && client["silence_timeout_s"])
         r.fail("client.silence_timeout_s", "renamed: use client.server_wait_seconds (whole seconds)");
     r.integer(client, "client", "server_wait_seconds", c.server_wait_seconds, 1, 3600);
     r.integer(client, "client", "see_wait_ms", c.see_wait_ms, 0, 90);
+    r.boolean(client, "client", "announce_kicks", c.announce_kicks);
 
     const YAML::Node roles = r.child(root, "", "roles", false);
     r.onlyKeys(roles, "roles", {"position_value_weight_cycles", "tie_margin_cycles",
@@ -55,10 +56,17 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
         r.fail("set_plays.taker_wait_cycles", "must be below set_plays.taker_timeout_cycles");
 
     const YAML::Node opp = r.child(root, "", "opponents", false);
-    r.onlyKeys(opp, "opponents", {"unknown_type"});
+    r.onlyKeys(opp, "opponents", {"unknown_type", "reach_per_age_m"});
+    r.number(opp, "opponents", "reach_per_age_m", c.opponents.reach_per_age_m, 0.0, 1.0);
     std::string unknown_type = "default";
     r.text(opp, "opponents", "unknown_type", unknown_type, {"default", "fastest"});
     c.opponents.fastest_unknown_type = unknown_type == "fastest";
+
+    const YAML::Node fs = r.child(root, "", "fullstate", false);
+    r.onlyKeys(fs, "fullstate", {"self", "ball", "players"});
+    r.boolean(fs, "fullstate", "self", c.fullstate.self);
+    r.boolean(fs, "fullstate", "ball", c.fullstate.ball);
+    r.boolean(fs, "fullstate", "players", c.fullstate.players);
 
     const YAML::Node tk = r.child(root, "", "tackle", false);
     r.onlyKeys(tk, "tackle", {"min_probability", "through_opponent"});

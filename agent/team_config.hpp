@@ -9,6 +9,7 @@
 #include "agent/formation.hpp"
 #include "core/result.hpp"
 #include "skills/body_tackle.hpp"
+#include "worldmodel/world_model.hpp"
 
 namespace fuzzball::agent {
 
@@ -71,6 +72,9 @@ struct OpponentModel {
     // The type of an opponent we were not told the type of: type 0, or the server's type with
     // the highest top speed (the worst case for our passes and chases).
     bool fastest_unknown_type = false;
+    // An opponent not seen for a while may have come nearer the ball: his reach (kickable
+    // area) grows by this much (m) a cycle since he was seen, for at most 10 cycles.
+    double reach_per_age_m = 0.0;
 };
 
 struct TeamConfig {
@@ -80,6 +84,7 @@ struct TeamConfig {
     std::string log_level = "warn";
     int server_wait_seconds = 5;  // silence before the player leaves (librcsc's name)
     int see_wait_ms = 30;
+    bool announce_kicks = false;  // say where each kick sends the ball
     RoleParams roles;
     SetPlayParams set_plays;
     TackleParams tackle;
@@ -87,6 +92,7 @@ struct TeamConfig {
     GoalieParams goalie;
     StaminaParams stamina;
     OpponentModel opponents;
+    wm::FullstateParts fullstate;
     Formation formation;
     // Command-line settings of the learned decision (--learning on|off, --vectors DIR); they
     // win over config/learning.yaml and the FUZZBALL_* environment variables.

@@ -22,6 +22,10 @@ client:
   # Real-time mode: after a sense_body, wait at most this long (ms) for the cycle's see
   # before deciding without it. The server steps every 100 ms.
   see_wait_ms: 30
+  # Say where each of our kicks sends the ball (its position and velocity a cycle later):
+  # teammates hear it the next cycle, before their own see could tell them. true | false.
+  # (true: 0.3 goals a game more against helios-base, p = 0.78: docs/strength.md.)
+  announce_kicks: false
 
 roles:
   # Who goes for the ball (thesis 3.5.1): score = intercept cycles - weight * position value,
@@ -77,6 +81,19 @@ opponents:
   # chases). (fastest: 2.2 goals a game more against helios-base, p = 0.15:
   # docs/strength.md.)
   unknown_type: default
+  # An opponent not seen for n cycles may have come nearer the ball since: in every intercept
+  # table (passes, dribbles, chases) his reach grows by this much (m) a cycle of age, for at
+  # most 10 cycles. 0..1.
+  reach_per_age_m: 0.0
+
+fullstate:
+  # With the server's fullstate on (server::fullstate_l / fullstate_r), what the world model
+  # takes from it: our own pose, the ball, the other players (true or false each). A part
+  # not taken keeps its estimate from what the player sees, so a game with one part off
+  # measures what seeing that part costs (docs/strength.md). Without fullstate: no effect.
+  self: true
+  ball: true
+  players: true
 
 baseline:
   # Shoot from closer than this (m) to the centre of their goal, at the goal point the

@@ -36,6 +36,7 @@ wm::InterceptTable WorldView::interceptsFor(const Vec2& pos, const Vec2& vel, bo
     }
     in.teammates = &teammates;
     in.opponents = &opponents;
+    in.opponent_reach_per_age_m = opponent_reach_per_age_m;
     in.type_of = [this](int id) -> const core::PlayerType& { return typeOf(id); };
     return wm::buildInterceptTable(in);
 }

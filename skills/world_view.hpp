@@ -57,6 +57,8 @@ struct WorldView {
     const std::vector<core::PlayerType>* player_types = nullptr;
     // The type assumed for a player whose type we were not told (opponents); null: type 0.
     const core::PlayerType* unknown_type = nullptr;
+    // How much an opponent's reach grows a cycle since he was last seen (intercept tables).
+    double opponent_reach_per_age_m = 0.0;
     InterceptCache intercept_cache;
     // Their offside line (team-frame x) as the world model has it; nothing: unknown.
     std::optional<double> offside_x;

@@ -1,6 +1,8 @@
 // See intercept_table.hpp.
 #include "worldmodel/intercept_table.hpp"
 
+#include <algorithm>
+
 namespace fuzzball::wm {
 
 namespace {
@@ -21,7 +23,9 @@ void fillSide(const InterceptInputs& in, const std::vector<PlayerState>& players
         q.vel = p.vel_known ? p.vel : Vec2::Zero();
         if (!ours && p.age_cycles <= 2) q.body_rad = p.body_rad;
         q.effort = t.effort_max;
-        q.control_radius = controlRadius(t, *in.sp, p.goalie) - (ours ? in.own_reach_margin_m : 0.0);
+        q.control_radius = controlRadius(t, *in.sp, p.goalie) +
+                           (ours ? -in.own_reach_margin_m
+                                 : in.opponent_reach_per_age_m * std::min(p.age_cycles, 10));
         const InterceptResult r =
             interceptCycles(q, t, *in.sp, in.ball_pos, in.ball_vel, in.max_cycles);
         rows.push_back({static_cast<int>(i), p.unum, p.goalie, r.cycles, r.point});

@@ -59,6 +59,9 @@ struct InterceptInputs {
     std::function<const core::PlayerType&(int type_id)> type_of;  // -1: unknown type
     // Our players aim this far inside their kickable area (noise); opponents get all of it.
     double own_reach_margin_m = 0.2;
+    // An opponent not seen for n cycles may have come nearer: his reach grows by this much
+    // a cycle of age (at most 10 cycles' worth).
+    double opponent_reach_per_age_m = 0.0;
     int max_cycles = 60;
 };
 

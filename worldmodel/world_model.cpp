@@ -161,30 +161,49 @@ void WorldModel::setPlayMode(PlayMode m) {
 
 // ---- per-step update ---------------------------------------------------------------------
 
+std::optional<WorldModel::KickPush> WorldModel::kickPush(const core::cmd::Kick& k, PlayMode mode) const {
+    const SelfState& me = self_.state();
+    const core::PlayerType& type = self_.type();
+    if (!ball_.state().known || !kickAllowed(mode)) return std::nullopt;
+    const Vec2 rel = ball_.state().pos - me.pos;
+    const double dist = rel.norm();
+    if (dist > type.kickableArea(sp_)) return std::nullopt;
+    const double power = std::clamp(k.power, sp_.minpower, sp_.maxpower);
+    const double dir_diff = std::abs(core::normalizeAngle(core::angleOf(rel) - me.body_rad));
+    const double dist_ball = std::max(0.0, dist - type.player_size - sp_.ball_size);
+    const double eff = power * type.kick_power_rate *
+                       (1.0 - 0.25 * dir_diff / core::kPi - 0.25 * dist_ball / type.kickable_margin);
+    KickPush push;
+    push.accel = core::polar(eff, me.body_rad + core::deg2rad(std::clamp(k.dir, sp_.minmoment, sp_.maxmoment)));
+    if (push.accel.norm() > sp_.ball_accel_max) push.accel *= sp_.ball_accel_max / push.accel.norm();
+    const double pos_rate = 0.5 + 0.25 * (dir_diff / core::kPi + dist_ball / type.kickable_margin);
+    const double speed_rate = 0.5 + 0.5 * ball_.state().vel.norm() / (sp_.ball_speed_max * sp_.ball_decay);
+    const double max_rand = type.kick_rand * (std::abs(power) / sp_.maxpower) * (pos_rate + speed_rate);
+    push.var = max_rand * max_rand / 6.0 + 0.02 * push.accel.squaredNorm();
+    return push;
+}
+
+std::optional<core::msg::BallSay> WorldModel::ballAfterKick(const core::cmd::Kick& k) const {
+    const std::optional<KickPush> push = kickPush(k, play_mode_);
+    if (!push) return std::nullopt;
+    Vec2 vel = ball_.state().vel + push->accel;
+    if (vel.norm() > sp_.ball_speed_max) vel *= sp_.ball_speed_max / vel.norm();
+    core::msg::BallSay b;
+    b.pos = ball_.state().pos + vel;
+    b.vel = vel * sp_.ball_decay;
+    return b;
+}
+
 void WorldModel::step(bool moving) {
     // Our own kick in the step just simulated: its push on the ball, as the server computes it.
     Vec2 accel = Vec2::Zero();
     double accel_var = 0.0;
-    const SelfState& me = self_.state();
-    const core::PlayerType& type = self_.type();
     for (const auto& c : commands_) {
         if (const auto* k = std::get_if<core::cmd::Kick>(&c)) {
-            if (!ball_.state().known || !kickAllowed(commands_mode_)) continue;
-            const Vec2 rel = ball_.state().pos - me.pos;
-            const double dist = rel.norm();
-            if (dist > type.kickableArea(sp_)) continue;
-            const double power = std::clamp(k->power, sp_.minpower, sp_.maxpower);
-            const double dir_diff = std::abs(core::normalizeAngle(core::angleOf(rel) - me.body_rad));
-            const double dist_ball = std::max(0.0, dist - type.player_size - sp_.ball_size);
-            const double eff = power * type.kick_power_rate *
-                               (1.0 - 0.25 * dir_diff / core::kPi - 0.25 * dist_ball / type.kickable_margin);
-            Vec2 a = core::polar(eff, me.body_rad + core::deg2rad(std::clamp(k->dir, sp_.minmoment, sp_.maxmoment)));
-            if (a.norm() > sp_.ball_accel_max) a *= sp_.ball_accel_max / a.norm();
-            accel += a;
-            const double pos_rate = 0.5 + 0.25 * (dir_diff / core::kPi + dist_ball / type.kickable_margin);
-            const double speed_rate = 0.5 + 0.5 * ball_.state().vel.norm() / (sp_.ball_speed_max * sp_.ball_decay);
-            const double max_rand = type.kick_rand * (std::abs(power) / sp_.maxpower) * (pos_rate + speed_rate);
-            accel_var += max_rand * max_rand / 6.0 + 0.02 * a.squaredNorm();
+            if (const std::optional<KickPush> push = kickPush(*k, commands_mode_)) {
+                accel += push->accel;
+                accel_var += push->var;
+            }
         } else if (std::holds_alternative<core::cmd::Tackle>(c)) {
             accel_var += 1.0;  // a tackle may or may not have hit the ball
         }
@@ -211,6 +230,7 @@ void WorldModel::onSenseBody(const core::msg::SenseBodyMessage& sb) {
     if (new_step) {
         commands_.clear();
         cycle_closed_ = false;
+        applyHeardBall();
     }
 }
 
@@ -231,13 +251,16 @@ ObserverView WorldModel::observer() const {
 
 void WorldModel::onSee(const core::msg::SeeMessage& see) {
     if (see.time > time_) time_ = see.time;
-    if (fullstate_time_ == see.time) return;  // fullstate already told the truth
-    last_pose_ = localizer_.localize(see, om_, self_.prior());
-    self_.onPose(last_pose_);
+    const bool told = fullstate_time_ == see.time;  // fullstate already told these parts
+    if (told && fullstate_parts_.all()) return;
+    if (!told || !fullstate_parts_.self) {
+        last_pose_ = localizer_.localize(see, om_, self_.prior());
+        self_.onPose(last_pose_);
+    }
     if (!self_.state().localized) return;
     const ObserverView view = observer();
-    observeBall(see, view);
-    observePlayers(see, view);
+    if (!told || !fullstate_parts_.ball) observeBall(see, view);
+    if (!told || !fullstate_parts_.players) observePlayers(see, view);
 }
 
 void WorldModel::observeBall(const core::msg::SeeMessage& see, const ObserverView& view) {
@@ -307,6 +330,12 @@ void WorldModel::onHear(const core::msg::HearMessage& hear) {
     h.unum = hear.unum;
     if (hear.dir_deg) h.dir_rad = core::deg2rad(*hear.dir_deg);
     h.text = hear.message;
+    if (h.sender == HearSender::Teammate) {
+        if (const auto ball = core::msg::decodeBallSay(h.text)) {
+            heard_ball_ = HeardBall{hear.time, *ball};
+            applyHeardBall();  // now, or after the step to its time
+        }
+    }
     heard_.push_back(std::move(h));
 }
 
@@ -316,21 +345,41 @@ void WorldModel::onFullState(const core::msg::FullStateMessage& fs) {
     setPlayMode(fs.play_mode);
     our_score_ = fs.score_our;
     their_score_ = fs.score_their;
-    ball_.setExact(Vec2(fs.ball.x_m, fs.ball.y_m), Vec2(fs.ball.vx_m_per_cycle, fs.ball.vy_m_per_cycle));
-    players_.removeUnnamed();
+    if (fullstate_parts_.ball)
+        ball_.setExact(Vec2(fs.ball.x_m, fs.ball.y_m), Vec2(fs.ball.vx_m_per_cycle, fs.ball.vy_m_per_cycle));
+    if (fullstate_parts_.players) players_.removeUnnamed();
     for (const auto& p : fs.players) {
         const Vec2 pos(p.x_m, p.y_m), vel(p.vx_m_per_cycle, p.vy_m_per_cycle);
         const double body = core::deg2rad(p.body_deg), neck = core::deg2rad(p.neck_deg);
         if (side_ && p.side == *side_ && p.unum == unum_) {
-            self_.setExact(pos, vel, body, neck);
+            if (fullstate_parts_.self) self_.setExact(pos, vel, body, neck);
             self_.setStamina(p.stamina, p.effort, p.recovery, p.capacity.value_or(self_.state().capacity));
             self_.setGoalie(p.goalie);
             if (p.type != self_.state().type_id) self_.setType(playerType(p.type));
             continue;
         }
-        players_.setExact(p.side, p.unum, p.goalie, p.type, pos, vel, body,
+        if (fullstate_parts_.players)
+            players_.setExact(p.side, p.unum, p.goalie, p.type, pos, vel, body,
                           core::normalizeAngle(body + neck));
     }
+}
+
+// A teammate's kick as he said it: the ball's state for the cycle he named, as good as a
+// near look (his kick noise aside), so it replaces an estimate that missed the kick.
+void WorldModel::applyHeardBall() {
+    if (!heard_ball_ || heard_ball_->time > time_) return;  // for a step still to come
+    if (heard_ball_->time < time_) {
+        heard_ball_.reset();
+        return;
+    }
+    MovableObservation obs;
+    obs.pos = heard_ball_->ball.pos;
+    obs.vel = heard_ball_->ball.vel;
+    obs.has_vel = true;
+    obs.pos_cov = Eigen::Matrix2d::Identity() * kHeardBallSigma * kHeardBallSigma;
+    obs.vel_cov = Eigen::Matrix2d::Identity() * kHeardBallSigma * kHeardBallSigma;
+    ball_.update(obs);
+    heard_ball_.reset();
 }
 
 bool WorldModel::ballKickable() const {

@@ -22,6 +22,7 @@
 
 #include "core/commands/player_command.hpp"
 #include "core/messages/server_message.hpp"
+#include "core/messages/team_say.hpp"
 #include "core/params.hpp"
 #include "core/play_mode.hpp"
 #include "core/result.hpp"
@@ -54,9 +55,19 @@ struct BallControl {
     bool kickable = false;
 };
 
+// What a fullstate message replaces. A part not taken keeps its estimate from the see
+// messages, so a game with fullstate on measures what each part of perception costs.
+struct FullstateParts {
+    bool self = true;
+    bool ball = true;
+    bool players = true;
+    bool all() const { return self && ball && players; }
+};
+
 class WorldModel {
 public:
     WorldModel();
+    void setFullstateParts(FullstateParts parts) { fullstate_parts_ = parts; }
 
     // ---- input -------------------------------------------------------------------------
     // Parses and applies one datagram; a malformed one is returned as an error and ignored.
@@ -104,6 +115,9 @@ public:
     Vec2 ballPosAfter(int n) const { return ball_.predictPos(n, sp_.ball_decay); }
     Vec2 ballVelAfter(int n) const { return ball_.predictVel(n, sp_.ball_decay); }
     bool ballKickable() const;
+    // Where our kick this cycle sends the ball: its state one cycle later (global frame);
+    // nothing when the ball is not kickable or the play mode forbids the kick.
+    std::optional<core::msg::BallSay> ballAfterKick(const core::cmd::Kick& kick) const;
     // Every tracked player (identified first). See PlayerState::age_cycles / confidence.
     const std::vector<PlayerState>& players() const { return players_.players(); }
     const PlayerState* teammate(int unum) const;
@@ -136,6 +150,18 @@ public:
     const PoseEstimate& lastPose() const { return last_pose_; }
 
 private:
+    // Our kick's push on the ball, as the server computes it, and its noise variance.
+    struct KickPush {
+        Vec2 accel = Vec2::Zero();
+        double var = 0.0;
+    };
+    struct HeardBall {
+        int time = 0;
+        core::msg::BallSay ball;
+    };
+    static constexpr double kHeardBallSigma = 0.05;  // m, m/cycle: the kicker's own noise
+    std::optional<KickPush> kickPush(const core::cmd::Kick& kick, core::PlayMode mode) const;
+    void applyHeardBall();
     void step(bool moving);
     void observeBall(const core::msg::SeeMessage& see, const ObserverView& view);
     void observePlayers(const core::msg::SeeMessage& see, const ObserverView& view);
@@ -162,6 +188,8 @@ private:
     int their_score_ = 0;
     double view_half_angle_ = core::deg2rad(60.0);
     int fullstate_time_ = -1;
+    std::optional<HeardBall> heard_ball_;  // a teammate's kick, for the cycle it names
+    FullstateParts fullstate_parts_;
     std::vector<HeardMessage> heard_;
 
     std::vector<core::PlayerCommand> commands_;  // sent since the last sense_body

@@ -10,4 +10,5 @@ target_sources(fuzzball_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/fullstate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/global_view.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/server_message.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/team_say.cpp
 )

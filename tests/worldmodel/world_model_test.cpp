@@ -1,6 +1,7 @@
 // WorldModel facade: message intake, play mode and score, bad input, offside line.
 #include <gtest/gtest.h>
 
+#include "core/messages/team_say.hpp"
 #include "worldmodel/world_model.hpp"
 
 namespace fuzzball::wm {
@@ -75,6 +76,108 @@ TEST(worldmodel_WorldModel, FullstateIsTruth) {
     const auto table = wm.intercepts();
     EXPECT_GT(table.self_cycles, 0);
     EXPECT_EQ(table.opponents.size(), 1u);
+}
+
+// The parts a fullstate does not replace keep coming from the see of the same cycle.
+TEST(worldmodel_WorldModel, FullstatePartsNotTakenComeFromTheSee) {
+    WorldModel wm;
+    FullstateParts parts;
+    parts.ball = false;
+    parts.players = false;
+    wm.setFullstateParts(parts);
+    wm.setTeamName("us");
+    ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
+    ASSERT_TRUE(wm.onMessage(
+        "(fullstate 6 (pmode play_on) (vmode high normal) (count 1 0 0 0 1 1 1 0 1) (arm (movable 4) "
+        "(expires 19) (target 10 0) (count 1)) (score 0 0) ((b) 11.7924 0.260742 1.93455 0.0204516) "
+        "((p l 2 0) -0.5 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)) ((p r 1 0) 20 0 "
+        "0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)))").ok());
+    EXPECT_NEAR(wm.self().pos.x(), -0.5, 1e-9);  // taken
+    EXPECT_FALSE(wm.ball().known);                // not taken, not yet seen
+    EXPECT_EQ(wm.opponent(1), nullptr);
+    ASSERT_TRUE(wm.onMessage("(see 6 ((b) 10 0 0 0) ((p \"opp\" 3) 5 -90))").ok());
+    ASSERT_TRUE(wm.ball().known);
+    EXPECT_NEAR(wm.ball().pos.x(), 9.5, 0.2);  // where the see puts it, not the fullstate's 11.8
+    EXPECT_NEAR(wm.ball().pos.y(), 0.0, 0.2);
+    ASSERT_NE(wm.opponent(3), nullptr);
+    EXPECT_NEAR(wm.opponent(3)->pos.x(), -0.5, 0.2);
+    EXPECT_NEAR(wm.opponent(3)->pos.y(), -5.0, 0.2);
+}
+
+TEST(worldmodel_WorldModel, AFullstateOfEveryPartMakesTheSeeRedundant) {
+    WorldModel wm;
+    ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
+    ASSERT_TRUE(wm.onMessage(
+        "(fullstate 6 (pmode play_on) (vmode high normal) (count 1 0 0 0 1 1 1 0 1) (arm (movable 4) "
+        "(expires 19) (target 10 0) (count 1)) (score 0 0) ((b) 11.7924 0.260742 1.93455 0.0204516) "
+        "((p l 2 0) -0.5 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)))").ok());
+    ASSERT_TRUE(wm.onMessage("(see 6 ((b) 10 0 0 0))").ok());
+    EXPECT_NEAR(wm.ball().pos.x(), 11.7924, 1e-9);
+}
+
+std::string senseBodyAt(int time) {
+    std::string s = kSenseBody0;
+    return s.replace(0, std::string("(sense_body 0").size(), "(sense_body " + std::to_string(time));
+}
+
+std::string teammateSays(int time, const core::msg::BallSay& b) {
+    return "(hear " + std::to_string(time) + " 30 our 5 \"" + core::msg::encodeBallSay(b) + "\")";
+}
+
+// A teammate's kick as he says it: the ball's state for the cycle it is stamped with.
+TEST(worldmodel_WorldModel, AHeardKickSetsTheBallForItsCycle) {
+    WorldModel wm;
+    ASSERT_TRUE(wm.onMessage("(init l 2 play_on)").ok());
+    ASSERT_TRUE(wm.onMessage(senseBodyAt(0)).ok());
+    ASSERT_TRUE(wm.onMessage(teammateSays(0, {Vec2(10.0, 5.0), Vec2(1.0, 0.5)})).ok());
+    ASSERT_TRUE(wm.ball().known);
+    EXPECT_NEAR(wm.ball().pos.x(), 10.0, 0.03);
+    EXPECT_NEAR(wm.ball().pos.y(), 5.0, 0.03);
+    EXPECT_NEAR(wm.ball().vel.x(), 1.0, 0.01);
+    // Heard before the sense_body of its cycle: it waits for that step.
+    ASSERT_TRUE(wm.onMessage(teammateSays(1, {Vec2(-20.0, 3.0), Vec2(-2.0, 0.0)})).ok());
+    EXPECT_NEAR(wm.ball().pos.x(), 10.0, 0.03);
+    wm.noteCommandsSent(std::vector<core::PlayerCommand>{});
+    ASSERT_TRUE(wm.onMessage(senseBodyAt(1)).ok());
+    EXPECT_NEAR(wm.ball().pos.x(), -20.0, 0.05);
+    EXPECT_NEAR(wm.ball().vel.x(), -2.0, 0.05);
+    // One stamped with a cycle gone by says nothing of the ball now.
+    ASSERT_TRUE(wm.onMessage(teammateSays(0, {Vec2(30.0, 0.0), Vec2(0.0, 0.0)})).ok());
+    EXPECT_NEAR(wm.ball().pos.x(), -20.0, 0.05);
+    // An opponent's message is not ours to decode.
+    ASSERT_TRUE(wm.onMessage("(hear 1 -30 opp \"" + core::msg::encodeBallSay({Vec2(30.0, 0.0), Vec2()}) + "\")").ok());
+    EXPECT_NEAR(wm.ball().pos.x(), -20.0, 0.05);
+}
+
+// What the kicker says is what his own world model predicts of his kick a cycle later.
+TEST(worldmodel_WorldModel, TheKickSaidIsTheKickPredicted) {
+    WorldModel wm;
+    ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
+    ASSERT_TRUE(wm.onMessage(
+        "(fullstate 6 (pmode play_on) (vmode high normal) (count 1 0 0 0 1 1 1 0 1) (arm (movable 4) "
+        "(expires 19) (target 10 0) (count 1)) (score 0 0) ((b) 0 0 0 0) "
+        "((p l 2 0) -0.5 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)))").ok());
+    const core::cmd::Kick kick{100.0, 0.0};
+    const auto said = wm.ballAfterKick(kick);
+    ASSERT_TRUE(said);
+    // kick_power_rate 0.027, 0.115 m between the ball's and the player's edges of 0.7 margin.
+    const double accel = 100.0 * 0.027 * (1.0 - 0.25 * 0.115 / 0.7);
+    EXPECT_NEAR(said->pos.x(), accel, 1e-6);
+    EXPECT_NEAR(said->pos.y(), 0.0, 1e-9);
+    EXPECT_NEAR(said->vel.x(), accel * 0.94, 1e-6);
+    // The world model's own step with that kick puts the ball where he said.
+    wm.noteCommandsSent(std::vector<core::PlayerCommand>{kick});
+    ASSERT_TRUE(wm.onMessage(senseBodyAt(7)).ok());
+    EXPECT_NEAR(wm.ball().pos.x(), said->pos.x(), 1e-6);
+    EXPECT_NEAR(wm.ball().vel.x(), said->vel.x(), 1e-6);
+    // A ball out of reach is not kicked.
+    WorldModel far;
+    ASSERT_TRUE(far.onMessage("(init l 2 before_kick_off)").ok());
+    ASSERT_TRUE(far.onMessage(
+        "(fullstate 6 (pmode play_on) (vmode high normal) (count 1 0 0 0 1 1 1 0 1) (arm (movable 4) "
+        "(expires 19) (target 10 0) (count 1)) (score 0 0) ((b) 3 0 0 0) "
+        "((p l 2 0) -0.5 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)))").ok());
+    EXPECT_FALSE(far.ballAfterKick(kick));
 }
 
 }  // namespace
