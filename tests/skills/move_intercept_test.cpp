@@ -271,6 +271,29 @@ TEST(SkillsIntercept, TableUsesEachPlayersType) {
     EXPECT_LT(w.intercepts().opponentCycles(), same);
 }
 
+// An opponent not seen for a while may be nearer: with a reach growing by age he gets
+// there sooner, by the 10 cycles' worth at most; a fresh one and our players do not change.
+TEST(SkillsIntercept, AnOldOpponentsReachGrowsWithHisAge) {
+    PhysicsHarness h(false);
+    h.addPlayer(Vec2(-20.0, 0.0), 0.0);
+    h.addPlayer(Vec2(20.0, 0.0), core::kPi, true);
+    h.ball.pos = Vec2(0.0, 0.0);
+    skills::WorldView w = h.view();
+    const int fresh = w.intercepts().opponentCycles();
+    const int self = w.intercepts().selfCycles();
+    w.opponent_reach_per_age_m = 0.5;
+    w.intercept_cache.reset();
+    EXPECT_EQ(w.intercepts().opponentCycles(), fresh);  // seen this cycle
+    w.opponents[0].age_cycles = 10;
+    w.intercept_cache.reset();
+    const int old = w.intercepts().opponentCycles();
+    EXPECT_LT(old, fresh - 3);  // 5 m nearer at about 1 m a cycle
+    EXPECT_EQ(w.intercepts().selfCycles(), self);
+    w.opponents[0].age_cycles = 40;
+    w.intercept_cache.reset();
+    EXPECT_EQ(w.intercepts().opponentCycles(), old);
+}
+
 TEST(SkillsIntercept, EarliestPointIsOnTheBallPath) {
     PhysicsHarness h(false);
     h.addPlayer(Vec2(0.0, 5.0), -core::kPi / 2);
