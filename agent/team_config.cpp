@@ -63,10 +63,11 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     c.opponents.fastest_unknown_type = unknown_type == "fastest";
 
     const YAML::Node fs = r.child(root, "", "fullstate", false);
-    r.onlyKeys(fs, "fullstate", {"self", "ball", "players"});
+    r.onlyKeys(fs, "fullstate", {"self", "ball", "players", "types"});
     r.boolean(fs, "fullstate", "self", c.fullstate.self);
     r.boolean(fs, "fullstate", "ball", c.fullstate.ball);
     r.boolean(fs, "fullstate", "players", c.fullstate.players);
+    r.boolean(fs, "fullstate", "types", c.fullstate.types);
 
     const YAML::Node tk = r.child(root, "", "tackle", false);
     r.onlyKeys(tk, "tackle", {"min_probability", "through_opponent"});

@@ -88,12 +88,14 @@ opponents:
 
 fullstate:
   # With the server's fullstate on (server::fullstate_l / fullstate_r), what the world model
-  # takes from it: our own pose, the ball, the other players (true or false each). A part
-  # not taken keeps its estimate from what the player sees, so a game with one part off
-  # measures what seeing that part costs (docs/strength.md). Without fullstate: no effect.
+  # takes from it: our own pose, the ball, the other players, their player types (true or
+  # false each; players brings the types too). A part not taken keeps its estimate from
+  # what the player sees (and no see tells a type), so a game with one part off measures
+  # what seeing that part costs (docs/strength.md). Without fullstate: no effect.
   self: true
   ball: true
   players: true
+  types: true
 
 baseline:
   # Shoot from closer than this (m) to the centre of their goal, at the goal point the

@@ -360,7 +360,9 @@ void WorldModel::onFullState(const core::msg::FullStateMessage& fs) {
         }
         if (fullstate_parts_.players)
             players_.setExact(p.side, p.unum, p.goalie, p.type, pos, vel, body,
-                          core::normalizeAngle(body + neck));
+                              core::normalizeAngle(body + neck));
+        else if (fullstate_parts_.types)
+            players_.setType(p.side, p.unum, p.type);
     }
 }
 

@@ -61,6 +61,7 @@ struct FullstateParts {
     bool self = true;
     bool ball = true;
     bool players = true;
+    bool types = true;  // the other players' types (no see tells them), with players or alone
     bool all() const { return self && ball && players; }
 };
 

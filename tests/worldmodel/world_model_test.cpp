@@ -84,6 +84,7 @@ TEST(worldmodel_WorldModel, FullstatePartsNotTakenComeFromTheSee) {
     FullstateParts parts;
     parts.ball = false;
     parts.players = false;
+    parts.types = false;
     wm.setFullstateParts(parts);
     wm.setTeamName("us");
     ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
@@ -102,6 +103,23 @@ TEST(worldmodel_WorldModel, FullstatePartsNotTakenComeFromTheSee) {
     ASSERT_NE(wm.opponent(3), nullptr);
     EXPECT_NEAR(wm.opponent(3)->pos.x(), -0.5, 0.2);
     EXPECT_NEAR(wm.opponent(3)->pos.y(), -5.0, 0.2);
+}
+
+// The types alone: the opponents' positions stay with the sees, their types are known.
+TEST(worldmodel_WorldModel, FullstateTypesWithoutThePlayers) {
+    WorldModel wm;
+    FullstateParts parts;
+    parts.players = false;
+    wm.setFullstateParts(parts);
+    ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
+    ASSERT_TRUE(wm.onMessage(
+        "(fullstate 6 (pmode play_on) (vmode high normal) (count 1 0 0 0 1 1 1 0 1) (arm (movable 4) "
+        "(expires 19) (target 10 0) (count 1)) (score 0 0) ((b) 0 0 0 0) "
+        "((p l 2 0) -0.5 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)) ((p r 1 3) 20 0 "
+        "0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)))").ok());
+    ASSERT_NE(wm.opponent(1), nullptr);
+    EXPECT_EQ(wm.opponent(1)->type_id, 3);
+    EXPECT_GT(wm.opponent(1)->age_cycles, 60);  // never seen: no position to use
 }
 
 TEST(worldmodel_WorldModel, AFullstateOfEveryPartMakesTheSeeRedundant) {
