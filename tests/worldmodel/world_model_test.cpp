@@ -78,6 +78,19 @@ TEST(worldmodel_WorldModel, FullstateIsTruth) {
     EXPECT_EQ(table.opponents.size(), 1u);
 }
 
+// A play_on fullstate at cycle 6: the ball ("x y vx vy"), us as l2 at (-0.5, 0) facing +x,
+// and opponent 1 of `opponent_type` at (20, 0) unless it is negative.
+std::string fullstateAt6(const std::string& ball, int opponent_type = -1) {
+    std::string s =
+        "(fullstate 6 (pmode play_on) (vmode high normal) (count 1 0 0 0 1 1 1 0 1) (arm (movable 4) "
+        "(expires 19) (target 10 0) (count 1)) (score 0 0) ((b) " + ball + ") "
+        "((p l 2 0) -0.5 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600))";
+    if (opponent_type >= 0)
+        s += " ((p r 1 " + std::to_string(opponent_type) +
+             ") 20 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600))";
+    return s + ")";
+}
+
 // The parts a fullstate does not replace keep coming from the see of the same cycle.
 TEST(worldmodel_WorldModel, FullstatePartsNotTakenComeFromTheSee) {
     WorldModel wm;
@@ -89,10 +102,7 @@ TEST(worldmodel_WorldModel, FullstatePartsNotTakenComeFromTheSee) {
     wm.setTeamName("us");
     ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
     ASSERT_TRUE(wm.onMessage(
-        "(fullstate 6 (pmode play_on) (vmode high normal) (count 1 0 0 0 1 1 1 0 1) (arm (movable 4) "
-        "(expires 19) (target 10 0) (count 1)) (score 0 0) ((b) 11.7924 0.260742 1.93455 0.0204516) "
-        "((p l 2 0) -0.5 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)) ((p r 1 0) 20 0 "
-        "0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)))").ok());
+        fullstateAt6("11.7924 0.260742 1.93455 0.0204516", 0)).ok());
     EXPECT_NEAR(wm.self().pos.x(), -0.5, 1e-9);  // taken
     EXPECT_FALSE(wm.ball().known);                // not taken, not yet seen
     EXPECT_EQ(wm.opponent(1), nullptr);
@@ -113,10 +123,7 @@ TEST(worldmodel_WorldModel, FullstateTypesWithoutThePlayers) {
     wm.setFullstateParts(parts);
     ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
     ASSERT_TRUE(wm.onMessage(
-        "(fullstate 6 (pmode play_on) (vmode high normal) (count 1 0 0 0 1 1 1 0 1) (arm (movable 4) "
-        "(expires 19) (target 10 0) (count 1)) (score 0 0) ((b) 0 0 0 0) "
-        "((p l 2 0) -0.5 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)) ((p r 1 3) 20 0 "
-        "0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)))").ok());
+        fullstateAt6("0 0 0 0", 3)).ok());
     ASSERT_NE(wm.opponent(1), nullptr);
     EXPECT_EQ(wm.opponent(1)->type_id, 3);
     EXPECT_GT(wm.opponent(1)->age_cycles, 60);  // never seen: no position to use
@@ -126,9 +133,7 @@ TEST(worldmodel_WorldModel, AFullstateOfEveryPartMakesTheSeeRedundant) {
     WorldModel wm;
     ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
     ASSERT_TRUE(wm.onMessage(
-        "(fullstate 6 (pmode play_on) (vmode high normal) (count 1 0 0 0 1 1 1 0 1) (arm (movable 4) "
-        "(expires 19) (target 10 0) (count 1)) (score 0 0) ((b) 11.7924 0.260742 1.93455 0.0204516) "
-        "((p l 2 0) -0.5 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)))").ok());
+        fullstateAt6("11.7924 0.260742 1.93455 0.0204516")).ok());
     ASSERT_TRUE(wm.onMessage("(see 6 ((b) 10 0 0 0))").ok());
     EXPECT_NEAR(wm.ball().pos.x(), 11.7924, 1e-9);
 }
@@ -172,9 +177,7 @@ TEST(worldmodel_WorldModel, TheKickSaidIsTheKickPredicted) {
     WorldModel wm;
     ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
     ASSERT_TRUE(wm.onMessage(
-        "(fullstate 6 (pmode play_on) (vmode high normal) (count 1 0 0 0 1 1 1 0 1) (arm (movable 4) "
-        "(expires 19) (target 10 0) (count 1)) (score 0 0) ((b) 0 0 0 0) "
-        "((p l 2 0) -0.5 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)))").ok());
+        fullstateAt6("0 0 0 0")).ok());
     const core::cmd::Kick kick{100.0, 0.0};
     const auto said = wm.ballAfterKick(kick);
     ASSERT_TRUE(said);
@@ -192,9 +195,7 @@ TEST(worldmodel_WorldModel, TheKickSaidIsTheKickPredicted) {
     WorldModel far;
     ASSERT_TRUE(far.onMessage("(init l 2 before_kick_off)").ok());
     ASSERT_TRUE(far.onMessage(
-        "(fullstate 6 (pmode play_on) (vmode high normal) (count 1 0 0 0 1 1 1 0 1) (arm (movable 4) "
-        "(expires 19) (target 10 0) (count 1)) (score 0 0) ((b) 3 0 0 0) "
-        "((p l 2 0) -0.5 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600)))").ok());
+        fullstateAt6("3 0 0 0")).ok());
     EXPECT_FALSE(far.ballAfterKick(kick));
 }
 
