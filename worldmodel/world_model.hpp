@@ -12,7 +12,8 @@
 // Coordinates are global (the server's: x toward the right goal, y down) for both sides;
 // attackSign()/toOurFrame() give the team's own frame. Angles in radians, distances in
 // metres, velocities in metres per cycle. When fullstate messages arrive they replace the
-// estimates (training runs with server::fullstate_l/r=true).
+// estimates, or only the parts setFullstateParts names (server::fullstate_l/r=true). A
+// teammate's kick said with core::msg::encodeBallSay is a ball measurement for its cycle.
 #pragma once
 
 #include <optional>
