@@ -13,7 +13,7 @@ FUZZBALL_NO_VIEWER=1 "$ROOT/scripts/setup.sh" --no-build  # packages only
 # FUZZBALL_SANITIZED_LAYERS (default below: what fits CI's time budget, measured in
 # docs/development.md); any of core, learning, worldmodel, server.
 declare -A LAYER_TARGETS=(
-  [core]="core_sexp_test core_params_test core_messages_test core_malformed_test
+  [core]="core_sexp_test core_params_test core_messages_test core_team_say_test core_malformed_test
           core_trace_walk_test core_rcg_test"
   [learning]="learning_fsa_test learning_update_test learning_vector_file_test learning_wss_test
               learning_tileworld_test fuzzball_wss fuzzball_tileworld"
