@@ -87,6 +87,39 @@ TEST(AgentConfig, ServerWaitSecondsIsValidated) {
               std::string::npos) << old.error().message;
 }
 
+// The perception settings: shipped at the old play, and a bad value names its key.
+TEST(AgentConfig, PerceptionSettingsAreValidated) {
+    auto c0 = loadTeamConfig(FUZZBALL_SOURCE_DIR "/config/team.yaml");
+    ASSERT_TRUE(c0) << c0.error().message;
+    EXPECT_FALSE(c0->announce_kicks);
+    EXPECT_EQ(c0->opponents.reach_per_age_m, 0.0);
+    EXPECT_TRUE(c0->fullstate.all() && c0->fullstate.types);
+    TempDir d;
+    d.write("formation.yaml", shipped("formation.yaml"));
+    std::string team = shipped("team.yaml");
+    team.replace(team.find("announce_kicks: false"), 21, "announce_kicks: often");
+    team.replace(team.find("reach_per_age_m: 0.0"), 20, "reach_per_age_m: 2.5");
+    team.replace(team.find("  ball: true"), 12, "  ball: false");
+    team.replace(team.find("  types: true"), 13, "  types: some");
+    const std::string path = d.write("team.yaml", team);
+    auto c = loadTeamConfig(path);
+    ASSERT_FALSE(c);
+    const std::string& m = c.error().message;
+    EXPECT_NE(m.find(path + ": client.announce_kicks: expected true or false"), std::string::npos) << m;
+    EXPECT_NE(m.find(path + ": opponents.reach_per_age_m: value 2.5 outside [0, 1]"), std::string::npos) << m;
+    EXPECT_NE(m.find(path + ": fullstate.types: expected true or false"), std::string::npos) << m;
+    team.replace(team.find("announce_kicks: often"), 21, "announce_kicks: true");
+    team.replace(team.find("reach_per_age_m: 2.5"), 20, "reach_per_age_m: 0.3");
+    team.replace(team.find("  types: some"), 13, "  types: false");
+    auto ok = loadTeamConfig(d.write("team.yaml", team));
+    ASSERT_TRUE(ok) << ok.error().message;
+    EXPECT_TRUE(ok->announce_kicks);
+    EXPECT_DOUBLE_EQ(ok->opponents.reach_per_age_m, 0.3);
+    EXPECT_FALSE(ok->fullstate.ball);
+    EXPECT_FALSE(ok->fullstate.types);
+    EXPECT_TRUE(ok->fullstate.self && ok->fullstate.players);
+}
+
 TEST(AgentConfig, ASectionThatIsNotAMapIsAnError) {
     TempDir d;
     d.write("formation.yaml", shipped("formation.yaml"));

@@ -33,6 +33,14 @@ TEST(AgentEffector, OneBodyCommandFirstWins) {
     EXPECT_EQ(e.datagram(), "");
 }
 
+TEST(AgentEffector, OneSayACycleTheLaterWins) {
+    ActionEffector e;
+    e.say("c0");
+    e.setNeck(cmd::TurnNeck{5.0});
+    e.say("b0000000");
+    EXPECT_EQ(e.datagram(), "(turn_neck 5)(say \"b0000000\")");
+}
+
 TEST(AgentEffector, NoBodyCommandKindsInTheOtherSlots) {
     for (const core::PlayerCommand& c :
          {core::PlayerCommand(cmd::Dash{}), core::PlayerCommand(cmd::Turn{}),
