@@ -18,14 +18,8 @@ double nearestApproach(bool teammate_claims) {
     int claimer = -1;
     for (int u = 1; u <= 6; ++u) claimer = game.addScripted("Fuzzball", u == 1);
     test::addFieldPlayer(game, test::shippedTeamConfig());
-    EXPECT_TRUE(game.addTrainer());
-    game.trainer("(start)");
-    for (int c = 0; c < 3; ++c) game.cycle();
-    game.trainer("(change_mode play_on)");
+    test::startPlayOnWithNumbersOneToSixAway(game);
     // Teammates 1-6 far from the ball, out of the chase; the ball loose 8 m from number 7.
-    for (int u = 1; u <= 6; ++u)
-        game.trainer("(move (player Fuzzball " + std::to_string(u) + ") -45 " +
-                     std::to_string(-30 + 5 * u) + " 0)");
     game.trainer("(move (player Fuzzball 7) -18 0 0)");
     game.trainer("(move (ball) -10 0)");
     const server::World& w = game.world();

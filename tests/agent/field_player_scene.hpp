@@ -50,6 +50,18 @@ inline int addFieldPlayer(InProcessGame& game, const agent::TeamConfig& config) 
     return id;
 }
 
+// The trainer starts the game and sets play_on, and moves our scripted numbers 1-6 out of
+// the drill, to x = -45 down the left (y = -25, -20, ... 5).
+inline void startPlayOnWithNumbersOneToSixAway(InProcessGame& game) {
+    EXPECT_TRUE(game.addTrainer());
+    game.trainer("(start)");
+    for (int c = 0; c < 3; ++c) game.cycle();
+    game.trainer("(change_mode play_on)");
+    for (int u = 1; u <= 6; ++u)
+        game.trainer("(move (player Fuzzball " + std::to_string(u) + ") -45 " +
+                     std::to_string(-30 + 5 * u) + " 0)");
+}
+
 inline const server::Player* findPlayer(const server::World& w, int side, int unum) {
     for (const server::Player& p : w.players)
         if (p.enabled && p.side == side && p.unum == unum) return &p;

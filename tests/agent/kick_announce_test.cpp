@@ -29,13 +29,7 @@ Heard playTheBall(bool announce) {
     config.announce_kicks = announce;
     test::addFieldPlayer(game, config);
     const int listener = test::addFieldPlayer(game, config);
-    EXPECT_TRUE(game.addTrainer());
-    game.trainer("(start)");
-    for (int c = 0; c < 3; ++c) game.cycle();
-    game.trainer("(change_mode play_on)");
-    for (int u = 1; u <= 6; ++u)
-        game.trainer("(move (player Fuzzball " + std::to_string(u) + ") -45 " +
-                     std::to_string(-30 + 5 * u) + " 0)");
+    test::startPlayOnWithNumbersOneToSixAway(game);
     game.trainer("(move (player Fuzzball 7) -10 0 0)");
     game.trainer("(move (player Fuzzball 8) -12 12 0)");
     game.trainer("(move (ball) -9.4 0)");
