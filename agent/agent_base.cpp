@@ -16,15 +16,25 @@ AgentBase::AgentBase(const AgentSetup& setup, const msg::InitReply& init)
     wm_.setFullstateParts(setup.config.fullstate);
     wm_.onInit(init);
     events_.mode = last_mode_ = init.play_mode;
-    if (!setup.log_dir.empty()) {
-        std::error_code ec;
-        std::filesystem::create_directories(setup.log_dir, ec);
-        const std::string path = setup.log_dir + "/" + setup.team + "_" +
-                                 (unum_ < 10 ? "0" : "") + std::to_string(unum_) + ".trace";
-        trace_.open(path);
-        if (!trace_) logger("agent")->warn("cannot write the trace file {}", path);
-        else trace_ << "# time mode activity ball_owner self_x self_y ball_x ball_y\n";
+    if (!setup.log_dir.empty()) openTraces(setup);
+}
+
+// TEAM_NN.trace: one line a cycle of what the player did and believed of itself and the
+// ball; TEAM_NN.players: the players it believed in, for comparing with the rcg.
+void AgentBase::openTraces(const AgentSetup& setup) {
+    std::error_code ec;
+    std::filesystem::create_directories(setup.log_dir, ec);
+    const std::string stem =
+        setup.log_dir + "/" + setup.team + "_" + (unum_ < 10 ? "0" : "") + std::to_string(unum_);
+    trace_.open(stem + ".trace");
+    players_trace_.open(stem + ".players");
+    if (!trace_ || !players_trace_) {
+        logger("agent")->warn("cannot write the trace files {}.trace / .players", stem);
+        return;
     }
+    trace_ << "# time mode activity ball_owner self_x self_y ball_x ball_y self_body_deg "
+              "self_vx self_vy ball_vx ball_vy ball_age pose_age\n";
+    players_trace_ << "# time, then per player: t|o unum x y age_cycles (teammates, opponents)\n";
 }
 
 AgentBase::~AgentBase() = default;
@@ -132,7 +142,7 @@ void AgentBase::decide(ActionEffector& out) {
     activity_ = "idle";
     act(out);
     if (config().announce_kicks) announceKick(out);
-    writeTrace(out);
+    writeTrace();
 }
 
 // A teammate's eyes tell him of a kick a see or two late (a see every second cycle, the
@@ -144,8 +154,7 @@ void AgentBase::announceKick(ActionEffector& out) const {
     if (const auto ball = wm_.ballAfterKick(*kick)) out.say(core::msg::encodeBallSay(*ball));
 }
 
-void AgentBase::writeTrace(const ActionEffector& out) {
-    (void)out;
+void AgentBase::writeTrace() {
     if (!trace_) return;
     const char* owner = "-";
     switch (events_.owner) {
@@ -156,7 +165,19 @@ void AgentBase::writeTrace(const ActionEffector& out) {
     }
     trace_ << view_.time << ' ' << core::playModeName(events_.mode) << ' ' << activity_ << ' '
            << owner << ' ' << view_.self.pos.x() << ' ' << view_.self.pos.y() << ' '
-           << view_.ball.pos.x() << ' ' << view_.ball.pos.y() << '\n';
+           << view_.ball.pos.x() << ' ' << view_.ball.pos.y() << ' '
+           << core::rad2deg(view_.self.body_rad) << ' ' << view_.self.vel.x() << ' '
+           << view_.self.vel.y() << ' ' << view_.ball.vel.x() << ' ' << view_.ball.vel.y() << ' '
+           << view_.ball.pos_age_cycles << ' ' << view_.self.pose_age_cycles << '\n';
+    if (!players_trace_) return;
+    players_trace_ << view_.time;
+    auto write = [&](const char* kind, const wm::PlayerState& p) {
+        players_trace_ << ' ' << kind << ' ' << p.unum << ' ' << p.pos.x() << ' ' << p.pos.y()
+                       << ' ' << p.age_cycles;
+    };
+    for (const auto& p : view_.teammates) write("t", p);
+    for (const auto& p : view_.opponents) write("o", p);
+    players_trace_ << '\n';
 }
 
 void AgentBase::shutdown(ShutdownReason reason) {

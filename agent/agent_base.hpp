@@ -52,12 +52,12 @@ protected:
     int unum() const { return unum_; }
     // The team-frame offside line (nothing when the ball or the opponents are unknown).
     std::optional<double> offsideLine() const;
-    // True if our last body command this cycle was a kick (set by commandsSent).
 
 private:
+    void openTraces(const AgentSetup& setup);
     void buildView();
     void updateEvents();
-    void writeTrace(const ActionEffector& out);
+    void writeTrace();
     void announceKick(ActionEffector& out) const;
 
     AgentSetup setup_;
@@ -73,6 +73,7 @@ private:
     int catch_ban_until_ = -1000;
     std::string activity_ = "idle";
     std::ofstream trace_;
+    std::ofstream players_trace_;
     bool shut_down_ = false;
 };
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <variant>
 
+#include <spdlog/fmt/fmt.h>
+
 #include "agent/ball_fallback.hpp"
 #include "agent/ball_roles.hpp"
 #include "agent/formation.hpp"
@@ -90,6 +92,29 @@ PlayerBrain::Claim PlayerBrain::heardClaim() const {
     return best;
 }
 
+int PlayerBrain::heardPass() const {
+    for (const auto& h : worldModel().heardThisCycle()) {
+        if (h.sender != core::msg::HearSender::Teammate) continue;
+        if (const std::optional<int> to = core::msg::decodePass(h.text)) return *to;
+    }
+    return 0;
+}
+
+int PlayerBrain::passCall(const DecisionContext& ctx) {
+    const int window = config().roles.pass_call_cycles;
+    if (window <= 0) return 0;
+    const int t = ctx.view.time;
+    if (heardPass() == ctx.view.unum) pass_heard_time_ = t;
+    // Someone took the ball after the call: it is over.
+    auto taken_since = [&](int since) {
+        return (ctx.events.owner == BallOwner::Teammate || ctx.events.owner == BallOwner::Opponent) &&
+               ctx.events.owner_since > since;
+    };
+    if (t - pass_heard_time_ <= window && !taken_since(pass_heard_time_)) return 1;
+    if (t - pass_sent_time_ <= window && !taken_since(pass_sent_time_ + 1)) return -1;
+    return 0;
+}
+
 std::optional<skills::BodyCommand> PlayerBrain::searchBall() {
     setActivity("search");
     return skills::turnCommand(core::deg2rad(60.0));
@@ -111,13 +136,14 @@ std::optional<skills::BodyCommand> PlayerBrain::openPlay(DecisionContext& ctx) {
     }
     committed_.reset();
     if (auto t = contestBall(w)) return t;
-    const ChaseJudgement j = judgeChase(w, config().roles, chasing_);
-    const bool second = !j.chase && secondPresser(w, j);
-    bool chase = (j.chase || second) && !just_took;
+    const int call = passCall(ctx);
+    const ChaseJudgement j = judgeChase(w, config().roles, chasing_ || call > 0);
+    const bool second = call == 0 && !j.chase && secondPresser(w, j);
+    bool chase = (j.chase || second || call > 0) && call >= 0 && !just_took;
     // Views differ (noise, teammates out of sight): the chasers announce their intercept
     // cycles, and the one that hears a better claim gives way (ties to the lower number).
     const Claim claim = heardClaim();
-    if (chase && !second && claim.unum > 0) {
+    if (chase && !second && call == 0 && claim.unum > 0) {
         const double tie = config().roles.tie_margin_cycles;
         if (claim.cycles + tie < j.self_cycles ||
             (std::abs(claim.cycles - j.self_cycles) <= tie && claim.unum < w.unum))
@@ -180,7 +206,9 @@ std::optional<skills::BodyCommand> PlayerBrain::ballAction(DecisionContext& ctx)
     const BallDecision d = contested && w.ball.pos.x() < config().roles.contested_clear_x
                                ? clearDecision(w)
                                : decision_->decide(ctx);
-    setActivity(std::string("kick_") + std::string(activityName(d.activity)));
+    // kick_pass@7,12.30,-4.50: the choice, its candidate (receiver) and target, team frame.
+    setActivity(fmt::format("kick_{}@{},{:.2f},{:.2f}", activityName(d.activity), d.candidate,
+                            d.target.x(), d.target.y()));
     auto cmd = execute(d);
     // Only a kick that is really sent starts a possession; a turn or a dash towards the
     // ball, or the hold fallback, leaves the choice open for the next decision.
@@ -194,6 +222,10 @@ std::optional<skills::BodyCommand> PlayerBrain::ballAction(DecisionContext& ctx)
         committed_.reset();
     }
     if (kicks) decision_->executed(d, ctx);
+    if (kicks && d.activity == Activity::Pass && config().roles.pass_call_cycles > 0 && d.candidate > 0) {
+        say_ = core::msg::encodePass(d.candidate);
+        pass_sent_time_ = w.time;
+    }
     return cmd;
 }
 

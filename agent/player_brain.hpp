@@ -48,6 +48,11 @@ private:
         int cycles = 1000;
     };
     Claim heardClaim() const;
+    // A teammate's pass heard this cycle ("p<unum>"): its receiver, 0 if none.
+    int heardPass() const;
+    // The pass calls in force: +1 the pass is ours to take, -1 we passed and leave it to the
+    // receiver, 0 neither (or someone else has played the ball since).
+    int passCall(const DecisionContext& ctx);
 
     bool chasing_ = false;
     core::Vec2 block_spot_ = core::Vec2::Zero();  // where the second presser blocks
@@ -55,6 +60,8 @@ private:
     // A decision being carried out over several kicks.
     std::optional<BallDecision> committed_;
     int committed_time_ = -100;
+    int pass_sent_time_ = -100;   // our last pass kick
+    int pass_heard_time_ = -100;  // a teammate's pass to us was heard then
 };
 
 }  // namespace fuzzball::agent

@@ -37,7 +37,7 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
                                 "keep_bonus_cycles", "max_teammate_age_cycles",
                                 "second_presser_goal_dist_m", "second_presser_run_speed",
                                 "second_presser_reach_m",
-                                "contested_clear_x"});
+                                "contested_clear_x", "pass_call_cycles"});
     r.number(roles, "roles", "contested_clear_x", c.roles.contested_clear_x, -52.5, 52.5);
     r.number(roles, "roles", "second_presser_goal_dist_m", c.roles.second_presser_goal_dist_m, 0, 120);
     r.number(roles, "roles", "second_presser_run_speed", c.roles.second_presser_run_speed, 0, 3);
@@ -46,6 +46,7 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.number(roles, "roles", "tie_margin_cycles", c.roles.tie_margin_cycles, 0, 20);
     r.number(roles, "roles", "keep_bonus_cycles", c.roles.keep_bonus_cycles, 0, 20);
     r.integer(roles, "roles", "max_teammate_age_cycles", c.roles.max_teammate_age_cycles, 0, 200);
+    r.integer(roles, "roles", "pass_call_cycles", c.roles.pass_call_cycles, 0, 50);
 
     const YAML::Node sp = r.child(root, "", "set_plays", false);
     r.onlyKeys(sp, "set_plays", {"taker_wait_cycles", "taker_timeout_cycles", "clearance_m"});
@@ -84,7 +85,8 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
                                "pass_safety_cycles", "through_lead_m", "pass_end_speed",
                                "through_end_speed", "shot_safety_cycles",
                                "dribble_safety_cycles", "dribble_kick_m", "pass_min_end_speed",
-                               "multi_kick_delay_cycles"});
+                               "multi_kick_delay_cycles", "through_passes",
+                               "through_extra_safety_cycles"});
     BaselineParams& bp = c.baseline;
     skills::OptionParams& op = bp.options;
     r.number(b, "baseline", "shoot_distance_m", bp.shoot_distance_m, 0, 60);
@@ -96,7 +98,9 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.number(b, "baseline", "pass_back_m", op.pass_back_m, 0, 60);
     r.integer(b, "baseline", "max_teammate_age", op.max_teammate_age, 0, 100);
     r.integer(b, "baseline", "pass_safety_cycles", op.pass_safety_cycles, -5, 20);
+    r.boolean(b, "baseline", "through_passes", op.through_passes);
     r.number(b, "baseline", "through_lead_m", op.through_lead_m, 0, 30);
+    r.integer(b, "baseline", "through_extra_safety_cycles", op.through_extra_safety_cycles, 0, 20);
     r.number(b, "baseline", "pass_end_speed", op.pass_end_speed, 0.1, 3.0);
     r.number(b, "baseline", "through_end_speed", op.through_end_speed, 0.1, 3.0);
     r.number(b, "baseline", "pass_min_end_speed", op.min_end_speed, 0.0, 3.0);

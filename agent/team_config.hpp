@@ -26,6 +26,9 @@ struct RoleParams {
     double second_presser_reach_m = 0.5;
     // With the ball kickable for an opponent too, behind this x we clear it at once.
     double contested_clear_x = 0.0;
+    // A passer names his receiver ("p<unum>"); for this many cycles, or until someone else
+    // plays the ball, the receiver goes for it and the passer leaves it to him (0: not said).
+    int pass_call_cycles = 0;
 };
 
 struct SetPlayParams {

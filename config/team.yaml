@@ -49,6 +49,10 @@ roles:
   # The ball kickable for us and for an opponent at once, behind this x (team frame): clear
   # it at once (both kicks count, and a dribble there is lost); -52.5: never.
   contested_clear_x: 0.0
+  # A passer says whom his pass is for ("p<unum>", heard the next cycle): for this many
+  # cycles, or until someone else plays the ball, the receiver goes for it whatever his
+  # own chase judgement says, and the passer leaves it to him. 0: passes are not said.
+  pass_call_cycles: 0
 
 set_plays:
   # Cycles the taker waits at the ball before playing it, so teammates reach their spots.
@@ -111,8 +115,12 @@ baseline:
   pass_back_m: 5.0
   max_teammate_age: 10
   pass_safety_cycles: 2
-  # Through passes aim through_lead_m (m) ahead of the receiver (toward their goal) and
-  # arrive at through_end_speed (m/cycle); plain passes arrive at pass_end_speed.
+  # Through passes (through_passes: true | false) aim through_lead_m (m) ahead of the
+  # receiver (toward their goal) and arrive at through_end_speed (m/cycle); they must be
+  # safe by through_extra_safety_cycles more than pass_safety_cycles. Plain passes arrive
+  # at pass_end_speed.
+  through_passes: true
+  through_extra_safety_cycles: 0
   through_lead_m: 6.0
   pass_end_speed: 0.9
   through_end_speed: 1.4

@@ -59,19 +59,20 @@ std::optional<PassOption> judgePass(const WorldView& w, const OptionParams& p, s
     // opponents close in meanwhile: the pass one kick can send now, slower but still arriving
     // at min_end_speed or faster, is judged first.
     const int receiver = static_cast<int>(index);
+    const int safety = p.pass_safety_cycles + (through ? p.through_extra_safety_cycles : 0);
     const double one_kick = oneKickMaxSpeed(w, target);
     if (one_kick + 1e-6 < v0) {
         const double slow_end = one_kick - dist * (1.0 - decay);
         if (slow_end >= p.min_end_speed && !missedPassScores(w, target, one_kick)) {
             const PassReach slow = passReach(w, w.ball.pos, target, one_kick, receiver);
-            if (slow.receiver_cycles + p.pass_safety_cycles <= slow.opponent_cycles)
+            if (slow.receiver_cycles + safety <= slow.opponent_cycles)
                 return passOption(w, index, target, one_kick, slow_end, slow, 0, through);
         }
     }
     const int delay = one_kick + 1e-6 < v0 ? p.multi_kick_delay_cycles : 0;
     if (missedPassScores(w, target, v0)) return std::nullopt;
     const PassReach r = passReach(w, w.ball.pos, target, v0, receiver);
-    if (r.receiver_cycles + p.pass_safety_cycles + delay > r.opponent_cycles) return std::nullopt;
+    if (r.receiver_cycles + safety + delay > r.opponent_cycles) return std::nullopt;
     return passOption(w, index, target, v0, end_speed, r, delay, through);
 }
 

@@ -18,6 +18,7 @@ struct OptionParams {
     int pass_safety_cycles = 2;       // the receiver is first by at least this many cycles
     bool through_passes = true;       // also judge the pass ahead of the receiver
     double through_lead_m = 6.0;      // a through pass aims this far ahead of the receiver
+    int through_extra_safety_cycles = 0;  // and must be safe by this many cycles more
     double pass_end_speed = 0.9;      // arrival speed of a pass (m/cycle)
     double through_end_speed = 1.4;   // of a through pass: it rolls on for the receiver
     double min_end_speed = 0.4;       // a one-kick pass, slower than wanted, arrives at least this fast

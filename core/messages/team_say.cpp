@@ -40,6 +40,21 @@ std::optional<int> decodeClaim(std::string_view text) {
     return cycles;
 }
 
+std::string encodePass(int receiver_unum) {
+    return "p" + std::to_string(std::clamp(receiver_unum, 1, 11));
+}
+
+std::optional<int> decodePass(std::string_view text) {
+    if (text.size() < 2 || text.size() > 3 || text[0] != 'p') return std::nullopt;
+    int unum = 0;
+    for (const char c : text.substr(1)) {
+        if (c < '0' || c > '9') return std::nullopt;
+        unum = unum * 10 + (c - '0');
+    }
+    if (unum < 1 || unum > 11 || (text.size() == 3 && text[1] == '0')) return std::nullopt;
+    return unum;
+}
+
 std::string encodeBallSay(const BallSay& ball) {
     std::int64_t n = kX.index(ball.pos.x());
     n = n * kY.count + kY.index(ball.pos.y());

@@ -13,6 +13,9 @@ fuzzball_add_gtest(agent_client_test SOURCES client_test.cpp LIBS fuzzball_agent
 if(TARGET fuzzball_server)
   fuzzball_add_gtest(agent_chase_claim_test SOURCES chase_claim_test.cpp
     LIBS fuzzball_agent fuzzball_server)
+  # A passer's call: the named receiver goes for the ball.
+  fuzzball_add_gtest(agent_pass_call_test SOURCES pass_call_test.cpp
+    LIBS fuzzball_agent fuzzball_server)
   # Kicks said to the teammates, heard where the server has the ball.
   fuzzball_add_gtest(agent_kick_announce_test SOURCES kick_announce_test.cpp
     LIBS fuzzball_agent fuzzball_server)

@@ -120,6 +120,33 @@ TEST(AgentConfig, PerceptionSettingsAreValidated) {
     EXPECT_TRUE(ok->fullstate.self && ok->fullstate.players);
 }
 
+// Replaces the value on the line "  KEY: value" (the first one).
+std::string withValue(std::string yaml, const std::string& key, const std::string& value) {
+    const size_t at = yaml.find("  " + key + ": ");
+    EXPECT_NE(at, std::string::npos) << key;
+    const size_t from = at + key.size() + 4;
+    yaml.replace(from, yaml.find('\n', from) - from, value);
+    return yaml;
+}
+
+TEST(AgentConfig, PassSettingsAreValidated) {
+    TempDir d;
+    d.write("formation.yaml", shipped("formation.yaml"));
+    std::string team = withValue(shipped("team.yaml"), "pass_call_cycles", "60");
+    team = withValue(team, "through_passes", "sometimes");
+    const std::string path = d.write("team.yaml", team);
+    auto c = loadTeamConfig(path);
+    ASSERT_FALSE(c);
+    const std::string& m = c.error().message;
+    EXPECT_NE(m.find(path + ": roles.pass_call_cycles: value 60 outside [0, 50]"), std::string::npos) << m;
+    EXPECT_NE(m.find(path + ": baseline.through_passes: expected true or false"), std::string::npos) << m;
+    team = withValue(withValue(team, "pass_call_cycles", "12"), "through_passes", "false");
+    auto ok = loadTeamConfig(d.write("team.yaml", team));
+    ASSERT_TRUE(ok) << ok.error().message;
+    EXPECT_EQ(ok->roles.pass_call_cycles, 12);
+    EXPECT_FALSE(ok->baseline.options.through_passes);
+}
+
 TEST(AgentConfig, ASectionThatIsNotAMapIsAnError) {
     TempDir d;
     d.write("formation.yaml", shipped("formation.yaml"));

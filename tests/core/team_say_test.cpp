@@ -18,6 +18,17 @@ TEST(TeamSay, AClaimIsReadBack) {
     EXPECT_FALSE(decodeClaim("x12"));
 }
 
+TEST(TeamSay, APassNamesItsReceiver) {
+    EXPECT_EQ(encodePass(7), "p7");
+    for (int u = 1; u <= 11; ++u) EXPECT_EQ(decodePass(encodePass(u)), u);
+    EXPECT_FALSE(decodePass("p0"));
+    EXPECT_FALSE(decodePass("p12"));
+    EXPECT_FALSE(decodePass("p07"));
+    EXPECT_FALSE(decodePass("p"));
+    EXPECT_FALSE(decodePass("c7"));
+    EXPECT_FALSE(decodeClaim(encodePass(7)));
+}
+
 TEST(TeamSay, ABallIsReadBackWithinItsSteps) {
     const BallSay cases[] = {
         {Vec2(0.0, 0.0), Vec2(0.0, 0.0)},

@@ -100,5 +100,35 @@ TEST(SkillsPassOptions, AnOpponentOfUnknownTypeIsJudgedAsTheAssumedType) {
     EXPECT_LT(fastest_margin, as_default->margin_cycles);
 }
 
+// A free receiver: the through pass gains more ground and is chosen while it is safe by
+// through_extra_safety_cycles more than a plain pass; asked for more than its margin, the
+// plain pass to his feet is chosen instead, and without through passes it is the only one.
+TEST(SkillsPassOptions, AThroughPassMustBeSafeByItsExtraMargin) {
+    PhysicsHarness h(false);
+    h.addPlayer(Vec2(0.0, 0.0), 0.0);
+    h.addPlayer(Vec2(15.0, 0.0), core::kPi);
+    h.addPlayer(Vec2(30.0, 6.0), core::kPi, true);
+    h.ball.pos = Vec2(0.7, 0.0);
+    const skills::WorldView w = h.view();
+    skills::OptionParams p;
+    const auto through = skills::bestPassTo(w, p, 0);
+    ASSERT_TRUE(through);
+    ASSERT_TRUE(through->through) << "the scene must make the through pass the better one";
+    p.through_extra_safety_cycles = through->margin_cycles - p.pass_safety_cycles;
+    const auto still = skills::bestPassTo(w, p, 0);
+    ASSERT_TRUE(still);
+    EXPECT_TRUE(still->through) << "safe by exactly the extra margin";
+    p.through_extra_safety_cycles += 1;
+    const auto plain = skills::bestPassTo(w, p, 0);
+    ASSERT_TRUE(plain);
+    EXPECT_FALSE(plain->through);
+    EXPECT_LT((plain->target - w.teammates[0].pos).norm(), 0.01);
+    p.through_extra_safety_cycles = 0;
+    p.through_passes = false;
+    const auto off = skills::bestPassTo(w, p, 0);
+    ASSERT_TRUE(off);
+    EXPECT_FALSE(off->through);
+}
+
 }  // namespace
 }  // namespace fuzzball
