@@ -106,6 +106,9 @@ public:
     void kickOff();
 
     const World& world() const { return world_; }
+    // The world itself, for a test that puts a recorded state into it between steps (the
+    // physics replay runs this server's step on rcssserver's states); the server never does.
+    World& worldToLoad() { return world_; }
     int connectedPlayers() const;
     // Current paths of the logs (after finish(): the final names); empty without logs.
     std::string gameLogPath() const;

@@ -1,5 +1,5 @@
 // The replay driver (see replay.hpp): which steps can be compared, what the referee moved,
-// the comparison with truth and the report. The emulated server is in replay_sim.cpp.
+// the comparison with truth and the report. The server it runs is in replay_server.cpp.
 #include "tests/server/physics/replay.hpp"
 
 #include <algorithm>
@@ -9,7 +9,7 @@
 
 #include "core/field.hpp"
 #include "server/physics/goal_posts.hpp"
-#include "tests/server/physics/replay_sim.hpp"
+#include "tests/server/physics/replay_server.hpp"
 
 namespace fuzzball::server::physics::testing {
 
@@ -79,7 +79,7 @@ ReplayReport Replayer::replayWithNoiseBounds() {
 // Referee moves that the physics does not make (the other engineer's referee does):
 // - back_pass / catch_fault: 30 cycles of wait, in the last 5 the referee places players;
 // - free kicks: opponents within 9.15 m (+ size) of the ball are pushed away each cycle.
-std::string Replayer::refereeAction(int k, const std::string& mode, const ReplaySim& sim) const {
+std::string Replayer::refereeAction(int k, const std::string& mode, const ReplayServer& sim) const {
     if (mode != rec_.truth[static_cast<size_t>(k)].playmode) return "";  // trainer changed it
     if (startsWith(mode, "back_pass") || startsWith(mode, "catch_fault")) {
         int start = k;
@@ -95,7 +95,8 @@ std::string Replayer::refereeAction(int k, const std::string& mode, const Replay
     for (const auto& p : sim.players) {
         if (p.info.side == kicker) continue;
         // Players the referee left on the edge of the circle stay there: only inside counts.
-        if ((p.body.pos - sim.ball.pos).norm() < 9.15 + p.body.type->player_size - 1e-4) {
+        const PlayerBody& b = sim.body(p);
+        if ((b.pos - sim.ball().pos).norm() < 9.15 + b.type->player_size - 1e-4) {
             return "referee clears opponents from the free-kick ball";
         }
     }
@@ -105,7 +106,7 @@ std::string Replayer::refereeAction(int k, const std::string& mode, const Replay
 ReplayReport Replayer::run(int first, int last, bool carry, bool bounds) {
     ReplayReport report;
     report.scenario = rec_.scenario.name;
-    ReplaySim sim(rec_, types_, bounds);
+    ReplayServer sim(rec_, bounds);
     const int n = std::min(last, static_cast<int>(rec_.truth.size()) - 1);
     for (int k = 0; k < n; ++k) {
         const TruthStep& now = rec_.truth[static_cast<size_t>(k)];
@@ -114,14 +115,9 @@ ReplayReport Replayer::run(int first, int last, bool carry, bool bounds) {
             if (k >= first) ++report.skipped["no truth line (rcg has none before kick-off)"];
             continue;
         }
+        sim.beginStep();
         if (!carry || k <= first) sim.load(now);
-        sim.mode = now.playmode;
-        sim.skip.clear();
-        sim.trainer_moved = false;
-        sim.holder_released = false;
-        sim.collided = false;
-        sim.ball_accel_budget = 0.0;
-        for (auto& p : sim.players) p.random_outcome = false;
+        else sim.loadMode(now);
 
         if (k == 0) {
             for (const auto& c : rec_.scenario.start) sim.trainerCommand(c);
@@ -134,8 +130,8 @@ ReplayReport Replayer::run(int first, int last, bool carry, bool bounds) {
                 for (const auto& c : *cmds) sim.playerCommand(p, c);
             }
         }
-        const std::string mode_in_step = sim.mode;
-        sim.simulate();
+        const std::string mode_in_step = sim.mode();
+        sim.step();
 
         if (k < first) continue;
         std::string reason = sim.skip;
@@ -193,7 +189,7 @@ ReplayReport Replayer::run(int first, int last, bool carry, bool bounds) {
                        std::fabs(b.y()) > core::field::kHalfWidth + margin;
             };
             if (reason.empty() &&
-                (outside(sim.ball.pos) || outside(Vec2(next.ball.x, next.ball.y)))) {
+                (outside(sim.ball().pos) || outside(Vec2(next.ball.x, next.ball.y)))) {
                 reason = "ball leaves the pitch (referee: drop ball / kick-in)";
             }
         }
@@ -225,15 +221,15 @@ ReplayReport Replayer::run(int first, int last, bool carry, bool bounds) {
         const Vec2 bp(next.ball.x, next.ball.y), bv(next.ball.vx, next.ball.vy);
         const double sp_ball_decay = rec_.init.sp.ball_decay;
         if (!skip_ball) {
-            record(kBallPos, "ball", (sim.ball.pos - bp).norm(), 0.0, sim.ball_pos_budget);
-            record(kBallVel, "ball", (sim.ball.vel - bv).norm(), 0.0,
+            record(kBallPos, "ball", (sim.ball().pos - bp).norm(), 0.0, sim.ball_pos_budget);
+            record(kBallVel, "ball", (sim.ball().vel - bv).norm(), 0.0,
                    sim.ball_pos_budget * sp_ball_decay);
         }
         for (auto& p : sim.players) {
             if (p.info.side == skip_side) continue;
             const TruthPlayer* tp = next.find(p.info.side, p.info.unum);
             if (!tp) continue;
-            const PlayerBody& b = p.body;
+            const PlayerBody& b = sim.body(p);
             const std::string who = p.info.id;
             record(kPos, who, (b.pos - Vec2(tp->x, tp->y)).norm(), 0.0, p.pos_budget);
             record(kVel, who, (b.vel - Vec2(tp->vx, tp->vy)).norm(), 0.0,
@@ -258,18 +254,17 @@ std::vector<PostBounce> Replayer::explainPostBounces() {
         if (!before.present || !after.present) continue;
         for (const auto& tp : after.players) {
             if (tp.flags.find("post_collide") == std::string::npos) continue;
-            ReplaySim sim(rec_, types_, true);
+            ReplayServer sim(rec_, true);
             sim.load(before);
-            sim.mode = before.playmode;
-            ReplaySim::Player* p = sim.find(tp.side, tp.unum);
+            ReplayServer::Player* p = sim.find(tp.side, tp.unum);
             if (!p) continue;
             if (auto* cmds = rec_.scenario.commandsOf(p->info.id, static_cast<int>(k - 1))) {
                 for (const auto& c : *cmds) sim.playerCommand(*p, c);
             }
-            PlayerBody& b = p->body;
-            applyLegs(b, sim.sp, sim.rng);
-            const Vec2 v = ReplaySim::velocityBeforeNoise(b.vel, b.accel, sim.sp.player_accel_max,
-                                                          b.type->player_speed_max);
+            const PlayerBody b = sim.afterLegs(*p);
+            const core::ServerParams& sp = sim.params();
+            const Vec2 v = velocityBeforeNoise(b.vel, b.accel, sp.player_accel_max, b.type->player_speed_max);
+            Rng rng(1);
             PostBounce pb;
             pb.step = static_cast<int>(k - 1);
             pb.who = p->info.id;
@@ -282,7 +277,7 @@ std::vector<PostBounce> Replayer::explainPostBounces() {
                     const double r = pb.max_noise * i / 200.0;
                     const double th = -core::kPi + 2.0 * core::kPi * j / 720.0;
                     const PostStep st = stepWithPosts(b.pos, v + core::polar(r, th),
-                                                      b.type->player_size, sim.sp, sim.rng);
+                                                      b.type->player_size, sp, rng);
                     const double e = std::max((st.pos - truth_pos).norm(),
                                               (st.vel * b.type->player_decay - truth_vel).norm());
                     if (st.collided && e < pb.residual) {

@@ -1,6 +1,6 @@
-// Replays a recorded noise-off scenario through the physics functions: the state of step k
-// from truth.jsonl, the commands of step k from scenario.json (player commands parsed here,
-// trainer moves applied), one simulation step, compared with truth at k+1. Also runs free
+// Replays a recorded scenario through the server: the state of step k from truth.jsonl put
+// into its world, the commands of step k from scenario.json sent as datagrams, one step of
+// Simulation::step, compared with truth at k+1. Also runs free
 // (no re-sync) over a range of steps, to see errors accumulate.
 #pragma once
 
@@ -63,7 +63,7 @@ struct PostBounce {
     double residual = 0.0;   // max(position error, velocity error) for the best draw
 };
 
-struct ReplaySim;
+class ReplayServer;
 
 class Replayer {
   public:
@@ -86,7 +86,7 @@ class Replayer {
 
   private:
     ReplayReport run(int first, int last, bool carry, bool bounds);
-    std::string refereeAction(int k, const std::string& mode, const ReplaySim& sim) const;
+    std::string refereeAction(int k, const std::string& mode, const ReplayServer& sim) const;
 
     const Recording& rec_;
     std::vector<core::PlayerType> types_;

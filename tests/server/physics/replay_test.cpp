@@ -145,7 +145,7 @@ struct TableRow {
 const TableRow kDocumentedTable[] = {
     {"dash_straight", 70, 0}, {"dash_variants", 163, 0}, {"turn_inertia", 48, 0},
     {"turn_neck_view", 62, 0}, {"kick_power", 294, 0}, {"stamina_long", 400, 0},
-    {"tackle", 176, 0},        {"goalie_catch", 155, 22}, {"player_collisions", 215, 0},
+    {"tackle", 176, 0},        {"goalie_catch", 158, 19}, {"player_collisions", 215, 0},
 };
 
 TEST(ServerPhysicsConformance, TableAsDocumented) {
