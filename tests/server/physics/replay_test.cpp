@@ -1,4 +1,4 @@
-// Conformance of the physics with the real rcssserver 19: every noise-off recording replayed
+// Conformance of the server's step with the real rcssserver 19: every noise-off recording replayed
 // one step at a time from its ground truth, and free runs over the longest stretches without
 // trainer intervention (dash_straight, stamina_long, kick_power roll-outs, ...).
 #include <gtest/gtest.h>
