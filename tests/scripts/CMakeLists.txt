@@ -31,7 +31,7 @@ set_tests_properties(scripts_determinism_baseline scripts_determinism_self scrip
 add_test(NAME scripts_match_short_game
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/match_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(scripts_match_short_game PROPERTIES TIMEOUT 300)
-# setup.sh / ensure_packages.sh say nothing when nothing is missing.
+# setup.sh / ensure_packages.sh / experiment.sh say nothing when nothing is missing.
 add_test(NAME scripts_quiet_setup
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quiet_setup_test.sh ${PROJECT_SOURCE_DIR})
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quiet_setup_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
 set_tests_properties(scripts_quiet_setup PROPERTIES TIMEOUT 60)
