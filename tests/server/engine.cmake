@@ -8,6 +8,7 @@ add_executable(fuzzball_server_tests
   ${CMAKE_CURRENT_LIST_DIR}/simulation_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/reliability_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/synch_timer_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/real_time_timer_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/protocol_version_test.cpp)
 target_link_libraries(fuzzball_server_tests PRIVATE fuzzball_server GTest::gtest GTest::gtest_main
   Threads::Threads)
@@ -76,3 +77,9 @@ foreach(sig INT TERM)
 endforeach()
 set_tests_properties(server_cli_unknown_option server_cli_logs_closed_on_sigINT
   server_cli_logs_closed_on_sigTERM PROPERTIES TIMEOUT 120)
+
+# Without the shared folder the recording-based tests fail in CI and skip elsewhere.
+add_test(NAME server_recordings_missing_in_ci
+  COMMAND ${CMAKE_CURRENT_LIST_DIR}/recordings_in_ci_test.sh $<TARGET_FILE:server_physics_replay_test>
+          ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/conformance.py $<TARGET_FILE:fuzzball-server>)
+set_tests_properties(server_recordings_missing_in_ci PROPERTIES TIMEOUT 60)
