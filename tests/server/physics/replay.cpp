@@ -76,33 +76,78 @@ ReplayReport Replayer::replayWithNoiseBounds() {
     return run(0, static_cast<int>(rec_.truth.size()) - 1, false, true);
 }
 
-// Referee moves that the physics does not make (the other engineer's referee does):
-// - back_pass / catch_fault: 30 cycles of wait, in the last 5 the referee places players;
-// - free kicks: opponents within 9.15 m (+ size) of the ball are pushed away each cycle.
-std::string Replayer::refereeAction(int k, const std::string& mode, const ReplayServer& sim) const {
-    if (mode != rec_.truth[static_cast<size_t>(k)].playmode) return "";  // trainer changed it
-    if (startsWith(mode, "back_pass") || startsWith(mode, "catch_fault")) {
-        int start = k;
-        while (start > 0 && rec_.truth[static_cast<size_t>(start - 1)].playmode == mode) --start;
-        // The referee's timer counts from the step that changed the mode (start - 1).
-        const int timer = k - start + 2;
-        if (timer > 30 - 5) return "referee places players (" + mode + " wait, clear phase)";
-        return "";
+// Noise-bound mode: why a step's recorded result may lie outside the noise we bound, or "".
+std::string Replayer::noiseSkipReason(const ReplayServer& sim, const TruthStep& next) const {
+    for (const auto& p : sim.players)
+        if (p.random_outcome) return "tackle / catch outcome is a random draw";
+    bool collision = sim.collided, post = false;
+    for (const auto& tp : next.players) {
+        collision |= tp.flags.find("ball_collide") != std::string::npos ||
+                     tp.flags.find("player_collide") != std::string::npos;
+        post |= tp.flags.find("post_collide") != std::string::npos;
     }
-    const bool free_kick = freeKickMode(mode) || startsWith(mode, "indirect_free_kick");
-    if (!free_kick) return "";
-    const char kicker = mode.back();
-    for (const auto& p : sim.players) {
-        if (p.info.side == kicker) continue;
-        // Players the referee left on the edge of the circle stay there: only inside counts.
-        const PlayerBody& b = sim.body(p);
-        if ((b.pos - sim.ball().pos).norm() < 9.15 + b.type->player_size - 1e-4) {
-            return "referee clears opponents from the free-kick ball";
-        }
-    }
+    if (collision) return "collision (its outcome depends on the noise)";
+    if (post) return "goal-post bounce (amplifies the noise; see PostBouncesExplainedByNoise)";
+    // The touch referee acts once the ball is wholly over a line (TouchRef uses the ball
+    // size): whether the noisy ball got there is a draw.
+    const double margin = rec_.init.sp.ball_size;
+    auto outside = [margin](const Vec2& b) {
+        return std::fabs(b.x()) > core::field::kHalfLength + margin ||
+               std::fabs(b.y()) > core::field::kHalfWidth + margin;
+    };
+    if (outside(sim.ball().pos) || outside(Vec2(next.ball.x, next.ball.y)))
+        return "ball leaves the pitch (referee: drop ball / kick-in)";
     return "";
 }
 
+// The recorded commands of step k: the trainer's first (and the start commands at step 0),
+// then each player's in scenario order.
+void Replayer::sendCommands(ReplayServer& sim, int k) const {
+    if (k == 0)
+        for (const auto& c : rec_.scenario.start) sim.trainerCommand(c);
+    if (auto* cmds = rec_.scenario.commandsOf("trainer", k))
+        for (const auto& c : *cmds) sim.trainerCommand(c);
+    for (auto& p : sim.players)
+        if (auto* cmds = rec_.scenario.commandsOf(p.info.id, k))
+            for (const auto& c : *cmds) sim.playerCommand(p, c);
+}
+
+// The server after step k against the truth of step k+1: the play mode its referee called,
+// the ball and every body, each quantity within its tolerance (plus the noise budget).
+void Replayer::compare(const ReplayServer& sim, const TruthStep& next, int k, ReplayReport& report) const {
+    auto record = [&](int q, const std::string& who, double err, double truth_value, double budget = 0.0) {
+        if (err > report.worst[q]) {
+            report.worst[q] = err;
+            report.worst_step[q] = k;
+        }
+        if (budget > 0.0)
+            report.worst_budget_use = std::max(report.worst_budget_use, err / (budget + tolerance(q, truth_value)));
+        const double allowed = tolerance(q, truth_value) + budget;
+        if (err > allowed) report.mismatches.push_back(Mismatch{k, who + " " + quantityName(q), err, allowed});
+    };
+    if (sim.mode() != next.playmode)
+        report.mismatches.push_back(Mismatch{k, "play mode " + sim.mode() + " (recorded " + next.playmode + ")", 1.0, 0.0});
+    const Vec2 bp(next.ball.x, next.ball.y), bv(next.ball.vx, next.ball.vy);
+    record(kBallPos, "ball", (sim.ball().pos - bp).norm(), 0.0, sim.ball_pos_budget);
+    record(kBallVel, "ball", (sim.ball().vel - bv).norm(), 0.0, sim.ball_pos_budget * rec_.init.sp.ball_decay);
+    for (const auto& p : sim.players) {
+        const TruthPlayer* tp = next.find(p.info.side, p.info.unum);
+        if (!tp) continue;
+        const PlayerBody& b = sim.body(p);
+        const std::string& who = p.info.id;
+        record(kPos, who, (b.pos - Vec2(tp->x, tp->y)).norm(), 0.0, p.pos_budget);
+        record(kVel, who, (b.vel - Vec2(tp->vx, tp->vy)).norm(), 0.0, p.pos_budget * b.type->player_decay);
+        record(kBody, who, angleDiffDeg(rad2deg(b.body), tp->body), 0.0, rad2deg(p.body_budget));
+        record(kNeck, who, angleDiffDeg(rad2deg(b.neck), tp->neck), 0.0);
+        record(kStamina, who, std::fabs(b.stamina - tp->stamina), tp->stamina);
+        record(kEffort, who, std::fabs(b.effort - tp->effort), tp->effort);
+        record(kRecovery, who, std::fabs(b.recovery - tp->recovery), tp->recovery);
+        record(kCapacity, who, std::fabs(b.capacity - tp->capacity), tp->capacity);
+    }
+}
+
+// The server's own referee acts in the think phase and the step as rcssserver's did, so
+// every step is compared, the referee's placements and play modes included.
 ReplayReport Replayer::run(int first, int last, bool carry, bool bounds) {
     ReplayReport report;
     report.scenario = rec_.scenario.name;
@@ -118,130 +163,19 @@ ReplayReport Replayer::run(int first, int last, bool carry, bool bounds) {
         sim.beginStep();
         if (!carry || k <= first) sim.load(now);
         else sim.loadMode(now);
-
-        if (k == 0) {
-            for (const auto& c : rec_.scenario.start) sim.trainerCommand(c);
-        }
-        if (auto* cmds = rec_.scenario.commandsOf("trainer", k)) {
-            for (const auto& c : *cmds) sim.trainerCommand(c);
-        }
-        for (auto& p : sim.players) {
-            if (auto* cmds = rec_.scenario.commandsOf(p.info.id, k)) {
-                for (const auto& c : *cmds) sim.playerCommand(p, c);
-            }
-        }
-        const std::string mode_in_step = sim.mode();
+        sendCommands(sim, k);
         sim.step();
-
         if (k < first) continue;
         std::string reason = sim.skip;
-        if (reason.empty()) reason = refereeAction(k, mode_in_step, sim);
-        // At a play-mode change the referee may move objects; what it moves is left out.
-        char skip_side = 0;  // players of this side are not compared
-        bool skip_ball = false;
-        std::string partial_note;
-        if (reason.empty() && next.playmode != mode_in_step) {
-            const std::string change = mode_in_step + " -> " + next.playmode;
-            if (startsWith(next.playmode, "goalie_catch_ball_")) {
-                // Caught: the free-kick referee clears the catcher's opponents off the ball.
-                skip_side = next.playmode.back() == 'l' ? 'r' : 'l';
-                partial_note =
-                    "play mode " + change + ": opponents (cleared by the referee) not compared";
-            } else if (startsWith(next.playmode, "back_pass_")) {
-                // The referee puts the ball of the indirect free kick outside the goal area.
-                skip_ball = true;
-                partial_note =
-                    "play mode " + change + ": ball (placed by the referee) not compared";
-            } else if (next.playmode == "play_on" || startsWith(next.playmode, "catch_fault_") ||
-                       startsWith(next.playmode, "free_kick_") ||
-                       startsWith(next.playmode, "indirect_free_kick_")) {
-                partial_note = "play mode " + change + ": compared in full";
-            } else {
-                reason = "play mode " + change + " (referee)";
-            }
-        }
-        if (reason.empty() && (mode_in_step == "before_kick_off" || mode_in_step == "time_over")) {
-            reason = "mode " + mode_in_step;
-        }
-        if (reason.empty() && bounds) {
-            for (const auto& p : sim.players) {
-                if (p.random_outcome) reason = "tackle / catch outcome is a random draw";
-            }
-            bool truth_collision = false;
-            for (const auto& tp : next.players) {
-                truth_collision |= tp.flags.find("ball_collide") != std::string::npos ||
-                                   tp.flags.find("player_collide") != std::string::npos;
-            }
-            if (reason.empty() && (sim.collided || truth_collision)) {
-                reason = "collision (its outcome depends on the noise)";
-            }
-            bool post = false;
-            for (const auto& tp : next.players)
-                post |= tp.flags.find("post_collide") != std::string::npos;
-            if (reason.empty() && post) {
-                reason = "goal-post bounce (amplifies the noise; see PostBouncesExplainedByNoise)";
-            }
-            // The touch referee acts once the ball is wholly over a line (TouchRef uses the
-            // ball size); the drop ball puts it back on the line.
-            const double margin = rec_.init.sp.ball_size;
-            auto outside = [margin](const Vec2& b) {
-                return std::fabs(b.x()) > core::field::kHalfLength + margin ||
-                       std::fabs(b.y()) > core::field::kHalfWidth + margin;
-            };
-            if (reason.empty() &&
-                (outside(sim.ball().pos) || outside(Vec2(next.ball.x, next.ball.y)))) {
-                reason = "ball leaves the pitch (referee: drop ball / kick-in)";
-            }
-        }
+        if (reason.empty() && bounds) reason = noiseSkipReason(sim, next);
         if (!reason.empty()) {
             ++report.skipped[reason];
             continue;
         }
-        if (!partial_note.empty()) {
-            ++report.partial[partial_note];
-            report.partial_steps.push_back(k);
-        }
         ++report.compared;
         report.compared_steps.push_back(k);
         if (sim.trainer_moved) ++report.with_trainer_moves;
-
-        auto record = [&](int q, const std::string& who, double err, double truth_value,
-                          double budget = 0.0) {
-            if (err > report.worst[q]) {
-                report.worst[q] = err;
-                report.worst_step[q] = k;
-            }
-            if (budget > 0.0)
-                report.worst_budget_use =
-                    std::max(report.worst_budget_use, err / (budget + tolerance(q, truth_value)));
-            const double allowed = tolerance(q, truth_value) + budget;
-            if (err > allowed)
-                report.mismatches.push_back(Mismatch{k, who + " " + quantityName(q), err, allowed});
-        };
-        const Vec2 bp(next.ball.x, next.ball.y), bv(next.ball.vx, next.ball.vy);
-        const double sp_ball_decay = rec_.init.sp.ball_decay;
-        if (!skip_ball) {
-            record(kBallPos, "ball", (sim.ball().pos - bp).norm(), 0.0, sim.ball_pos_budget);
-            record(kBallVel, "ball", (sim.ball().vel - bv).norm(), 0.0,
-                   sim.ball_pos_budget * sp_ball_decay);
-        }
-        for (auto& p : sim.players) {
-            if (p.info.side == skip_side) continue;
-            const TruthPlayer* tp = next.find(p.info.side, p.info.unum);
-            if (!tp) continue;
-            const PlayerBody& b = sim.body(p);
-            const std::string who = p.info.id;
-            record(kPos, who, (b.pos - Vec2(tp->x, tp->y)).norm(), 0.0, p.pos_budget);
-            record(kVel, who, (b.vel - Vec2(tp->vx, tp->vy)).norm(), 0.0,
-                   p.pos_budget * b.type->player_decay);
-            record(kBody, who, angleDiffDeg(rad2deg(b.body), tp->body), 0.0,
-                   rad2deg(p.body_budget));
-            record(kNeck, who, angleDiffDeg(rad2deg(b.neck), tp->neck), 0.0);
-            record(kStamina, who, std::fabs(b.stamina - tp->stamina), tp->stamina);
-            record(kEffort, who, std::fabs(b.effort - tp->effort), tp->effort);
-            record(kRecovery, who, std::fabs(b.recovery - tp->recovery), tp->recovery);
-            record(kCapacity, who, std::fabs(b.capacity - tp->capacity), tp->capacity);
-        }
+        compare(sim, next, k, report);
     }
     return report;
 }
@@ -299,11 +233,6 @@ std::vector<std::pair<int, int>> freeSegments(const ReplayReport& report, const 
         if (!std::binary_search(report.compared_steps.begin(), report.compared_steps.end(), k))
             return false;
         if (k == 0 && !rec.scenario.start.empty()) return false;
-        // After a referee move the carried state would differ from the truth for good.
-        if (std::find(report.partial_steps.begin(), report.partial_steps.end(), k) !=
-            report.partial_steps.end()) {
-            return false;
-        }
         return rec.scenario.commandsOf("trainer", k) == nullptr;
     };
     const int n = static_cast<int>(rec.truth.size()) - 1;

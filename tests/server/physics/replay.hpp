@@ -42,12 +42,10 @@ struct ReplayReport {
     std::string scenario;
     int compared = 0;
     std::map<std::string, int> skipped;  // reason -> steps
-    std::map<std::string, int> partial;  // compared steps with something left out, and why
     double worst[kQuantityCount] = {};
     int worst_step[kQuantityCount] = {};
     std::vector<Mismatch> mismatches;
     std::vector<int> compared_steps;
-    std::vector<int> partial_steps;
     // Steps compared only because the trainer's moves of that step were applied first.
     int with_trainer_moves = 0;
     double worst_budget_use = 0.0;  // noise-bound mode: max error / allowed
@@ -86,14 +84,15 @@ class Replayer {
 
   private:
     ReplayReport run(int first, int last, bool carry, bool bounds);
-    std::string refereeAction(int k, const std::string& mode, const ReplayServer& sim) const;
+    void sendCommands(ReplayServer& sim, int k) const;
+    std::string noiseSkipReason(const ReplayServer& sim, const TruthStep& next) const;
+    void compare(const ReplayServer& sim, const TruthStep& next, int k, ReplayReport& report) const;
 
     const Recording& rec_;
     std::vector<core::PlayerType> types_;
 };
 
-// Consecutive runs of steps with no trainer command and nothing skipped or only partly
-// compared in `report`, as
+// Consecutive runs of steps with no trainer command and nothing skipped in `report`, as
 // [first, last) ranges of at least `min_len` steps.
 std::vector<std::pair<int, int>> freeSegments(const ReplayReport& report, const Recording& rec,
                                               int min_len);

@@ -42,10 +42,6 @@ Vec2 velocityBeforeNoise(Vec2 vel, Vec2 accel, double max_accel, double max_spee
 
 bool startsWith(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
-bool freeKickMode(const std::string& pm) {
-    return startsWith(pm, "goalie_catch_ball_") || pm == "free_kick_l" || pm == "free_kick_r";
-}
-
 ReplayServer::ReplayServer(const Recording& rec, bool noise_bounds)
     : rec_(rec), bounds_(noise_bounds), outbox_(std::make_unique<DiscardingOutbox>()) {
     SimulationOptions o;

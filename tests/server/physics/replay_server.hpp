@@ -15,9 +15,6 @@
 namespace fuzzball::server::physics::testing {
 
 bool startsWith(const std::string& s, const char* prefix);
-// The fullstate pmode names of free kicks ("goalie_catch_ball_l" is free_kick_l with the
-// goalie holding the ball).
-bool freeKickMode(const std::string& pm);
 // The velocity a body's _inc reaches before the noise: capped acceleration, then capped speed.
 Vec2 velocityBeforeNoise(Vec2 vel, Vec2 accel, double max_accel, double max_speed);
 
