@@ -1,14 +1,16 @@
 // The player client runtime (agent/client.cpp) against a fake server on loopback UDP: the
 // init handshake through the per-client port, one decision per (think) answered with
 // (done), (error ...) and (warning ...) replies counted and never fatal, time_over ending
-// the client with (bye) and Brain::shutdown.
+// the client with (bye) and Brain::shutdown; in real-time mode the sense_body -> see wait.
 #include <gtest/gtest.h>
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <future>
+#include <thread>
 #include <optional>
 #include <string>
 #include <vector>
@@ -199,6 +201,98 @@ TEST(AgentClient, SilentServerEndsWithServerSilent) {
     ASSERT_TRUE(reason);
     EXPECT_EQ(*reason, ShutdownReason::ServerSilent);
     EXPECT_EQ(decisions, 0);
+}
+
+// A sense_body of cycle `time` (the fields the parser wants).
+std::string senseBody(int time) {
+    return "(sense_body " + std::to_string(time) +
+           " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) (kick 0) "
+           "(dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0) "
+           "(change_focus 0) (arm (movable 0) (expires 0) (target 0 0) (count 0)) (focus (target "
+           "none) (count 0)) (tackle (expires 0) (count 0)) (collision none) (foul (charged 0) "
+           "(card none)) (focus_point 0 0))";
+}
+std::string see(int time) { return "(see " + std::to_string(time) + " ((b) 10 0 0 0))"; }
+
+// Notes the sense_body and see messages it got ("sb3", "see2"); at each decision, what it
+// had got by then.
+struct CycleBrain : Brain {
+    std::vector<std::string> got;
+    std::vector<std::vector<std::string>>* decisions;
+    void onMessage(const core::ServerMessage& m) override {
+        if (const auto* sb = std::get_if<core::msg::SenseBodyMessage>(&m)) got.push_back("sb" + std::to_string(sb->time));
+        if (const auto* s = std::get_if<core::msg::SeeMessage>(&m)) got.push_back("see" + std::to_string(s->time));
+    }
+    void decide(ActionEffector& out) override {
+        decisions->push_back(got);
+        out.setBody(core::cmd::Turn{10.0});
+    }
+    void commandsSent(const std::vector<core::PlayerCommand>&) override {}
+    void shutdown(ShutdownReason) override {}
+};
+
+// Real-time mode (no (think), no synch_mode): a sense_body opens the cycle; the client decides
+// when that cycle's see arrives, or see_wait_ms after the sense_body without it; once a cycle,
+// and a see of another cycle is no trigger. Datagrams sent back to back decide the order:
+// a cycle whose next sense_body comes before its see or its deadline gets no decision.
+TEST(AgentClient, RealTimeDecidesOnTheCyclesSeeOrAfterTheSeeWait) {
+    using Clock = std::chrono::steady_clock;
+    UdpSocket init_port, peer;
+    ASSERT_TRUE(init_port.ok() && peer.ok());
+    constexpr int kSeeWaitMs = 90;
+    struct Replies {
+        std::vector<std::string> text;
+        Clock::duration after_sb2{};  // from sending sense_body 2 to the reply of cycle 2
+    };
+    auto server = std::async(std::launch::async, [&]() {
+        Replies r;
+        sockaddr_in client{}, from{};
+        const auto init = init_port.receive(&client);
+        if (!init || init->rfind("(init ", 0) != 0) return r;
+        peer.send("(init l 2 play_on)", client);
+        // Cycle 1 with its see (decided at once), cycle 2 without one.
+        peer.send(senseBody(1), client);
+        peer.send(see(1), client);
+        peer.send(senseBody(2), client);
+        const auto sb2 = Clock::now();
+        r.text.push_back(peer.receive(&from).value_or("<nothing>"));
+        r.text.push_back(peer.receive(&from).value_or("<nothing>"));
+        r.after_sb2 = Clock::now() - sb2;
+        // Cycle 2's see, too late: no second decision. Cycle 3 with a stale see, cut short
+        // by cycle 4, which gets no see.
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        peer.send(see(2), client);
+        peer.send(senseBody(3), client);
+        peer.send(see(2), client);
+        peer.send(senseBody(4), client);
+        r.text.push_back(peer.receive(&from).value_or("<nothing>"));
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        peer.send("(hear 4 referee time_over)", client);
+        r.text.push_back(peer.receive(&from).value_or("<nothing>"));
+        return r;
+    });
+    ClientOptions o;
+    o.port = init_port.port();
+    o.server_wait_seconds = 3;
+    o.see_wait_ms = kSeeWaitMs;
+    std::vector<std::vector<std::string>> decisions;
+    const ClientExit exit = runClient(o, [&](const core::msg::InitReply&) {
+        auto b = std::make_unique<CycleBrain>();
+        b->decisions = &decisions;
+        return b;
+    });
+    const Replies r = server.get();
+    EXPECT_EQ(exit, ClientExit::Finished);
+    ASSERT_EQ(r.text.size(), 4u);
+    for (size_t i = 0; i < 3; ++i) EXPECT_TRUE(endsWith(r.text[i], "(turn 10)")) << i << ": " << r.text[i];
+    EXPECT_TRUE(endsWith(r.text[3], "(bye)")) << r.text[3];
+    EXPECT_GE(r.after_sb2, std::chrono::milliseconds(kSeeWaitMs));
+    const std::vector<std::vector<std::string>> expected = {
+        {"sb1", "see1"},                                    // the see of the cycle
+        {"sb1", "see1", "sb2"},                             // see_wait_ms without a see
+        {"sb1", "see1", "sb2", "see2", "sb3", "see2", "sb4"},  // the same, after a stale see
+    };
+    EXPECT_EQ(decisions, expected);
 }
 
 }  // namespace
