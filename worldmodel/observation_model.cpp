@@ -19,12 +19,6 @@ void ObservationModel::setParams(const core::ServerParams& sp) {
     dir_sigma_rad_ = core::deg2rad(1.0) / kSqrt12;
 }
 
-double ObservationModel::quantizeDistance(double d, ObjectKind kind) const {
-    const double step = kind == ObjectKind::Landmark ? step_landmark_ : step_movable_;
-    const double q = std::exp(core::quantize(std::log(d + core::kEps), step));
-    return core::quantize(q, kPrintStep);
-}
-
 // The true distances printing `observed` are the union of the log cells k whose centre
 // exp(k*step) rounds to `observed`: [exp((kmin-.5)step), exp((kmax+.5)step)).
 Estimate ObservationModel::logQuantInverse(double observed, double log_step) const {

@@ -36,10 +36,6 @@ public:
     // Tangential speed (m/cycle, positive counter-clockwise) from DIRCHG (degrees/cycle).
     Estimate tangentialSpeed(double dirchg_deg, double dist) const;
 
-    // The server's own forward model (for synthetic tests): printed distance of an object
-    // at true distance d seen from its own focus point.
-    double quantizeDistance(double d, ObjectKind kind) const;
-
 private:
     Estimate logQuantInverse(double observed, double log_step) const;
 
