@@ -59,10 +59,7 @@ double tolerance(int q, double truth_value) {
 
 // ---- driver --------------------------------------------------------------------------
 
-Replayer::Replayer(const Recording& rec)
-    : rec_(rec),
-      types_(generatePlayerTypes(rec.init.sp, rec.init.pp,
-                                 static_cast<unsigned int>(rec.init.pp.random_seed))) {}
+Replayer::Replayer(const Recording& rec) : rec_(rec) {}
 
 ReplayReport Replayer::replayOneStep() {
     return run(0, static_cast<int>(rec_.truth.size()) - 1, false, false);

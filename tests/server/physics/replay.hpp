@@ -1,7 +1,7 @@
 // Replays a recorded scenario through the server: the state of step k from truth.jsonl put
 // into its world, the commands of step k from scenario.json sent as datagrams, one step of
-// Simulation::step, compared with truth at k+1. Also runs free
-// (no re-sync) over a range of steps, to see errors accumulate.
+// Simulation::step, compared with truth at k+1. Also runs free (no re-sync) over a range of
+// steps, to see errors accumulate.
 #pragma once
 
 #include <map>
@@ -80,8 +80,6 @@ class Replayer {
     // Every player step flagged post_collide in the recording (noisy scenarios).
     std::vector<PostBounce> explainPostBounces();
 
-    const std::vector<core::PlayerType>& types() const { return types_; }
-
   private:
     ReplayReport run(int first, int last, bool carry, bool bounds);
     void sendCommands(ReplayServer& sim, int k) const;
@@ -89,7 +87,6 @@ class Replayer {
     void compare(const ReplayServer& sim, const TruthStep& next, int k, ReplayReport& report) const;
 
     const Recording& rec_;
-    std::vector<core::PlayerType> types_;
 };
 
 // Consecutive runs of steps with no trainer command and nothing skipped in `report`, as
