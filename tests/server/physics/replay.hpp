@@ -1,7 +1,7 @@
-// Replays a recorded noise-off scenario through the physics functions: the state of step k
-// from truth.jsonl, the commands of step k from scenario.json (player commands parsed here,
-// trainer moves applied), one simulation step, compared with truth at k+1. Also runs free
-// (no re-sync) over a range of steps, to see errors accumulate.
+// Replays a recorded scenario through the server: the state of step k from truth.jsonl put
+// into its world, the commands of step k from scenario.json sent as datagrams, one step of
+// Simulation::step, compared with truth at k+1. Also runs free (no re-sync) over a range of
+// steps, to see errors accumulate.
 #pragma once
 
 #include <map>
@@ -42,12 +42,10 @@ struct ReplayReport {
     std::string scenario;
     int compared = 0;
     std::map<std::string, int> skipped;  // reason -> steps
-    std::map<std::string, int> partial;  // compared steps with something left out, and why
     double worst[kQuantityCount] = {};
     int worst_step[kQuantityCount] = {};
     std::vector<Mismatch> mismatches;
     std::vector<int> compared_steps;
-    std::vector<int> partial_steps;
     // Steps compared only because the trainer's moves of that step were applied first.
     int with_trainer_moves = 0;
     double worst_budget_use = 0.0;  // noise-bound mode: max error / allowed
@@ -63,7 +61,7 @@ struct PostBounce {
     double residual = 0.0;   // max(position error, velocity error) for the best draw
 };
 
-struct ReplaySim;
+class ReplayServer;
 
 class Replayer {
   public:
@@ -82,18 +80,16 @@ class Replayer {
     // Every player step flagged post_collide in the recording (noisy scenarios).
     std::vector<PostBounce> explainPostBounces();
 
-    const std::vector<core::PlayerType>& types() const { return types_; }
-
   private:
     ReplayReport run(int first, int last, bool carry, bool bounds);
-    std::string refereeAction(int k, const std::string& mode, const ReplaySim& sim) const;
+    void sendCommands(ReplayServer& sim, int k) const;
+    std::string noiseSkipReason(const ReplayServer& sim, const TruthStep& next) const;
+    void compare(const ReplayServer& sim, const TruthStep& next, int k, ReplayReport& report) const;
 
     const Recording& rec_;
-    std::vector<core::PlayerType> types_;
 };
 
-// Consecutive runs of steps with no trainer command and nothing skipped or only partly
-// compared in `report`, as
+// Consecutive runs of steps with no trainer command and nothing skipped in `report`, as
 // [first, last) ranges of at least `min_len` steps.
 std::vector<std::pair<int, int>> freeSegments(const ReplayReport& report, const Recording& rec,
                                               int min_len);
