@@ -15,7 +15,13 @@ struct BaselineParams {
     double pressed_m = 4.0;           // an opponent this near presses the ball
     double own_area_clear_x = -17.5;  // pressed behind this x with no safe pass: clear
     double pass_gain_m = 3.0;         // unpressed, a pass must gain this much ground over us
-    skills::OptionParams options;     // how passes, shots and dribbles are judged
+    skills::OptionParams options = plainPassesOnly();  // how passes, shots and dribbles are judged
+
+    static skills::OptionParams plainPassesOnly() {
+        skills::OptionParams o;
+        o.through_passes = false;  // as config/team.yaml ships: through passes lose the ball
+        return o;
+    }
 };
 
 class BaselineDecision : public Decision {

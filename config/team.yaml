@@ -118,8 +118,10 @@ baseline:
   # Through passes (through_passes: true | false) aim through_lead_m (m) ahead of the
   # receiver (toward their goal) and arrive at through_end_speed (m/cycle); they must be
   # safe by through_extra_safety_cycles more than pass_safety_cycles. Plain passes arrive
-  # at pass_end_speed.
-  through_passes: true
+  # at pass_end_speed. (Against helios-base through passes were kept 57 % of the time,
+  # plain ones 90 %; without them 1.6 goals a game fewer against, p = 0.08 over two
+  # 12-game pairs: docs/strength.md.)
+  through_passes: false
   through_extra_safety_cycles: 0
   through_lead_m: 6.0
   pass_end_speed: 0.9
