@@ -26,32 +26,30 @@ constexpr Grid kX{-53.0, 0.05, 2121};
 constexpr Grid kY{-35.0, 0.05, 1401};
 constexpr Grid kV{-3.0, 0.01, 601};
 
+// The number after a one-letter tag ("c12", "p7"): one or two digits and nothing else.
+std::optional<int> taggedNumber(std::string_view text, char tag) {
+    if (text.size() < 2 || text.size() > 3 || text[0] != tag) return std::nullopt;
+    int n = 0;
+    for (const char c : text.substr(1)) {
+        if (c < '0' || c > '9') return std::nullopt;
+        n = n * 10 + (c - '0');
+    }
+    return n;
+}
+
 }  // namespace
 
 std::string encodeClaim(int cycles) { return "c" + std::to_string(std::clamp(cycles, 0, 99)); }
 
-std::optional<int> decodeClaim(std::string_view text) {
-    if (text.size() < 2 || text.size() > 3 || text[0] != 'c') return std::nullopt;
-    int cycles = 0;
-    for (const char c : text.substr(1)) {
-        if (c < '0' || c > '9') return std::nullopt;
-        cycles = cycles * 10 + (c - '0');
-    }
-    return cycles;
-}
+std::optional<int> decodeClaim(std::string_view text) { return taggedNumber(text, 'c'); }
 
 std::string encodePass(int receiver_unum) {
     return "p" + std::to_string(std::clamp(receiver_unum, 1, 11));
 }
 
 std::optional<int> decodePass(std::string_view text) {
-    if (text.size() < 2 || text.size() > 3 || text[0] != 'p') return std::nullopt;
-    int unum = 0;
-    for (const char c : text.substr(1)) {
-        if (c < '0' || c > '9') return std::nullopt;
-        unum = unum * 10 + (c - '0');
-    }
-    if (unum < 1 || unum > 11 || (text.size() == 3 && text[1] == '0')) return std::nullopt;
+    const std::optional<int> unum = taggedNumber(text, 'p');
+    if (!unum || *unum < 1 || *unum > 11 || (text.size() == 3 && text[1] == '0')) return std::nullopt;
     return unum;
 }
 
