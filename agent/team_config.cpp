@@ -2,6 +2,7 @@
 #include "agent/team_config.hpp"
 
 #include <filesystem>
+#include <fstream>
 
 #include "agent/decision.hpp"
 #include "agent/yaml_reader.hpp"
@@ -10,17 +11,15 @@ namespace fuzzball::agent {
 
 namespace fs = std::filesystem;
 
-core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
-    YamlReader r(path);
-    YAML::Node root;
-    if (!r.load(root)) return r.error();
-    TeamConfig c;
-    c.file = path;
+namespace {
+
+// The top-level names, the client timing and the role logic; the formation file's name
+// (relative to team.yaml's folder) goes to `formation`.
+void readTopAndClient(YamlReader& r, const YAML::Node& root, TeamConfig& c, std::string& formation) {
     r.onlyKeys(root, "", {"decision", "formation", "log_level", "client", "roles", "set_plays",
                           "baseline", "stamina", "goalie", "tackle", "opponents", "fullstate", "coach"});
     // coach: read and validated by fuzzball-coach (coach/coach_config.cpp).
     r.text(root, "", "decision", c.decision, decisionNames(), true);
-    std::string formation = "formation.yaml";
     r.text(root, "", "formation", formation, {}, true);
     r.text(root, "", "log_level", c.log_level, {"trace", "debug", "info", "warn", "error", "off"});
 
@@ -31,7 +30,9 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.integer(client, "client", "server_wait_seconds", c.server_wait_seconds, 1, 3600);
     r.integer(client, "client", "see_wait_ms", c.see_wait_ms, 0, 90);
     r.boolean(client, "client", "announce_kicks", c.announce_kicks);
+}
 
+void readRoles(YamlReader& r, const YAML::Node& root, TeamConfig& c) {
     const YAML::Node roles = r.child(root, "", "roles", false);
     r.onlyKeys(roles, "roles", {"position_value_weight_cycles", "tie_margin_cycles",
                                 "keep_bonus_cycles", "max_teammate_age_cycles",
@@ -46,7 +47,10 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.number(roles, "roles", "tie_margin_cycles", c.roles.tie_margin_cycles, 0, 20);
     r.number(roles, "roles", "keep_bonus_cycles", c.roles.keep_bonus_cycles, 0, 20);
     r.integer(roles, "roles", "max_teammate_age_cycles", c.roles.max_teammate_age_cycles, 0, 200);
+}
 
+// Set plays, what we assume of opponents, the fullstate parts used, tackles.
+void readPlayAndModels(YamlReader& r, const YAML::Node& root, TeamConfig& c) {
     const YAML::Node sp = r.child(root, "", "set_plays", false);
     r.onlyKeys(sp, "set_plays", {"taker_wait_cycles", "taker_timeout_cycles", "clearance_m"});
     r.integer(sp, "set_plays", "taker_wait_cycles", c.set_plays.taker_wait_cycles, 0, 90);
@@ -77,7 +81,9 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     c.tackle.through_opponent = through == "always"             ? skills::TackleThrough::Always
                                 : through == "outside_our_area" ? skills::TackleThrough::OutsideOurArea
                                                                 : skills::TackleThrough::Never;
+}
 
+void readBaseline(YamlReader& r, const YAML::Node& root, TeamConfig& c) {
     const YAML::Node b = r.child(root, "", "baseline", false);
     r.onlyKeys(b, "baseline", {"shoot_distance_m", "pass_min_m", "pass_max_m", "pass_back_m",
                                "max_teammate_age", "pressed_m", "own_area_clear_x", "pass_gain_m",
@@ -106,7 +112,9 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.number(b, "baseline", "dribble_kick_m", op.dribble_kick_m, 0.5, 10);
     if (op.pass_min_m >= op.pass_max_m)
         r.fail("baseline.pass_min_m", "must be below baseline.pass_max_m");
+}
 
+void readStaminaAndGoalie(YamlReader& r, const YAML::Node& root, TeamConfig& c) {
     const YAML::Node st = r.child(root, "", "stamina", false);
     r.onlyKeys(st, "stamina", {"chase_reserve", "position_reserve", "goalie_guard_reserve",
                                "urgent_ball_dist_m", "capacity_share", "min_position_power"});
@@ -131,14 +139,37 @@ core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
     r.number(g, "goalie", "watch_ball_within_m", c.goalie.watch_ball_within_m, 0, 120);
     r.number(g, "goalie", "leave_goal_margin_cycles", c.goalie.leave_goal_margin_cycles, 0, 20);
     r.integer(g, "goalie", "kick_out_wait_cycles", c.goalie.kick_out_wait_cycles, 0, 90);
+}
 
+}  // namespace
+
+core::Result<TeamConfig> readTeamConfig(std::istream& in, const std::string& path) {
+    YamlReader r(path);
+    YAML::Node root;
+    if (!r.parse(in, root)) return r.error();
+    TeamConfig c;
+    c.file = path;
+    std::string formation = "formation.yaml";
+    readTopAndClient(r, root, c, formation);
+    readRoles(r, root, c);
+    readPlayAndModels(r, root, c);
+    readBaseline(r, root, c);
+    readStaminaAndGoalie(r, root, c);
     if (!r.ok()) return r.error();
     fs::path fp(formation);
     if (fp.is_relative()) fp = fs::path(path).parent_path() / fp;
     c.formation_file = fp.lexically_normal().string();
-    auto f = loadFormation(c.formation_file);
+    return c;
+}
+
+core::Result<TeamConfig> loadTeamConfig(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) return core::makeError(path + ": cannot open the file");
+    auto c = readTeamConfig(in, path);
+    if (!c) return c;
+    auto f = loadFormation(c->formation_file);
     if (!f) return f.error();
-    c.formation = *f;
+    c->formation = *f;
     return c;
 }
 

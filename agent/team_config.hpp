@@ -3,6 +3,7 @@
 // here equal to the shipped file's; loadTeamConfig validates and names file and key in errors.
 #pragma once
 
+#include <istream>
 #include <string>
 
 #include "agent/baseline_decision.hpp"
@@ -102,5 +103,9 @@ struct TeamConfig {
 
 // Reads team.yaml and the formation it names (relative to team.yaml's folder).
 core::Result<TeamConfig> loadTeamConfig(const std::string& path);
+
+// The part of loadTeamConfig that reads team.yaml itself, from `in`, errors naming `path`:
+// everything but the formation, whose file it only names (formation_file).
+core::Result<TeamConfig> readTeamConfig(std::istream& in, const std::string& path);
 
 }  // namespace fuzzball::agent

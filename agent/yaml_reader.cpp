@@ -13,6 +13,10 @@ bool YamlReader::load(YAML::Node& root) {
         errors_.push_back(file_ + ": cannot open the file");
         return false;
     }
+    return parse(in, root);
+}
+
+bool YamlReader::parse(std::istream& in, YAML::Node& root) {
     try {
         root = YAML::Load(in);
     } catch (const YAML::Exception& e) {

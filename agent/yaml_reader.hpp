@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ public:
 
     // Loads the file; false (and an error) if missing or malformed.
     bool load(YAML::Node& root);
+    // The same from text already read (errors still name the file).
+    bool parse(std::istream& in, YAML::Node& root);
 
     // A child map (absent -> an undefined node; required -> error when absent).
     YAML::Node child(const YAML::Node& parent, const std::string& path, const std::string& key,
