@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "agent/decision.hpp"
 #include "agent/team_config.hpp"
@@ -160,6 +161,30 @@ TEST(AgentConfig, FormationErrorsNameTheKey) {
     const std::string& m = c.error().message;
     EXPECT_NE(m.find(fpath + ": players.2.kickoff.x: must be in our half"), std::string::npos) << m;
     EXPECT_NE(m.find(fpath + ": positioning.cover_distance_m: expected a number"), std::string::npos) << m;
+}
+
+// readTeamConfig is loadTeamConfig's reader of team.yaml (the fuzz target's entry): from a
+// stream it gives the same settings, names the file it is told in errors, and leaves the
+// formation to loadTeamConfig.
+TEST(AgentConfig, TheStreamReaderIsTheFileReadersFirstPart) {
+    const std::string path = FUZZBALL_SOURCE_DIR "/config/team.yaml";
+    std::istringstream text(shipped("team.yaml"));
+    auto streamed = readTeamConfig(text, path);
+    auto loaded = loadTeamConfig(path);
+    ASSERT_TRUE(streamed) << streamed.error().message;
+    ASSERT_TRUE(loaded) << loaded.error().message;
+    EXPECT_EQ(streamed->formation_file, loaded->formation_file);
+    EXPECT_EQ(streamed->decision, loaded->decision);
+    EXPECT_EQ(streamed->server_wait_seconds, loaded->server_wait_seconds);
+    EXPECT_EQ(streamed->baseline.options.pass_max_m, loaded->baseline.options.pass_max_m);
+    EXPECT_EQ(streamed->goalie.kick_out_wait_cycles, loaded->goalie.kick_out_wait_cycles);
+    EXPECT_EQ(streamed->formation.slot(2).unum, 0);  // not read
+    EXPECT_EQ(loaded->formation.slot(2).unum, 2);
+
+    std::istringstream bad("decision: baseline\nformation: f.yaml\nclient: {see_wait_ms: 300}\n");
+    auto c = readTeamConfig(bad, "/elsewhere/team.yaml");
+    ASSERT_FALSE(c);
+    EXPECT_EQ(c.error().message, "/elsewhere/team.yaml: client.see_wait_ms: value 300 outside [0, 90]");
 }
 
 TEST(AgentConfig, MissingAndMalformedFiles) {
