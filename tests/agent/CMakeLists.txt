@@ -53,11 +53,13 @@ add_test(NAME agent_exit_status
 set_tests_properties(agent_exit_status PROPERTIES TIMEOUT 180)
 add_test(NAME agent_start_sigterm
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/start_sigterm_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+# 1200 cycles at 10 %: the team must win on goals, and in 600 it scores too few for that to be
+# sure (docs/server.md has the scores of both lengths).
 add_test(NAME agent_lossy_game_10
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lossy_game_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 0.1 win 30)
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lossy_game_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 0.1 win 60)
 add_test(NAME agent_lossy_game_30
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lossy_game_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin 0.3 finish 10)
 set_tests_properties(agent_server_gone agent_start_sigterm PROPERTIES TIMEOUT 90 LABELS reliability)
 # Real time: alone on the machine, or a loaded CPU makes the players miss cycles.
-set_tests_properties(agent_lossy_game_10 agent_lossy_game_30 PROPERTIES TIMEOUT 150
+set_tests_properties(agent_lossy_game_10 agent_lossy_game_30 PROPERTIES TIMEOUT 260
                      LABELS reliability RUN_SERIAL TRUE)

@@ -1,16 +1,13 @@
 #!/usr/bin/env bash
-# A short real-time game with our team behind tools/lossy_relay (LOSS of the datagrams
-# dropped each way, 2 % duplicated, 5 % held back 5-30 ms so that later ones overtake them)
-# against the scripted baseline, connected directly. The game must finish, no process may
-# crash or hang, every process must be gone soon after the server; with `win` our team must
-# also beat the baseline: more goals or, the goals level (in 60 s of play the team scores
-# about 1-2: 0-0 happens without any loss too), clearly the better side by
-# fuzzball-rcg-stats: no fewer shots (in 60 s both sides often have none), at least 60 %
-# possession, the ball at least twice as long in their third as in ours. Real-time mode: in synch mode a lost (done) stalls the server by
-# design.
-#   lossy_game_test.sh SOURCE_DIR BIN_DIR LOSS win|finish HALF_TIME_SECONDS
+# A real-time game with our team behind tools/lossy_relay (LOSS of the datagrams dropped each
+# way, 2 % duplicated, 5 % held back 5-30 ms so that later ones overtake them) against the
+# scripted baseline, connected directly. The game must finish, no process may crash or hang,
+# every process must be gone soon after the server; with `win` our team must also score more
+# goals than the baseline. Real-time mode: in synch mode a lost (done) stalls the server by
+# design. SEED seeds the server and the relay (default 3).
+#   lossy_game_test.sh SOURCE_DIR BIN_DIR LOSS win|finish HALF_TIME_SECONDS [SEED]
 set -euo pipefail
-SRC=$1 BIN=$2 LOSS=$3 WANT=$4 HALF=$5
+SRC=$1 BIN=$2 LOSS=$3 WANT=$4 HALF=$5 SEED=${6:-3}
 work=$(mktemp -d)
 pids=()
 cleanup() {
@@ -51,7 +48,7 @@ wait_port() { # PORT WHAT
 }
 
 t_start=$(date +%s)
-(cd "$work" && exec "$BIN/fuzzball-server" --seed 3 server::port="$port" \
+(cd "$work" && exec "$BIN/fuzzball-server" --seed "$SEED" server::port="$port" \
   server::coach_port=$((port + 1)) server::olcoach_port=$((port + 2)) server::synch_mode=false \
   server::auto_mode=true server::half_time="$HALF" server::kick_off_wait=20 \
   server::connect_wait=100 server::game_over_wait=10 server::nr_extra_halfs=0 \
@@ -61,7 +58,7 @@ server_pid=$!
 pids+=("$server_pid")
 wait_port "$port" "the server"
 python3 "$SRC/tools/lossy_relay/lossy_relay.py" --listen-port "$relay_port" --server-port "$port" \
-  --loss "$LOSS" --dup 0.02 --reorder 0.05 --seed 11 --max-seconds $((HALF * 2 + 60)) \
+  --loss "$LOSS" --dup 0.02 --reorder 0.05 --seed $((SEED + 8)) --max-seconds $((HALF * 2 + 60)) \
   --idle-seconds 20 --stats "$work/relay.json" 2>"$work/relay.err" &
 relay_pid=$!
 pids+=("$relay_pid")
@@ -137,14 +134,7 @@ if [ "$WANT" = win ]; then
   get() { awk -F= -v k="$1" '$1 == k { print $2 }' "$work/stats.txt"; }
   echo "rcg stats: shots $(get shots_for)-$(get shots_against), possession $(get possession)," \
        "ball in own third $(get ball_own_third), in theirs $(get ball_their_third)"
-  if ((us > them)); then
-    echo "our team won on goals"
-  elif ((us == them)) && awk -v sf="$(get shots_for)" -v sa="$(get shots_against)" \
-       -v p="$(get possession)" -v own="$(get ball_own_third)" -v their="$(get ball_their_third)" \
-       'BEGIN { exit !(sf >= sa && p >= 0.6 && their >= 2 * own) }'; then
-    echo "goals level: our team won on possession and territory"
-  else
-    fail "our team did not beat the baseline: $us - $them ($(tr '\n' ' ' <"$work/stats.txt"))"
-  fi
+  ((us > them)) || fail "our team did not beat the baseline: $us - $them ($(tr '\n' ' ' <"$work/stats.txt"))"
+  echo "our team won on goals"
 fi
 echo "PASS: loss $LOSS: the game finished ($us - $them), no crash, every process gone"
