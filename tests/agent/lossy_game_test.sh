@@ -58,7 +58,7 @@ server_pid=$!
 pids+=("$server_pid")
 wait_port "$port" "the server"
 python3 "$SRC/tools/lossy_relay/lossy_relay.py" --listen-port "$relay_port" --server-port "$port" \
-  --loss "$LOSS" --dup 0.02 --reorder 0.05 --seed $((SEED + 8)) --max-seconds $((HALF * 2 + 60)) \
+  --loss "$LOSS" --dup 0.02 --reorder 0.05 --seed $((SEED + 8)) --max-seconds $((HALF * 2 + 90)) \
   --idle-seconds 20 --stats "$work/relay.json" 2>"$work/relay.err" &
 relay_pid=$!
 pids+=("$relay_pid")
