@@ -3,7 +3,7 @@
 # Sanitizer (-DFUZZBALL_SANITIZE=address,undefined) in build-asan/: only the targets those
 # tests need are built. CI (.ci/run) runs it after scripts/test.sh with the default layers;
 # docs/development.md has what each costs.
-#   [FUZZBALL_SANITIZED_LAYERS="core learning worldmodel server"] scripts/test_sanitized.sh [ctest arguments]
+#   [FUZZBALL_SANITIZED_LAYERS="core learning worldmodel server server_games"] scripts/test_sanitized.sh [ctest arguments]
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=${FUZZBALL_ASAN_BUILD:-$ROOT/build-asan}
@@ -11,7 +11,9 @@ FUZZBALL_NO_VIEWER=1 "$ROOT/scripts/setup.sh" --no-build  # packages only
 
 # The test programs of each layer, and the programs their tests run. CI runs the layers in
 # FUZZBALL_SANITIZED_LAYERS (default below: what fits CI's time budget, measured in
-# docs/development.md); any of core, learning, worldmodel, server.
+# docs/development.md); any of core, learning, worldmodel, server, server_games. `server` is
+# the server's tests without its whole games (server_game_*, server_log_Rcg.*: each plays
+# one or more games in the process), which `server_games` adds.
 declare -A LAYER_TARGETS=(
   [core]="core_sexp_test core_params_test core_messages_test core_team_say_test core_malformed_test
           core_trace_walk_test core_rcg_test"
@@ -20,15 +22,22 @@ declare -A LAYER_TARGETS=(
   [worldmodel]="worldmodel_accuracy_test worldmodel_unit_test"
   [server]="fuzzball_server_tests fuzzball_referee_tests server_physics_player_types_test
             server_physics_replay_test server_physics_formulas_test fuzzball-server"
+  [server_games]="fuzzball_referee_tests"
 )
-LAYERS=${FUZZBALL_SANITIZED_LAYERS:-core learning worldmodel}
+# The CTest names each layer selects.
+declare -A LAYER_TESTS=([core]=core_ [learning]=learning_ [worldmodel]=worldmodel_ [server]=server_
+                        [server_games]="server_game_|server_log_Rcg")
+LAYERS=${FUZZBALL_SANITIZED_LAYERS:-core learning worldmodel server}
 TARGETS=() prefixes=()
 for layer in $LAYERS; do
-  [ -n "${LAYER_TARGETS[$layer]:-}" ] || { echo "test_sanitized: no layer '$layer' (core, learning, worldmodel, server)" >&2; exit 2; }
+  [ -n "${LAYER_TARGETS[$layer]:-}" ] || { echo "test_sanitized: no layer '$layer' (core, learning, worldmodel, server, server_games)" >&2; exit 2; }
   read -r -a t <<<"$(echo ${LAYER_TARGETS[$layer]})"
-  TARGETS+=("${t[@]}") prefixes+=("${layer}_")
+  TARGETS+=("${t[@]}") prefixes+=("${LAYER_TESTS[$layer]}")
 done
 TESTS="^($(IFS='|'; echo "${prefixes[*]}"))"
+# The server's whole games only when asked for.
+EXCLUDE='^$'
+[[ " $LAYERS " == *" server_games "* ]] || EXCLUDE="^(${LAYER_TESTS[server_games]})"
 echo "test_sanitized: layers $LAYERS under address,undefined in $BUILD"
 
 mkdir -p "$BUILD"
@@ -52,4 +61,4 @@ fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 cd "$BUILD"
-ctest --output-on-failure -j"$(nproc)" --timeout 900 -R "$TESTS" "$@"
+ctest --output-on-failure -j"$(nproc)" --timeout 900 -R "$TESTS" -E "$EXCLUDE" "$@"
