@@ -1,5 +1,5 @@
 // The replay driver (see replay.hpp): which steps can be compared, what the referee moved,
-// the comparison with truth and the report. The emulated server is in replay_sim.cpp.
+// the comparison with truth and the report. The server it runs is in replay_server.cpp.
 #include "tests/server/physics/replay.hpp"
 
 #include <algorithm>
@@ -9,7 +9,7 @@
 
 #include "core/field.hpp"
 #include "server/physics/goal_posts.hpp"
-#include "tests/server/physics/replay_sim.hpp"
+#include "tests/server/physics/replay_server.hpp"
 
 namespace fuzzball::server::physics::testing {
 
@@ -59,10 +59,7 @@ double tolerance(int q, double truth_value) {
 
 // ---- driver --------------------------------------------------------------------------
 
-Replayer::Replayer(const Recording& rec)
-    : rec_(rec),
-      types_(generatePlayerTypes(rec.init.sp, rec.init.pp,
-                                 static_cast<unsigned int>(rec.init.pp.random_seed))) {}
+Replayer::Replayer(const Recording& rec) : rec_(rec) {}
 
 ReplayReport Replayer::replayOneStep() {
     return run(0, static_cast<int>(rec_.truth.size()) - 1, false, false);
@@ -76,36 +73,82 @@ ReplayReport Replayer::replayWithNoiseBounds() {
     return run(0, static_cast<int>(rec_.truth.size()) - 1, false, true);
 }
 
-// Referee moves that the physics does not make (the other engineer's referee does):
-// - back_pass / catch_fault: 30 cycles of wait, in the last 5 the referee places players;
-// - free kicks: opponents within 9.15 m (+ size) of the ball are pushed away each cycle.
-std::string Replayer::refereeAction(int k, const std::string& mode, const ReplaySim& sim) const {
-    if (mode != rec_.truth[static_cast<size_t>(k)].playmode) return "";  // trainer changed it
-    if (startsWith(mode, "back_pass") || startsWith(mode, "catch_fault")) {
-        int start = k;
-        while (start > 0 && rec_.truth[static_cast<size_t>(start - 1)].playmode == mode) --start;
-        // The referee's timer counts from the step that changed the mode (start - 1).
-        const int timer = k - start + 2;
-        if (timer > 30 - 5) return "referee places players (" + mode + " wait, clear phase)";
-        return "";
+// Noise-bound mode: why a step's recorded result may lie outside the noise we bound, or "".
+std::string Replayer::noiseSkipReason(const ReplayServer& sim, const TruthStep& next) const {
+    for (const auto& p : sim.players)
+        if (p.random_outcome) return "tackle / catch outcome is a random draw";
+    bool collision = sim.collided, post = false;
+    for (const auto& tp : next.players) {
+        collision |= tp.flags.find("ball_collide") != std::string::npos ||
+                     tp.flags.find("player_collide") != std::string::npos;
+        post |= tp.flags.find("post_collide") != std::string::npos;
     }
-    const bool free_kick = freeKickMode(mode) || startsWith(mode, "indirect_free_kick");
-    if (!free_kick) return "";
-    const char kicker = mode.back();
-    for (const auto& p : sim.players) {
-        if (p.info.side == kicker) continue;
-        // Players the referee left on the edge of the circle stay there: only inside counts.
-        if ((p.body.pos - sim.ball.pos).norm() < 9.15 + p.body.type->player_size - 1e-4) {
-            return "referee clears opponents from the free-kick ball";
-        }
-    }
+    if (collision) return "collision (its outcome depends on the noise)";
+    if (post) return "goal-post bounce (amplifies the noise; see PostBouncesExplainedByNoise)";
+    // The touch referee acts once the ball is wholly over a line (TouchRef uses the ball
+    // size): whether the noisy ball got there is a draw.
+    const double margin = rec_.init.sp.ball_size;
+    auto outside = [margin](const Vec2& b) {
+        return std::fabs(b.x()) > core::field::kHalfLength + margin ||
+               std::fabs(b.y()) > core::field::kHalfWidth + margin;
+    };
+    if (outside(sim.ball().pos) || outside(Vec2(next.ball.x, next.ball.y)))
+        return "ball leaves the pitch (referee: drop ball / kick-in)";
     return "";
 }
 
+// The recorded commands of step k: the trainer's first (and the start commands at step 0),
+// then each player's in scenario order.
+void Replayer::sendCommands(ReplayServer& sim, int k) const {
+    if (k == 0)
+        for (const auto& c : rec_.scenario.start) sim.trainerCommand(c);
+    if (auto* cmds = rec_.scenario.commandsOf("trainer", k))
+        for (const auto& c : *cmds) sim.trainerCommand(c);
+    for (auto& p : sim.players)
+        if (auto* cmds = rec_.scenario.commandsOf(p.info.id, k))
+            for (const auto& c : *cmds) sim.playerCommand(p, c);
+}
+
+// The server after step k against the truth of step k+1: the play mode its referee called,
+// the ball and every body, each quantity within its tolerance (plus the noise budget).
+void Replayer::compare(const ReplayServer& sim, const TruthStep& next, int k, ReplayReport& report) const {
+    auto record = [&](int q, const std::string& who, double err, double truth_value, double budget = 0.0) {
+        if (err > report.worst[q]) {
+            report.worst[q] = err;
+            report.worst_step[q] = k;
+        }
+        if (budget > 0.0)
+            report.worst_budget_use = std::max(report.worst_budget_use, err / (budget + tolerance(q, truth_value)));
+        const double allowed = tolerance(q, truth_value) + budget;
+        if (err > allowed) report.mismatches.push_back(Mismatch{k, who + " " + quantityName(q), err, allowed});
+    };
+    if (sim.mode() != next.playmode)
+        report.mismatches.push_back(Mismatch{k, "play mode " + sim.mode() + " (recorded " + next.playmode + ")", 1.0, 0.0});
+    const Vec2 bp(next.ball.x, next.ball.y), bv(next.ball.vx, next.ball.vy);
+    record(kBallPos, "ball", (sim.ball().pos - bp).norm(), 0.0, sim.ball_pos_budget);
+    record(kBallVel, "ball", (sim.ball().vel - bv).norm(), 0.0, sim.ball_pos_budget * rec_.init.sp.ball_decay);
+    for (const auto& p : sim.players) {
+        const TruthPlayer* tp = next.find(p.info.side, p.info.unum);
+        if (!tp) continue;
+        const PlayerBody& b = sim.body(p);
+        const std::string& who = p.info.id;
+        record(kPos, who, (b.pos - Vec2(tp->x, tp->y)).norm(), 0.0, p.pos_budget);
+        record(kVel, who, (b.vel - Vec2(tp->vx, tp->vy)).norm(), 0.0, p.pos_budget * b.type->player_decay);
+        record(kBody, who, angleDiffDeg(rad2deg(b.body), tp->body), 0.0, rad2deg(p.body_budget));
+        record(kNeck, who, angleDiffDeg(rad2deg(b.neck), tp->neck), 0.0);
+        record(kStamina, who, std::fabs(b.stamina - tp->stamina), tp->stamina);
+        record(kEffort, who, std::fabs(b.effort - tp->effort), tp->effort);
+        record(kRecovery, who, std::fabs(b.recovery - tp->recovery), tp->recovery);
+        record(kCapacity, who, std::fabs(b.capacity - tp->capacity), tp->capacity);
+    }
+}
+
+// The server's own referee acts in the think phase and the step as rcssserver's did, so
+// every step is compared, the referee's placements and play modes included.
 ReplayReport Replayer::run(int first, int last, bool carry, bool bounds) {
     ReplayReport report;
     report.scenario = rec_.scenario.name;
-    ReplaySim sim(rec_, types_, bounds);
+    ReplayServer sim(rec_, bounds);
     const int n = std::min(last, static_cast<int>(rec_.truth.size()) - 1);
     for (int k = 0; k < n; ++k) {
         const TruthStep& now = rec_.truth[static_cast<size_t>(k)];
@@ -114,138 +157,22 @@ ReplayReport Replayer::run(int first, int last, bool carry, bool bounds) {
             if (k >= first) ++report.skipped["no truth line (rcg has none before kick-off)"];
             continue;
         }
+        sim.beginStep();
         if (!carry || k <= first) sim.load(now);
-        sim.mode = now.playmode;
-        sim.skip.clear();
-        sim.trainer_moved = false;
-        sim.holder_released = false;
-        sim.collided = false;
-        sim.ball_accel_budget = 0.0;
-        for (auto& p : sim.players) p.random_outcome = false;
-
-        if (k == 0) {
-            for (const auto& c : rec_.scenario.start) sim.trainerCommand(c);
-        }
-        if (auto* cmds = rec_.scenario.commandsOf("trainer", k)) {
-            for (const auto& c : *cmds) sim.trainerCommand(c);
-        }
-        for (auto& p : sim.players) {
-            if (auto* cmds = rec_.scenario.commandsOf(p.info.id, k)) {
-                for (const auto& c : *cmds) sim.playerCommand(p, c);
-            }
-        }
-        const std::string mode_in_step = sim.mode;
-        sim.simulate();
-
+        else sim.loadMode(now);
+        sendCommands(sim, k);
+        sim.step();
         if (k < first) continue;
         std::string reason = sim.skip;
-        if (reason.empty()) reason = refereeAction(k, mode_in_step, sim);
-        // At a play-mode change the referee may move objects; what it moves is left out.
-        char skip_side = 0;  // players of this side are not compared
-        bool skip_ball = false;
-        std::string partial_note;
-        if (reason.empty() && next.playmode != mode_in_step) {
-            const std::string change = mode_in_step + " -> " + next.playmode;
-            if (startsWith(next.playmode, "goalie_catch_ball_")) {
-                // Caught: the free-kick referee clears the catcher's opponents off the ball.
-                skip_side = next.playmode.back() == 'l' ? 'r' : 'l';
-                partial_note =
-                    "play mode " + change + ": opponents (cleared by the referee) not compared";
-            } else if (startsWith(next.playmode, "back_pass_")) {
-                // The referee puts the ball of the indirect free kick outside the goal area.
-                skip_ball = true;
-                partial_note =
-                    "play mode " + change + ": ball (placed by the referee) not compared";
-            } else if (next.playmode == "play_on" || startsWith(next.playmode, "catch_fault_") ||
-                       startsWith(next.playmode, "free_kick_") ||
-                       startsWith(next.playmode, "indirect_free_kick_")) {
-                partial_note = "play mode " + change + ": compared in full";
-            } else {
-                reason = "play mode " + change + " (referee)";
-            }
-        }
-        if (reason.empty() && (mode_in_step == "before_kick_off" || mode_in_step == "time_over")) {
-            reason = "mode " + mode_in_step;
-        }
-        if (reason.empty() && bounds) {
-            for (const auto& p : sim.players) {
-                if (p.random_outcome) reason = "tackle / catch outcome is a random draw";
-            }
-            bool truth_collision = false;
-            for (const auto& tp : next.players) {
-                truth_collision |= tp.flags.find("ball_collide") != std::string::npos ||
-                                   tp.flags.find("player_collide") != std::string::npos;
-            }
-            if (reason.empty() && (sim.collided || truth_collision)) {
-                reason = "collision (its outcome depends on the noise)";
-            }
-            bool post = false;
-            for (const auto& tp : next.players)
-                post |= tp.flags.find("post_collide") != std::string::npos;
-            if (reason.empty() && post) {
-                reason = "goal-post bounce (amplifies the noise; see PostBouncesExplainedByNoise)";
-            }
-            // The touch referee acts once the ball is wholly over a line (TouchRef uses the
-            // ball size); the drop ball puts it back on the line.
-            const double margin = rec_.init.sp.ball_size;
-            auto outside = [margin](const Vec2& b) {
-                return std::fabs(b.x()) > core::field::kHalfLength + margin ||
-                       std::fabs(b.y()) > core::field::kHalfWidth + margin;
-            };
-            if (reason.empty() &&
-                (outside(sim.ball.pos) || outside(Vec2(next.ball.x, next.ball.y)))) {
-                reason = "ball leaves the pitch (referee: drop ball / kick-in)";
-            }
-        }
+        if (reason.empty() && bounds) reason = noiseSkipReason(sim, next);
         if (!reason.empty()) {
             ++report.skipped[reason];
             continue;
         }
-        if (!partial_note.empty()) {
-            ++report.partial[partial_note];
-            report.partial_steps.push_back(k);
-        }
         ++report.compared;
         report.compared_steps.push_back(k);
         if (sim.trainer_moved) ++report.with_trainer_moves;
-
-        auto record = [&](int q, const std::string& who, double err, double truth_value,
-                          double budget = 0.0) {
-            if (err > report.worst[q]) {
-                report.worst[q] = err;
-                report.worst_step[q] = k;
-            }
-            if (budget > 0.0)
-                report.worst_budget_use =
-                    std::max(report.worst_budget_use, err / (budget + tolerance(q, truth_value)));
-            const double allowed = tolerance(q, truth_value) + budget;
-            if (err > allowed)
-                report.mismatches.push_back(Mismatch{k, who + " " + quantityName(q), err, allowed});
-        };
-        const Vec2 bp(next.ball.x, next.ball.y), bv(next.ball.vx, next.ball.vy);
-        const double sp_ball_decay = rec_.init.sp.ball_decay;
-        if (!skip_ball) {
-            record(kBallPos, "ball", (sim.ball.pos - bp).norm(), 0.0, sim.ball_pos_budget);
-            record(kBallVel, "ball", (sim.ball.vel - bv).norm(), 0.0,
-                   sim.ball_pos_budget * sp_ball_decay);
-        }
-        for (auto& p : sim.players) {
-            if (p.info.side == skip_side) continue;
-            const TruthPlayer* tp = next.find(p.info.side, p.info.unum);
-            if (!tp) continue;
-            const PlayerBody& b = p.body;
-            const std::string who = p.info.id;
-            record(kPos, who, (b.pos - Vec2(tp->x, tp->y)).norm(), 0.0, p.pos_budget);
-            record(kVel, who, (b.vel - Vec2(tp->vx, tp->vy)).norm(), 0.0,
-                   p.pos_budget * b.type->player_decay);
-            record(kBody, who, angleDiffDeg(rad2deg(b.body), tp->body), 0.0,
-                   rad2deg(p.body_budget));
-            record(kNeck, who, angleDiffDeg(rad2deg(b.neck), tp->neck), 0.0);
-            record(kStamina, who, std::fabs(b.stamina - tp->stamina), tp->stamina);
-            record(kEffort, who, std::fabs(b.effort - tp->effort), tp->effort);
-            record(kRecovery, who, std::fabs(b.recovery - tp->recovery), tp->recovery);
-            record(kCapacity, who, std::fabs(b.capacity - tp->capacity), tp->capacity);
-        }
+        compare(sim, next, k, report);
     }
     return report;
 }
@@ -258,18 +185,17 @@ std::vector<PostBounce> Replayer::explainPostBounces() {
         if (!before.present || !after.present) continue;
         for (const auto& tp : after.players) {
             if (tp.flags.find("post_collide") == std::string::npos) continue;
-            ReplaySim sim(rec_, types_, true);
+            ReplayServer sim(rec_, true);
             sim.load(before);
-            sim.mode = before.playmode;
-            ReplaySim::Player* p = sim.find(tp.side, tp.unum);
+            ReplayServer::Player* p = sim.find(tp.side, tp.unum);
             if (!p) continue;
             if (auto* cmds = rec_.scenario.commandsOf(p->info.id, static_cast<int>(k - 1))) {
                 for (const auto& c : *cmds) sim.playerCommand(*p, c);
             }
-            PlayerBody& b = p->body;
-            applyLegs(b, sim.sp, sim.rng);
-            const Vec2 v = ReplaySim::velocityBeforeNoise(b.vel, b.accel, sim.sp.player_accel_max,
-                                                          b.type->player_speed_max);
+            const PlayerBody b = sim.afterLegs(*p);
+            const core::ServerParams& sp = sim.params();
+            const Vec2 v = velocityBeforeNoise(b.vel, b.accel, sp.player_accel_max, b.type->player_speed_max);
+            Rng rng(1);
             PostBounce pb;
             pb.step = static_cast<int>(k - 1);
             pb.who = p->info.id;
@@ -282,7 +208,7 @@ std::vector<PostBounce> Replayer::explainPostBounces() {
                     const double r = pb.max_noise * i / 200.0;
                     const double th = -core::kPi + 2.0 * core::kPi * j / 720.0;
                     const PostStep st = stepWithPosts(b.pos, v + core::polar(r, th),
-                                                      b.type->player_size, sim.sp, sim.rng);
+                                                      b.type->player_size, sp, rng);
                     const double e = std::max((st.pos - truth_pos).norm(),
                                               (st.vel * b.type->player_decay - truth_vel).norm());
                     if (st.collided && e < pb.residual) {
@@ -304,11 +230,6 @@ std::vector<std::pair<int, int>> freeSegments(const ReplayReport& report, const 
         if (!std::binary_search(report.compared_steps.begin(), report.compared_steps.end(), k))
             return false;
         if (k == 0 && !rec.scenario.start.empty()) return false;
-        // After a referee move the carried state would differ from the truth for good.
-        if (std::find(report.partial_steps.begin(), report.partial_steps.end(), k) !=
-            report.partial_steps.end()) {
-            return false;
-        }
         return rec.scenario.commandsOf("trainer", k) == nullptr;
     };
     const int n = static_cast<int>(rec.truth.size()) - 1;
