@@ -119,7 +119,7 @@ baseline:
   # receiver (toward their goal) and arrive at through_end_speed (m/cycle); they must be
   # safe by through_extra_safety_cycles more than pass_safety_cycles. Plain passes arrive
   # at pass_end_speed. (Against helios-base through passes were kept 57 % of the time,
-  # plain ones 87 %; without them 1.6 goals a game fewer against, p = 0.08 over two
+  # plain ones 87 %; without them 1.8 goals a game fewer against, p = 0.011 over three
   # 12-game pairs: docs/strength.md.)
   through_passes: false
   through_extra_safety_cycles: 0
