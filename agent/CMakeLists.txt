@@ -13,6 +13,7 @@ add_library(fuzzball_agent STATIC
   formation.cpp
   log.cpp
   marking.cpp
+  get_open.cpp
   play_situation.cpp
   player_app.cpp
   player_brain.cpp

@@ -54,6 +54,27 @@ void readPoint(YamlReader& r, const YAML::Node& parent, const std::string& path,
     p = Vec2(x, y);
 }
 
+void readPositioning(YamlReader& r, const YAML::Node& root, Formation& f) {
+    const YAML::Node pos = r.child(root, "", "positioning");
+    r.onlyKeys(pos, "positioning",
+               {"ball_y_attraction", "cover_distance_m", "cover_max_age_cycles", "onside_margin_m",
+                "mark_ball_side_share", "mark_zone_margin_m", "spacing_m", "open_radius_m",
+                "open_max_ball_dist_m", "open_margin_cap_cycles", "open_forward_per_m",
+                "open_cost_per_m"});
+    r.number(pos, "positioning", "ball_y_attraction", f.ball_y_attraction, 0.0, 1.0, true);
+    r.number(pos, "positioning", "cover_distance_m", f.cover_distance_m, 0.0, 10.0, true);
+    r.number(pos, "positioning", "cover_max_age_cycles", f.cover_max_age_cycles, 0.0, 100.0);
+    r.number(pos, "positioning", "onside_margin_m", f.onside_margin_m, 0.0, 10.0);
+    r.number(pos, "positioning", "mark_ball_side_share", f.mark_ball_side_share, 0.0, 1.0);
+    r.number(pos, "positioning", "mark_zone_margin_m", f.mark_zone_margin_m, 0.0, 30.0);
+    r.number(pos, "positioning", "spacing_m", f.spacing_m, 0.0, 20.0);
+    r.number(pos, "positioning", "open_radius_m", f.open_radius_m, 0.0, 20.0);
+    r.number(pos, "positioning", "open_max_ball_dist_m", f.open_max_ball_dist_m, 0.0, 120.0);
+    r.integer(pos, "positioning", "open_margin_cap_cycles", f.open_margin_cap_cycles, 0, 50);
+    r.number(pos, "positioning", "open_forward_per_m", f.open_forward_per_m, 0.0, 10.0);
+    r.number(pos, "positioning", "open_cost_per_m", f.open_cost_per_m, 0.0, 10.0);
+}
+
 }  // namespace
 
 std::string_view roleName(Role r) {
@@ -94,17 +115,7 @@ core::Result<Formation> loadFormation(const std::string& path) {
                                                 "to more_offensive");
     }
 
-    const YAML::Node pos = r.child(root, "", "positioning");
-    r.onlyKeys(pos, "positioning",
-               {"ball_y_attraction", "cover_distance_m", "cover_max_age_cycles", "onside_margin_m",
-                "mark_ball_side_share", "mark_zone_margin_m", "spacing_m"});
-    r.number(pos, "positioning", "ball_y_attraction", f.ball_y_attraction, 0.0, 1.0, true);
-    r.number(pos, "positioning", "cover_distance_m", f.cover_distance_m, 0.0, 10.0, true);
-    r.number(pos, "positioning", "cover_max_age_cycles", f.cover_max_age_cycles, 0.0, 100.0);
-    r.number(pos, "positioning", "onside_margin_m", f.onside_margin_m, 0.0, 10.0);
-    r.number(pos, "positioning", "mark_ball_side_share", f.mark_ball_side_share, 0.0, 1.0);
-    r.number(pos, "positioning", "mark_zone_margin_m", f.mark_zone_margin_m, 0.0, 30.0);
-    r.number(pos, "positioning", "spacing_m", f.spacing_m, 0.0, 20.0);
+    readPositioning(r, root, f);
     const YAML::Node def = r.child(root, "", "defence");
     r.onlyKeys(def, "defence", {"line_behind_ball_m", "line_min_x", "line_max_x",
                                 "midfield_behind_ball_m", "forward_ahead_of_ball_m",

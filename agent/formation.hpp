@@ -49,6 +49,16 @@ struct Formation {
     double mark_ball_side_share = 0.3;  // marking point: share turned from goal-side to ball-side
     double mark_zone_margin_m = 4.0;    // a player marks opponents this far outside its zone too
     double spacing_m = 4.0;             // no two teammates' targets closer than this
+    // Getting open while we have the ball (agent/get_open.hpp): within open_max_ball_dist_m
+    // of the ball a player moves his point by up to open_radius_m (0: never) to the spot a
+    // pass reaches with the widest margin (capped at open_margin_cap_cycles), worth
+    // open_forward_per_m for each metre forward and costing open_cost_per_m for each metre
+    // away from the formation point.
+    double open_radius_m = 0.0;
+    double open_max_ball_dist_m = 30.0;
+    int open_margin_cap_cycles = 5;
+    double open_forward_per_m = 0.1;
+    double open_cost_per_m = 0.2;
     // Defensive line (defenders without the ball): x of the line is the ball's x minus
     // line_behind_ball_m, kept within [line_min_x, line_max_x].
     double line_behind_ball_m = 14.0;

@@ -9,6 +9,8 @@
 #include "agent/ball_fallback.hpp"
 #include "agent/ball_roles.hpp"
 #include "agent/formation.hpp"
+#include "agent/get_open.hpp"
+#include "agent/marking.hpp"
 #include "core/messages/team_say.hpp"
 #include "skills/body_ball.hpp"
 #include "skills/body_intercept.hpp"
@@ -257,8 +259,14 @@ std::optional<skills::BodyCommand> PlayerBrain::execute(const BallDecision& d) {
 
 std::optional<skills::BodyCommand> PlayerBrain::position(bool ball_ours) {
     const skills::WorldView& w = view();
-    const PositionTarget t = positionTarget(config().formation, flc_, w, offsideLine(), ball_ours);
-    setActivity(t.covering ? "cover" : "position");
+    PositionTarget t = positionTarget(config().formation, flc_, w, offsideLine(), ball_ours);
+    bool opened = false;
+    if (ball_ours) {
+        const Vec2 open = openPoint(config().formation, config().baseline.options, w, t.point, offsideLine());
+        opened = (open - t.point).norm() > 1e-6;
+        if (opened) t.point = keepSpacing(config().formation, w, open);
+    }
+    setActivity(t.covering ? "cover" : opened ? "open" : "position");
     skills::GoToOptions opt;
     opt.dist_tolerance_m = 1.0;
     opt.stamina_reserve = config().stamina.position_reserve;

@@ -49,6 +49,16 @@ positioning:
   # No two players on one spot: a target closer than this to a teammate who is nearer to it
   # moves away to this distance from him.
   spacing_m: 4.0
+  # Getting open while we have the ball: a field player within open_max_ball_dist_m (m) of the
+  # ball moves his point by up to open_radius_m (m; 0: never) to the spot a pass from the
+  # ball reaches with the widest margin over every opponent (the pass evaluator's margin,
+  # counted up to open_margin_cap_cycles), each metre forward worth open_forward_per_m
+  # cycles of margin and each metre from his formation point costing open_cost_per_m.
+  open_radius_m: 0.0
+  open_max_ball_dist_m: 30.0
+  open_margin_cap_cycles: 5
+  open_forward_per_m: 0.1
+  open_cost_per_m: 0.2
 
 defence:
   # The defenders' line while the ball is not ours: the ball's x minus line_behind_ball_m,

@@ -5,8 +5,10 @@
 #include <algorithm>
 
 #include "agent/formation.hpp"
+#include "agent/get_open.hpp"
 #include "agent/positioning_flc.hpp"
 #include "agent/team_config.hpp"
+#include "skills/ball_options.hpp"
 
 namespace fuzzball::agent {
 namespace {
@@ -188,6 +190,53 @@ TEST_F(AgentFormation, NobodyStaysUpfieldOfABallDeepInOurHalf) {
             }
         }
     }
+}
+
+// We have the ball and an opponent marks a player's formation point, so the passer would not
+// pass there: the player moves (within the open radius) to a spot the passer finds safe; with
+// nobody near, or getting open off, he keeps his point; never offside.
+TEST_F(AgentFormation, GetsOpenFromAMarker) {
+    f.open_radius_m = 5.0;
+    skills::OptionParams pass;
+    pass.through_passes = false;
+    w.unum = 7;
+    w.ball.known = true;
+    w.ball.pos = core::Vec2(-10.0, 0.0);
+    const core::Vec2 target(5.0, 0.0);
+    w.self.pos = target;
+    // The passer's judgement: safe or not with the receiver standing at `to`.
+    auto passable = [&](const core::Vec2& to) {
+        skills::WorldView passer = w;
+        passer.self.pos = w.ball.pos - core::Vec2(0.5, 0.0);
+        wm::PlayerState mate;
+        mate.side = core::msg::Side::Left;
+        mate.unum = 7;
+        mate.age_cycles = 0;
+        mate.pos = to;
+        passer.teammates = {mate};
+        return skills::bestPassTo(passer, pass, 0).has_value();
+    };
+    EXPECT_EQ(openPoint(f, pass, w, target, std::nullopt), target);  // nobody in the way
+    ASSERT_TRUE(passable(target));
+
+    wm::PlayerState opp;
+    opp.side = core::msg::Side::Right;
+    opp.unum = 4;
+    opp.age_cycles = 0;
+    opp.pos = core::Vec2(6.5, 1.0);
+    w.opponents = {opp};
+    ASSERT_FALSE(passable(target)) << "the marker must make the formation point unsafe";
+    const core::Vec2 open = openPoint(f, pass, w, target, std::nullopt);
+    EXPECT_GT((open - target).norm(), 1.0);
+    EXPECT_LE((open - target).norm(), f.open_radius_m + 1e-9);
+    EXPECT_TRUE(passable(open)) << open.x() << "," << open.y();
+
+    const core::Vec2 onside = openPoint(f, pass, w, target, 5.5);
+    EXPECT_LE(onside.x(), 5.5 - f.onside_margin_m + 1e-9);
+    EXPECT_TRUE(passable(onside)) << onside.x() << "," << onside.y();
+
+    f.open_radius_m = 0.0;
+    EXPECT_EQ(openPoint(f, pass, w, target, std::nullopt), target);
 }
 
 }  // namespace
