@@ -18,7 +18,7 @@ void Simulation::assignPlayerTypes() {
     if (w.pp.allow_mult_default_type) return;
     // Goalie first, then by uniform number, each the lowest type the team has not used up
     // (pt_max each); players a coach already substituted keep their type.
-    for (int side : {1, -1}) {
+    for (Side side : {Side::Left, Side::Right}) {
         std::vector<int> order;
         for (int u = 1; u <= 11; ++u)
             if (w.player(side, u).enabled && w.player(side, u).goalie) order.push_back(u);
@@ -66,13 +66,13 @@ void Simulation::kickOff() {
     const bool left = length <= 0 || (t / length) % 2 == 0;
     if (sp.nr_normal_halfs >= 0 && w.time < normal_time) recoverAll(true);
     w.ball_holder = -1;
-    placeBall(w, left ? 1 : -1, core::Vec2::Zero());
+    placeBall(w, left ? Side::Left : Side::Right, core::Vec2::Zero());
     if (left && w.time == 0) assignPlayerTypes();
     if (auto log = spdlog::get("server")) log->info("Kick-off at time {}", w.time);
     changePlayMode(left ? PlayMode::KickOff_L : PlayMode::KickOff_R);
 }
 
-void Simulation::callHalfTime(int kick_off_side, int half_count) {
+void Simulation::callHalfTime(Side kick_off_side, int half_count) {
     World& w = world_;
     const core::ServerParams& sp = w.sp;
     w.ball_holder = -1;

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/messages/common.hpp"
 #include "core/params.hpp"
 #include "server/net/udp_server.hpp"
 #include "server/simulation.hpp"
@@ -63,13 +64,13 @@ void printHelp() {
 
 // --penalty-draw G,F: the shoot-out's goal and first taker, l or r each.
 bool parsePenaltyDraw(const std::string& v, server::SimulationOptions& opt) {
-    auto side = [](char c) { return c == 'l' ? 1 : c == 'r' ? -1 : 0; };
-    if (v.size() != 3 || v[1] != ',' || !side(v[0]) || !side(v[2])) {
+    const auto side = [&](std::size_t i) { return core::msg::sideFromText(std::string_view(v).substr(i, 1)); };
+    if (v.size() != 3 || v[1] != ',' || !side(0) || !side(2)) {
         std::cerr << "fuzzball-server: --penalty-draw needs G,F (l or r each), got '" << v << "'\n";
         return false;
     }
-    opt.penalty_goal = side(v[0]);
-    opt.penalty_first = side(v[2]);
+    opt.penalty_goal = *side(0);
+    opt.penalty_first = *side(2);
     return true;
 }
 
@@ -93,7 +94,7 @@ bool readKeepawaySpots(const std::string& path, server::SimulationOptions& opt) 
                       << ": expected 'TIME l|r UNUM X Y' (UNUM 1..11), got '" << text << "'\n";
             return false;
         }
-        opt.keepaway_spots[time][server::World::index(side == "l" ? 1 : -1, unum)] = core::Vec2(x, y);
+        opt.keepaway_spots[time][server::World::index(side == "l" ? server::Side::Left : server::Side::Right, unum)] = core::Vec2(x, y);
     }
     return true;
 }

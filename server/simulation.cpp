@@ -53,11 +53,11 @@ std::string Simulation::clientName(const ClientInfo& info) const {
     switch (info.kind) {
         case ClientKind::Player: {
             const Player& p = world_.players[info.player];
-            return world_.teams[p.sideIndex()].name + "_" + std::to_string(p.unum);
+            return world_.team(p.side).name + "_" + std::to_string(p.unum);
         }
         case ClientKind::Trainer: return "Coach";
         case ClientKind::OnlineCoach:
-            return world_.teams[info.side > 0 ? 0 : 1].name + "_Coach";
+            return world_.team(info.side).name + "_Coach";
         case ClientKind::Monitor: return "Monitor";
     }
     return "?";
@@ -84,7 +84,7 @@ void Simulation::changePlayMode(PlayMode mode) {
     World& w = world_;
     if (w.ball_holder >= 0) {
         const Player& g = w.players[w.ball_holder];
-        const PlayMode own_fk = g.side > 0 ? PlayMode::FreeKick_L : PlayMode::FreeKick_R;
+        const PlayMode own_fk = g.side == Side::Left ? PlayMode::FreeKick_L : PlayMode::FreeKick_R;
         if (mode != own_fk) w.ball_holder = -1;
     }
     w.mode = mode;
@@ -92,14 +92,14 @@ void Simulation::changePlayMode(PlayMode mode) {
         case PlayMode::KickOff_L: case PlayMode::KickIn_L: case PlayMode::FreeKick_L:
         case PlayMode::IndFreeKick_L: case PlayMode::CornerKick_L: case PlayMode::GoalKick_L:
         case PlayMode::IllegalDefense_R:
-            w.kick_off_side = 1;
+            w.kick_off_side = Side::Left;
             break;
         case PlayMode::KickOff_R: case PlayMode::KickIn_R: case PlayMode::FreeKick_R:
         case PlayMode::IndFreeKick_R: case PlayMode::CornerKick_R: case PlayMode::GoalKick_R:
         case PlayMode::IllegalDefense_L:
-            w.kick_off_side = -1;
+            w.kick_off_side = Side::Right;
             break;
-        case PlayMode::DropBall: w.kick_off_side = 0; break;
+        case PlayMode::DropBall: w.kick_off_side = Side::Neutral; break;
         default: break;
     }
     if (mode != PlayMode::AfterGoal_L && mode != PlayMode::AfterGoal_R)
@@ -222,7 +222,7 @@ void Simulation::receiveOnlineCoach(ClientId id, ClientInfo& info, std::string_v
             std::string msg(e[1].text());
             if (msg.empty() || msg.front() != '"') msg = "\"" + msg + "\"";
             const std::string heard = "(hear " + std::to_string(w.time) + " " +
-                                      (info.side > 0 ? "online_coach_left " : "online_coach_right ") + msg + ")";
+                                      (info.side == Side::Left ? "online_coach_left " : "online_coach_right ") + msg + ")";
             sendToPlayers(heard);
             send(id, "(ok say)");
         } else if (h == "say") {
@@ -255,7 +255,7 @@ void Simulation::sendSensors() {
     for (Player& p : w.players) {
         if (!p.enabled || p.client == kNoClient) continue;
         send(p.client, senseBodyMessage(w, p));
-        if (p.side > 0 ? w.sp.fullstate_l : w.sp.fullstate_r) send(p.client, fullstateMessage(w, p));
+        if (p.side == Side::Left ? w.sp.fullstate_l : w.sp.fullstate_r) send(p.client, fullstateMessage(w, p));
     }
     audio_.deliver(w, [&](int li, const std::string& msg) {
         const Player& l = w.players[li];

@@ -33,7 +33,7 @@ struct ClientInfo {
     bool eye = false;  // trainer: see_global each cycle, (think) in synch mode
     bool ear = false;
     bool done = false;
-    int side = 0;  // online coach
+    Side side = Side::Neutral;  // online coach
 };
 
 struct SimulationOptions {
@@ -52,8 +52,8 @@ struct SimulationOptions {
     // (VisualClock::pin); -1: where the steps since the start put it, as in rcssserver.
     int classic_see_phase = -1;
     // The penalty shoot-out's goal and first taker (World::penalty_goal / penalty_first).
-    int penalty_goal = 0;
-    int penalty_first = 0;
+    Side penalty_goal = Side::Neutral;
+    Side penalty_first = Side::Neutral;
     // Keepaway's reset spots (World::keepaway_spots).
     std::map<int, std::map<int, core::Vec2>> keepaway_spots;
 };
@@ -121,7 +121,7 @@ private:
     void refereeSay(std::string_view message) override;
     void recoverAll(bool restore_recovery) override;
     bool refereeActive() const override;
-    void callHalfTime(int kick_off_side, int half_count) override;
+    void callHalfTime(Side kick_off_side, int half_count) override;
     void checkAutoMode();  // after each step (rcssserver's Stadium::checkAutoMode)
 
     // handshake (protocol/handshake.cpp)

@@ -26,7 +26,9 @@ std::optional<ViewWidth> viewWidthFromText(std::string_view t) {
     return std::nullopt;
 }
 
-std::string_view sideText(Side s) { return s == Side::Left ? "l" : "r"; }
+std::string_view sideText(Side s) {
+    return s == Side::Left ? "l" : s == Side::Right ? "r" : "n";
+}
 
 std::string_view viewQualityText(ViewQuality q) { return q == ViewQuality::High ? "high" : "low"; }
 

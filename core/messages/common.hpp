@@ -10,14 +10,23 @@
 
 namespace fuzzball::core::msg {
 
-enum class Side : char { Left = 'l', Right = 'r' };
+// A team's side. Neutral is the server's "neither" (no touch yet, a drop ball, the rcg's "n");
+// messages only ever carry Left or Right.
+enum class Side : char { Left = 'l', Right = 'r', Neutral = 'n' };
 enum class ViewQuality { High, Low };
 enum class ViewWidth { Narrow, Normal, Wide };
 
 std::optional<Side> sideFromText(std::string_view t);  // "l" / "r"
 std::optional<ViewQuality> viewQualityFromText(std::string_view t);
 std::optional<ViewWidth> viewWidthFromText(std::string_view t);
-std::string_view sideText(Side s);
+std::string_view sideText(Side s);  // "l" / "r" / "n"
+
+// The other team's side; Neutral stays Neutral.
+constexpr Side opposite(Side s) {
+    return s == Side::Left ? Side::Right : s == Side::Right ? Side::Left : Side::Neutral;
+}
+// +1 left, -1 right, 0 neutral: the left team attacks towards +x, so x * sign(side) is "forward".
+constexpr int sign(Side s) { return s == Side::Left ? 1 : s == Side::Right ? -1 : 0; }
 std::string_view viewQualityText(ViewQuality q);
 std::string_view viewWidthText(ViewWidth w);
 

@@ -28,8 +28,6 @@ std::string numText(double v) {
 double pos4(double v) { return core::quantize(v, 0.0001); }
 double ang3(double radians) { return core::quantize(core::rad2deg(radians), 0.001); }
 
-std::string sideName(int side) { return side > 0 ? "l" : side < 0 ? "r" : "n"; }
-
 }  // namespace
 
 uint32_t displayState(const Player& p) {
@@ -83,9 +81,9 @@ void appendShowPlayer(std::string& o, const World& w, const Player& p, int versi
     num(o, p.body.recovery);
     num(o, p.body.capacity);
     o += ')';
-    if (p.enabled && p.attention_side != 0) {
+    if (p.enabled && p.attention_side != Side::Neutral) {
         o += " (f ";
-        o += p.attention_side > 0 ? 'l' : 'r';
+        o += sideText(p.attention_side);
         o += ' ';
         o += std::to_string(p.attention_unum);
         o += ')';
@@ -256,7 +254,7 @@ std::string RcgWriter::showRecord(const World& w) const {
     for (const Player& p : w.players) {
         if (!first) o += ',';
         first = false;
-        o += "{\"side\":" + jsonQuote(sideName(p.side)) + ",\"unum\":" + std::to_string(p.unum) +
+        o += "{\"side\":" + jsonQuote(sideText(p.side)) + ",\"unum\":" + std::to_string(p.unum) +
              ",\"type\":" + std::to_string(p.type_id) + ",\"state\":" + std::to_string(displayState(p));
         o += ",\"x\":" + numText(pos4(p.body.pos.x())) + ",\"y\":" + numText(pos4(p.body.pos.y())) +
              ",\"vx\":" + numText(pos4(p.body.vel.x())) + ",\"vy\":" + numText(pos4(p.body.vel.y())) +
@@ -267,8 +265,8 @@ std::string RcgWriter::showRecord(const World& w) const {
         o += ",\"vq\":" + jsonQuote(p.view_high ? "h" : "l") + ",\"vw\":" + numText(core::quantize(vw, 0.001));
         o += ",\"stamina\":" + numText(p.body.stamina) + ",\"effort\":" + numText(p.body.effort) +
              ",\"recovery\":" + numText(p.body.recovery) + ",\"capacity\":" + numText(p.body.capacity);
-        if (p.enabled && p.attention_side != 0)
-            o += ",\"fside\":" + jsonQuote(sideName(p.attention_side)) + ",\"fnum\":" + std::to_string(p.attention_unum);
+        if (p.enabled && p.attention_side != Side::Neutral)
+            o += ",\"fside\":" + jsonQuote(sideText(p.attention_side)) + ",\"fnum\":" + std::to_string(p.attention_unum);
         const CommandCounts& c = p.count;
         const std::pair<const char*, int> counts[] = {
             {"kick", c.kick}, {"dash", c.dash}, {"turn", c.turn}, {"catch", c.catch_}, {"move", c.move},

@@ -5,11 +5,14 @@
 #include <cstdint>
 
 #include "core/geometry.hpp"
+#include "core/messages/common.hpp"
 #include "core/params.hpp"
 
 namespace fuzzball::server {
 
 using core::Vec2;
+// Sides are core's: Left, Right, and Neutral for "neither" (sign() and opposite() beside it).
+using Side = core::msg::Side;
 
 struct BallBody {
     Vec2 pos{0.0, 0.0};
@@ -26,7 +29,7 @@ struct LegCommand {
 
 struct PlayerBody {
     const core::PlayerType* type = nullptr;  // never null once the player is on the field
-    int side = 1;                            // +1 left, -1 right
+    Side side = Side::Left;
 
     Vec2 pos{0.0, 0.0};
     Vec2 vel{0.0, 0.0};

@@ -31,13 +31,13 @@ double ballSpeedRate(const BallBody& ball, const core::ServerParams& sp) {
 
 double playerRand(const PlayerBody& p, const core::ServerParams& sp) {
     double r = sp.player_rand;
-    if (sp.team_actuator_noise) r *= (p.side > 0 ? sp.prand_factor_l : sp.prand_factor_r);
+    if (sp.team_actuator_noise) r *= (p.side == Side::Left ? sp.prand_factor_l : sp.prand_factor_r);
     return r;
 }
 
 double kickRand(const PlayerBody& p, const core::ServerParams& sp) {
     double r = p.type ? p.type->kick_rand : sp.kick_rand;
-    if (sp.team_actuator_noise) r *= (p.side > 0 ? sp.kick_rand_factor_l : sp.kick_rand_factor_r);
+    if (sp.team_actuator_noise) r *= (p.side == Side::Left ? sp.kick_rand_factor_l : sp.kick_rand_factor_r);
     return r;
 }
 

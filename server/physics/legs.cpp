@@ -31,7 +31,7 @@ Vec2 legAccel(const PlayerBody& p, const LegCommand& leg, const core::ServerPara
     double mag =
         std::fabs(p.effort * power * dashDirRate(sp, leg.dir_deg) * p.type->dash_power_rate);
     if (p.pos.y() < 0.0) {
-        mag /= (p.side > 0 ? sp.slowness_on_top_for_left_team : sp.slowness_on_top_for_right_team);
+        mag /= (p.side == Side::Left ? sp.slowness_on_top_for_left_team : sp.slowness_on_top_for_right_team);
     }
     Vec2 a = core::polar(mag, core::normalizeAngle(p.body + core::deg2rad(leg.dir_deg)));
     if (power < 0.0) a = -a;

@@ -56,7 +56,7 @@ PostStep integrate(Vec2& vel, Vec2& accel, const Vec2& pos, const Limits& lim, c
 
 double slowness(const PlayerBody& p, const core::ServerParams& sp) {
     if (p.pos.y() >= 0.0) return 1.0;
-    return p.side > 0 ? sp.slowness_on_top_for_left_team : sp.slowness_on_top_for_right_team;
+    return p.side == Side::Left ? sp.slowness_on_top_for_left_team : sp.slowness_on_top_for_right_team;
 }
 
 }  // namespace

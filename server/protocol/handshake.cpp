@@ -85,10 +85,10 @@ bool Simulation::connectPlayer(ClientId id, std::string_view text) {
         send(id, "(error conflict_with_fixed_teamname)");
         return false;
     }
-    int side = w.sideOfTeam(team);
-    if (side == 0) {
-        if (w.teams[0].name.empty()) side = 1;
-        else if (w.teams[1].name.empty()) side = -1;
+    Side side = w.sideOfTeam(team);
+    if (side == Side::Neutral) {
+        if (w.teams[0].name.empty()) side = Side::Left;
+        else if (w.teams[1].name.empty()) side = Side::Right;
         else {
             send(id, "(error no_more_team)");
             return false;
@@ -106,7 +106,7 @@ bool Simulation::connectPlayer(ClientId id, std::string_view text) {
         send(id, "(error no_more_player_or_goalie_or_illegal_client_version)");
         return false;
     }
-    Team& t = w.teams[side > 0 ? 0 : 1];
+    Team& t = w.team(side);
     t.name = team;
     Player& p = w.player(side, slot);
     p.enabled = true;
@@ -121,7 +121,7 @@ bool Simulation::connectPlayer(ClientId id, std::string_view text) {
     p.body.vel = p.body.accel = core::Vec2::Zero();
     // rcssserver commits body 180 for the right side, but the pending angle stays 0 and the
     // first step copies it (reference 1.8).
-    p.body.body = side > 0 ? 0.0 : core::kPi;
+    p.body.body = side == Side::Left ? 0.0 : core::kPi;
     p.body.body_pending = 0.0;
     p.body.neck = p.body.neck_pending = 0.0;
     physics::recoverAll(p.body, w.sp);
@@ -146,7 +146,7 @@ bool Simulation::repeatInit(ClientId id, std::string_view text) {
     const core::Sexp e = doc->roots()[0];
     if (e.head() != "init" || e.size() < 2 || !e[1].isAtom()) return false;
     const Player& p = world_.players[it->second.player];
-    if (e[1].text() != world_.teams[p.side > 0 ? 0 : 1].name) return false;
+    if (e[1].text() != world_.team(p.side).name) return false;
     logRecv(clientName(it->second), text);
     send(id, "(init " + std::string(1, p.sideChar()) + " " + std::to_string(p.unum) + " " +
                  std::string(core::playModeName(world_.mode)) + ")");
@@ -165,8 +165,8 @@ bool Simulation::reconnectPlayer(ClientId id, const core::Sexp& e) {
         return false;
     }
     auto unum = e[2].toInt();
-    const int side = w.sideOfTeam(std::string(e[1].text()));
-    if (!unum || side == 0 || *unum < 1 || *unum > 11) {
+    const Side side = w.sideOfTeam(std::string(e[1].text()));
+    if (!unum || side == Side::Neutral || *unum < 1 || *unum > 11) {
         send(id, "(error no_such_team_or_player)");
         return false;
     }
@@ -259,8 +259,8 @@ bool Simulation::connectOnlineCoach(ClientId id, std::string_view text) {
         send(id, "(error illegal_client_version)");
         return false;
     }
-    const int side = world_.sideOfTeam(std::string(e[1].text()));
-    if (side == 0) {
+    const Side side = world_.sideOfTeam(std::string(e[1].text()));
+    if (side == Side::Neutral) {
         send(id, "(error no_such_team)");
         return false;
     }
@@ -276,9 +276,9 @@ bool Simulation::connectOnlineCoach(ClientId id, std::string_view text) {
     info.version = version;
     info.side = side;
     clients_[id] = info;
-    world_.teams[side > 0 ? 0 : 1].coach_name = coach_name;
+    world_.team(side).coach_name = coach_name;
     logRecv(clientName(info), text);
-    send(id, std::string("(init ") + (side > 0 ? "l" : "r") + " ok)");
+    send(id, "(init " + std::string(sideText(side)) + " ok)");
     sendInitBurst(id, version, false);
     return true;
 }

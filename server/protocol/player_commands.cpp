@@ -26,12 +26,12 @@ bool moveAllowed(PlayMode m) {
 }
 
 // A team named in attentionto / ear: "our", "opp", "l"/"left", "r"/"right" or a team name;
-// 0 when there is no such team.
-int teamSide(const World& w, const Player& p, const std::string& t) {
+// Neutral when there is no such team.
+Side teamSide(const World& w, const Player& p, const std::string& t) {
     if (t == "our") return p.side;
-    if (t == "opp") return -p.side;
-    if (t == "l" || t == "left") return 1;
-    if (t == "r" || t == "right") return -1;
+    if (t == "opp") return opposite(p.side);
+    if (t == "l" || t == "left") return Side::Left;
+    if (t == "r" || t == "right") return Side::Right;
     return w.sideOfTeam(t);
 }
 
@@ -93,9 +93,8 @@ public:
 
     void operator()(const cmd::SenseBody&) { send(senseBodyMessage(w_, p_)); }
     void operator()(const cmd::Score&) {
-        const int our = p_.sideIndex();
-        send("(score " + std::to_string(w_.time) + " " + std::to_string(w_.teams[our].score) + " " +
-             std::to_string(w_.teams[1 - our].score) + ")");
+        send("(score " + std::to_string(w_.time) + " " + std::to_string(w_.team(p_.side).score) + " " +
+             std::to_string(w_.team(opposite(p_.side)).score) + ")");
     }
     void operator()(const cmd::Done&) { sim_.clients_[id_].done = true; }
     void operator()(const cmd::SynchSee&) {
@@ -190,7 +189,7 @@ bool PlayerCommandExecutor::goalieMoveWithBall(const cmd::Move& v) {
     }
     ++p_.goalie_moves;
     // Only the position: a goalie who dashed before keeps his speed (goalie_holding).
-    p_.body.pos = core::Vec2(v.x * p_.side, v.y * p_.side);
+    p_.body.pos = core::Vec2(v.x * sign(p_.side), v.y * sign(p_.side));
     w_.ball.pos = p_.body.pos + core::polar(p_.body.type->player_size + sp_.ball_size, p_.body.body);
     w_.ball.vel = core::Vec2::Zero();
     return true;
@@ -203,7 +202,7 @@ void PlayerCommandExecutor::operator()(const cmd::Move& v) {
     if (w_.mode == PlayMode::BeforeKickOff && sp_.forbid_kick_off_offside &&
         v.x >= -p_.body.type->player_size)
         send("(warning moving_to_opponent_field)");
-    p_.body.pos = core::Vec2(v.x * p_.side, v.y * p_.side);
+    p_.body.pos = core::Vec2(v.x * sign(p_.side), v.y * sign(p_.side));
     p_.body.vel = core::Vec2::Zero();
     sim_.resolveAllCollisions(sim_.ballHolder(), index_);
 }
@@ -245,7 +244,7 @@ void PlayerCommandExecutor::operator()(const cmd::Say& v) {
     ++p_.count.say;
     sim_.audio_.playerSaid(index_, v.message);
     if (sim_.rcg_ && w_.mode != PlayMode::BeforeKickOff && w_.mode != PlayMode::TimeOver)
-        sim_.rcg_->message(w_, 1, "((player " + w_.teams[p_.sideIndex()].name + " " +
+        sim_.rcg_->message(w_, 1, "((player " + w_.team(p_.side).name + " " +
                                       std::to_string(p_.unum) + ") " + v.message + ")");
     for (const auto& [cid, ci] : sim_.clients_)
         if (ci.kind == ClientKind::Trainer && ci.ear)
@@ -284,13 +283,13 @@ void PlayerCommandExecutor::operator()(const cmd::PointTo& v) {
 
 void PlayerCommandExecutor::operator()(const cmd::AttentionTo& v) {
     if (v.off) {
-        p_.attention_side = 0;
+        p_.attention_side = Side::Neutral;
         p_.attention_unum = 0;
         ++p_.count.attentionto;
         return;
     }
-    const int side = teamSide(w_, p_, v.team);
-    if (side == 0 || v.unum < 1 || v.unum > 11) {
+    const Side side = teamSide(w_, p_, v.team);
+    if (side == Side::Neutral || v.unum < 1 || v.unum > 11) {
         send("(error illegal_command_form)");
         return;
     }
@@ -304,8 +303,8 @@ void PlayerCommandExecutor::operator()(const cmd::AttentionTo& v) {
 void PlayerCommandExecutor::operator()(const cmd::Ear& v) {
     bool our = true, opp = true;
     if (!v.team.empty()) {
-        const int side = teamSide(w_, p_, v.team);
-        if (side == 0) {
+        const Side side = teamSide(w_, p_, v.team);
+        if (side == Side::Neutral) {
             send("(error no team with name " + v.team + ")");
             return;
         }

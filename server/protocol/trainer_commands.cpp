@@ -28,8 +28,8 @@ void Simulation::changePlayerType(Player& p, int type) {
 
 void Simulation::trainerMovePlayer(ClientId id, const tr::MovePlayer& m) {
     World& w = world_;
-    const int side = w.sideOfTeam(m.team);
-    if (side == 0 || m.unum < 1 || m.unum > 11 || !w.player(side, m.unum).enabled) {
+    const Side side = w.sideOfTeam(m.team);
+    if (side == Side::Neutral || m.unum < 1 || m.unum > 11 || !w.player(side, m.unum).enabled) {
         send(id, "(error illegal_object_form)");
         return;
     }
@@ -113,8 +113,8 @@ void Simulation::executeTrainer(ClientId id, ClientInfo& info, const core::Train
                 info.eye = v.on;
                 send(id, v.on ? "(ok eye on)" : "(ok eye off)");
             } else if constexpr (std::is_same_v<T, tr::ChangePlayerType>) {
-                const int side = w.sideOfTeam(v.team);
-                if (side == 0 || v.unum < 1 || v.unum > 11 || !w.player(side, v.unum).enabled) {
+                const Side side = w.sideOfTeam(v.team);
+                if (side == Side::Neutral || v.unum < 1 || v.unum > 11 || !w.player(side, v.unum).enabled) {
                     send(id, "(warning no_such_player)");
                     return;
                 }

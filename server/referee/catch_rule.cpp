@@ -19,11 +19,11 @@ bool gameOver(PlayMode m) {
 }
 
 // The indirect free kick after a back pass is taken from outside the goal area.
-core::Vec2 outOfGoalArea(int side, core::Vec2 pos) {
+core::Vec2 outOfGoalArea(Side side, core::Vec2 pos) {
     const double gx = f::kHalfLength - f::kGoalAreaLength;
     if (std::abs(pos.y()) > f::kGoalAreaHalfWidth) return pos;
-    if (side > 0 && pos.x() <= -gx) pos.x() = -gx + core::kEps;
-    if (side < 0 && pos.x() >= gx) pos.x() = gx - core::kEps;
+    if (side == Side::Left && pos.x() <= -gx) pos.x() = -gx + core::kEps;
+    if (side == Side::Right && pos.x() >= gx) pos.x() = gx - core::kEps;
     return pos;
 }
 
@@ -35,7 +35,7 @@ void CatchRule::forgetKickers() {
 }
 
 void CatchRule::teamTouched(const Player& p) {
-    (p.side > 0 ? left_touched_ : right_touched_) = true;
+    (p.side == Side::Left ? left_touched_ : right_touched_) = true;
     if (left_touched_ && right_touched_) forgetKickers();
 }
 
@@ -76,7 +76,7 @@ bool CatchRule::backPass(const World& w, const Player& goalie, bool punch) const
 void CatchRule::ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) {
     World& w = g.gameWorld();
     if (isPenaltyMode(w.mode)) return;  // PenaltyRule judges catches in the shoot-out
-    g.refereeSay(goalie.side > 0 ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
+    g.refereeSay(goalie.side == Side::Left ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
     ballTouched(g, m, goalie);  // rcssserver's referees hear a catch as a touch first
     if (!gameOver(w.mode) && !inPenaltyArea(goalie.side, w.ball.pos, w.sp.ball_size)) {
         callCatchFault(g, goalie.side);
@@ -108,17 +108,17 @@ void CatchRule::ballPunched(GameControl& g, RefereeMemory& m, const Player& goal
     if (backPass(w, goalie, true)) callBackPass(g, goalie.side);
 }
 
-void CatchRule::callBackPass(GameControl& g, int side) {
+void CatchRule::callBackPass(GameControl& g, Side side) {
     World& w = g.gameWorld();
     w.ball_holder = -1;
-    placeBall(w, -side, outOfGoalArea(side, truncateToPitch(w.ball.pos)));
+    placeBall(w, opposite(side), outOfGoalArea(side, truncateToPitch(w.ball.pos)));
     g.changePlayMode(sided(PlayMode::BackPass_L, side));
 }
 
-void CatchRule::callCatchFault(GameControl& g, int side) {
+void CatchRule::callCatchFault(GameControl& g, Side side) {
     World& w = g.gameWorld();
     w.ball_holder = -1;
-    placeBall(w, -side, moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos)));
+    placeBall(w, opposite(side), moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos)));
     g.changePlayMode(sided(PlayMode::CatchFault_L, side));
 }
 

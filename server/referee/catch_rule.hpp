@@ -22,15 +22,15 @@ public:
 private:
     struct Kicker {
         int index = -1;  // World::players index, -1: nobody
-        int side = 0;
+        Side side = Side::Neutral;
     };
     // Notes a touch by `p`'s team; both teams in one cycle: nobody passed the ball back.
     void teamTouched(const Player& p);
     // The last kicker is a teammate of `goalie` and nothing exempts the catch.
     bool backPass(const World& w, const Player& goalie, bool punch) const;
     void forgetKickers();
-    void callBackPass(GameControl& g, int side);
-    void callCatchFault(GameControl& g, int side);
+    void callBackPass(GameControl& g, Side side);
+    void callCatchFault(GameControl& g, Side side);
     Kicker last_;
     Kicker before_last_;
     int last_kick_time_ = -1;

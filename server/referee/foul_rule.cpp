@@ -92,10 +92,10 @@ void FoulRule::callFoul(GameControl& g, int index) {
     const Player& tackler = w.players[static_cast<size_t>(index)];
     // The free kick is taken where the tackler stood, inside the pitch, out of the goal areas
     // and out of the fouled side's penalty area; in the tackler's own area it is indirect.
-    const core::Vec2 spot = moveOutOfPenaltyArea(-tackler.side, moveOutOfGoalAreas(truncateToPitch(tackler.body.pos)));
+    const core::Vec2 spot = moveOutOfPenaltyArea(opposite(tackler.side), moveOutOfGoalAreas(truncateToPitch(tackler.body.pos)));
     w.ball_holder = -1;
-    placeBall(w, -tackler.side, spot);
-    g.changePlayMode(tackler.side > 0 ? PlayMode::FoulCharge_L : PlayMode::FoulCharge_R);
+    placeBall(w, opposite(tackler.side), spot);
+    g.changePlayMode(tackler.side == Side::Left ? PlayMode::FoulCharge_L : PlayMode::FoulCharge_R);
 }
 
 void FoulRule::yellowCard(GameControl& g, int index) {

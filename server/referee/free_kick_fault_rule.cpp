@@ -15,19 +15,19 @@ void FreeKickFaultRule::watch(const Player& taker) {
     taker_dashes_ = taker.count.dash;
 }
 
-void FreeKickFaultRule::callFault(GameControl& g, int side) {
+void FreeKickFaultRule::callFault(GameControl& g, Side side) {
     World& w = g.gameWorld();
     // Never from outside the pitch nor inside the offender's own penalty area.
     const core::Vec2 spot = moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos));
     w.ball_holder = -1;
-    placeBall(w, -side, spot);
+    placeBall(w, opposite(side), spot);
     g.changePlayMode(sided(PlayMode::FreeKickFault_L, side));
 }
 
-void FreeKickFaultRule::retakeGoalKick(GameControl& g, int side) {
+void FreeKickFaultRule::retakeGoalKick(GameControl& g, Side side) {
     World& w = g.gameWorld();
     // Back to the goal-area corner on the ball's side of the goal.
-    const core::Vec2 spot((f::kHalfLength - f::kGoalAreaLength) * -side,
+    const core::Vec2 spot((f::kHalfLength - f::kGoalAreaLength) * -sign(side),
                           w.ball.pos.y() > 0 ? f::kGoalAreaHalfWidth : -f::kGoalAreaHalfWidth);
     w.ball_holder = -1;
     placeBall(w, side, spot);
@@ -47,14 +47,14 @@ void FreeKickFaultRule::analyse(GameControl& g, RefereeMemory&) {
     World& w = g.gameWorld();
     // proper_goal_kicks: a goal kick that stops in the area is retaken, max_goal_kicks times.
     if (!isGoalKick(w.mode) || !w.sp.proper_goal_kicks || taker_ < 0) return;
-    if (!inPenaltyArea(0, w.ball.pos, w.sp.ball_size) || w.ball.vel.norm() >= w.sp.stopped_ball_vel) return;
-    const int side = modeSide(w.mode);
+    if (!inPenaltyArea(Side::Neutral, w.ball.pos, w.sp.ball_size) || w.ball.vel.norm() >= w.sp.stopped_ball_vel) return;
+    const Side side = modeSide(w.mode);
     if (goal_kicks_ < w.sp.max_goal_kicks) {
         retakeGoalKick(g, side);
         return;
     }
-    placeBall(w, -side, moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos)));
-    g.changePlayMode(sided(PlayMode::FreeKick_L, -side));
+    placeBall(w, opposite(side), moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos)));
+    g.changePlayMode(sided(PlayMode::FreeKick_L, opposite(side)));
 }
 
 void FreeKickFaultRule::judgeTouch(GameControl& g, const Player& p) {

@@ -24,8 +24,8 @@ private:
     void judgeTouch(GameControl& g, const Player& p);
     // An opponent of the goal kick's side played the ball in the area: true when retaken.
     bool goalKickRetaken(GameControl& g, const Player& p);
-    void retakeGoalKick(GameControl& g, int side);
-    void callFault(GameControl& g, int side);
+    void retakeGoalKick(GameControl& g, Side side);
+    void callFault(GameControl& g, Side side);
     void watch(const Player& taker);
     int taker_ = -1;         // World::players index of the set piece's taker, or -1
     int taker_dashes_ = 0;   // his dash count when he took it

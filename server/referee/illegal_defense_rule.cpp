@@ -21,34 +21,34 @@ void IllegalDefenseRule::ballKicked(GameControl& g, RefereeMemory&, const Player
     const World& w = g.gameWorld();
     if (w.sp.illegal_defense_number == 0) return;
     // A second team's kick in the same cycle (or any kick after that) leaves nobody.
-    if (last_kick_time_ == w.time && (p.side != last_kicker_side_ || last_kicker_side_ == 0)) {
-        last_kicker_side_ = 0;
+    if (last_kick_time_ == w.time && (p.side != last_kicker_side_ || last_kicker_side_ == Side::Neutral)) {
+        last_kicker_side_ = Side::Neutral;
         return;
     }
     last_kick_time_ = w.time;
     last_kicker_side_ = p.side;
 }
 
-int IllegalDefenseRule::countInZone(const World& w, int side) const {
+int IllegalDefenseRule::countInZone(const World& w, Side side) const {
     // The ball in `side`'s half (x < 0 for the left team), the opponents the last to kick.
-    if (last_kicker_side_ != -side || w.ball.pos.x() * side >= 0.0) return 0;
-    const double line_x = -side * (f::kHalfLength - w.sp.illegal_defense_dist_x);
+    if (last_kicker_side_ != opposite(side) || w.ball.pos.x() * sign(side) >= 0.0) return 0;
+    const double line_x = -sign(side) * (f::kHalfLength - w.sp.illegal_defense_dist_x);
     const double half_width = w.sp.illegal_defense_width * 0.5;
     int n = 0;
     for (const Player& p : w.players) {
         if (!p.enabled || p.side != side) continue;
-        if (p.body.pos.x() * side < line_x * side && std::abs(p.body.pos.y()) < half_width) ++n;
+        if (p.body.pos.x() * sign(side) < line_x * sign(side) && std::abs(p.body.pos.y()) < half_width) ++n;
     }
     return n;
 }
 
-void IllegalDefenseRule::judge(GameControl& g, int side, int& run) {
+void IllegalDefenseRule::judge(GameControl& g, Side side, int& run) {
     World& w = g.gameWorld();
     run = countInZone(w, side) >= w.sp.illegal_defense_number ? run + 1 : 0;
     if (run < w.sp.illegal_defense_duration) return;
     run = 0;
     w.ball_holder = -1;
-    placeBall(w, -side, core::Vec2(-side * kFreeKickX, 0.0));
+    placeBall(w, opposite(side), core::Vec2(-sign(side) * kFreeKickX, 0.0));
     g.changePlayMode(sided(PlayMode::IllegalDefense_L, side));
 }
 
@@ -57,8 +57,8 @@ void IllegalDefenseRule::analyse(GameControl& g, RefereeMemory&) {
     // The wait after a call is InfringementRule's.
     if (w.sp.illegal_defense_number == 0 || isPenaltyMode(w.mode) || w.mode != PlayMode::PlayOn) return;
     // The ball is in one half: at most one side counts in an analysis.
-    judge(g, 1, left_run_);
-    judge(g, -1, right_run_);
+    judge(g, Side::Left, left_run_);
+    judge(g, Side::Right, right_run_);
 }
 
 }  // namespace fuzzball::server

@@ -21,10 +21,10 @@ public:
 private:
     // Players of `side` in their zone now, 0 unless the other side kicked last and the ball
     // is in `side`'s half.
-    int countInZone(const World& w, int side) const;
+    int countInZone(const World& w, Side side) const;
     // One analysis of `side`: counts the run on, calls it when it is long enough.
-    void judge(GameControl& g, int side, int& run);
-    int last_kicker_side_ = 0;  // +1 / -1, 0: nobody (or both teams in the last kick's cycle)
+    void judge(GameControl& g, Side side, int& run);
+    Side last_kicker_side_ = Side::Neutral;  // Neutral: nobody (or both teams in the last kick's cycle)
     int last_kick_time_ = -1;
     int left_run_ = 0;   // analyses in a row with enough left players in the zone
     int right_run_ = 0;

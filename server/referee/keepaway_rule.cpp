@@ -12,9 +12,9 @@ using core::PlayMode;
 
 using physics::uniform;
 
-core::Vec2 keepawaySpot(const World& w, int side, int corner, physics::Rng& rng) {
+core::Vec2 keepawaySpot(const World& w, Side side, int corner, physics::Rng& rng) {
     const double hl = w.sp.keepaway_length * 0.5, hw = w.sp.keepaway_width * 0.5;
-    if (side < 0) {
+    if (side == Side::Right) {
         const double x = -hl + uniform(rng, 0.0, 3.0);
         return core::Vec2(x, hw - uniform(rng, 0.0, 3.0));
     }
@@ -48,7 +48,7 @@ void KeepawayRule::countPossession(const World& w) {
     bool keeper = false;
     for (const Player& p : w.players) {
         if (!p.enabled || (p.body.pos - w.ball.pos).squaredNorm() >= reach * reach) continue;
-        if (p.side < 0) {
+        if (p.side == Side::Right) {
             ++take_time_;  // a taker at the ball: whoever else is there
             return;
         }
@@ -65,7 +65,7 @@ void KeepawayRule::resetField(GameControl& g) {
     for (Player& p : w.players) {
         if (!p.enabled) continue;
         core::Vec2 spot = keepawaySpot(w, p.side, corner, rng);
-        if (p.side > 0 && keepers_ > 0) corner = (corner + 1) % keepers_;
+        if (p.side == Side::Left && keepers_ > 0) corner = (corner + 1) % keepers_;
         if (given != w.keepaway_spots.end()) {
             const auto it = given->second.find(World::index(p.side, p.unum));
             if (it != given->second.end()) spot = it->second;
@@ -74,7 +74,7 @@ void KeepawayRule::resetField(GameControl& g) {
         p.body.vel = p.body.accel = core::Vec2::Zero();
     }
     const double hl = w.sp.keepaway_length * 0.5, hw = w.sp.keepaway_width * 0.5;
-    placeBall(w, 0, core::Vec2(-hl + 4.0, -hw + 4.0));
+    placeBall(w, Side::Neutral, core::Vec2(-hl + 4.0, -hw + 4.0));
     g.recoverAll(true);
     take_time_ = 0;
 }
@@ -102,7 +102,7 @@ void KeepawayRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode mode
     episode_ = 1;
     keepers_ = 0;
     for (const Player& p : w.players)
-        if (p.enabled && p.side > 0) ++keepers_;
+        if (p.enabled && p.side == Side::Left) ++keepers_;
     resetField(g);
 }
 

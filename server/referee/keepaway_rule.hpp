@@ -33,6 +33,6 @@ private:
 // Where resetField puts player `index` (World::players) when World::keepaway_spots does not
 // say: `corner` 0..2 for a keeper (the rectangle's bottom-left, bottom-right, top-right corner,
 // 3 m inside at most; any other: within 1 m of the centre), the top-left corner for a taker.
-core::Vec2 keepawaySpot(const World& w, int side, int corner, physics::Rng& rng);
+core::Vec2 keepawaySpot(const World& w, Side side, int corner, physics::Rng& rng);
 
 }  // namespace fuzzball::server

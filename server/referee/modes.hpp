@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/play_mode.hpp"
+#include "server/physics/bodies.hpp"
 
 namespace fuzzball::server {
 
@@ -25,18 +26,18 @@ inline bool isGoalKick(core::PlayMode m) {
     return m == core::PlayMode::GoalKick_L || m == core::PlayMode::GoalKick_R;
 }
 
-// +1 if the mode's suffix is _l, -1 for _r (modes come in l/r pairs from KickOff_L on).
-inline int modeSide(core::PlayMode m) {
+// Left if the mode's suffix is _l, Right for _r (modes come in l/r pairs from KickOff_L on).
+inline Side modeSide(core::PlayMode m) {
     using core::PlayMode;
-    if (m == PlayMode::OffSide_L || m == PlayMode::PK_L) return 1;
-    if (m == PlayMode::OffSide_R || m == PlayMode::PK_R) return -1;
+    if (m == PlayMode::OffSide_L || m == PlayMode::PK_L) return Side::Left;
+    if (m == PlayMode::OffSide_R || m == PlayMode::PK_R) return Side::Right;
     const int v = static_cast<int>(m);
-    return (v % 2 == 0) ? 1 : -1;
+    return (v % 2 == 0) ? Side::Left : Side::Right;
 }
 
-// The _l mode `left` for side +1, its _r partner for side -1.
-inline core::PlayMode sided(core::PlayMode left, int side) {
-    return side > 0 ? left : static_cast<core::PlayMode>(static_cast<int>(left) + 1);
+// The _l mode `left` for Left, its _r partner for Right.
+inline core::PlayMode sided(core::PlayMode left, Side side) {
+    return side == Side::Left ? left : static_cast<core::PlayMode>(static_cast<int>(left) + 1);
 }
 
 }  // namespace fuzzball::server

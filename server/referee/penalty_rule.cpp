@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/field.hpp"
+#include "server/referee/modes.hpp"
 
 namespace fuzzball::server {
 
@@ -12,10 +13,6 @@ using core::PlayMode;
 namespace f = core::field;
 
 namespace {
-
-PlayMode sidedMode(PlayMode left, int side) {
-    return side > 0 ? left : static_cast<PlayMode>(static_cast<int>(left) + 1);
-}
 
 bool isSetup(PlayMode m) { return m == PlayMode::PenaltySetup_L || m == PlayMode::PenaltySetup_R; }
 bool isReady(PlayMode m) { return m == PlayMode::PenaltyReady_L || m == PlayMode::PenaltyReady_R; }
@@ -33,13 +30,13 @@ core::Vec2 onCircle(const core::Vec2& c, double r, const core::Vec2& p) {
 }
 
 // The ball crossed the goal line of `goal_side` between the posts since `prev`.
-bool crossedGoalLine(const World& w, int goal_side, const core::Vec2& prev) {
+bool crossedGoalLine(const World& w, Side goal_side, const core::Vec2& prev) {
     const core::Vec2 b = w.ball.pos;
     const double gx = f::kHalfLength + w.sp.ball_size;
     const double half_goal = w.sp.goal_width / 2.0 + f::kGoalPostRadius;
     if (prev.x() == b.x() || std::abs(b.x()) <= gx || std::abs(prev.x()) > gx) return false;
-    if (goal_side * b.x() >= 0) return false;
-    const double x = gx * -goal_side;
+    if (sign(goal_side) * b.x() >= 0) return false;
+    const double x = gx * -sign(goal_side);
     const double y = prev.y() + (b.y() - prev.y()) * (x - prev.x()) / (b.x() - prev.x());
     return std::abs(y) <= half_goal;
 }
@@ -59,26 +56,26 @@ void PenaltyRule::start(GameControl& g) {
         return;
     std::uniform_real_distribution<double> coin(0.0, 1.0);
     physics::Rng rng = w.noise(Noise::Penalty, -1, 0);
-    field_side_ = coin(rng) < 0.5 ? 1 : -1;
-    if (w.penalty_goal != 0) field_side_ = w.penalty_goal;
+    field_side_ = coin(rng) < 0.5 ? Side::Left : Side::Right;
+    if (w.penalty_goal != Side::Neutral) field_side_ = w.penalty_goal;
     w.ball_holder = -1;
-    g.refereeSay(field_side_ > 0 ? "penalty_onfield_l" : "penalty_onfield_r");
+    g.refereeSay(field_side_ == Side::Left ? "penalty_onfield_l" : "penalty_onfield_r");
     // nextKick() switches sides first, so this is the opposite of the first taker.
-    taker_side_ = coin(rng) < 0.5 ? 1 : -1;
-    if (w.penalty_first != 0) taker_side_ = -w.penalty_first;
+    taker_side_ = coin(rng) < 0.5 ? Side::Left : Side::Right;
+    if (w.penalty_first != Side::Neutral) taker_side_ = opposite(w.penalty_first);
     // The keeper defending the penalty goal starts near it.
     for (Player& p : w.players)
-        if (p.enabled && p.goalie && p.side == -field_side_)
-            p.body.pos = core::Vec2(-field_side_ * (f::kHalfLength - 10.0), 10.0);
+        if (p.enabled && p.goalie && p.side == opposite(field_side_))
+            p.body.pos = core::Vec2(-sign(field_side_) * (f::kHalfLength - 10.0), 10.0);
     nextKick(g);
     started_ = true;
 }
 
 void PenaltyRule::nextKick(GameControl& g) {
     World& w = g.gameWorld();
-    taker_side_ = -taker_side_;
-    placeBall(w, 0, core::Vec2(-field_side_ * (f::kHalfLength - w.sp.pen_dist_x), 0.0));
-    g.changePlayMode(sidedMode(PlayMode::PenaltySetup_L, taker_side_));
+    taker_side_ = opposite(taker_side_);
+    placeBall(w, Side::Neutral, core::Vec2(-sign(field_side_) * (f::kHalfLength - w.sp.pen_dist_x), 0.0));
+    g.changePlayMode(sided(PlayMode::PenaltySetup_L, taker_side_));
 }
 
 void PenaltyRule::analyse(GameControl& g, RefereeMemory&) {
@@ -89,10 +86,10 @@ void PenaltyRule::analyse(GameControl& g, RefereeMemory&) {
         if (time_over_) {
             g.changePlayMode(PlayMode::TimeOver);
         } else {
-            bool left_ok = playersPlaced(w, 1), right_ok = playersPlaced(w, -1);
+            bool left_ok = playersPlaced(w, Side::Left), right_ok = playersPlaced(w, Side::Right);
             if (w.sp.pen_coach_moves_players && (isReady(pm) || isTaken(pm))) {
-                if (!left_ok) placePlayers(w, 1);
-                if (!right_ok) placePlayers(w, -1);
+                if (!left_ok) placePlayers(w, Side::Left);
+                if (!right_ok) placePlayers(w, Side::Right);
                 left_ok = right_ok = true;
             }
             if (timer_ == 0) handleTimeout(g, left_ok, right_ok);
@@ -106,18 +103,18 @@ void PenaltyRule::handleTimeout(GameControl& g, bool left_ok, bool right_ok) {
     World& w = g.gameWorld();
     const PlayMode pm = w.mode;
     if (w.sp.pen_coach_moves_players && isSetup(pm)) {
-        if (!left_ok) placePlayers(w, 1);
-        if (!right_ok) placePlayers(w, -1);
+        if (!left_ok) placePlayers(w, Side::Left);
+        if (!right_ok) placePlayers(w, Side::Right);
         left_ok = right_ok = true;
     }
     if (isResult(pm)) {
         nextKick(g);
     } else if (left_ok && right_ok) {
-        if (isSetup(pm)) g.changePlayMode(sidedMode(PlayMode::PenaltyReady_L, taker_side_));
+        if (isSetup(pm)) g.changePlayMode(sided(PlayMode::PenaltyReady_L, taker_side_));
         else if (isTaken(pm) || isReady(pm)) miss(g, taker_side_);  // time is up: missed
     } else {
-        const bool taker_ok = taker_side_ > 0 ? left_ok : right_ok;
-        foul(g, taker_ok ? -taker_side_ : taker_side_);
+        const bool taker_ok = taker_side_ == Side::Left ? left_ok : right_ok;
+        foul(g, taker_ok ? opposite(taker_side_) : taker_side_);
     }
 }
 
@@ -140,11 +137,11 @@ void PenaltyRule::handleTimer(GameControl& g, bool left_ok, bool right_ok) {
         }
     } else if (isReady(pm) || isTaken(pm)) {
         if (w.sp.pen_coach_moves_players) {
-            if (!left_ok) placePlayers(w, 1);
-            if (!right_ok) placePlayers(w, -1);
+            if (!left_ok) placePlayers(w, Side::Left);
+            if (!right_ok) placePlayers(w, Side::Right);
         } else {
-            const bool taker_ok = taker_side_ > 0 ? left_ok : right_ok;
-            foul(g, taker_ok ? -taker_side_ : taker_side_);
+            const bool taker_ok = taker_side_ == Side::Left ? left_ok : right_ok;
+            foul(g, taker_ok ? opposite(taker_side_) : taker_side_);
         }
     }
 }
@@ -154,13 +151,13 @@ void PenaltyRule::ballCaught(GameControl& g, RefereeMemory&, const Player& catch
     if (!isPenaltyMode(w.mode)) return;
     if (isTaken(w.mode)) {
         if (catcher.side == taker_side_) foul(g, taker_side_);  // the taker's own keeper
-        else if (!inPenaltyArea(field_side_, w.ball.pos, w.sp.ball_size)) foul(g, -taker_side_);
+        else if (!inPenaltyArea(field_side_, w.ball.pos, w.sp.ball_size)) foul(g, opposite(taker_side_));
         else miss(g, taker_side_);  // a legal save
     } else if (isReady(w.mode)) {
         foul(g, catcher.side);
     }
     w.ball_holder = -1;
-    placeBall(w, 0, w.ball.pos);
+    placeBall(w, Side::Neutral, w.ball.pos);
 }
 
 void PenaltyRule::ballKicked(GameControl& g, RefereeMemory&, const Player& kicker) {
@@ -180,16 +177,16 @@ void PenaltyRule::ballKicked(GameControl& g, RefereeMemory&, const Player& kicke
         } else if (last_taker_ >= 0 && w.players[last_taker_].side == taker_side_ && last_taker_ != index) {
             foul(g, taker_side_);  // a second player of the taker's team
         } else if (kicker.side != taker_side_ && !kicker.goalie) {
-            foul(g, -taker_side_);  // a defending field player
+            foul(g, opposite(taker_side_));  // a defending field player
         } else {
             last_taker_ = index;
         }
     }
     if (w.mode == PlayMode::PenaltyReady_L || w.mode == PlayMode::PenaltyReady_R) {
-        const int side = w.mode == PlayMode::PenaltyReady_L ? 1 : -1;
+        const Side side = w.mode == PlayMode::PenaltyReady_L ? Side::Left : Side::Right;
         taken(side).insert(kicker.unum);
         if (taken(side).size() == 11) taken(side).clear();
-        g.changePlayMode(sidedMode(PlayMode::PenaltyTaken_L, side));
+        g.changePlayMode(sided(PlayMode::PenaltyTaken_L, side));
     } else if (!isTaken(w.mode)) {
         placeBall(w, field_side_, w.ball.pos);  // a kick that was not allowed does not count
     }
@@ -213,27 +210,27 @@ void PenaltyRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode pm) {
     }
 }
 
-void PenaltyRule::score(GameControl& g, int side) {
+void PenaltyRule::score(GameControl& g, Side side) {
     World& w = g.gameWorld();
-    g.changePlayMode(sidedMode(PlayMode::PenaltyScore_L, side));
-    ++w.teams[side > 0 ? 0 : 1].pen_score;
+    g.changePlayMode(sided(PlayMode::PenaltyScore_L, side));
+    ++w.team(side).pen_score;
     ++kicks_;
     checkResult(g);
 }
 
-void PenaltyRule::miss(GameControl& g, int side) {
+void PenaltyRule::miss(GameControl& g, Side side) {
     World& w = g.gameWorld();
-    g.changePlayMode(sidedMode(PlayMode::PenaltyMiss_L, side));
-    ++w.teams[side > 0 ? 0 : 1].pen_miss;
+    g.changePlayMode(sided(PlayMode::PenaltyMiss_L, side));
+    ++w.team(side).pen_miss;
     ++kicks_;
     checkResult(g);
 }
 
-void PenaltyRule::foul(GameControl& g, int side) {
-    g.refereeSay(side > 0 ? "penalty_foul_l" : "penalty_foul_r");
+void PenaltyRule::foul(GameControl& g, Side side) {
+    g.refereeSay(side == Side::Left ? "penalty_foul_l" : "penalty_foul_r");
     // A foul by the taker's team is a miss, by the defenders a goal.
     if (side == taker_side_) miss(g, taker_side_);
-    else score(g, -side);
+    else score(g, opposite(side));
 }
 
 void PenaltyRule::checkResult(GameControl& g) {
@@ -259,7 +256,7 @@ void PenaltyRule::checkResult(GameControl& g) {
         // Can one side not catch up any more with the kicks it has left?
         const int left_kicks = sp.pen_nr_kicks - kicks_ / 2;
         int max_l = l + left_kicks, max_r = r + left_kicks;
-        if (kicks_ % 2 == 1) (taker_side_ > 0 ? max_l : max_r) -= 1;
+        if (kicks_ % 2 == 1) (taker_side_ == Side::Left ? max_l : max_r) -= 1;
         if (max_l < r) {
             g.refereeSay("penalty_winner_r");
             // rcssserver ends at once here (for the left winner only one cycle later).
@@ -271,7 +268,7 @@ void PenaltyRule::checkResult(GameControl& g) {
     }
 }
 
-bool PenaltyRule::playersPlaced(const World& w, int side) const {
+bool PenaltyRule::playersPlaced(const World& w, Side side) const {
     const PlayMode pm = w.mode;
     if (isResult(pm)) return true;
     int outside = 0;
@@ -314,7 +311,7 @@ bool PenaltyRule::playersPlaced(const World& w, int side) const {
     return ok;
 }
 
-void PenaltyRule::placePlayers(World& w, int side) {
+void PenaltyRule::placePlayers(World& w, Side side) {
     if (side == taker_side_) placeTakerTeam(w);
     else placeOtherTeam(w);
 }
@@ -341,8 +338,8 @@ const Player* PenaltyRule::candidateTaker(const World& w) const {
 void PenaltyRule::placeTakerTeam(World& w) {
     const bool kicked = isTaken(w.mode);
     const Player* taker = last_taker_ >= 0 ? &w.players[last_taker_] : candidateTaker(w);
-    const core::Vec2 wait_b(-field_side_ * (f::kHalfLength + 2.0), 25.0);
-    const core::Vec2 wait_t(-field_side_ * (f::kHalfLength + 2.0), -25.0);
+    const core::Vec2 wait_b(-sign(field_side_) * (f::kHalfLength + 2.0), 25.0);
+    const core::Vec2 wait_t(-sign(field_side_) * (f::kHalfLength + 2.0), -25.0);
     for (Player& p : w.players) {
         if (!p.enabled || p.side != taker_side_) continue;
         core::Vec2& pos = p.body.pos;
@@ -360,14 +357,14 @@ void PenaltyRule::placeTakerTeam(World& w) {
 
 void PenaltyRule::placeOtherTeam(World& w) {
     const bool kicked = isTaken(w.mode);
-    const double line = -field_side_ * (f::kHalfLength - w.sp.pen_max_goalie_dist_x);
+    const double line = -sign(field_side_) * (f::kHalfLength - w.sp.pen_max_goalie_dist_x);
     for (Player& p : w.players) {
         if (!p.enabled || p.side == taker_side_) continue;
         core::Vec2& pos = p.body.pos;
         if (p.goalie) {
             if (kicked) continue;
-            if (field_side_ > 0 && pos.x() - line > 0.0) pos = core::Vec2(line - 1.5, 0.0);
-            if (field_side_ < 0 && pos.x() - line < 0.0) pos = core::Vec2(line + 1.5, 0.0);
+            if (field_side_ == Side::Left && pos.x() - line > 0.0) pos = core::Vec2(line - 1.5, 0.0);
+            if (field_side_ == Side::Right && pos.x() - line < 0.0) pos = core::Vec2(line + 1.5, 0.0);
         } else {
             const double r = f::kCenterCircleRadius - p.body.type->player_size;
             if (!inCircle(core::Vec2::Zero(), r, pos)) pos = onCircle(core::Vec2::Zero(), r, pos);

@@ -25,26 +25,26 @@ public:
 private:
     void start(GameControl& g);
     void nextKick(GameControl& g);
-    void score(GameControl& g, int side);
-    void miss(GameControl& g, int side);
-    void foul(GameControl& g, int side);
+    void score(GameControl& g, Side side);
+    void miss(GameControl& g, Side side);
+    void foul(GameControl& g, Side side);
     void checkResult(GameControl& g);
-    bool playersPlaced(const World& w, int side) const;
-    void placePlayers(World& w, int side);
+    bool playersPlaced(const World& w, Side side) const;
+    void placePlayers(World& w, Side side);
     void placeTakerTeam(World& w);
     void placeOtherTeam(World& w);
     const Player* candidateTaker(const World& w) const;
     void handleTimeout(GameControl& g, bool left_ok, bool right_ok);
     void handleTimer(GameControl& g, bool left_ok, bool right_ok);
-    std::set<int>& taken(int side) { return side > 0 ? taken_l_ : taken_r_; }
-    const std::set<int>& taken(int side) const { return side > 0 ? taken_l_ : taken_r_; }
+    std::set<int>& taken(Side side) { return side == Side::Left ? taken_l_ : taken_r_; }
+    const std::set<int>& taken(Side side) const { return side == Side::Left ? taken_l_ : taken_r_; }
 
     bool started_ = false;
     bool time_over_ = false;
     int timer_ = -1;
     int kicks_ = 0;           // kicks taken by both sides
-    int field_side_ = 1;      // the goal used: +1 the left goal, -1 the right one
-    int taker_side_ = 1;      // side taking the current kick
+    Side field_side_ = Side::Left;   // the goal used
+    Side taker_side_ = Side::Left;   // side taking the current kick
     int last_taker_ = -1;     // World::players index of the player who kicked this attempt
     std::set<int> taken_l_, taken_r_;  // uniform numbers that have taken a kick this round
     core::Vec2 prev_ball_{0.0, 0.0};

@@ -27,12 +27,12 @@ core::Vec2 nearestOnCircle(const core::Vec2& center, double r, const core::Vec2&
 
 }  // namespace
 
-void placePlayersAfterOffside(World& w, int offender, const core::Vec2& offside_pos) {
+void placePlayersAfterOffside(World& w, Side offender, const core::Vec2& offside_pos) {
     constexpr double kSpotRadius = 2.5;  // fixed in rcssserver 19, not offside_active_area_size
     // The offenders' side of the offside line, the pitch's width (rcssserver's RArea with its
     // own rounding of centre and size).
-    const double cx = -offender * f::kLength / 4.0 + offside_pos.x() / 2.0;
-    const double sx = f::kHalfLength + offender * offside_pos.x();
+    const double cx = -sign(offender) * f::kLength / 4.0 + offside_pos.x() / 2.0;
+    const double sx = f::kHalfLength + sign(offender) * offside_pos.x();
     const double left = cx - sx * 0.5, right = cx + sx * 0.5;
     for (Player& p : w.players) {
         if (!p.enabled || p.side != offender) continue;
@@ -42,20 +42,20 @@ void placePlayersAfterOffside(World& w, int offender, const core::Vec2& offside_
                             pos.y() <= f::kHalfWidth;
         if (inside) continue;
         const double edge = std::abs(pos.x() - left) < std::abs(pos.x() - right) ? left : right;
-        pos = core::Vec2(edge - offender * w.sp.offside_kick_margin,
+        pos = core::Vec2(edge - sign(offender) * w.sp.offside_kick_margin,
                          std::clamp(pos.y(), -f::kHalfWidth, f::kHalfWidth));
     }
 }
 
-void clearPlayersFromBall(World& w, int side) {
+void clearPlayersFromBall(World& w, Side side) {
     const PlayMode pm = w.mode;
     const core::Vec2 ball = w.ball.pos;
     const bool back_pass = pm == PlayMode::BackPass_L || pm == PlayMode::BackPass_R;
     const bool illegal = pm == PlayMode::IllegalDefense_L || pm == PlayMode::IllegalDefense_R;
     const bool foul_l = pm == PlayMode::FoulCharge_L || pm == PlayMode::FoulPush_L;
     const bool foul_r = pm == PlayMode::FoulCharge_R || pm == PlayMode::FoulPush_R;
-    const bool small = back_pass || illegal || (foul_l && inPenaltyArea(1, ball, w.sp.ball_size)) ||
-                       (foul_r && inPenaltyArea(-1, ball, w.sp.ball_size));
+    const bool small = back_pass || illegal || (foul_l && inPenaltyArea(Side::Left, ball, w.sp.ball_size)) ||
+                       (foul_r && inPenaltyArea(Side::Right, ball, w.sp.ball_size));
     const double clear = small ? f::kGoalAreaLength : f::kCenterCircleRadius;
     const bool indirect = back_pass || foul_l || foul_r || pm == PlayMode::IndFreeKick_L ||
                           pm == PlayMode::IndFreeKick_R;
@@ -67,7 +67,7 @@ void clearPlayersFromBall(World& w, int side) {
     for (int loop = 0; loop < 10; ++loop) {
         bool moved = false;
         for (Player& p : w.players) {
-            if (!p.enabled || (side != 0 && p.side != side)) continue;
+            if (!p.enabled || (side != Side::Neutral && p.side != side)) continue;
             if (indirect && std::abs(p.body.pos.x()) >= f::kHalfLength) continue;
             const double r = clear + p.body.type->player_size;
             if ((p.body.pos - ball).norm() >= r) continue;
@@ -109,13 +109,13 @@ void placePlayersInTheirField(World& w) {
     for (Player& p : w.players) {
         if (!p.enabled) continue;
         const double size = p.body.type->player_size;
-        if (p.side * p.body.pos.x() > 0.0) {
+        if (sign(p.side) * p.body.pos.x() > 0.0) {
             if (kick_off_offside) {
-                p.body.pos.x() = -p.side * size;
+                p.body.pos.x() = -sign(p.side) * size;
             } else {
                 const double x = half_x(rng);
                 const double y = any_y(rng);
-                p.body.pos = core::Vec2(-p.side * x, y);
+                p.body.pos = core::Vec2(-sign(p.side) * x, y);
             }
         }
         if (p.side != w.kick_off_side) {
@@ -125,20 +125,20 @@ void placePlayersInTheirField(World& w) {
     }
 }
 
-void placeBall(World& w, int kick_off_side, const core::Vec2& pos) {
+void placeBall(World& w, Side kick_off_side, const core::Vec2& pos) {
     w.ball.pos = pos;
     w.ball.vel = core::Vec2::Zero();
     w.ball.accel = core::Vec2::Zero();
     w.kick_off_side = kick_off_side;
 }
 
-bool inPenaltyArea(int side, const core::Vec2& pos, double margin) {
+bool inPenaltyArea(Side side, const core::Vec2& pos, double margin) {
     const double x_edge = f::kHalfLength - f::kPenaltyAreaLength;
     const double hw = f::kPenaltyAreaHalfWidth + margin;
     if (std::abs(pos.y()) > hw) return false;
-    if (side > 0) return pos.x() < -x_edge + margin && pos.x() > -f::kHalfLength - margin;
-    if (side < 0) return pos.x() > x_edge - margin && pos.x() < f::kHalfLength + margin;
-    return inPenaltyArea(1, pos, margin) || inPenaltyArea(-1, pos, margin);
+    if (side == Side::Left) return pos.x() < -x_edge + margin && pos.x() > -f::kHalfLength - margin;
+    if (side == Side::Right) return pos.x() > x_edge - margin && pos.x() < f::kHalfLength + margin;
+    return inPenaltyArea(Side::Left, pos, margin) || inPenaltyArea(Side::Right, pos, margin);
 }
 
 core::Vec2 truncateToPitch(const core::Vec2& pos) {
@@ -146,7 +146,7 @@ core::Vec2 truncateToPitch(const core::Vec2& pos) {
             std::clamp(pos.y(), -f::kHalfWidth, f::kHalfWidth)};
 }
 
-core::Vec2 moveOutOfPenaltyArea(int side, const core::Vec2& pos) {
+core::Vec2 moveOutOfPenaltyArea(Side side, const core::Vec2& pos) {
     core::Vec2 b = pos;
     const double x_edge = f::kHalfLength - f::kPenaltyAreaLength;
     const double hw = f::kPenaltyAreaHalfWidth;
@@ -154,13 +154,13 @@ core::Vec2 moveOutOfPenaltyArea(int side, const core::Vec2& pos) {
         b.x() = sign * (x_edge - core::kEps);
         b.y() = b.y() > 0 ? hw + core::kEps : -hw - core::kEps;
     };
-    if (side >= 0 && b.x() <= -x_edge && std::abs(b.y()) <= hw) out(-1.0);
-    if (side <= 0 && b.x() >= x_edge && std::abs(b.y()) <= hw) out(1.0);
+    if (side != Side::Right && b.x() <= -x_edge && std::abs(b.y()) <= hw) out(-1.0);
+    if (side != Side::Left && b.x() >= x_edge && std::abs(b.y()) <= hw) out(1.0);
     return b;
 }
 
 core::Vec2 dropBallPosition(const core::Vec2& ball) {
-    return moveOutOfPenaltyArea(0, truncateToPitch(ball));
+    return moveOutOfPenaltyArea(Side::Neutral, truncateToPitch(ball));
 }
 
 void placePlayersInField(World& w) {

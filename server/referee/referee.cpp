@@ -92,7 +92,10 @@ void Referee::playModeChanged(GameControl& g, core::PlayMode m) {
     memory_.mode_cycles = 0;
     // Nobody has touched the ball in a new set play (TouchRef forgets on every mode but
     // play_on).
-    if (m != core::PlayMode::PlayOn) memory_.last_touch_side = memory_.last_touch_unum = 0;
+    if (m != core::PlayMode::PlayOn) {
+        memory_.last_touch_side = Side::Neutral;
+        memory_.last_touch_unum = 0;
+    }
     for (auto& r : rules_) r->playModeChanged(g, memory_, m);
 }
 

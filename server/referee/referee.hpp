@@ -24,12 +24,12 @@ public:
     virtual bool refereeActive() const = 0;
     // Half time / extra time: ball to the centre, before_kick_off, clock set to the start
     // of half `half_count` (reference 5.2).
-    virtual void callHalfTime(int kick_off_side, int half_count) = 0;
+    virtual void callHalfTime(Side kick_off_side, int half_count) = 0;
 };
 
 // Shared referee memory: survives trainer moves and (change_mode ...) (reference 9).
 struct RefereeMemory {
-    int last_touch_side = 0;  // 0: nobody since the last mode change that clears it
+    Side last_touch_side = Side::Neutral;  // Neutral: nobody since the last mode change that clears it
     int last_touch_unum = 0;
     int last_touch_time = -1;        // when, and how hard (0: a collision, catch or punch):
     double last_touch_accel = 0.0;   // in one cycle the strongest kick counts
@@ -82,25 +82,26 @@ private:
 // ---- placement helpers shared by the rules (referee/placement.cpp) ----
 // The ball where a drop ball puts it: out of both penalty areas.
 core::Vec2 dropBallPosition(const core::Vec2& ball);
-bool inPenaltyArea(int side, const core::Vec2& pos, double margin);
+// In the penalty area of `side` (Neutral: either), widened by `margin`.
+bool inPenaltyArea(Side side, const core::Vec2& pos, double margin);
 void placePlayersInField(World& w);
 // After half time, a goal and during kick-offs: players back into their own half (to a
 // random point, or to x = -size with forbid_kick_off_offside during a kick-off), the side
 // not kicking off out of the centre circle.
 void placePlayersInTheirField(World& w);
-// rcssserver's clearPlayersFromBall: players of `side` (0: both) closer than the mode's
+// rcssserver's clearPlayersFromBall: players of `side` (Neutral: both) closer than the mode's
 // clear distance (9.15 m, 5.5 m for back passes / fouls in the penalty area) to the ball are
 // moved onto that circle (at rest), kept inside the pitch margin, defenders may stay on the
 // goal line for indirect kicks. Also in the last 5 cycles of every infringement wait.
-void clearPlayersFromBall(World& w, int side);
+void clearPlayersFromBall(World& w, Side side);
 // rcssserver's placement in every cycle of an offside wait: players of the offending side
 // within 2.5 m of where the offender stood go onto that circle, those beyond the offside line
 // (or off the pitch's width) to offside_kick_margin behind it; velocities stay.
-void placePlayersAfterOffside(World& w, int offender, const core::Vec2& offside_pos);
+void placePlayersAfterOffside(World& w, Side offender, const core::Vec2& offside_pos);
 // Sets the ball still at `pos` and remembers the side that takes the next kick.
-void placeBall(World& w, int kick_off_side, const core::Vec2& pos);
+void placeBall(World& w, Side kick_off_side, const core::Vec2& pos);
 core::Vec2 truncateToPitch(const core::Vec2& pos);
-// Out of the penalty area of `side` (0: both) to its corner, as rcssserver moves free kicks.
-core::Vec2 moveOutOfPenaltyArea(int side, const core::Vec2& pos);
+// Out of the penalty area of `side` (Neutral: both) to its corner, as rcssserver moves free kicks.
+core::Vec2 moveOutOfPenaltyArea(Side side, const core::Vec2& pos);
 
 }  // namespace fuzzball::server

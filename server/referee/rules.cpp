@@ -70,11 +70,11 @@ void KickOffRule::analyse(GameControl& g, RefereeMemory&) {
 
 void OffsideRule::markCandidates(const World& w, const Player& kicker) {
     candidates_.clear();
-    const int s = kicker.side;  // attacks towards x = s * 52.5
+    const int s = sign(kicker.side);  // attacks towards x = s * 52.5
     // Second-furthest opponent towards his goal, the ball, at least the halfway line.
     double first = 0.0, second = 0.0;
     for (const Player& o : w.players) {
-        if (!o.enabled || o.side == s) continue;
+        if (!o.enabled || o.side == kicker.side) continue;
         const double x = o.body.pos.x() * s;
         if (x > first) {
             second = first;
@@ -85,7 +85,7 @@ void OffsideRule::markCandidates(const World& w, const Player& kicker) {
     }
     const double line = std::max({second, w.ball.pos.x() * s, 0.0});
     for (const Player& p : w.players) {
-        if (!p.enabled || p.side != s || p.unum == kicker.unum) continue;
+        if (!p.enabled || p.side != kicker.side || p.unum == kicker.unum) continue;
         if (p.body.pos.x() * s > line)
             candidates_.push_back({World::index(p.side, p.unum), core::Vec2(line * s, p.body.pos.y())});
     }
@@ -93,7 +93,7 @@ void OffsideRule::markCandidates(const World& w, const Player& kicker) {
 
 void OffsideRule::callOffside(GameControl& g, RefereeMemory& m, const Candidate& c) {
     World& w = g.gameWorld();
-    const int offender = w.players[c.index].side;
+    const Side offender = w.players[c.index].side;
     // The free kick spot: to the goal-area corner inside a goal area, else 1 m into the field.
     core::Vec2 spot = c.spot;
     const double gx = f::kHalfLength - f::kGoalAreaLength;
@@ -105,7 +105,7 @@ void OffsideRule::callOffside(GameControl& g, RefereeMemory& m, const Candidate&
     }
     candidates_.clear();
     w.ball_holder = -1;
-    placeBall(w, -offender, spot);
+    placeBall(w, opposite(offender), spot);
     g.changePlayMode(sided(PlayMode::OffSide_L, offender));
     // The players are placed in every cycle of the wait (InfringementRule), around the
     // offender's own spot, not the free-kick spot.
@@ -164,15 +164,15 @@ void SetPlayRule::analyse(GameControl& g, RefereeMemory& m) {
     if (w.mode == PlayMode::BeforeKickOff || w.mode == PlayMode::AfterGoal_L ||
         w.mode == PlayMode::AfterGoal_R) {
         // Kick-off (or the kick-off after a goal) still to come: the other side stays away.
-        clearPlayersFromBall(w, -w.kick_off_side);
+        clearPlayersFromBall(w, opposite(w.kick_off_side));
         return;
     }
     if (!isSetPlay(w.mode)) return;
-    const int side = modeSide(w.mode);
+    const Side side = modeSide(w.mode);
     const bool goal_kick = w.mode == PlayMode::GoalKick_L || w.mode == PlayMode::GoalKick_R;
     if (goal_kick) {
         placePlayersForGoalKick(w, side);
-        if (!inPenaltyArea(0, w.ball.pos, w.sp.ball_size)) {
+        if (!inPenaltyArea(Side::Neutral, w.ball.pos, w.sp.ball_size)) {
             g.changePlayMode(PlayMode::PlayOn);
             return;
         }
@@ -184,7 +184,7 @@ void SetPlayRule::analyse(GameControl& g, RefereeMemory& m) {
         dropBall(g);
         return;
     }
-    if (!goal_kick) clearPlayersFromBall(w, -side);
+    if (!goal_kick) clearPlayersFromBall(w, opposite(side));
 }
 
 void SetPlayRule::ballKicked(GameControl& g, RefereeMemory&, const Player&) {
@@ -196,23 +196,23 @@ void SetPlayRule::ballKicked(GameControl& g, RefereeMemory&, const Player&) {
 void SetPlayRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode mode) {
     World& w = g.gameWorld();
     if (mode == PlayMode::DropBall) {
-        clearPlayersFromBall(w, 0);
+        clearPlayersFromBall(w, Side::Neutral);
         return;
     }
     if (!isSetPlay(mode)) return;
-    clearPlayersFromBall(w, -modeSide(mode));
+    clearPlayersFromBall(w, opposite(modeSide(mode)));
 }
 
 // Opponents of the side taking a goal kick leave its penalty area (reference 5.4).
-void placePlayersForGoalKick(World& w, int side) {
+void placePlayersForGoalKick(World& w, Side side) {
     const double x_in = f::kHalfLength - f::kPenaltyAreaLength;
     const double hw = f::kPenaltyAreaHalfWidth;
     for (Player& p : w.players) {
         if (!p.enabled || p.side == side) continue;
         const double size = p.body.type->player_size;
         // The area in the defending side's half, expanded by the player's size.
-        const double x_lo = side > 0 ? -f::kHalfLength - size : x_in - size;
-        const double x_hi = side > 0 ? -x_in + size : f::kHalfLength + size;
+        const double x_lo = side == Side::Left ? -f::kHalfLength - size : x_in - size;
+        const double x_hi = side == Side::Left ? -x_in + size : f::kHalfLength + size;
         const double y_lo = -hw - size, y_hi = hw + size;
         core::Vec2& pos = p.body.pos;
         if (pos.x() <= x_lo || pos.x() >= x_hi || pos.y() <= y_lo || pos.y() >= y_hi) continue;
@@ -225,7 +225,7 @@ void placePlayersForGoalKick(World& w, int side) {
         else if (mn == dt) np.y() = y_lo;
         else np.y() = y_hi;
         // Pushed behind the goal line: out through the front of the area instead.
-        if (np.x() * -side >= f::kHalfLength) np.x() = (f::kHalfLength - f::kPenaltyAreaLength - size) * -side;
+        if (np.x() * -sign(side) >= f::kHalfLength) np.x() = (f::kHalfLength - f::kPenaltyAreaLength - size) * -sign(side);
         pos = np;
     }
 }
@@ -237,7 +237,7 @@ void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
     const PlayMode mode = w.mode;
     // After a goal the TouchRule restarts the game.
     if (!isStoppedMode(mode) || mode == PlayMode::AfterGoal_L || mode == PlayMode::AfterGoal_R) return;
-    const int offender = modeSide(mode);
+    const Side offender = modeSide(mode);
     const bool back_pass = mode == PlayMode::BackPass_L || mode == PlayMode::BackPass_R;
     // A foul in the offender's own penalty area gives an indirect free kick (FoulRef).
     const bool foul_in_area = (mode == PlayMode::FoulCharge_L || mode == PlayMode::FoulCharge_R) &&
@@ -247,7 +247,7 @@ void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
     if (m.mode_cycles > kInfringementWait - 5) clearPlayersFromBall(w, offender);
     if (mode == PlayMode::OffSide_L || mode == PlayMode::OffSide_R) placePlayersAfterOffside(w, offender, m.offside_pos);
     if (m.mode_cycles > kInfringementWait)
-        g.changePlayMode(sided(back_pass || foul_in_area ? PlayMode::IndFreeKick_L : PlayMode::FreeKick_L, -offender));
+        g.changePlayMode(sided(back_pass || foul_in_area ? PlayMode::IndFreeKick_L : PlayMode::FreeKick_L, opposite(offender)));
 }
 
 // ---- TouchRule -----------------------------------------------------------------------
@@ -259,7 +259,7 @@ void TouchRule::analyse(GameControl& g, RefereeMemory& m) {
     prev_ball_ = b;
     if (w.mode == PlayMode::AfterGoal_L || w.mode == PlayMode::AfterGoal_R) {
         if (m.mode_cycles > kAfterGoalWait) {
-            const int conceding = -modeSide(w.mode);
+            const Side conceding = opposite(modeSide(w.mode));
             placeBall(w, conceding, core::Vec2::Zero());
             g.changePlayMode(sided(PlayMode::KickOff_L, conceding));
             placePlayersInTheirField(w);
@@ -275,12 +275,12 @@ void TouchRule::analyse(GameControl& g, RefereeMemory& m) {
         double cy = b.y();
         if (std::abs(b.x() - prev.x()) > core::kEps)
             cy = prev.y() + (b.y() - prev.y()) * (lx - prev.x()) / (b.x() - prev.x());
-        const int defending = b.x() > 0 ? -1 : 1;
+        const Side defending = b.x() > 0 ? Side::Right : Side::Left;
         if (std::abs(cy) <= half_goal && std::abs(prev.x()) <= gx && !indirect_) {
-            const int scorer = -defending;
-            Team& t = w.teams[scorer > 0 ? 0 : 1];
+            const Side scorer = opposite(defending);
+            Team& t = w.team(scorer);
             ++t.score;
-            g.refereeSay(std::string(scorer > 0 ? "goal_l_" : "goal_r_") + std::to_string(t.score));
+            g.refereeSay(std::string(scorer == Side::Left ? "goal_l_" : "goal_r_") + std::to_string(t.score));
             placeBall(w, defending, b);
             const bool golden = w.sp.half_time >= 0 && w.sp.golden_goal &&
                                 w.time >= w.sp.halfTimeCycles() * w.sp.nr_normal_halfs;
@@ -289,10 +289,10 @@ void TouchRule::analyse(GameControl& g, RefereeMemory& m) {
         }
         w.ball.vel = core::Vec2::Zero();
         if (m.last_touch_side == defending) {
-            placeBall(w, -defending,
+            placeBall(w, opposite(defending),
                       {(f::kHalfLength - w.sp.ckick_margin) * (b.x() > 0 ? 1 : -1),
                        (f::kHalfWidth - w.sp.ckick_margin) * (b.y() > 0 ? 1 : -1)});
-            g.changePlayMode(sided(PlayMode::CornerKick_L, -defending));
+            g.changePlayMode(sided(PlayMode::CornerKick_L, opposite(defending)));
         } else {
             placeBall(w, defending,
                       {(f::kHalfLength - f::kGoalAreaLength) * (b.x() > 0 ? 1 : -1),
@@ -305,12 +305,12 @@ void TouchRule::analyse(GameControl& g, RefereeMemory& m) {
         // rcssserver puts the ball where it is, truncated to the pitch (on the touch line).
         w.ball.pos = truncateToPitch(b);
         w.ball.vel = core::Vec2::Zero();
-        if (m.last_touch_side == 0) {
+        if (m.last_touch_side == Side::Neutral) {
             dropBall(g);
             return;
         }
-        placeBall(w, -m.last_touch_side, w.ball.pos);
-        g.changePlayMode(sided(PlayMode::KickIn_L, -m.last_touch_side));
+        placeBall(w, opposite(m.last_touch_side), w.ball.pos);
+        g.changePlayMode(sided(PlayMode::KickIn_L, opposite(m.last_touch_side)));
     }
 }
 

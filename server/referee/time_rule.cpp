@@ -36,7 +36,7 @@ void TimeRule::analyse(GameControl& g, RefereeMemory&) {
             } else {
                 ++half_count_;
                 g.refereeSay("time_extended");
-                g.callHalfTime(half_count_ % 2 == 0 ? 1 : -1, half_count_);
+                g.callHalfTime(half_count_ % 2 == 0 ? Side::Left : Side::Right, half_count_);
                 placePlayersInTheirField(w);
             }
         }
@@ -45,7 +45,7 @@ void TimeRule::analyse(GameControl& g, RefereeMemory&) {
     if (w.time >= half * (half_count_ + 1)) {
         ++half_count_;
         g.refereeSay("half_time");
-        g.callHalfTime(half_count_ % 2 == 0 ? 1 : -1, half_count_);
+        g.callHalfTime(half_count_ % 2 == 0 ? Side::Left : Side::Right, half_count_);
         placePlayersInTheirField(w);
     }
 }

@@ -41,7 +41,7 @@ std::string Audio::refereeToTrainer(int time, std::string_view msg) {
 
 std::string Audio::playerToTrainer(int time, const World& w, const Player& speaker,
                                    std::string_view msg) {
-    return "(hear " + std::to_string(time) + " (p \"" + w.teams[speaker.sideIndex()].name +
+    return "(hear " + std::to_string(time) + " (p \"" + w.team(speaker.side).name +
            "\" " + std::to_string(speaker.unum) + ") \"" + std::string(msg) + "\")";
 }
 

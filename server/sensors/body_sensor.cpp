@@ -60,10 +60,10 @@ std::string senseBodyMessage(const World& w, const Player& p) {
         .integer(static_cast<long long>(std::rint(rad2deg(adir))));
     m.raw(") (count").integer(c.pointto).raw("))");
     m.raw(" (focus (target ");
-    if (p.attention_side == 0) {
+    if (p.attention_side == Side::Neutral) {
         m.raw("none");
     } else {
-        m.ch(p.attention_side > 0 ? 'l' : 'r').integer(p.attention_unum);
+        m.ch(sideText(p.attention_side).front()).integer(p.attention_unum);
     }
     m.raw(") (count").integer(c.attentionto).raw("))");
     m.raw(" (tackle (expires").integer(p.tackle_cycles).raw(") (count").integer(c.tackle).raw("))");
@@ -107,8 +107,7 @@ std::string fullstateMessage(const World& w, const Player& self) {
     m.raw(") (target").integer(static_cast<long long>(std::rint(ad)))
         .integer(static_cast<long long>(std::rint(rad2deg(adir))));
     m.raw(") (count").integer(c.pointto).raw("))");
-    const int our = self.side > 0 ? 0 : 1;
-    m.raw(" (score").integer(w.teams[our].score).integer(w.teams[1 - our].score).ch(')');
+    m.raw(" (score").integer(w.team(self.side).score).integer(w.team(opposite(self.side)).score).ch(')');
     m.raw(" ((b)").num(w.ball.pos.x()).num(w.ball.pos.y()).num(w.ball.vel.x()).num(w.ball.vel.y()).ch(')');
     for (const Player& p : w.players) {
         if (!p.enabled) continue;

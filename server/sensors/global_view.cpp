@@ -17,7 +17,7 @@ void body(MessageBuilder& m, const World& w) {
     m.raw(" ((b)").num(w.ball.pos.x()).num(w.ball.pos.y()).num(w.ball.vel.x()).num(w.ball.vel.y()).ch(')');
     for (const Player& p : w.players) {
         if (!p.enabled) continue;
-        m.raw(" ((p \"").raw(w.teams[p.sideIndex()].name).ch('"').integer(p.unum);
+        m.raw(" ((p \"").raw(w.team(p.side).name).ch('"').integer(p.unum);
         if (p.goalie) m.raw(" goalie");
         m.ch(')');
         m.num(p.body.pos.x()).num(p.body.pos.y()).num(p.body.vel.x()).num(p.body.vel.y());

@@ -201,7 +201,7 @@ void See::ball() {
 
 void See::playerName(const Player& p, bool team_hidden, bool unum_hidden) {
     m.raw(" ((p");
-    if (!team_hidden) m.raw(" \"").raw(o.w.teams[p.sideIndex()].name).ch('"');
+    if (!team_hidden) m.raw(" \"").raw(o.w.team(p.side).name).ch('"');
     if (!unum_hidden) {
         m.integer(p.unum);
         if (p.goalie) m.raw(" goalie");

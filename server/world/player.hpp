@@ -29,7 +29,7 @@ struct CommandCounts {
 
 struct Player {
     PlayerBody body;
-    int side = 1;  // +1 left, -1 right
+    Side side = Side::Left;
     int unum = 0;
     bool goalie = false;
     bool enabled = false;  // connected and on the field
@@ -66,19 +66,18 @@ struct Player {
     int arm_movable = 0;
     int arm_expires = 0;
 
-    // attentionto: 0 none, else side (+1/-1) of the attended player
-    int attention_side = 0;
+    // attentionto: the attended player's side, Neutral for none
+    Side attention_side = Side::Neutral;
     int attention_unum = 0;
 
     // ears (complete/partial for own team and opponents)
     bool ear_our_complete = true, ear_opp_complete = true;
     bool ear_our_partial = false, ear_opp_partial = false;
 
-    int sideIndex() const { return side > 0 ? 0 : 1; }
-    char sideChar() const { return side > 0 ? 'l' : 'r'; }
+    char sideChar() const { return sideText(side).front(); }
 };
 
 // The spot where rcssserver parks a disabled player.
-inline core::Vec2 parkingSpot(int side, int unum) { return {-3.0 * unum * side, -37.0}; }
+inline core::Vec2 parkingSpot(Side side, int unum) { return {-3.0 * unum * sign(side), -37.0}; }
 
 }  // namespace fuzzball::server

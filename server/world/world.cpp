@@ -18,7 +18,7 @@ World::World(const core::ServerParams& s, const core::PlayerParams& p, unsigned 
     for (int si = 0; si < 2; ++si) {
         for (int u = 1; u <= 11; ++u) {
             Player& pl = players[si * 11 + u - 1];
-            pl.side = si == 0 ? 1 : -1;
+            pl.side = si == 0 ? Side::Left : Side::Right;
             pl.unum = u;
             pl.body.side = pl.side;
             pl.body.type = &types[0];
@@ -30,10 +30,10 @@ World::World(const core::ServerParams& s, const core::PlayerParams& p, unsigned 
     }
 }
 
-int World::sideOfTeam(const std::string& name) const {
-    if (!name.empty() && teams[0].name == name) return 1;
-    if (!name.empty() && teams[1].name == name) return -1;
-    return 0;
+Side World::sideOfTeam(const std::string& name) const {
+    if (!name.empty() && teams[0].name == name) return Side::Left;
+    if (!name.empty() && teams[1].name == name) return Side::Right;
+    return Side::Neutral;
 }
 
 void World::setType(Player& p, int type_id) {

@@ -32,7 +32,7 @@ struct World {
     core::ServerParams sp;
     core::PlayerParams pp;
     std::vector<core::PlayerType> types;
-    std::array<Player, 22> players;  // index = side_index * 11 + unum - 1
+    std::array<Player, 22> players;  // index(side, unum): the left team first
     BallBody ball;
     int time = 0;
     int stoppage = 0;
@@ -44,13 +44,13 @@ struct World {
     std::uint64_t steps = 0;
     int trainer_moves = 0;  // trainer moves in this think phase (their collisions' sub key)
     int ball_holder = -1;  // index of the goalie holding the ball, or -1
-    // The side taking the current or next kick-off / set play (+1, -1; 0 after a drop ball):
+    // The side taking the current or next kick-off / set play (Neutral after a drop ball):
     // the other side is kept 9.15 m away (rcssserver's kick-off side, left at start).
-    int kick_off_side = 1;
-    // The penalty shoot-out's goal and first taker (+1 left, -1 right) given from outside, to
-    // replay an rcssserver recording (its draws come from a clock-seeded generator); 0: drawn.
-    int penalty_goal = 0;
-    int penalty_first = 0;
+    Side kick_off_side = Side::Left;
+    // The penalty shoot-out's goal and first taker given from outside, to
+    // replay an rcssserver recording (its draws come from a clock-seeded generator); Neutral: drawn.
+    Side penalty_goal = Side::Neutral;
+    Side penalty_first = Side::Neutral;
     // The match's weather (rcssserver's Weather): wind_force / wind_dir / wind_rand, or drawn
     // once with wind_random; turned round at every half time.
     physics::Wind wind;
@@ -74,11 +74,13 @@ struct World {
         return Rng(Rng::mix(k ^ static_cast<std::uint64_t>(sub)));
     }
 
-    static int index(int side, int unum) { return (side > 0 ? 0 : 11) + unum - 1; }
-    Player& player(int side, int unum) { return players[index(side, unum)]; }
+    static int index(Side side, int unum) { return (side == Side::Left ? 0 : 11) + unum - 1; }
+    Player& player(Side side, int unum) { return players[index(side, unum)]; }
+    Team& team(Side side) { return teams[side == Side::Left ? 0 : 1]; }
+    const Team& team(Side side) const { return teams[side == Side::Left ? 0 : 1]; }
     const core::PlayerType& type(int id) const { return types.at(id); }
-    // Side (+1/-1) of a team name, or 0.
-    int sideOfTeam(const std::string& name) const;
+    // The side of a team name, or Neutral.
+    Side sideOfTeam(const std::string& name) const;
     void setType(Player& p, int type_id);
 };
 

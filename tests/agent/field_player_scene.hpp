@@ -62,7 +62,7 @@ inline void startPlayOnWithNumbersOneToSixAway(InProcessGame& game) {
                      std::to_string(-30 + 5 * u) + " 0)");
 }
 
-inline const server::Player* findPlayer(const server::World& w, int side, int unum) {
+inline const server::Player* findPlayer(const server::World& w, server::Side side, int unum) {
     for (const server::Player& p : w.players)
         if (p.enabled && p.side == side && p.unum == unum) return &p;
     return nullptr;

@@ -40,13 +40,13 @@ int cyclesInTheHoldersWay(const agent::TeamConfig& config) {
     int in_the_way = 0;
     for (int c = 0; c < 14; ++c) {
         // He dribbles at our goal: runs, and the ball stays 0.7 m in front of him.
-        const server::Player* h = findPlayer(w, -1, 1);
+        const server::Player* h = findPlayer(w, server::Side::Right, 1);
         if (!h) break;
         game.scripted(holder, "(dash 60)");
         game.trainer("(move (ball) " + std::to_string(h->body.pos.x() - 0.7) + " " +
                      std::to_string(h->body.pos.y()) + ")");
         game.cycle();
-        const server::Player* p = findPlayer(w, 1, 9);
+        const server::Player* p = findPlayer(w, server::Side::Left, 9);
         if (!p) continue;
         const core::Vec2 to_goal = (goal - w.ball.pos).normalized();
         const core::Vec2 rel = p->body.pos - w.ball.pos;

@@ -193,7 +193,7 @@ TEST(GoalieKickOut, AfterACatchTheBallGoesToTheFreeTeammate) {
     }
     ASSERT_FALSE(dropped) << "the goalie held the ball until the referee's drop ball";
     ASSERT_GE(kicked_at, 0) << "no kick out within " << w.sp.drop_ball_time << " cycles";
-    const server::Player* mate = test::findPlayer(w, 1, 2);
+    const server::Player* mate = test::findPlayer(w, server::Side::Left, 2);
     ASSERT_NE(mate, nullptr);
     double closest = 1e9;
     for (int c = 0; c < 40; ++c) {

@@ -84,7 +84,7 @@ TEST(referee_Foul, SecondYellowIsRedAndRemovesThePlayer) {
     EXPECT_TRUE(s.left(3).state & kRedCard);
     EXPECT_FALSE(s.left(3).state & kYellowCard);
     EXPECT_FALSE(s.left(3).enabled);
-    EXPECT_LT((s.left(3).body.pos - parkingSpot(1, 3)).norm(), 1e-9);
+    EXPECT_LT((s.left(3).body.pos - parkingSpot(Side::Left, 3)).norm(), 1e-9);
 }
 
 // A sent-off player stays off: his (reconnect TeamA 3) from a new address is refused with

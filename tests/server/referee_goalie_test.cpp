@@ -114,7 +114,7 @@ TEST(referee_FreeKickFault, TakerKicksAgainAfterADash) {
     ASSERT_EQ(s.world().mode, PlayMode::FreeKick_R);
     EXPECT_TRUE(s.heardMessage(leftId(2), "free_kick_r"));
     EXPECT_LT((s.world().ball.pos - spot).norm(), 1e-9);
-    EXPECT_EQ(s.world().kick_off_side, -1);
+    EXPECT_EQ(s.world().kick_off_side, Side::Right);
 }
 
 // A re-kick without a dash in between is a compound kick; once another player touched the

@@ -38,7 +38,7 @@ TEST(referee_IllegalDefense, EnoughDefendersForTheDurationAreCalled) {
     EXPECT_TRUE(s.heardMessage(rightId(1), "illegal_defense_l"));
     EXPECT_EQ(s.world().ball.pos, core::Vec2(-41.5, 0.0));
     EXPECT_EQ(s.world().ball.vel, core::Vec2::Zero());
-    EXPECT_EQ(s.world().kick_off_side, -1);
+    EXPECT_EQ(s.world().kick_off_side, Side::Right);
     const int time = s.world().time;
     s.cycle(30);
     EXPECT_EQ(s.world().mode, PlayMode::IllegalDefense_L);

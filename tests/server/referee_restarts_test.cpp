@@ -24,7 +24,7 @@ TEST(referee_KickIn, AfterTheBallCrossesATouchLine) {
     EXPECT_NEAR(s.world().ball.pos.x(), 10.0, 1e-6);
     EXPECT_EQ(s.world().ball.vel.norm(), 0.0);
     for (int u : {2, 3}) EXPECT_GE((s.left(u).body.pos - s.world().ball.pos).norm(), 9.15 + 0.3) << u;
-    EXPECT_EQ(s.world().kick_off_side, -1);
+    EXPECT_EQ(s.world().kick_off_side, Side::Right);
 }
 
 // Nobody touched the ball since the mode changed: over the touch line -> drop ball on the line.

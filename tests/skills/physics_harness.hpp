@@ -29,11 +29,11 @@ public:
         opp_type = type;
     }
 
-    // Adds a player (index 0 is the one under test); opponents are side -1.
+    // Adds a player (index 0 is the one under test); opponents are on the right.
     server::PlayerBody& addPlayer(const core::Vec2& pos, double body_rad, bool opponent = false) {
         server::PlayerBody p;
         p.type = opponent ? &opp_type : &type;
-        p.side = opponent ? -1 : 1;
+        p.side = opponent ? server::Side::Right : server::Side::Left;
         p.pos = pos;
         p.body = p.body_pending = body_rad;
         players_.push_back(p);
@@ -69,7 +69,7 @@ public:
         for (size_t j = 0; j < players_.size(); ++j) {
             if (j == i) continue;
             wm::PlayerState s;
-            s.side = players_[j].side > 0 ? core::msg::Side::Left : core::msg::Side::Right;
+            s.side = players_[j].side;
             s.unum = static_cast<int>(j) + 1;
             s.pos = players_[j].pos;
             s.vel = players_[j].vel;

@@ -42,7 +42,7 @@ core::msg::SeeMessage serverSee(const Vec2& pos, double body_rad, double neck_ra
     const core::ServerParams sp;
     const core::PlayerParams pp;
     server::World w(sp, pp, 1);
-    server::Player& me = w.player(1, 1);
+    server::Player& me = w.player(server::Side::Left, 1);
     me.enabled = true;
     me.body.pos = pos;
     me.body.body = body_rad;
@@ -157,7 +157,7 @@ TEST(worldmodel_ObservationModel, InverseQuantisationContainsTheTruth) {
     int checked = 0;
     for (double d = 0.3; d < 120.0; d *= 1.07) {
         server::World w(sp, pp, 1);
-        server::Player& me = w.player(1, 1);
+        server::Player& me = w.player(server::Side::Left, 1);
         me.enabled = true;
         me.body.pos = Vec2(core::field::kHalfLength - d, 0.0);
         w.ball.pos = me.body.pos + Vec2(d, 0.0);

@@ -153,10 +153,10 @@ TEST(ServerPhysicsFormulas, TeamActuatorNoiseScalesRand) {
     core::PlayerType t = core::defaultPlayerType(sp);
     PlayerBody p;
     p.type = &t;
-    p.side = -1;
+    p.side = Side::Right;
     EXPECT_DOUBLE_EQ(playerRand(p, sp), 0.2);
     EXPECT_DOUBLE_EQ(kickRand(p, sp), 0.1);
-    p.side = 1;
+    p.side = Side::Left;
     EXPECT_DOUBLE_EQ(playerRand(p, sp), 0.1);
     EXPECT_DOUBLE_EQ(kickRand(p, sp), 0.05);
 }

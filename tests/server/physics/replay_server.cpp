@@ -58,7 +58,7 @@ ReplayServer::ReplayServer(const Recording& rec, bool noise_bounds)
         return a.unum < b.unum;
     });
     for (const ScenarioPlayer& info : order) {
-        const int index = World::index(info.side == 'l' ? 1 : -1, info.unum);
+        const int index = World::index(info.side == 'l' ? Side::Left : Side::Right, info.unum);
         const std::string team = rec.scenario.team_names.at(std::string(1, info.side));
         sim_->connectPlayer(index + 1, "(init " + team + " (version 19)" +
                                             (info.goalie ? " (goalie))" : ")"));
@@ -66,7 +66,7 @@ ReplayServer::ReplayServer(const Recording& rec, bool noise_bounds)
             throw std::runtime_error("replay: player " + info.id + " did not get his number");
     }
     for (const ScenarioPlayer& info : rec.scenario.players) {
-        const int index = World::index(info.side == 'l' ? 1 : -1, info.unum);
+        const int index = World::index(info.side == 'l' ? Side::Left : Side::Right, info.unum);
         players.push_back(Player{info, index + 1, index});
     }
     sim_->connectTrainer(kTrainer, "(init (version 19))");
