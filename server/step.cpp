@@ -85,8 +85,7 @@ void Simulation::step() {
         }
         resolveAllCollisions(ballHolder());
         if (w.ball_holder >= 0) {
-            const PlayerBody& g = w.players[w.ball_holder].body;
-            w.ball.pos = g.pos + core::polar(g.type->player_size + sp.ball_size, g.body);
+            physics::placeHeldBall(w.players[w.ball_holder].body, w.ball, sp);
             w.ball.vel = core::Vec2::Zero();
         }
     };

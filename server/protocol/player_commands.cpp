@@ -190,7 +190,7 @@ bool PlayerCommandExecutor::goalieMoveWithBall(const cmd::Move& v) {
     ++p_.goalie_moves;
     // Only the position: a goalie who dashed before keeps his speed (goalie_holding).
     p_.body.pos = core::Vec2(v.x * sign(p_.side), v.y * sign(p_.side));
-    w_.ball.pos = p_.body.pos + core::polar(p_.body.type->player_size + sp_.ball_size, p_.body.body);
+    physics::placeHeldBall(p_.body, w_.ball, sp_);
     w_.ball.vel = core::Vec2::Zero();
     return true;
 }
