@@ -65,8 +65,7 @@ void Simulation::kickOff() {
     }
     const bool left = length <= 0 || (t / length) % 2 == 0;
     if (sp.nr_normal_halfs >= 0 && w.time < normal_time) recoverAll(true);
-    w.ball_holder = -1;
-    placeBall(w, left ? Side::Left : Side::Right, core::Vec2::Zero());
+    placeLooseBall(left ? Side::Left : Side::Right, core::Vec2::Zero());
     if (left && w.time == 0) assignPlayerTypes();
     if (auto log = spdlog::get("server")) log->info("Kick-off at time {}", w.time);
     changePlayMode(left ? PlayMode::KickOff_L : PlayMode::KickOff_R);
@@ -75,8 +74,7 @@ void Simulation::kickOff() {
 void Simulation::callHalfTime(Side kick_off_side, int half_count) {
     World& w = world_;
     const core::ServerParams& sp = w.sp;
-    w.ball_holder = -1;
-    placeBall(w, kick_off_side, core::Vec2::Zero());
+    placeLooseBall(kick_off_side, core::Vec2::Zero());
     changePlayMode(PlayMode::BeforeKickOff);
     if (half_count < sp.nr_normal_halfs) {
         w.time = sp.halfTimeCycles() * half_count;

@@ -107,6 +107,11 @@ void Simulation::changePlayMode(PlayMode mode) {
     referee_.playModeChanged(*this, mode);
 }
 
+void Simulation::placeLooseBall(Side kicker, const core::Vec2& pos) {
+    world_.ball_holder = -1;
+    placeBall(world_, kicker, pos);
+}
+
 void Simulation::refereeSay(std::string_view message) {
     const std::string to_player = Audio::refereeToPlayer(world_.time, message);
     sendToPlayers(to_player);

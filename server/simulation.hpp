@@ -105,7 +105,7 @@ public:
     // the start of a half (reference 5.3).
     void kickOff();
 
-    const World& world() const { return world_; }
+    const World& world() const override { return world_; }
     // The world itself, for a test that puts a recorded state into it between steps (the
     // physics replay runs this server's step on rcssserver's states); the server never does.
     World& worldToLoad() { return world_; }
@@ -117,6 +117,7 @@ public:
 private:
     // GameControl (used by the referee)
     World& gameWorld() override { return world_; }
+    void placeLooseBall(Side kicker, const core::Vec2& pos) override;
     void changePlayMode(core::PlayMode mode) override;
     void refereeSay(std::string_view message) override;
     void recoverAll(bool restore_recovery) override;

@@ -42,7 +42,7 @@ void CatchRule::teamTouched(const Player& p) {
 void CatchRule::analyse(GameControl& g, RefereeMemory&) {
     left_touched_ = right_touched_ = false;
     // A goalie who took the held ball out of his area (by a move or a dash) commits a fault.
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if (w.ball_holder < 0 || isPenaltyMode(w.mode) || gameOver(w.mode)) return;
     const Player& goalie = w.players[w.ball_holder];
     if (!inPenaltyArea(goalie.side, w.ball.pos, w.sp.ball_size)) callCatchFault(g, goalie.side);
@@ -56,7 +56,7 @@ void CatchRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) {
         before_last_ = last_;
         last_ = Kicker{index, p.side};
     }
-    last_kick_time_ = g.gameWorld().time;
+    last_kick_time_ = g.world().time;
 }
 
 void CatchRule::ballTouched(GameControl&, RefereeMemory&, const Player& p) { teamTouched(p); }
@@ -109,16 +109,12 @@ void CatchRule::ballPunched(GameControl& g, RefereeMemory& m, const Player& goal
 }
 
 void CatchRule::callBackPass(GameControl& g, Side side) {
-    World& w = g.gameWorld();
-    w.ball_holder = -1;
-    placeBall(w, opposite(side), outOfGoalArea(side, truncateToPitch(w.ball.pos)));
+    g.placeLooseBall(opposite(side), outOfGoalArea(side, truncateToPitch(g.world().ball.pos)));
     g.changePlayMode(sided(PlayMode::BackPass_L, side));
 }
 
 void CatchRule::callCatchFault(GameControl& g, Side side) {
-    World& w = g.gameWorld();
-    w.ball_holder = -1;
-    placeBall(w, opposite(side), moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos)));
+    g.placeLooseBall(opposite(side), moveOutOfPenaltyArea(side, truncateToPitch(g.world().ball.pos)));
     g.changePlayMode(sided(PlayMode::CatchFault_L, side));
 }
 

@@ -88,13 +88,11 @@ void FoulRule::tackleTaken(GameControl& g, RefereeMemory&, const Player& tackler
 }
 
 void FoulRule::callFoul(GameControl& g, int index) {
-    World& w = g.gameWorld();
-    const Player& tackler = w.players[static_cast<size_t>(index)];
+    const Player& tackler = g.world().players[static_cast<size_t>(index)];
     // The free kick is taken where the tackler stood, inside the pitch, out of the goal areas
     // and out of the fouled side's penalty area; in the tackler's own area it is indirect.
     const core::Vec2 spot = moveOutOfPenaltyArea(opposite(tackler.side), moveOutOfGoalAreas(truncateToPitch(tackler.body.pos)));
-    w.ball_holder = -1;
-    placeBall(w, opposite(tackler.side), spot);
+    g.placeLooseBall(opposite(tackler.side), spot);
     g.changePlayMode(tackler.side == Side::Left ? PlayMode::FoulCharge_L : PlayMode::FoulCharge_R);
 }
 

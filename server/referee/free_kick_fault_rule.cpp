@@ -16,26 +16,24 @@ void FreeKickFaultRule::watch(const Player& taker) {
 }
 
 void FreeKickFaultRule::callFault(GameControl& g, Side side) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     // Never from outside the pitch nor inside the offender's own penalty area.
     const core::Vec2 spot = moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos));
-    w.ball_holder = -1;
-    placeBall(w, opposite(side), spot);
+    g.placeLooseBall(opposite(side), spot);
     g.changePlayMode(sided(PlayMode::FreeKickFault_L, side));
 }
 
 void FreeKickFaultRule::retakeGoalKick(GameControl& g, Side side) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     // Back to the goal-area corner on the ball's side of the goal.
     const core::Vec2 spot((f::kHalfLength - f::kGoalAreaLength) * -sign(side),
                           w.ball.pos.y() > 0 ? f::kGoalAreaHalfWidth : -f::kGoalAreaHalfWidth);
-    w.ball_holder = -1;
-    placeBall(w, side, spot);
+    g.placeLooseBall(side, spot);
     g.changePlayMode(sided(PlayMode::GoalKick_L, side));
 }
 
 bool FreeKickFaultRule::goalKickRetaken(GameControl& g, const Player& p) {
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if (!isGoalKick(w.mode) || p.side == modeSide(w.mode)) return false;
     retakeGoalKick(g, modeSide(w.mode));
     taker_ = -1;
@@ -59,7 +57,7 @@ void FreeKickFaultRule::analyse(GameControl& g, RefereeMemory&) {
 
 void FreeKickFaultRule::judgeTouch(GameControl& g, const Player& p) {
     if (taker_ < 0) return;
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if (taker_ != World::index(p.side, p.unum) || !w.sp.free_kick_faults) {
         taker_ = -1;  // someone else played the ball: the set piece is over
         return;
@@ -68,7 +66,7 @@ void FreeKickFaultRule::judgeTouch(GameControl& g, const Player& p) {
 }
 
 void FreeKickFaultRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) {
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if (isPenaltyMode(w.mode) || goalKickRetaken(g, p)) return;
     if (isGoalKick(w.mode)) {
         // The taker's second kick still inside the area; a teammate's becomes the taker's
@@ -93,7 +91,7 @@ void FreeKickFaultRule::ballKicked(GameControl& g, RefereeMemory&, const Player&
 }
 
 void FreeKickFaultRule::ballTouched(GameControl& g, RefereeMemory&, const Player& p) {
-    if (isPenaltyMode(g.gameWorld().mode) || goalKickRetaken(g, p)) return;
+    if (isPenaltyMode(g.world().mode) || goalKickRetaken(g, p)) return;
     judgeTouch(g, p);
 }
 

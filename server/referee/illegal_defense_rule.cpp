@@ -18,7 +18,7 @@ constexpr double kFreeKickX = 41.5;
 }  // namespace
 
 void IllegalDefenseRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) {
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if (w.sp.illegal_defense_number == 0) return;
     // A second team's kick in the same cycle (or any kick after that) leaves nobody.
     if (last_kick_time_ == w.time && (p.side != last_kicker_side_ || last_kicker_side_ == Side::Neutral)) {
@@ -43,17 +43,16 @@ int IllegalDefenseRule::countInZone(const World& w, Side side) const {
 }
 
 void IllegalDefenseRule::judge(GameControl& g, Side side, int& run) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     run = countInZone(w, side) >= w.sp.illegal_defense_number ? run + 1 : 0;
     if (run < w.sp.illegal_defense_duration) return;
     run = 0;
-    w.ball_holder = -1;
-    placeBall(w, opposite(side), core::Vec2(-sign(side) * kFreeKickX, 0.0));
+    g.placeLooseBall(opposite(side), core::Vec2(-sign(side) * kFreeKickX, 0.0));
     g.changePlayMode(sided(PlayMode::IllegalDefense_L, side));
 }
 
 void IllegalDefenseRule::analyse(GameControl& g, RefereeMemory&) {
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     // The wait after a call is InfringementRule's.
     if (w.sp.illegal_defense_number == 0 || isPenaltyMode(w.mode) || w.mode != PlayMode::PlayOn) return;
     // The ball is in one half: at most one side counts in an analysis.

@@ -86,7 +86,7 @@ void KeepawayRule::endEpisode(GameControl& g) {
 }
 
 void KeepawayRule::analyse(GameControl& g, RefereeMemory&) {
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     // keepaway_start (a wall-clock wait before play_on) is not followed: see docs/server.md.
     if (!w.sp.keepaway || w.mode != PlayMode::PlayOn) return;
     if (!ballInArea(w) || take_time_ >= kTurnoverTime) {
@@ -97,7 +97,7 @@ void KeepawayRule::analyse(GameControl& g, RefereeMemory&) {
 }
 
 void KeepawayRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode mode) {
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if (!w.sp.keepaway || mode != PlayMode::PlayOn || episode_ != 0) return;
     episode_ = 1;
     keepers_ = 0;

@@ -193,7 +193,7 @@ void PenaltyRule::ballKicked(GameControl& g, RefereeMemory&, const Player& kicke
 }
 
 void PenaltyRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode pm) {
-    const core::ServerParams& sp = g.gameWorld().sp;
+    const core::ServerParams& sp = g.world().sp;
     if (isSetup(pm)) {
         last_taker_ = -1;
         timer_ = sp.pen_setup_wait;

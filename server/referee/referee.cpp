@@ -54,7 +54,7 @@ void Referee::noteTouch(const World& w, const Player& p, double accel) {
 }
 
 void Referee::ballKicked(GameControl& g, const Player& p, double accel) {
-    noteTouch(g.gameWorld(), p, accel);
+    noteTouch(g.world(), p, accel);
     if (!g.refereeActive()) return;
     for (auto& r : rules_) r->ballKicked(g, memory_, p);
 }
@@ -65,20 +65,20 @@ void Referee::kickAttempted(GameControl& g, const Player& p) {
 }
 
 void Referee::ballTouched(GameControl& g, const Player& p) {
-    noteTouch(g.gameWorld(), p, 0.0);
+    noteTouch(g.world(), p, 0.0);
     if (!g.refereeActive()) return;
     for (auto& r : rules_) r->ballTouched(g, memory_, p);
 }
 
 // rcssserver tells its TouchRef of a catch or a punch as of a touch, before judging it.
 void Referee::ballCaught(GameControl& g, const Player& goalie) {
-    noteTouch(g.gameWorld(), goalie, 0.0);
+    noteTouch(g.world(), goalie, 0.0);
     if (!g.refereeActive()) return;
     for (auto& r : rules_) r->ballCaught(g, memory_, goalie);
 }
 
 void Referee::ballPunched(GameControl& g, const Player& goalie) {
-    noteTouch(g.gameWorld(), goalie, 0.0);
+    noteTouch(g.world(), goalie, 0.0);
     if (!g.refereeActive()) return;
     for (auto& r : rules_) r->ballPunched(g, memory_, goalie);
 }

@@ -12,11 +12,16 @@
 
 namespace fuzzball::server {
 
-// What the referee may do to the game (implemented by the Simulation).
+// What the referee may do to the game (implemented by the Simulation): rules read the world
+// and change it through these named operations; gameWorld() is left for the placements that
+// still move players themselves.
 class GameControl {
 public:
     virtual ~GameControl() = default;
+    virtual const World& world() const = 0;
     virtual World& gameWorld() = 0;
+    // Out of any goalie's hands and still at `pos`; `kicker` takes the next kick.
+    virtual void placeLooseBall(Side kicker, const core::Vec2& pos) = 0;
     // Sets the mode, announces it to everyone and tells the rules.
     virtual void changePlayMode(core::PlayMode mode) = 0;
     virtual void refereeSay(std::string_view message) = 0;

@@ -54,7 +54,7 @@ void BallStuckRule::analyse(GameControl& g, RefereeMemory&) {
 
 void BallStuckRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode) {
     count_ = 0;
-    anchor_ = g.gameWorld().ball.pos;
+    anchor_ = g.world().ball.pos;
 }
 
 // ---- KickOffRule --------------------------------------------------------------------
@@ -113,7 +113,7 @@ void OffsideRule::callOffside(GameControl& g, RefereeMemory& m, const Candidate&
 }
 
 bool OffsideRule::judge(GameControl& g, RefereeMemory& m, const Player& p) {
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if (!w.sp.use_offside || w.mode != PlayMode::PlayOn) return false;
     const int index = World::index(p.side, p.unum);
     for (const Candidate& c : candidates_) {
@@ -126,7 +126,7 @@ bool OffsideRule::judge(GameControl& g, RefereeMemory& m, const Player& p) {
 
 void OffsideRule::ballKicked(GameControl& g, RefereeMemory& m, const Player& p) {
     if (judge(g, m, p)) return;
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     const int index = World::index(p.side, p.unum);
     // Two kicks in one cycle: nobody knows who played it, no candidates.
     const bool second_kick = last_kick_time_ == w.time && last_kicker_ != index;
@@ -143,13 +143,13 @@ void OffsideRule::ballKicked(GameControl& g, RefereeMemory& m, const Player& p) 
 }
 
 void OffsideRule::kickAttempted(GameControl& g, RefereeMemory& m, const Player& p) {
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if ((w.ball.pos - p.body.pos).norm() <= w.sp.offside_active_area_size) judge(g, m, p);
 }
 
 void OffsideRule::ballTouched(GameControl& g, RefereeMemory& m, const Player& p) {
     if (judge(g, m, p)) return;
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if (w.mode == PlayMode::PlayOn) markCandidates(w, p);
 }
 
@@ -324,8 +324,8 @@ void TouchRule::touched(const World& w, const Player& p) {
     if (indirect_) last_indirect_ = World::index(p.side, p.unum);
 }
 
-void TouchRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) { touched(g.gameWorld(), p); }
-void TouchRule::ballTouched(GameControl& g, RefereeMemory&, const Player& p) { touched(g.gameWorld(), p); }
+void TouchRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) { touched(g.world(), p); }
+void TouchRule::ballTouched(GameControl& g, RefereeMemory&, const Player& p) { touched(g.world(), p); }
 
 void TouchRule::playModeChanged(GameControl&, RefereeMemory&, PlayMode mode) {
     if (mode == PlayMode::IndFreeKick_L || mode == PlayMode::IndFreeKick_R) {
