@@ -74,7 +74,7 @@ bool CatchRule::backPass(const World& w, const Player& goalie, bool punch) const
 }
 
 void CatchRule::ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     if (isPenaltyMode(w.mode)) return;  // PenaltyRule judges catches in the shoot-out
     g.refereeSay(goalie.side == Side::Left ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
     ballTouched(g, m, goalie);  // rcssserver's referees hear a catch as a touch first
@@ -91,7 +91,7 @@ void CatchRule::ballCaught(GameControl& g, RefereeMemory& m, const Player& goali
 }
 
 void CatchRule::ballPunched(GameControl& g, RefereeMemory& m, const Player& goalie) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     if (isPenaltyMode(w.mode)) return;
     ballTouched(g, m, goalie);
     if (!gameOver(w.mode) && !inPenaltyArea(goalie.side, w.ball.pos, w.sp.ball_size)) {

@@ -147,7 +147,7 @@ void PenaltyRule::handleTimer(GameControl& g, bool left_ok, bool right_ok) {
 }
 
 void PenaltyRule::ballCaught(GameControl& g, RefereeMemory&, const Player& catcher) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     if (!isPenaltyMode(w.mode)) return;
     if (isTaken(w.mode)) {
         if (catcher.side == taker_side_) foul(g, taker_side_);  // the taker's own keeper
@@ -156,8 +156,7 @@ void PenaltyRule::ballCaught(GameControl& g, RefereeMemory&, const Player& catch
     } else if (isReady(w.mode)) {
         foul(g, catcher.side);
     }
-    w.ball_holder = -1;
-    placeBall(w, Side::Neutral, w.ball.pos);
+    g.placeLooseBall(Side::Neutral, w.ball.pos);
 }
 
 void PenaltyRule::ballKicked(GameControl& g, RefereeMemory&, const Player& kicker) {

@@ -34,7 +34,7 @@ void dropBall(GameControl& g) {
 // ---- BallStuckRule -------------------------------------------------------------------
 
 void BallStuckRule::analyse(GameControl& g, RefereeMemory&) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     if (w.mode != PlayMode::PlayOn) {
         count_ = 0;
         anchor_ = w.ball.pos;
@@ -92,7 +92,7 @@ void OffsideRule::markCandidates(const World& w, const Player& kicker) {
 }
 
 void OffsideRule::callOffside(GameControl& g, RefereeMemory& m, const Candidate& c) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     const Side offender = w.players[c.index].side;
     // The free kick spot: to the goal-area corner inside a goal area, else 1 m into the field.
     core::Vec2 spot = c.spot;
@@ -104,8 +104,7 @@ void OffsideRule::callOffside(GameControl& g, RefereeMemory& m, const Candidate&
         spot.y() = std::clamp(spot.y(), -f::kHalfWidth + 1.0, f::kHalfWidth - 1.0);
     }
     candidates_.clear();
-    w.ball_holder = -1;
-    placeBall(w, opposite(offender), spot);
+    g.placeLooseBall(opposite(offender), spot);
     g.changePlayMode(sided(PlayMode::OffSide_L, offender));
     // The players are placed in every cycle of the wait (InfringementRule), around the
     // offender's own spot, not the free-kick spot.
@@ -188,7 +187,7 @@ void SetPlayRule::analyse(GameControl& g, RefereeMemory& m) {
 }
 
 void SetPlayRule::ballKicked(GameControl& g, RefereeMemory&, const Player&) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     if (isSetPlay(w.mode) && w.mode != PlayMode::GoalKick_L && w.mode != PlayMode::GoalKick_R)
         g.changePlayMode(PlayMode::PlayOn);
 }
