@@ -28,7 +28,7 @@ public:
     virtual void recoverAll(bool restore_recovery) = 0;
     virtual bool refereeActive() const = 0;
     // Half time / extra time: ball to the centre, before_kick_off, clock set to the start
-    // of half `half_count` (reference 5.2).
+    // of half `half_count`, everyone back into his own half (reference 5.2).
     virtual void callHalfTime(Side kick_off_side, int half_count) = 0;
 };
 

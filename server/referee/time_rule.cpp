@@ -6,7 +6,7 @@ namespace fuzzball::server {
 using core::PlayMode;
 
 void TimeRule::analyse(GameControl& g, RefereeMemory&) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     if (w.mode == PlayMode::BeforeKickOff || w.mode == PlayMode::TimeOver || isStoppedMode(w.mode))
         return;
     const core::ServerParams& sp = w.sp;
@@ -37,7 +37,6 @@ void TimeRule::analyse(GameControl& g, RefereeMemory&) {
                 ++half_count_;
                 g.refereeSay("time_extended");
                 g.callHalfTime(half_count_ % 2 == 0 ? Side::Left : Side::Right, half_count_);
-                placePlayersInTheirField(w);
             }
         }
         return;
@@ -46,7 +45,6 @@ void TimeRule::analyse(GameControl& g, RefereeMemory&) {
         ++half_count_;
         g.refereeSay("half_time");
         g.callHalfTime(half_count_ % 2 == 0 ? Side::Left : Side::Right, half_count_);
-        placePlayersInTheirField(w);
     }
 }
 
