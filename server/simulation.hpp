@@ -33,7 +33,7 @@ struct ClientInfo {
     bool eye = false;  // trainer: see_global each cycle, (think) in synch mode
     bool ear = false;
     bool done = false;
-    int side = 0;  // online coach
+    Side side = Side::Neutral;  // online coach
 };
 
 struct SimulationOptions {
@@ -52,8 +52,8 @@ struct SimulationOptions {
     // (VisualClock::pin); -1: where the steps since the start put it, as in rcssserver.
     int classic_see_phase = -1;
     // The penalty shoot-out's goal and first taker (World::penalty_goal / penalty_first).
-    int penalty_goal = 0;
-    int penalty_first = 0;
+    Side penalty_goal = Side::Neutral;
+    Side penalty_first = Side::Neutral;
     // Keepaway's reset spots (World::keepaway_spots).
     std::map<int, std::map<int, core::Vec2>> keepaway_spots;
 };
@@ -105,7 +105,7 @@ public:
     // the start of a half (reference 5.3).
     void kickOff();
 
-    const World& world() const { return world_; }
+    const World& world() const override { return world_; }
     // The world itself, for a test that puts a recorded state into it between steps (the
     // physics replay runs this server's step on rcssserver's states); the server never does.
     World& worldToLoad() { return world_; }
@@ -117,11 +117,12 @@ public:
 private:
     // GameControl (used by the referee)
     World& gameWorld() override { return world_; }
+    void placeLooseBall(Side kicker, const core::Vec2& pos) override;
     void changePlayMode(core::PlayMode mode) override;
     void refereeSay(std::string_view message) override;
     void recoverAll(bool restore_recovery) override;
     bool refereeActive() const override;
-    void callHalfTime(int kick_off_side, int half_count) override;
+    void callHalfTime(Side kick_off_side, int half_count) override;
     void checkAutoMode();  // after each step (rcssserver's Stadium::checkAutoMode)
 
     // handshake (protocol/handshake.cpp)

@@ -19,11 +19,11 @@ bool gameOver(PlayMode m) {
 }
 
 // The indirect free kick after a back pass is taken from outside the goal area.
-core::Vec2 outOfGoalArea(int side, core::Vec2 pos) {
+core::Vec2 outOfGoalArea(Side side, core::Vec2 pos) {
     const double gx = f::kHalfLength - f::kGoalAreaLength;
     if (std::abs(pos.y()) > f::kGoalAreaHalfWidth) return pos;
-    if (side > 0 && pos.x() <= -gx) pos.x() = -gx + core::kEps;
-    if (side < 0 && pos.x() >= gx) pos.x() = gx - core::kEps;
+    if (side == Side::Left && pos.x() <= -gx) pos.x() = -gx + core::kEps;
+    if (side == Side::Right && pos.x() >= gx) pos.x() = gx - core::kEps;
     return pos;
 }
 
@@ -35,14 +35,14 @@ void CatchRule::forgetKickers() {
 }
 
 void CatchRule::teamTouched(const Player& p) {
-    (p.side > 0 ? left_touched_ : right_touched_) = true;
+    (p.side == Side::Left ? left_touched_ : right_touched_) = true;
     if (left_touched_ && right_touched_) forgetKickers();
 }
 
 void CatchRule::analyse(GameControl& g, RefereeMemory&) {
     left_touched_ = right_touched_ = false;
     // A goalie who took the held ball out of his area (by a move or a dash) commits a fault.
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if (w.ball_holder < 0 || isPenaltyMode(w.mode) || gameOver(w.mode)) return;
     const Player& goalie = w.players[w.ball_holder];
     if (!inPenaltyArea(goalie.side, w.ball.pos, w.sp.ball_size)) callCatchFault(g, goalie.side);
@@ -56,7 +56,7 @@ void CatchRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) {
         before_last_ = last_;
         last_ = Kicker{index, p.side};
     }
-    last_kick_time_ = g.gameWorld().time;
+    last_kick_time_ = g.world().time;
 }
 
 void CatchRule::ballTouched(GameControl&, RefereeMemory&, const Player& p) { teamTouched(p); }
@@ -74,9 +74,9 @@ bool CatchRule::backPass(const World& w, const Player& goalie, bool punch) const
 }
 
 void CatchRule::ballCaught(GameControl& g, RefereeMemory& m, const Player& goalie) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     if (isPenaltyMode(w.mode)) return;  // PenaltyRule judges catches in the shoot-out
-    g.refereeSay(goalie.side > 0 ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
+    g.refereeSay(goalie.side == Side::Left ? "goalie_catch_ball_l" : "goalie_catch_ball_r");
     ballTouched(g, m, goalie);  // rcssserver's referees hear a catch as a touch first
     if (!gameOver(w.mode) && !inPenaltyArea(goalie.side, w.ball.pos, w.sp.ball_size)) {
         callCatchFault(g, goalie.side);
@@ -91,7 +91,7 @@ void CatchRule::ballCaught(GameControl& g, RefereeMemory& m, const Player& goali
 }
 
 void CatchRule::ballPunched(GameControl& g, RefereeMemory& m, const Player& goalie) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     if (isPenaltyMode(w.mode)) return;
     ballTouched(g, m, goalie);
     if (!gameOver(w.mode) && !inPenaltyArea(goalie.side, w.ball.pos, w.sp.ball_size)) {
@@ -108,17 +108,13 @@ void CatchRule::ballPunched(GameControl& g, RefereeMemory& m, const Player& goal
     if (backPass(w, goalie, true)) callBackPass(g, goalie.side);
 }
 
-void CatchRule::callBackPass(GameControl& g, int side) {
-    World& w = g.gameWorld();
-    w.ball_holder = -1;
-    placeBall(w, -side, outOfGoalArea(side, truncateToPitch(w.ball.pos)));
+void CatchRule::callBackPass(GameControl& g, Side side) {
+    g.placeLooseBall(opposite(side), outOfGoalArea(side, truncateToPitch(g.world().ball.pos)));
     g.changePlayMode(sided(PlayMode::BackPass_L, side));
 }
 
-void CatchRule::callCatchFault(GameControl& g, int side) {
-    World& w = g.gameWorld();
-    w.ball_holder = -1;
-    placeBall(w, -side, moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos)));
+void CatchRule::callCatchFault(GameControl& g, Side side) {
+    g.placeLooseBall(opposite(side), moveOutOfPenaltyArea(side, truncateToPitch(g.world().ball.pos)));
     g.changePlayMode(sided(PlayMode::CatchFault_L, side));
 }
 

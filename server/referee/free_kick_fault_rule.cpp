@@ -15,27 +15,25 @@ void FreeKickFaultRule::watch(const Player& taker) {
     taker_dashes_ = taker.count.dash;
 }
 
-void FreeKickFaultRule::callFault(GameControl& g, int side) {
-    World& w = g.gameWorld();
+void FreeKickFaultRule::callFault(GameControl& g, Side side) {
+    const World& w = g.world();
     // Never from outside the pitch nor inside the offender's own penalty area.
     const core::Vec2 spot = moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos));
-    w.ball_holder = -1;
-    placeBall(w, -side, spot);
+    g.placeLooseBall(opposite(side), spot);
     g.changePlayMode(sided(PlayMode::FreeKickFault_L, side));
 }
 
-void FreeKickFaultRule::retakeGoalKick(GameControl& g, int side) {
-    World& w = g.gameWorld();
+void FreeKickFaultRule::retakeGoalKick(GameControl& g, Side side) {
+    const World& w = g.world();
     // Back to the goal-area corner on the ball's side of the goal.
-    const core::Vec2 spot((f::kHalfLength - f::kGoalAreaLength) * -side,
+    const core::Vec2 spot((f::kHalfLength - f::kGoalAreaLength) * -sign(side),
                           w.ball.pos.y() > 0 ? f::kGoalAreaHalfWidth : -f::kGoalAreaHalfWidth);
-    w.ball_holder = -1;
-    placeBall(w, side, spot);
+    g.placeLooseBall(side, spot);
     g.changePlayMode(sided(PlayMode::GoalKick_L, side));
 }
 
 bool FreeKickFaultRule::goalKickRetaken(GameControl& g, const Player& p) {
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if (!isGoalKick(w.mode) || p.side == modeSide(w.mode)) return false;
     retakeGoalKick(g, modeSide(w.mode));
     taker_ = -1;
@@ -47,19 +45,19 @@ void FreeKickFaultRule::analyse(GameControl& g, RefereeMemory&) {
     World& w = g.gameWorld();
     // proper_goal_kicks: a goal kick that stops in the area is retaken, max_goal_kicks times.
     if (!isGoalKick(w.mode) || !w.sp.proper_goal_kicks || taker_ < 0) return;
-    if (!inPenaltyArea(0, w.ball.pos, w.sp.ball_size) || w.ball.vel.norm() >= w.sp.stopped_ball_vel) return;
-    const int side = modeSide(w.mode);
+    if (!inPenaltyArea(Side::Neutral, w.ball.pos, w.sp.ball_size) || w.ball.vel.norm() >= w.sp.stopped_ball_vel) return;
+    const Side side = modeSide(w.mode);
     if (goal_kicks_ < w.sp.max_goal_kicks) {
         retakeGoalKick(g, side);
         return;
     }
-    placeBall(w, -side, moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos)));
-    g.changePlayMode(sided(PlayMode::FreeKick_L, -side));
+    placeBall(w, opposite(side), moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos)));
+    g.changePlayMode(sided(PlayMode::FreeKick_L, opposite(side)));
 }
 
 void FreeKickFaultRule::judgeTouch(GameControl& g, const Player& p) {
     if (taker_ < 0) return;
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if (taker_ != World::index(p.side, p.unum) || !w.sp.free_kick_faults) {
         taker_ = -1;  // someone else played the ball: the set piece is over
         return;
@@ -68,7 +66,7 @@ void FreeKickFaultRule::judgeTouch(GameControl& g, const Player& p) {
 }
 
 void FreeKickFaultRule::ballKicked(GameControl& g, RefereeMemory&, const Player& p) {
-    const World& w = g.gameWorld();
+    const World& w = g.world();
     if (isPenaltyMode(w.mode) || goalKickRetaken(g, p)) return;
     if (isGoalKick(w.mode)) {
         // The taker's second kick still inside the area; a teammate's becomes the taker's
@@ -93,7 +91,7 @@ void FreeKickFaultRule::ballKicked(GameControl& g, RefereeMemory&, const Player&
 }
 
 void FreeKickFaultRule::ballTouched(GameControl& g, RefereeMemory&, const Player& p) {
-    if (isPenaltyMode(g.gameWorld().mode) || goalKickRetaken(g, p)) return;
+    if (isPenaltyMode(g.world().mode) || goalKickRetaken(g, p)) return;
     judgeTouch(g, p);
 }
 

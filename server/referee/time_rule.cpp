@@ -6,7 +6,7 @@ namespace fuzzball::server {
 using core::PlayMode;
 
 void TimeRule::analyse(GameControl& g, RefereeMemory&) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     if (w.mode == PlayMode::BeforeKickOff || w.mode == PlayMode::TimeOver || isStoppedMode(w.mode))
         return;
     const core::ServerParams& sp = w.sp;
@@ -36,8 +36,7 @@ void TimeRule::analyse(GameControl& g, RefereeMemory&) {
             } else {
                 ++half_count_;
                 g.refereeSay("time_extended");
-                g.callHalfTime(half_count_ % 2 == 0 ? 1 : -1, half_count_);
-                placePlayersInTheirField(w);
+                g.callHalfTime(half_count_ % 2 == 0 ? Side::Left : Side::Right, half_count_);
             }
         }
         return;
@@ -45,8 +44,7 @@ void TimeRule::analyse(GameControl& g, RefereeMemory&) {
     if (w.time >= half * (half_count_ + 1)) {
         ++half_count_;
         g.refereeSay("half_time");
-        g.callHalfTime(half_count_ % 2 == 0 ? 1 : -1, half_count_);
-        placePlayersInTheirField(w);
+        g.callHalfTime(half_count_ % 2 == 0 ? Side::Left : Side::Right, half_count_);
     }
 }
 
