@@ -116,7 +116,7 @@ void WorldModel::onChangePlayerType(const core::msg::ChangePlayerTypeMessage& m)
         if (m.unum == unum_) self_.setType(playerType(*m.type));
         else players_.setType(*side_, m.unum, *m.type);
     } else {
-        players_.setType(*side_ == Side::Left ? Side::Right : Side::Left, m.unum, -1);
+        players_.setType(core::msg::opposite(*side_), m.unum, -1);
     }
 }
 
@@ -284,7 +284,7 @@ void WorldModel::observeBall(const core::msg::SeeMessage& see, const ObserverVie
 std::optional<Side> WorldModel::sideOfTeam(std::string_view team) const {
     if (team.empty() || team_name_.empty() || !side_) return std::nullopt;
     if (team == team_name_) return side_;
-    return *side_ == Side::Left ? Side::Right : Side::Left;
+    return core::msg::opposite(*side_);
 }
 
 void WorldModel::observePlayers(const core::msg::SeeMessage& see, const ObserverView& view) {
@@ -395,7 +395,7 @@ const PlayerState* WorldModel::teammate(int unum) const {
 
 const PlayerState* WorldModel::opponent(int unum) const {
     if (!side_) return nullptr;
-    return players_.find(*side_ == Side::Left ? Side::Right : Side::Left, unum);
+    return players_.find(core::msg::opposite(*side_), unum);
 }
 
 std::vector<const PlayerState*> WorldModel::teammates(int max_age) const {

@@ -51,7 +51,7 @@ Touch touchOf(const rcg::Show& s, double decay) {
 // Where the ball, as it moves now, crosses the goal line `side` attacks (nothing: it does
 // not get there or is too far away).
 std::optional<double> goalCrossing(const rcg::ShowBall& b, Side attacker, double decay) {
-    const double sign = attacker == Side::Left ? 1.0 : -1.0;
+    const double sign = core::msg::sign(attacker);
     const double x = sign * b.x_m, y = sign * b.y_m, vx = sign * b.vx_m_per_cycle,
                  vy = sign * b.vy_m_per_cycle;
     const double dx = core::field::kHalfLength - x;
