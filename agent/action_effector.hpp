@@ -20,7 +20,9 @@ public:
     const std::optional<core::PlayerCommand>& body() const { return body_; }
     void setNeck(const core::cmd::TurnNeck& n);
     bool hasNeck() const { return neck_.has_value(); }
+    const std::optional<core::cmd::TurnNeck>& neck() const { return neck_; }
     void setView(const core::cmd::ChangeView& v) { view_ = v; }
+    bool hasView() const { return view_.has_value(); }
     // One say a cycle (the server's rule): a later one replaces the earlier.
     void say(const std::string& text);
     // Any command, put in the right slot (body kinds through setBody).

@@ -5,6 +5,7 @@
 
 #include "agent/log.hpp"
 #include "core/messages/team_say.hpp"
+#include "skills/neck_view.hpp"
 
 namespace fuzzball::agent {
 
@@ -142,7 +143,21 @@ void AgentBase::decide(ActionEffector& out) {
     activity_ = "idle";
     act(out);
     if (config().announce_kicks) announceKick(out);
+    if (config().focus_on_ball) focusOnBall(out);
     writeTrace();
+}
+
+// The focus point follows the ball, so each see measures the ball and the players around it
+// with half the distance noise. A view change this cycle moves the bound on the focus
+// direction: the focus then waits a cycle.
+void AgentBase::focusOnBall(ActionEffector& out) const {
+    const skills::WorldView& w = view_;
+    if (!w.ball.known || out.hasView()) return;
+    const double body_after = skills::bodyAfter(w, out.body());
+    const double neck_after = out.neck() ? skills::neckAfter(w, *out.neck()) : w.self.neck_rad;
+    if (const auto focus = skills::focusOn(w, body_after, neck_after, wm_.viewHalfAngleRad(),
+                                           w.ball.pos + w.ball.vel))
+        out.add(*focus);
 }
 
 // A teammate's eyes tell him of a kick a see or two late (a see every second cycle, the

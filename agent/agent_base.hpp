@@ -59,6 +59,7 @@ private:
     void updateEvents();
     void writeTrace();
     void announceKick(ActionEffector& out) const;
+    void focusOnBall(ActionEffector& out) const;
 
     AgentSetup setup_;
     core::msg::Side side_;

@@ -89,6 +89,7 @@ struct TeamConfig {
     int server_wait_seconds = 5;  // silence before the player leaves (librcsc's name)
     int see_wait_ms = 30;
     bool announce_kicks = false;  // say where each kick sends the ball
+    bool focus_on_ball = false;   // change_focus keeps the focus point on the ball
     RoleParams roles;
     SetPlayParams set_plays;
     TackleParams tackle;

@@ -26,6 +26,10 @@ client:
   # teammates hear it the next cycle, before their own see could tell them. true | false.
   # (true: 0.3 goals a game more against helios-base, p = 0.78: docs/strength.md.)
   announce_kicks: false
+  # Keep the focus point (v18+, change_focus) on the ball: a see's distance noise on an object
+  # halves as it nears the focus point, so the ball and the players around it are measured
+  # better. true | false.
+  focus_on_ball: false
 
 roles:
   # Who goes for the ball (thesis 3.5.1): score = intercept cycles - weight * position value,

@@ -45,6 +45,26 @@ core::cmd::TurnNeck neckScan(const WorldView& w, double body_after, int ball_max
     return neckCommand(neck - w.self.neck_rad);
 }
 
+double neckAfter(const WorldView& w, const core::cmd::TurnNeck& neck) {
+    const core::ServerParams& sp = w.params();
+    return std::clamp(w.self.neck_rad + core::deg2rad(neck.moment), core::deg2rad(sp.minneckang),
+                      core::deg2rad(sp.maxneckang));
+}
+
+std::optional<core::cmd::ChangeFocus> focusOn(const WorldView& w, double body_after,
+                                              double neck_after, double view_half,
+                                              const Vec2& point) {
+    constexpr double kMaxFocusDist = 40.0;  // the server's bound on focus_dist
+    const Vec2 rel = point - (w.self.pos + w.self.vel);
+    const double dist = std::min(rel.norm(), kMaxFocusDist);
+    const double dir = std::clamp(
+        core::normalizeAngle(core::angleOf(rel) - body_after - neck_after), -view_half, view_half);
+    const double ddist = dist - w.self.focus_dist_m;
+    const double ddir = core::normalizeAngle(dir - w.self.focus_dir_rad);
+    if (std::abs(ddist) < 0.05 && std::abs(ddir) < core::deg2rad(0.5)) return std::nullopt;
+    return core::cmd::ChangeFocus{ddist, core::rad2deg(ddir)};
+}
+
 core::cmd::ChangeView viewFor(const WorldView&) {
     core::cmd::ChangeView v;
     v.width = core::cmd::ViewWidth::Normal;

@@ -18,6 +18,17 @@ core::cmd::TurnNeck neckToPoint(const WorldView& w, double body_after_rad, const
 // limits, one view width per see.
 core::cmd::TurnNeck neckScan(const WorldView& w, double body_after_rad, int ball_max_age = 2);
 
+// Neck angle (relative to the body) after this cycle's turn_neck, within the neck's range.
+double neckAfter(const WorldView& w, const core::cmd::TurnNeck& neck);
+
+// change_focus that puts the focus point where `point` will be at the next see, seen from
+// where we will be then (body and neck after this cycle's commands): a see's distance noise
+// on an object halves as it nears the focus point (reference 2.4). The direction stays
+// within the view's half angle, as the server bounds it; nothing when no change is needed.
+std::optional<core::cmd::ChangeFocus> focusOn(const WorldView& w, double body_after_rad,
+                                              double neck_after_rad, double view_half_rad,
+                                              const Vec2& point);
+
 // View_Normal: the 120 degree view in synch-see mode (see every second cycle); wide (180,
 // every third) when the ball is far and the field matters more than the ball's freshness.
 core::cmd::ChangeView viewFor(const WorldView& w);

@@ -92,8 +92,8 @@ void SelfTracker::onSenseBody(const core::msg::SenseBodyMessage& sb, bool step,
     s_.stamina = sb.stamina;
     s_.effort = sb.effort;
     if (sb.capacity) s_.capacity = *sb.capacity;
-    focus_dist_ = sb.focus_point_dist_m.value_or(0.0);
-    focus_dir_rad_ = core::deg2rad(sb.focus_point_dir_deg.value_or(0.0));
+    s_.focus_dist_m = sb.focus_point_dist_m.value_or(0.0);
+    s_.focus_dir_rad = core::deg2rad(sb.focus_point_dir_deg.value_or(0.0));
     moved_ = false;
     if (step) {
         const bool frozen = sb.tackle_expires_cycles > 0;
@@ -137,8 +137,8 @@ PosePrior SelfTracker::prior() const {
     p.has_head = s_.localized || body_var_ < 1.0;
     p.head_rad = s_.faceRad();
     p.head_var = body_var_;
-    p.focus_dist_m = focus_dist_;
-    p.focus_dir_rad = focus_dir_rad_;
+    p.focus_dist_m = s_.focus_dist_m;
+    p.focus_dir_rad = s_.focus_dir_rad;
     return p;
 }
 

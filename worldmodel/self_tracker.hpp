@@ -57,8 +57,6 @@ private:
     double neck_cmd_deg_ = 0.0;   // neck angle from the turn_neck commands (exact, untruncated)
     double speed_ = 0.0;          // sense_body amount
     double speed_dir_rad_ = 0.0;  // sense_body direction relative to the head, de-truncated
-    double focus_dist_ = 0.0;
-    double focus_dir_rad_ = 0.0;
     bool moved_ = false;  // a move command put us somewhere exact this step
 };
 

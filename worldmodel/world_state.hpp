@@ -20,6 +20,9 @@ struct SelfState {
     Vec2 vel = Vec2::Zero();  // after this cycle's decay, as sense_body reports it
     double body_rad = 0.0;    // global body direction
     double neck_rad = 0.0;    // relative to the body
+    // The focus point relative to the head, as sense_body reports it (0 m: the observer).
+    double focus_dist_m = 0.0;
+    double focus_dir_rad = 0.0;
     double stamina = 8000.0;
     double effort = 1.0;
     double recovery = 1.0;   // not sensed: modelled from stamina

@@ -19,6 +19,9 @@ if(TARGET fuzzball_server)
   # Kicks said to the teammates, heard where the server has the ball.
   fuzzball_add_gtest(agent_kick_announce_test SOURCES kick_announce_test.cpp
     LIBS fuzzball_agent fuzzball_server)
+  # The focus point on the ball: the ball measured better.
+  fuzzball_add_gtest(agent_focus_test SOURCES focus_test.cpp
+    LIBS fuzzball_agent fuzzball_server)
   # The client at protocols 15-19 over loopback UDP against the server's own code.
   fuzzball_add_gtest(agent_client_protocol_test SOURCES client_protocol_test.cpp
     LIBS fuzzball_agent fuzzball_server)
