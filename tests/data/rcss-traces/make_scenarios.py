@@ -212,6 +212,16 @@ def offside():
         70, trials, [bmove(29.5, 1.2), pmove('l', 1, 29, 1.2, 0)])
 
 
+def foul_trial(k0, x, y, tackle, r1_dashes, unum=1):
+    """As fouls()' trials, with lN the tackler."""
+    setup = ['(change_mode play_on)', bmove(x + 0.75, y), pmove('l', unum, x, y - 0.25, 0, 0, 0.25),
+             pmove('r', 1, x + 0.5, y + 0.45, 0)]
+    cmds = {'l%d' % unum: {1: [tackle]}}
+    if r1_dashes:
+        cmds['r1'] = {0: ['(dash 5)'], 1: ['(dash 5)']}
+    return (k0, setup, cmds)
+
+
 def fouls():
     def trial(k0, x, y, tackle, r1_dashes):
         # At the tackle l1 is at (x, y) facing +x, the ball 0.75 m ahead, r1 between them
@@ -944,6 +954,113 @@ def trainer_say():
     scn['trainer'] = {'ear': True}
     return scn
 
+# ---- the online coach's say ----------------------------------------------------------------
+
+def ff(text):
+    return '(say (freeform "%s"))' % text
+
+
+def online_coach_say():
+    """The online coaches' (say ...) as rcssserver 19 takes it from a v19 coach: CLANG only
+    (freeform `(say (freeform "TEXT"))`; the classic `(say "TEXT")` does not parse), at most
+    say_coach_cnt_max freeform says, TEXT at most say_coach_msg_size characters; outside play_on
+    at any time, in play_on only in the windows freeform_wait_period / freeform_send_period give
+    (counted from the last play_on); queued and heard clang_mess_delay cycles later in play_on,
+    at the next step otherwise (the whole queue once the play mode is not play_on), and only by
+    the coach's own team. Times: step k is at time k + 1."""
+    l, r = 'coach_l', 'coach_r'
+    trials = [
+        # t2, play_on since 0: refused; the classic forms do not parse
+        (1, [], {l: {0: [ff('too early'), '(say "classic form")', '(say hello)']}}),
+        # t4 free_kick_l: allowed; 129 characters do not parse, 128 do; a player's say
+        (3, ['(change_mode free_kick_l)'],
+         {l: {0: [ff('in free kick'), ff('a' * 129), ff('b' * 128)]}, r: {0: [ff('right coach')]},
+          'l1': {0: ['(say from_l1)']}}),
+        # t5: play_on again (the windows count from here: times 26..29, 46..49, ...)
+        (4, ['(change_mode play_on)'], {}),
+        (24, [], {l: {0: [ff('period 20')]}}),               # t25: not yet
+        (25, [], {l: {0: [ff('window one')]}}),              # t26: heard at t31
+        (27, [], {l: {0: [ff('queued two')]}, r: {0: [ff('right in window')]}}),  # t28
+        (28, [], {l: {0: [ff('one too many')]}}),            # t29: the fifth
+        (29, [], {r: {0: [ff('window closed')]}}),           # t30: period 25
+        (31, ['(change_mode free_kick_r)'], {}),             # t32: the queue goes out
+        (32, ['(change_mode play_on)'], {}),                 # t33: windows 54..57
+        (53, [], {r: {0: [ff('late window')]}}),             # t54: heard at t59
+    ]
+    scn = scenario(
+        'online_coach_say',
+        'The online coaches\' say, noise off, both coaches (v19, eye on), trainer ear on, '
+        'server::freeform_wait_period=20, freeform_send_period=5, say_coach_cnt_max=4, '
+        'clang_mess_delay=5: a freeform say in play_on outside the window (refused), the classic '
+        'forms (say "text") and (say text) (do not parse); in free_kick_l: freeform says of both '
+        'coaches, 129 characters (refused) and 128 (taken), a player\'s say; play_on again: a say '
+        'at period 20 (refused), in the window (heard 5 cycles later), two more (the fifth '
+        'refused), one after the window; free_kick_r delivers the queue at once; a late window. '
+        'l2 announces CLANG versions 7 to 8, l1 none.',
+        [player('l1'), player('l2'), player('r1')], 62, [],
+        [bmove(0, 0), pmove('l', 1, -10, 0, 0), pmove('l', 2, -10, 10, 0), pmove('r', 1, 10, 0, 180)])
+    for k0, trainer, cmds in trials:
+        if trainer:
+            scn['commands'].setdefault('trainer', {}).setdefault(str(k0), []).extend(trainer)
+        for cid, table in cmds.items():
+            for dk, cs in table.items():
+                scn['commands'].setdefault(cid, {}).setdefault(str(k0 + dk), []).extend(cs)
+    scn['online_coaches'] = [{'id': l, 'side': 'l'}, {'id': r, 'side': 'r'}]
+    scn['setup']['players'] = {'l2': ['(clang (ver 7 8))']}
+    scn['trainer'] = {'ear': True}
+    scn['server_params'] = {'server::freeform_wait_period': 20, 'server::freeform_send_period': 5,
+                            'server::say_coach_cnt_max': 4, 'server::clang_mess_delay': 5}
+    return scn
+
+
+# ---- red cards -------------------------------------------------------------------------------
+
+def sent_off_description(what):
+    return (what + ' A sent-off player hears the calls, is disabled (parked at (-3 N, -37), '
+            'left out of fullstate, his socket closed) and gets nothing more; synch mode no longer '
+            'waits for him and his commands go nowhere.')
+
+
+def second_yellow():
+    dashes = {3: ['(dash 100)'], 4: ['(dash 100)'], 5: ['(turn 90)'], 10: ['(dash 100)']}
+    t2 = foul_trial(45, 10, -10, '(tackle 0 on)', True)
+    t2[2]['l1'].update(dashes)
+    trials = [foul_trial(0, 10, 10, '(tackle 0 on)', True), t2]
+    scn = scenario(
+        'second_yellow',
+        sent_off_description(
+            'A second yellow card, noise off, server::foul_detect_probability=1, '
+            'red_card_probability=0: l1 fouls r1 intentionally (tackle 0 on) while r1 dashes '
+            '(yellow_card_l_1, free_kick_r), then again (yellow_card_l_1 and red_card_l_1); l1 '
+            'keeps sending dashes and a turn. l2 (parked) gives the truth.'),
+        [player('l1'), player('l2'), player('r1')], 95, trials,
+        [bmove(10.75, 10), pmove('l', 1, 10, 10, 0), pmove('l', 2, -30, 30, 0), pmove('r', 1, 10.5, 10.45, 0)])
+    scn['truth_player'] = 'l2'
+    scn['sent_off'] = True
+    scn['server_params'] = {'server::foul_detect_probability': 1}
+    return scn
+
+
+def red_cards():
+    trials = [foul_trial(0, 10, 10, '(tackle 0 on)', True),
+              foul_trial(45, 0, 0, '(tackle 0)', True, unum=2),
+              foul_trial(90, -10, -10, '(tackle 0)', True, unum=2)]
+    trials[0][2]['l1'].update({3: ['(dash 100)']})
+    scn = scenario(
+        'red_cards',
+        sent_off_description(
+            'Red cards, noise off, server::foul_detect_probability=1, red_card_probability=1: '
+            'l1 fouls r1 intentionally while r1 dashes (red_card_l_1 at once, no yellow); l2 '
+            'tackles into a dashing r1 unintentionally (foul_charge_l, yellow_card_l_2), then '
+            'again (yellow_card_l_2, red_card_l_2). l3 (parked) gives the truth.'),
+        [player('l1'), player('l2'), player('l3'), player('r1')], 140, trials,
+        [bmove(10.75, 10), pmove('l', 1, 10, 10, 0), pmove('l', 2, -20, -30, 0), pmove('l', 3, -30, 30, 0),
+         pmove('r', 1, 10.5, 10.45, 0)])
+    scn['truth_player'] = 'l3'
+    scn['sent_off'] = True
+    scn['server_params'] = {'server::foul_detect_probability': 1, 'server::red_card_probability': 1}
+    return scn
+
 
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
@@ -951,7 +1068,8 @@ def main():
                 last_touch(), goalie_holding(), restart_spots(),
                 proper_goal_kicks(), protocol(15), protocol(16), protocol(17),
                 extra_time_penalties(), penalty_fouls(), penalty_saves(), illegal_defense(),
-                wind(), wind_calm(), keepaway(), trainer_say()):
+                wind(), wind_calm(), keepaway(), trainer_say(), online_coach_say(),
+                second_yellow(), red_cards()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:

@@ -25,6 +25,13 @@ def load_rcsstrace(shared):
     return rcsstrace
 
 
+def run_scenario(rcsstrace, scn, out, server, port):
+    # online coaches and sent-off players need the project's additions (rcsstrace_ext.py)
+    sys.path.insert(0, HERE)
+    import rcsstrace_ext  # noqa: E402
+    return rcsstrace_ext.run_scenario(rcsstrace, scn, out, server, port)
+
+
 def after_sync(path, line):
     with open(path) as f:
         return [l for l in f.readlines()[line - 1:] if '\t(see ' not in l]
@@ -71,7 +78,7 @@ def record(rcsstrace, server, name, port, tries):
     runs = []
     for i in range(tries):
         out = os.path.join(tmp, str(i))
-        meta = rcsstrace.run_scenario(scn, out, server, port)  # same ports: same rcg
+        meta = run_scenario(rcsstrace, scn, out, server, port)  # same ports: same rcg
         if drew(scn, out):
             runs.append((out, meta))
         if len(runs) == 2:
