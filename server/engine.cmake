@@ -17,6 +17,8 @@ add_library(fuzzball_server STATIC
   ${CMAKE_CURRENT_LIST_DIR}/sensors/audio.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sensors/global_view.cpp
   ${CMAKE_CURRENT_LIST_DIR}/protocol/coach_goalie.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/protocol/coach_say.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/protocol/online_coach.cpp
   ${CMAKE_CURRENT_LIST_DIR}/protocol/handshake.cpp
   ${CMAKE_CURRENT_LIST_DIR}/protocol/player_commands.cpp
   ${CMAKE_CURRENT_LIST_DIR}/protocol/trainer_commands.cpp

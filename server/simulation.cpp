@@ -88,6 +88,7 @@ void Simulation::changePlayMode(PlayMode mode) {
         if (mode != own_fk) w.ball_holder = -1;
     }
     w.mode = mode;
+    if (mode == PlayMode::PlayOn) w.last_play_on_start = w.time;
     switch (mode) {
         case PlayMode::KickOff_L: case PlayMode::KickIn_L: case PlayMode::FreeKick_L:
         case PlayMode::IndFreeKick_L: case PlayMode::CornerKick_L: case PlayMode::GoalKick_L:
@@ -203,54 +204,6 @@ void Simulation::releaseHeld() {
     std::stable_sort(held.begin(), held.end(),
                      [](const HeldDatagram& a, const HeldDatagram& b) { return a.player < b.player; });
     for (const HeldDatagram& h : held) executeDatagram(h.id, h.text, h.parsed);
-}
-
-// Online coach: (done), (say ...) freeform (heard by the players as
-// (hear T online_coach_left|right "MSG")), (change_player_type UNUM TYPE|goalie) for its own team,
-// (eye on|off); CLANG messages are refused politely.
-void Simulation::receiveOnlineCoach(ClientId id, ClientInfo& info, std::string_view text) {
-    auto doc = core::SexpDocument::parse(text.substr(0, text.find('\0')));
-    if (!doc) {
-        send(id, "(error illegal_command_form)");
-        return;
-    }
-    World& w = world_;
-    for (const core::Sexp& e : doc->roots()) {
-        if (!e.isList()) continue;
-        const std::string_view h = e.head();
-        if (h == "done") {
-            info.done = true;
-        } else if (h == "eye" && e.size() == 2) {
-            info.eye = e[1].is("on");
-            send(id, info.eye ? "(ok eye on)" : "(ok eye off)");
-        } else if (h == "say" && e.size() == 2 && (e[1].isAtom() || e[1].isString())) {
-            std::string msg(e[1].text());
-            if (msg.empty() || msg.front() != '"') msg = "\"" + msg + "\"";
-            const std::string heard = "(hear " + std::to_string(w.time) + " " +
-                                      (info.side == Side::Left ? "online_coach_left " : "online_coach_right ") + msg + ")";
-            sendToPlayers(heard);
-            send(id, "(ok say)");
-        } else if (h == "say") {
-            send(id, "(warning clang_not_supported)");  // CLANG advice / info / define ...
-        } else if (h == "change_player_type" && e.size() == 3 && e[2].is("goalie")) {
-            coachChangeToGoalie(id, info, e[1]);
-        } else if (h == "change_player_type" && e.size() == 3) {
-            auto unum = e[1].toInt();
-            auto type = e[2].toInt();
-            if (!unum || !type || *unum < 1 || *unum > 11 || !w.player(info.side, static_cast<int>(*unum)).enabled) {
-                send(id, "(warning no_such_player)");
-            } else if (*type < 0 || *type >= static_cast<int>(w.types.size())) {
-                send(id, "(warning out_of_range_player_type)");
-            } else if (w.mode == PlayMode::PlayOn) {
-                send(id, "(warning cannot_sub_while_playon)");
-            } else {
-                changePlayerType(w.player(info.side, static_cast<int>(*unum)), static_cast<int>(*type));
-                send(id, "(ok change_player_type " + std::to_string(*unum) + " " + std::to_string(*type) + ")");
-            }
-        } else {
-            send(id, "(error unknown_command)");
-        }
-    }
 }
 
 // ---- sensor phase -----------------------------------------------------------------------

@@ -131,6 +131,14 @@ private:
     bool connectMonitor(ClientId id, const core::Sexp& e);
     void receiveMonitor(ClientId id, std::string_view text);
     void receiveOnlineCoach(ClientId id, ClientInfo& info, std::string_view text);
+    // online coach (protocol/online_coach.cpp)
+    void coachChangePlayerType(ClientId id, const ClientInfo& info, const core::Sexp& e);
+    void coachSay(ClientId id, const ClientInfo& info, std::string_view text);
+    void coachSayClassic(ClientId id, const ClientInfo& info, std::string_view text);
+    void deliverCoachMessages();  // at the start of a step
+    void awardFreeformSays();     // at the end of a step
+    void sendClangVersions(ClientId coach, const Player& p);
+    void playerClangChanged(const Player& p);
     // (change_player_type UNUM goalie) of an online coach (protocol/coach_goalie.cpp)
     void coachChangeToGoalie(ClientId id, const ClientInfo& info, const core::Sexp& unum_atom);
     void broadcastGoalieChange(const Player& p);

@@ -71,6 +71,8 @@ void Simulation::step() {
         if (p.arm_expires > 0 && --p.arm_expires == 0) p.arm_pointing = false;
     }
 
+    deliverCoachMessages();
+
     // 3. movement by play mode
     auto moveAll = [&]() {
         physics::Rng ball_rng = w.noise(Noise::MoveBall);
@@ -122,6 +124,7 @@ void Simulation::step() {
         physics::updateStamina(p.body, sp);
         if (p.catch_ban > 0) --p.catch_ban;
     }
+    awardFreeformSays();
 
     // 5. game log
     if (rcg_) rcg_->writeCycle(w);

@@ -280,6 +280,10 @@ bool Simulation::connectOnlineCoach(ClientId id, std::string_view text) {
     logRecv(clientName(info), text);
     send(id, "(init " + std::string(sideText(side)) + " ok)");
     sendInitBurst(id, version, false);
+    // the CLANG versions every connected player announced (both teams, as rcssserver does)
+    if (version >= 8.0)
+        for (const Player& p : world_.players)
+            if (p.enabled && (p.clang_min != 0 || p.clang_max != 0)) sendClangVersions(id, p);
     return true;
 }
 

@@ -110,6 +110,9 @@ public:
         send(v.level == 0 ? "(ok compression 0)" : "(warning compression_unsupported)");
     }
     void operator()(const cmd::Clang& v) {
+        p_.clang_min = v.min;
+        p_.clang_max = v.max;
+        sim_.playerClangChanged(p_);
         send("(ok clang (ver " + std::to_string(v.min) + " " + std::to_string(v.max) + "))");
     }
 
@@ -246,8 +249,9 @@ void PlayerCommandExecutor::operator()(const cmd::Say& v) {
     if (sim_.rcg_ && w_.mode != PlayMode::BeforeKickOff && w_.mode != PlayMode::TimeOver)
         sim_.rcg_->message(w_, 1, "((player " + w_.team(p_.side).name + " " +
                                       std::to_string(p_.unum) + ") " + v.message + ")");
+    // the trainer with ear on and every online coach hear it at once
     for (const auto& [cid, ci] : sim_.clients_)
-        if (ci.kind == ClientKind::Trainer && ci.ear)
+        if ((ci.kind == ClientKind::Trainer && ci.ear) || ci.kind == ClientKind::OnlineCoach)
             sim_.send(cid, Audio::playerToTrainer(w_.time, w_, p_, v.message));
 }
 

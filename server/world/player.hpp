@@ -74,6 +74,9 @@ struct Player {
     bool ear_our_complete = true, ear_opp_complete = true;
     bool ear_our_partial = false, ear_opp_partial = false;
 
+    // CLANG versions the player announced ((clang (ver MIN MAX))); 0 0: none
+    int clang_min = 0, clang_max = 0;
+
     char sideChar() const { return sideText(side).front(); }
 };
 

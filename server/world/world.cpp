@@ -15,6 +15,7 @@ World::World(const core::ServerParams& s, const core::PlayerParams& p, unsigned 
     if (pp.random_seed < 0) pp.random_seed = static_cast<int>(type_seed & 0x7fffffff);
     physics::Rng weather = noise(Noise::Weather);
     wind = physics::makeWind(sp, weather);
+    for (Team& t : teams) t.freeform_allowed = sp.say_coach_cnt_max;
     for (int si = 0; si < 2; ++si) {
         for (int u = 1; u <= 11; ++u) {
             Player& pl = players[si * 11 + u - 1];

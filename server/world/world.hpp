@@ -26,6 +26,16 @@ struct Team {
     int score = 0;
     int pen_score = 0, pen_miss = 0;
     bool pen_won = false;  // won the coin toss after a drawn shoot-out (pen_random_winner)
+    // The online coach's freeform says: how many were taken, how many may be (-1: no limit;
+    // say_coach_cnt_max, more every game length), and those not yet heard (CLANG says wait
+    // clang_mess_delay cycles in play_on).
+    int freeform_said = 0;
+    int freeform_allowed = 0;
+    struct CoachMessage {
+        int time_recv;
+        std::string text;  // TEXT of (freeform "TEXT")
+    };
+    std::vector<CoachMessage> coach_queue;
 };
 
 struct World {
@@ -37,6 +47,7 @@ struct World {
     int time = 0;
     int stoppage = 0;
     core::PlayMode mode = core::PlayMode::BeforeKickOff;
+    int last_play_on_start = 0;  // time of the last change to play_on (the coach's windows)
     std::array<Team, 2> teams;
     unsigned seed = 0;
     // Steps since the start (Simulation::step counts them): with the seed, the key of every

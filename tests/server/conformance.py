@@ -73,6 +73,15 @@ def load_rcsstrace(shared):
     return mod
 
 
+def load_rcsstrace_ext():
+    """The repository's additions to rcsstrace (online coaches, players sent off)."""
+    path = os.path.join(REPO_TRACES, 'rcsstrace_ext.py')
+    spec = importlib.util.spec_from_file_location('rcsstrace_ext', path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
 def angle_diff(a, b):
     d = (a - b) % 360.0
     return min(d, 360.0 - d)
@@ -628,7 +637,7 @@ def run(args, scn_name, rcsstrace, base_port):
     spots = keepaway_spots(scn, scn_dir, rmeta, args.out, scn_name)
     if spots is not None:
         server = wrapped_server(server, ['--keepaway-spots', spots], args.out, scn_name + '-keepaway')
-    meta = rcsstrace.run_scenario(scn, out, server, base_port)
+    meta = load_rcsstrace_ext().run_scenario(rcsstrace, scn, out, server, base_port)
     problems = list(meta.get('warnings', []))
     notes = []
     worst = Worst()

@@ -212,14 +212,14 @@ def offside():
         70, trials, [bmove(29.5, 1.2), pmove('l', 1, 29, 1.2, 0)])
 
 
-def foul_trial(k0, x, y, tackle, r1_dashes, unum=1):
-    """As fouls()' trials, with lN the tackler."""
+def foul_trial(k0, x, y, tackle, unum=1):
+    """As fouls()' trials, with lN the tackler; r1 dashes in the set-up step only (a dash still
+    counts for the foul in the next cycle): in the tackle step his dash would race the tackle,
+    which rcssserver runs in the order the datagrams happen to be read, and a dash after an
+    intentional foul is refused (the fouled player is charged)."""
     setup = ['(change_mode play_on)', bmove(x + 0.75, y), pmove('l', unum, x, y - 0.25, 0, 0, 0.25),
              pmove('r', 1, x + 0.5, y + 0.45, 0)]
-    cmds = {'l%d' % unum: {1: [tackle]}}
-    if r1_dashes:
-        cmds['r1'] = {0: ['(dash 5)'], 1: ['(dash 5)']}
-    return (k0, setup, cmds)
+    return (k0, setup, {'l%d' % unum: {1: [tackle]}, 'r1': {0: ['(dash 5)']}})
 
 
 def fouls():
@@ -1023,14 +1023,14 @@ def sent_off_description(what):
 
 def second_yellow():
     dashes = {3: ['(dash 100)'], 4: ['(dash 100)'], 5: ['(turn 90)'], 10: ['(dash 100)']}
-    t2 = foul_trial(45, 10, -10, '(tackle 0 on)', True)
+    t2 = foul_trial(45, 10, -10, '(tackle 0 on)')
     t2[2]['l1'].update(dashes)
-    trials = [foul_trial(0, 10, 10, '(tackle 0 on)', True), t2]
+    trials = [foul_trial(0, 10, 10, '(tackle 0 on)'), t2]
     scn = scenario(
         'second_yellow',
         sent_off_description(
             'A second yellow card, noise off, server::foul_detect_probability=1, '
-            'red_card_probability=0: l1 fouls r1 intentionally (tackle 0 on) while r1 dashes '
+            'red_card_probability=0: l1 fouls r1 intentionally (tackle 0 on) after r1 dashed '
             '(yellow_card_l_1, free_kick_r), then again (yellow_card_l_1 and red_card_l_1); l1 '
             'keeps sending dashes and a turn. l2 (parked) gives the truth.'),
         [player('l1'), player('l2'), player('r1')], 95, trials,
@@ -1042,16 +1042,16 @@ def second_yellow():
 
 
 def red_cards():
-    trials = [foul_trial(0, 10, 10, '(tackle 0 on)', True),
-              foul_trial(45, 0, 0, '(tackle 0)', True, unum=2),
-              foul_trial(90, -10, -10, '(tackle 0)', True, unum=2)]
+    trials = [foul_trial(0, 10, 10, '(tackle 0 on)'),
+              foul_trial(45, 0, 0, '(tackle 0)', unum=2),
+              foul_trial(90, -10, -10, '(tackle 0)', unum=2)]
     trials[0][2]['l1'].update({3: ['(dash 100)']})
     scn = scenario(
         'red_cards',
         sent_off_description(
             'Red cards, noise off, server::foul_detect_probability=1, red_card_probability=1: '
-            'l1 fouls r1 intentionally while r1 dashes (red_card_l_1 at once, no yellow); l2 '
-            'tackles into a dashing r1 unintentionally (foul_charge_l, yellow_card_l_2), then '
+            'l1 fouls r1 intentionally after r1 dashed (red_card_l_1 at once, no yellow); l2 '
+            'tackles into r1, who dashed, unintentionally (foul_charge_l, yellow_card_l_2), then '
             'again (yellow_card_l_2, red_card_l_2). l3 (parked) gives the truth.'),
         [player('l1'), player('l2'), player('l3'), player('r1')], 140, trials,
         [bmove(10.75, 10), pmove('l', 1, 10, 10, 0), pmove('l', 2, -20, -30, 0), pmove('l', 3, -30, 30, 0),
