@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/sexp.hpp"
+#include "server/protocol/coach_say.hpp"
 #include "server/simulation.hpp"
 #include "tests/server/recording_outbox.hpp"
 #include "server/timer/timer.hpp"
@@ -83,11 +84,43 @@ TEST(monitor_OnlineCoach, InitChangePlayerTypeSayAndClang) {
     EXPECT_EQ(sim.world().players[1].type_id, 4);
     EXPECT_EQ(out.take(1).at(0), "(change_player_type 2 4)");  // teammates see the type
     EXPECT_EQ(out.take(3).at(0), "(change_player_type 2)");    // opponents only the change
+    // a v7+ coach speaks CLANG: the classic quoted form does not parse
     sim.receive(21, std::string("(say \"go left\")") + '\0');
+    EXPECT_EQ(out.take(21).at(0), "(error could_not_parse_say)");
+    sim.receive(2, std::string("(clang (ver 7 8))") + '\0');
+    EXPECT_EQ(out.take(2).at(0), "(ok clang (ver 7 8))");
+    EXPECT_EQ(out.take(21).at(0), "(clang (ver (p \"TeamA\" 2) 7 8))");  // his coach is told
+    sim.receive(21, std::string("(say (freeform \"go left\"))") + '\0');
     EXPECT_EQ(out.take(21).at(0), "(ok say)");
-    EXPECT_EQ(out.take(1).at(0), "(hear 0 online_coach_left \"go left\")");
+    EXPECT_TRUE(out.take(1).empty());  // queued: heard at the next step
+    sim.step();
+    EXPECT_EQ(out.take(1), std::vector<std::string>{"(hear 0 online_coach_left (unsupported_clang))"});
+    EXPECT_EQ(out.take(2), std::vector<std::string>{"(hear 0 online_coach_left (freeform \"go left\"))"});
+    EXPECT_TRUE(out.take(3).empty());  // only the coach's own team
     sim.receive(21, std::string("(say (advice (5 (true) (do our {2} (pos (rec (pt -10 -10) (pt 0 0)))))))") + '\0');
     EXPECT_EQ(out.take(21).at(0), "(warning clang_not_supported)");
+}
+
+// rcssserver's CLANG freeform rules (coach.cpp, the CLANG grammar and lexer).
+TEST(monitor_OnlineCoach, FreeformSayParsingWindowsAndVersions) {
+    EXPECT_EQ(parseCoachSay("(say (freeform \"a b+c\"))", 128).kind, CoachSayKind::Freeform);
+    EXPECT_EQ(parseCoachSay(" ( say ( freeform \"a b+c\" ) ) ", 128).text, "a b+c");
+    EXPECT_EQ(parseCoachSay("(say (freeform \"abc\"))", 2).kind, CoachSayKind::Unparsable);  // too long
+    EXPECT_EQ(parseCoachSay("(say (freeform \"a=b\"))", 128).kind, CoachSayKind::Unparsable);
+    EXPECT_EQ(parseCoachSay("(say (freeform \"\"))", 128).kind, CoachSayKind::Unparsable);
+    EXPECT_EQ(parseCoachSay("(say hello)", 128).kind, CoachSayKind::Unparsable);
+    EXPECT_EQ(parseCoachSay("(say (info (6000 (true))))", 128).kind, CoachSayKind::OtherClang);
+    using core::PlayMode;
+    EXPECT_TRUE(freeformAllowed(PlayMode::FreeKick_L, 3, 0, 20, 5));
+    EXPECT_FALSE(freeformAllowed(PlayMode::PlayOn, 25, 5, 20, 5));  // period 20: not yet
+    EXPECT_TRUE(freeformAllowed(PlayMode::PlayOn, 26, 5, 20, 5));
+    EXPECT_TRUE(freeformAllowed(PlayMode::PlayOn, 29, 5, 20, 5));
+    EXPECT_FALSE(freeformAllowed(PlayMode::PlayOn, 30, 5, 20, 5));  // period 25: closed
+    EXPECT_TRUE(freeformAllowed(PlayMode::PlayOn, 45, 5, 20, 5));   // period 40
+    EXPECT_FALSE(hearsFreeform(0, 0));
+    EXPECT_TRUE(hearsFreeform(7, 8));
+    EXPECT_TRUE(hearsFreeform(8, 9));
+    EXPECT_FALSE(hearsFreeform(9, 12));
 }
 
 }  // namespace

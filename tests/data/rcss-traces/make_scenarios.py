@@ -248,8 +248,8 @@ def fouls():
         'an unintentional tackle while r1 dashes (foul_charge_l, ball at the tackler, free_kick_r '
         'after 30 cycles); an intentional one (tackle 0 on) while r1 dashes (foul charge on r1, '
         'yellow card); an intentional one on a standing r1 (foul, no card); an unintentional one '
-        'in l1\'s own penalty area (indirect_free_kick_r). A second yellow (red card) is not '
-        'recorded: the sent-off player gets no more (think), which stops the recorder.',
+        'in l1\'s own penalty area (indirect_free_kick_r). A second yellow and red cards: the '
+        'recordings second_yellow and red_cards.',
         [player('l1'), player('r1')], 180, trials,
         [bmove(0.75, 0), pmove('l', 1, 0, 0, 0), pmove('r', 1, 0.5, 0.45, 0)])
     scn['server_params'] = {'server::foul_detect_probability': 1}
@@ -925,7 +925,7 @@ def trainer_say():
     """rcssserver's offline coach (the trainer) `(say MSG)`: every player hears
     `(hear T referee MSG)` at once; MSG is what the scan format takes ([-0-9a-zA-Z ().+*/?<>_]),
     cut to freeform_msg_size, the last closing parenthesis dropped. The online coach (heard as
-    online_coach_left / _right) cannot be recorded: rcsstrace connects no online coach. A
+    online_coach_left / _right): online_coach_say. A
     refused say ((say "quoted"), (say): illegal_command_form) stops rcsstrace, so it is left
     out."""
     long_msg = 'a' * 140
