@@ -28,10 +28,14 @@ std::string numText(double v) {
 double pos4(double v) { return core::quantize(v, 0.0001); }
 double ang3(double radians) { return core::quantize(core::rad2deg(radians), 0.001); }
 
+// A sent-off player keeps his view in the log (rcssserver's disable() leaves it).
+bool showsOwnView(const Player& p) { return p.enabled || (p.state & kRedCard) != 0; }
+
 }  // namespace
 
 uint32_t displayState(const Player& p) {
-    if (!p.enabled) return 0;
+    // a disabled player shows only his cards (rcssserver: DISABLE | YELLOW_CARD | RED_CARD)
+    if (!p.enabled) return p.state & (kYellowCard | kRedCard);
     uint32_t state = p.state | kStand;
     if (p.goalie) state |= kGoalieBit;
     // rcssserver marks every player-ball collision with both bits
@@ -67,7 +71,7 @@ void appendShowPlayer(std::string& o, const World& w, const Player& p, int versi
     }
     o += " (v ";
     o += p.view_high ? 'h' : 'l';
-    num(o, p.enabled ? core::rad2deg(viewAngle(w, p)) : w.sp.visible_angle);
+    num(o, showsOwnView(p) ? core::rad2deg(viewAngle(w, p)) : w.sp.visible_angle);
     o += ')';
     if (version >= 5) {
         o += " (fp";
@@ -261,7 +265,7 @@ std::string RcgWriter::showRecord(const World& w) const {
              ",\"body\":" + numText(ang3(p.body.body)) + ",\"neck\":" + numText(ang3(p.body.neck));
         if (p.enabled && p.arm_pointing && p.arm_expires > 0)
             o += ",\"px\":" + numText(pos4(p.arm_target.x())) + ",\"py\":" + numText(pos4(p.arm_target.y()));
-        const double vw = p.enabled ? core::rad2deg(viewAngle(w, p)) : w.sp.visible_angle;
+        const double vw = showsOwnView(p) ? core::rad2deg(viewAngle(w, p)) : w.sp.visible_angle;
         o += ",\"vq\":" + jsonQuote(p.view_high ? "h" : "l") + ",\"vw\":" + numText(core::quantize(vw, 0.001));
         o += ",\"stamina\":" + numText(p.body.stamina) + ",\"effort\":" + numText(p.body.effort) +
              ",\"recovery\":" + numText(p.body.recovery) + ",\"capacity\":" + numText(p.body.capacity);

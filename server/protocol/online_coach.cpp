@@ -1,6 +1,7 @@
 // The online coach (rcssserver's OnlineCoach): (done), (eye on|off), (say ...),
 // (change_player_type UNUM TYPE|goalie) for its own team; what it says reaches its players,
 // and the trainer with ear on, as rcssserver's CLANG queue delivers it.
+#include <cctype>
 #include <string>
 
 #include "core/sexp.hpp"

@@ -102,27 +102,29 @@ TOL = {'pos': 1e-3, 'vel': 1e-3, 'angle': 0.1, 'stamina': 1.0, 'effort': 1e-4,
        'recovery': 1e-4, 'capacity': 1e-4}
 
 
-SHOW_PLAYER = re.compile(r'\(\(([lr]) (\d+)\) \d+ (0x[0-9a-f]+|0) ')
+SHOW_PLAYER = re.compile(r'\(\(([lr]) (\d+)\) \d+ (0x[0-9a-f]+|0) [^(]*\(v ([hl]) ([-\d.e]+)\)')
 
 
 # The state bits compared: the collisions (ball_to_player 0x40 with ball_collide 0x400,
-# player 0x800, post 0x10000). Not yet the others: rcssserver also sets kick 0x2 with
+# player 0x800, post 0x10000) and the cards (yellow 0x40000, red 0x80000, which a sent-off
+# player keeps). Not yet the others: rcssserver also sets kick 0x2 with
 # kick_fault, catch 0x10 with catch_fault, keeps tackle 0x1000 while a tackle lasts, and sets
 # back_pass 0x4000 and free_kick_fault 0x8000 on the offender; fuzzball-server does not.
-RCG_STATE_BITS = 0x40 | 0x400 | 0x800 | 0x10000
+RCG_STATE_BITS = 0x40 | 0x400 | 0x800 | 0x10000 | 0x40000 | 0x80000
 
 
 def show_states(path):
-    """Per (show ...) line of a game log: its time and every player's compared state bits."""
+    """Per (show ...) line of a game log: its time and every player's compared state bits and
+    view (quality and width: a sent-off player keeps his)."""
     with open(path, encoding='latin-1') as f:
-        return [(line.split(' ', 2)[1], [(side, unum, '0x%x' % (int(st, 16) & RCG_STATE_BITS))
-                                         for side, unum, st in SHOW_PLAYER.findall(line)])
+        return [(line.split(' ', 2)[1], [(side, unum, '0x%x %s %s' % (int(st, 16) & RCG_STATE_BITS, q, vw))
+                                         for side, unum, st, q, vw in SHOW_PLAYER.findall(line)])
                 for line in f if line.startswith('(show ')]
 
 
 def compare_rcg_states(rec_path, mine_path, problems):
-    """The players' collision bits in every (show ...) of the game logs (sense_body's
-    collision field has no ball_to_player)."""
+    """The players' collision and card bits and their view in every (show ...) of the game logs
+    (sense_body's collision field has no ball_to_player)."""
     rec, mine = show_states(rec_path), show_states(mine_path)
     if len(rec) != len(mine):
         problems.append('game.rcg: %d show lines vs %d' % (len(rec), len(mine)))
