@@ -11,7 +11,10 @@ exactly the recorded round sequence) and compares, cycle by cycle,
     and names exact, reals to print precision; in see messages the probabilistic fields of
     the v18+ model between 20 and 40 m are compared only where both runs contain them, before
     v18 also the team name between 40 and 60 m);
-  * noise-off scenarios: every player's collision state bits in every (show ...) of game.rcg;
+  * noise-off scenarios: every player's collision and card state bits and his view in every
+    (show ...) of game.rcg;
+  * scenarios with online coaches or players sent off run through the repository's
+    rcsstrace_ext.py (tests/data/rcss-traces), whose coach logs are compared like the others;
   * every client's init burst (init reply, server_param, player_param, player_type; the port
     numbers masked) and whether it got (ok synch_see) at connection;
   * a penalty shoot-out: the server is told the goal and the first taker rcssserver drew
