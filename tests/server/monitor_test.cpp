@@ -87,6 +87,7 @@ TEST(monitor_OnlineCoach, InitChangePlayerTypeSayAndClang) {
     // a v7+ coach speaks CLANG: the classic quoted form does not parse
     sim.receive(21, std::string("(say \"go left\")") + '\0');
     EXPECT_EQ(out.take(21).at(0), "(error could_not_parse_say)");
+    out.take(2);  // the type change
     sim.receive(2, std::string("(clang (ver 7 8))") + '\0');
     EXPECT_EQ(out.take(2).at(0), "(ok clang (ver 7 8))");
     EXPECT_EQ(out.take(21).at(0), "(clang (ver (p \"TeamA\" 2) 7 8))");  // his coach is told
