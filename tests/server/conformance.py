@@ -11,7 +11,10 @@ exactly the recorded round sequence) and compares, cycle by cycle,
     and names exact, reals to print precision; in see messages the probabilistic fields of
     the v18+ model between 20 and 40 m are compared only where both runs contain them, before
     v18 also the team name between 40 and 60 m);
-  * noise-off scenarios: every player's collision state bits in every (show ...) of game.rcg;
+  * noise-off scenarios: every player's collision and card state bits and his view in every
+    (show ...) of game.rcg;
+  * scenarios with online coaches or players sent off run through the repository's
+    rcsstrace_ext.py (tests/data/rcss-traces), whose coach logs are compared like the others;
   * every client's init burst (init reply, server_param, player_param, player_type; the port
     numbers masked) and whether it got (ok synch_see) at connection;
   * a penalty shoot-out: the server is told the goal and the first taker rcssserver drew
@@ -73,6 +76,15 @@ def load_rcsstrace(shared):
     return mod
 
 
+def load_rcsstrace_ext():
+    """The repository's additions to rcsstrace (online coaches, players sent off)."""
+    path = os.path.join(REPO_TRACES, 'rcsstrace_ext.py')
+    spec = importlib.util.spec_from_file_location('rcsstrace_ext', path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
 def angle_diff(a, b):
     d = (a - b) % 360.0
     return min(d, 360.0 - d)
@@ -93,27 +105,29 @@ TOL = {'pos': 1e-3, 'vel': 1e-3, 'angle': 0.1, 'stamina': 1.0, 'effort': 1e-4,
        'recovery': 1e-4, 'capacity': 1e-4}
 
 
-SHOW_PLAYER = re.compile(r'\(\(([lr]) (\d+)\) \d+ (0x[0-9a-f]+|0) ')
+SHOW_PLAYER = re.compile(r'\(\(([lr]) (\d+)\) \d+ (0x[0-9a-f]+|0) [^(]*\(v ([hl]) ([-\d.e]+)\)')
 
 
 # The state bits compared: the collisions (ball_to_player 0x40 with ball_collide 0x400,
-# player 0x800, post 0x10000). Not yet the others: rcssserver also sets kick 0x2 with
+# player 0x800, post 0x10000) and the cards (yellow 0x40000, red 0x80000, which a sent-off
+# player keeps). Not yet the others: rcssserver also sets kick 0x2 with
 # kick_fault, catch 0x10 with catch_fault, keeps tackle 0x1000 while a tackle lasts, and sets
 # back_pass 0x4000 and free_kick_fault 0x8000 on the offender; fuzzball-server does not.
-RCG_STATE_BITS = 0x40 | 0x400 | 0x800 | 0x10000
+RCG_STATE_BITS = 0x40 | 0x400 | 0x800 | 0x10000 | 0x40000 | 0x80000
 
 
 def show_states(path):
-    """Per (show ...) line of a game log: its time and every player's compared state bits."""
+    """Per (show ...) line of a game log: its time and every player's compared state bits and
+    view (quality and width: a sent-off player keeps his)."""
     with open(path, encoding='latin-1') as f:
-        return [(line.split(' ', 2)[1], [(side, unum, '0x%x' % (int(st, 16) & RCG_STATE_BITS))
-                                         for side, unum, st in SHOW_PLAYER.findall(line)])
+        return [(line.split(' ', 2)[1], [(side, unum, '0x%x %s %s' % (int(st, 16) & RCG_STATE_BITS, q, vw))
+                                         for side, unum, st, q, vw in SHOW_PLAYER.findall(line)])
                 for line in f if line.startswith('(show ')]
 
 
 def compare_rcg_states(rec_path, mine_path, problems):
-    """The players' collision bits in every (show ...) of the game logs (sense_body's
-    collision field has no ball_to_player)."""
+    """The players' collision and card bits and their view in every (show ...) of the game logs
+    (sense_body's collision field has no ball_to_player)."""
     rec, mine = show_states(rec_path), show_states(mine_path)
     if len(rec) != len(mine):
         problems.append('game.rcg: %d show lines vs %d' % (len(rec), len(mine)))
@@ -628,7 +642,7 @@ def run(args, scn_name, rcsstrace, base_port):
     spots = keepaway_spots(scn, scn_dir, rmeta, args.out, scn_name)
     if spots is not None:
         server = wrapped_server(server, ['--keepaway-spots', spots], args.out, scn_name + '-keepaway')
-    meta = rcsstrace.run_scenario(scn, out, server, base_port)
+    meta = load_rcsstrace_ext().run_scenario(rcsstrace, scn, out, server, base_port)
     problems = list(meta.get('warnings', []))
     notes = []
     worst = Worst()
