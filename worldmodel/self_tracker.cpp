@@ -48,6 +48,7 @@ void SelfTracker::applyCommands(const std::vector<core::PlayerCommand>& commands
                 using T = std::decay_t<decltype(v)>;
                 if constexpr (std::is_same_v<T, core::cmd::Turn>) {
                     if (frozen) return;
+                    turned_ = true;
                     const double m = std::clamp(v.moment, sp.minmoment, sp.maxmoment);
                     const double eff = core::deg2rad(m) / (1.0 + type_.inertia_moment * prev_speed);
                     s_.body_rad = core::normalizeAngle(s_.body_rad + eff);
@@ -85,6 +86,26 @@ void SelfTracker::updateVelocity() {
     vel_sigma_ = std::hypot(0.01 / std::sqrt(12.0), speed_ * dir_sigma);
 }
 
+// A turn leaves the velocity's direction as it was (no dash shares its step, and the step's
+// noise turns it by a few degrees at most), so our speed's direction relative to the head, as
+// sense_body reports it, measures the new body direction. The turn's own noise (player_rand
+// of its effect) is larger than this measurement's for turns beyond about 40 degrees.
+void SelfTracker::bodyFromVelocity(const Vec2& vel_before, double vel_sigma_before,
+                                   double player_rand) {
+    constexpr double kMinSpeed = 0.1;  // m/cycle: slower, the printed 0.01 steps blur the direction
+    const double before = vel_before.norm();
+    if (before < kMinSpeed || speed_ < kMinSpeed * 0.5) return;
+    const double measured = core::angleOf(vel_before) - s_.neck_rad - speed_dir_rad_;
+    // The step's noise is uniform in a disc of player_rand * speed: (rand^2 / 6) rad^2 across;
+    // the printed direction is truncated to a degree; the old direction had its own error.
+    const double truncation = std::pow(core::deg2rad(1.0), 2) / 12.0;
+    const double old_dir = std::pow(vel_sigma_before / before, 2);
+    const double var = player_rand * player_rand / 6.0 + truncation + old_dir;
+    const double k = body_var_ / (body_var_ + var);
+    s_.body_rad = core::normalizeAngle(s_.body_rad + k * core::normalizeAngle(measured - s_.body_rad));
+    body_var_ = body_var_ * var / (body_var_ + var);
+}
+
 void SelfTracker::onSenseBody(const core::msg::SenseBodyMessage& sb, bool step,
                               core::PlayMode mode,
                               const std::vector<core::PlayerCommand>& commands,
@@ -95,6 +116,9 @@ void SelfTracker::onSenseBody(const core::msg::SenseBodyMessage& sb, bool step,
     s_.focus_dist_m = sb.focus_point_dist_m.value_or(0.0);
     s_.focus_dir_rad = core::deg2rad(sb.focus_point_dir_deg.value_or(0.0));
     moved_ = false;
+    turned_ = false;
+    const Vec2 vel_before = s_.vel;
+    const double vel_sigma_before = vel_sigma_;
     if (step) {
         const bool frozen = sb.tackle_expires_cycles > 0;
         applyCommands(commands, mode, sp, side_sign, frozen);
@@ -105,6 +129,9 @@ void SelfTracker::onSenseBody(const core::msg::SenseBodyMessage& sb, bool step,
     updateNeck(sb.head_angle_deg);
     speed_ = sb.speed_m_per_cycle;
     speed_dir_rad_ = core::deg2rad(untruncate(sb.speed_dir_deg));
+    const bool collided = sb.collision_ball || sb.collision_player || sb.collision_post;
+    if (step && turned_ && !moved_ && !collided)
+        bodyFromVelocity(vel_before, vel_sigma_before, sp.player_rand);
     updateVelocity();
     if (!step || moved_) return;
     const double decay = std::max(type_.player_decay, 1e-3);

@@ -48,6 +48,7 @@ private:
                        const core::ServerParams& sp, double side_sign, bool frozen);
     void updateNeck(double reported_deg);
     void updateVelocity();
+    void bodyFromVelocity(const Vec2& vel_before, double vel_sigma_before, double player_rand);
 
     SelfState s_;
     core::PlayerType type_;
@@ -58,6 +59,7 @@ private:
     double speed_ = 0.0;          // sense_body amount
     double speed_dir_rad_ = 0.0;  // sense_body direction relative to the head, de-truncated
     bool moved_ = false;  // a move command put us somewhere exact this step
+    bool turned_ = false;  // the step's body command was a turn (so no dash pushed us)
 };
 
 }  // namespace fuzzball::wm

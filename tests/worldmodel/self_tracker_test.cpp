@@ -140,6 +140,38 @@ TEST(worldmodel_SelfTracker, DeadReckoningUnderTheServersNoise) {
     EXPECT_LT(e.worst_body_deg, 4.0);
 }
 
+// Mean body error right after one large turn, no see delivered: walking (dash 40), then
+// `(turn 180)`, which turns 70-90 degrees at that speed, give or take the turn's noise
+// (+-10 % of it, uniform).
+double bodyErrorAfterAWalkingTurn(unsigned seeds) {
+    double sum = 0.0;
+    for (unsigned seed = 1; seed <= seeds; ++seed) {
+        ServerFedWorldModel s(seed, true);
+        char move[96];
+        std::snprintf(move, sizeof move, "(move (player TeamL 1) %d %d %d 0 0)",
+                      -30 + 2 * static_cast<int>(seed), 15 - 2 * static_cast<int>(seed),
+                      37 * static_cast<int>(seed) % 360 - 180);
+        s.trainer(move);
+        s.trainer("(change_mode play_on)");
+        for (int c = 0; c < 8; ++c) s.cycle("(turn_neck 0)", true);
+        for (int c = 0; c < 6; ++c) s.cycle("(dash 40)", true);
+        s.cycle("(turn 180)", false);
+        s.cycle("(turn_neck 0)", false);  // the sense_body after the turn's step
+        const double err = core::normalizeAngle(s.wm().self().body_rad - s.me().body.body);
+        sum += std::abs(core::rad2deg(err));
+    }
+    const double mean = sum / seeds;
+    std::printf("body after a walking turn (%u seeds): %.2f deg off on average\n", seeds, mean);
+    return mean;
+}
+
+// The turn leaves the velocity's direction as it was, and sense_body tells that direction
+// relative to the head: the world model takes the body from it too. The turn model alone left
+// 4.6 degrees on average over these 30 starts; with the speed's direction 1.8.
+TEST(worldmodel_SelfTracker, TheBodyAfterATurnComesFromTheSpeedsDirectionToo) {
+    EXPECT_LT(bodyErrorAfterAWalkingTurn(30), 2.4);
+}
+
 // After a goal the players may be moved anywhere before the kick-off (move commands, the
 // referee's placement): when the kick-off is heard the tracks not seen since are lost (their
 // position uncertain: pos_sigma_m = kMaxSigma, identified tracks are kept as such) and come
