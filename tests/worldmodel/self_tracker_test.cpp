@@ -88,20 +88,24 @@ struct DeadReckoningError {
     double shortest_run_m = 1e9;  // how far the player ran
 };
 
+// Each seed starts from another spot and direction, in play_on, localised from 8 cycles of sees.
+void localizeAtAStartOfThisSeed(ServerFedWorldModel& s, unsigned seed) {
+    char move[96];
+    std::snprintf(move, sizeof move, "(move (player TeamL 1) %d %d %d 0 0)",
+                  -30 + 2 * static_cast<int>(seed), 15 - 2 * static_cast<int>(seed),
+                  37 * static_cast<int>(seed) % 360 - 180);
+    s.trainer(move);
+    s.trainer("(change_mode play_on)");
+    for (int c = 0; c < 8; ++c) s.cycle("(turn_neck 0)", true);
+}
+
 // Localised from sees first, then 20 cycles of running (dashes, a 40 degree turn every 7th
-// cycle) with no see delivered: the world model's own pose against the server's. Each seed
-// starts from another spot and direction.
+// cycle) with no see delivered: the world model's own pose against the server's.
 DeadReckoningError runWithoutSees(bool noise, unsigned seeds) {
     DeadReckoningError e;
     for (unsigned seed = 1; seed <= seeds; ++seed) {
         ServerFedWorldModel s(seed, noise);
-        char move[96];
-        std::snprintf(move, sizeof move, "(move (player TeamL 1) %d %d %d 0 0)",
-                      -30 + 2 * static_cast<int>(seed), 15 - 2 * static_cast<int>(seed),
-                      37 * static_cast<int>(seed) % 360 - 180);
-        s.trainer(move);
-        s.trainer("(change_mode play_on)");
-        for (int c = 0; c < 8; ++c) s.cycle("(turn_neck 0)", true);
+        localizeAtAStartOfThisSeed(s, seed);
         EXPECT_TRUE(s.wm().self().localized);
         const core::Vec2 start = s.me().body.pos;
         for (int c = 0; c < 20; ++c) s.cycle(c % 7 == 3 ? "(turn 40)" : "(dash 100)", false);
@@ -147,13 +151,7 @@ double bodyErrorAfterAWalkingTurn(unsigned seeds) {
     double sum = 0.0;
     for (unsigned seed = 1; seed <= seeds; ++seed) {
         ServerFedWorldModel s(seed, true);
-        char move[96];
-        std::snprintf(move, sizeof move, "(move (player TeamL 1) %d %d %d 0 0)",
-                      -30 + 2 * static_cast<int>(seed), 15 - 2 * static_cast<int>(seed),
-                      37 * static_cast<int>(seed) % 360 - 180);
-        s.trainer(move);
-        s.trainer("(change_mode play_on)");
-        for (int c = 0; c < 8; ++c) s.cycle("(turn_neck 0)", true);
+        localizeAtAStartOfThisSeed(s, seed);
         for (int c = 0; c < 6; ++c) s.cycle("(dash 40)", true);
         s.cycle("(turn 180)", false);
         s.cycle("(turn_neck 0)", false);  // the sense_body after the turn's step
