@@ -86,7 +86,7 @@ void Simulation::callHalfTime(Side kick_off_side, int half_count) {
     if (half_count == sp.nr_normal_halfs) recoverAll(false);
     // The teams change ends, the wind does not (rcssserver's Weather::halfTime).
     w.wind.vector = -w.wind.vector;
-    placePlayersInTheirField(w);
+    placePlayersInTheirField(*this);
 }
 
 void Simulation::checkAutoMode() {

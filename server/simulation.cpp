@@ -110,8 +110,56 @@ void Simulation::changePlayMode(PlayMode mode) {
 
 void Simulation::placeLooseBall(Side kicker, const core::Vec2& pos) {
     world_.ball_holder = -1;
-    placeBall(world_, kicker, pos);
+    placeBall(kicker, pos);
 }
+
+void Simulation::placeBall(Side kicker, const core::Vec2& pos) {
+    world_.ball.pos = pos;
+    world_.ball.vel = core::Vec2::Zero();
+    world_.ball.accel = core::Vec2::Zero();
+    world_.kick_off_side = kicker;
+}
+
+void Simulation::movePlayer(int index, const core::Vec2& pos) {
+    world_.players[static_cast<size_t>(index)].body.pos = pos;
+}
+
+void Simulation::placePlayerAtRest(int index, const core::Vec2& pos) {
+    PlayerBody& body = world_.players[static_cast<size_t>(index)].body;
+    body.pos = pos;
+    body.vel = body.accel = core::Vec2::Zero();
+}
+
+void Simulation::holdFouledPlayer(int index) {
+    Player& p = world_.players[static_cast<size_t>(index)];
+    p.foul_cycles = world_.sp.foul_cycles;
+    p.slots.lockBody();  // no body command for the rest of this cycle either
+}
+
+void Simulation::giveYellowCard(int index) {
+    world_.players[static_cast<size_t>(index)].state |= kYellowCard;
+}
+
+void Simulation::sendOff(int index) {
+    Player& p = world_.players[static_cast<size_t>(index)];
+    p.state = (p.state & ~static_cast<uint32_t>(kYellowCard)) | kRedCard;
+    // Disabled and parked as after (bye); the connection stays so that a reconnect is
+    // refused with red_carded_player.
+    p.enabled = false;
+    p.body.pos = parkingSpot(p.side, p.unum);
+    p.body.vel = p.body.accel = core::Vec2::Zero();
+    p.foul_cycles = p.tackle_cycles = 0;
+    if (world_.ball_holder == index) world_.ball_holder = -1;
+}
+
+void Simulation::addGoal(Side scorer) { ++world_.team(scorer).score; }
+
+void Simulation::recordPenaltyKick(Side taker, bool scored) {
+    Team& t = world_.team(taker);
+    ++(scored ? t.pen_score : t.pen_miss);
+}
+
+void Simulation::setPenaltyWinner(Side winner) { world_.team(winner).pen_won = true; }
 
 void Simulation::refereeSay(std::string_view message) {
     const std::string to_player = Audio::refereeToPlayer(world_.time, message);

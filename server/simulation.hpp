@@ -116,8 +116,16 @@ public:
 
 private:
     // GameControl (used by the referee)
-    World& gameWorld() override { return world_; }
     void placeLooseBall(Side kicker, const core::Vec2& pos) override;
+    void placeBall(Side kicker, const core::Vec2& pos) override;
+    void movePlayer(int index, const core::Vec2& pos) override;
+    void placePlayerAtRest(int index, const core::Vec2& pos) override;
+    void holdFouledPlayer(int index) override;
+    void giveYellowCard(int index) override;
+    void sendOff(int index) override;
+    void addGoal(Side scorer) override;
+    void recordPenaltyKick(Side taker, bool scored) override;
+    void setPenaltyWinner(Side winner) override;
     void changePlayMode(core::PlayMode mode) override;
     void refereeSay(std::string_view message) override;
     void recoverAll(bool restore_recovery) override;

@@ -50,20 +50,19 @@ core::Vec2 moveOutOfGoalAreas(core::Vec2 pos) {
 }  // namespace
 
 void FoulRule::tackleTaken(GameControl& g, RefereeMemory&, const Player& tackler, bool intentional) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     // No fouls in a shoot-out nor in keepaway.
     if (isPenaltyMode(w.mode) || w.sp.keepaway) return;
     const core::ServerParams& sp = w.sp;
     const double detect = tackler.body.type->foul_detect_probability;
     bool charge = false, yellow = false, red = false;
     physics::Rng rng = w.noise(Noise::Foul, World::index(tackler.side, tackler.unum));
-    for (Player& o : w.players) {
+    for (const Player& o : w.players) {
         if (!o.enabled || o.side == tackler.side) continue;
         if ((w.ball.pos - o.body.pos).norm() > o.body.type->kickableArea(sp)) continue;
         bool seen = false;
         if (intentional) {
-            o.foul_cycles = sp.foul_cycles;
-            o.slots.lockBody();
+            g.holdFouledPlayer(World::index(o.side, o.unum));
             seen = draw(rng, detect);
             charge |= seen;
         }
@@ -97,27 +96,19 @@ void FoulRule::callFoul(GameControl& g, int index) {
 }
 
 void FoulRule::yellowCard(GameControl& g, int index) {
-    Player& p = g.gameWorld().players[static_cast<size_t>(index)];
+    const Player& p = g.world().players[static_cast<size_t>(index)];
     g.refereeSay("yellow_card_" + std::string(1, p.sideChar()) + "_" + std::to_string(p.unum));
     if (p.state & kYellowCard) {
         redCard(g, index);  // the second yellow
         return;
     }
-    p.state |= kYellowCard;
+    g.giveYellowCard(index);
 }
 
 void FoulRule::redCard(GameControl& g, int index) {
-    World& w = g.gameWorld();
-    Player& p = w.players[static_cast<size_t>(index)];
+    const Player& p = g.world().players[static_cast<size_t>(index)];
     g.refereeSay("red_card_" + std::string(1, p.sideChar()) + "_" + std::to_string(p.unum));
-    p.state = (p.state & ~static_cast<uint32_t>(kYellowCard)) | kRedCard;
-    // Sent off: disabled and parked as after (bye); the connection stays so that a
-    // reconnect is refused with red_carded_player.
-    p.enabled = false;
-    p.body.pos = parkingSpot(p.side, p.unum);
-    p.body.vel = p.body.accel = core::Vec2::Zero();
-    p.foul_cycles = p.tackle_cycles = 0;
-    if (w.ball_holder == index) w.ball_holder = -1;
+    g.sendOff(index);
 }
 
 }  // namespace fuzzball::server

@@ -42,7 +42,7 @@ bool FreeKickFaultRule::goalKickRetaken(GameControl& g, const Player& p) {
 }
 
 void FreeKickFaultRule::analyse(GameControl& g, RefereeMemory&) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     // proper_goal_kicks: a goal kick that stops in the area is retaken, max_goal_kicks times.
     if (!isGoalKick(w.mode) || !w.sp.proper_goal_kicks || taker_ < 0) return;
     if (!inPenaltyArea(Side::Neutral, w.ball.pos, w.sp.ball_size) || w.ball.vel.norm() >= w.sp.stopped_ball_vel) return;
@@ -51,7 +51,7 @@ void FreeKickFaultRule::analyse(GameControl& g, RefereeMemory&) {
         retakeGoalKick(g, side);
         return;
     }
-    placeBall(w, opposite(side), moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos)));
+    g.placeBall(opposite(side), moveOutOfPenaltyArea(side, truncateToPitch(w.ball.pos)));
     g.changePlayMode(sided(PlayMode::FreeKick_L, opposite(side)));
 }
 

@@ -58,11 +58,11 @@ void KeepawayRule::countPossession(const World& w) {
 }
 
 void KeepawayRule::resetField(GameControl& g) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     physics::Rng rng = w.noise(Noise::Placement, -1, episode_);
     int corner = keepers_ > 0 ? std::uniform_int_distribution<int>(0, keepers_ - 1)(rng) : 0;
     const auto given = w.keepaway_spots.find(w.time);
-    for (Player& p : w.players) {
+    for (const Player& p : w.players) {
         if (!p.enabled) continue;
         core::Vec2 spot = keepawaySpot(w, p.side, corner, rng);
         if (p.side == Side::Left && keepers_ > 0) corner = (corner + 1) % keepers_;
@@ -70,11 +70,10 @@ void KeepawayRule::resetField(GameControl& g) {
             const auto it = given->second.find(World::index(p.side, p.unum));
             if (it != given->second.end()) spot = it->second;
         }
-        p.body.pos = spot;
-        p.body.vel = p.body.accel = core::Vec2::Zero();
+        g.placePlayerAtRest(World::index(p.side, p.unum), spot);
     }
     const double hl = w.sp.keepaway_length * 0.5, hw = w.sp.keepaway_width * 0.5;
-    placeBall(w, Side::Neutral, core::Vec2(-hl + 4.0, -hw + 4.0));
+    g.placeBall(Side::Neutral, core::Vec2(-hl + 4.0, -hw + 4.0));
     g.recoverAll(true);
     take_time_ = 0;
 }

@@ -46,7 +46,7 @@ bool crossedGoalLine(const World& w, Side goal_side, const core::Vec2& prev) {
 bool isPenaltyMode(PlayMode m) { return isSetup(m) || isReady(m) || isTaken(m) || isResult(m); }
 
 void PenaltyRule::start(GameControl& g) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     const core::ServerParams& sp = w.sp;
     const bool over = (sp.half_time < 0 && sp.nr_normal_halfs + sp.nr_extra_halfs == 0) ||
                       (sp.half_time >= 0 && w.time >= sp.halfTimeCycles() * sp.nr_normal_halfs +
@@ -58,29 +58,30 @@ void PenaltyRule::start(GameControl& g) {
     physics::Rng rng = w.noise(Noise::Penalty, -1, 0);
     field_side_ = coin(rng) < 0.5 ? Side::Left : Side::Right;
     if (w.penalty_goal != Side::Neutral) field_side_ = w.penalty_goal;
-    w.ball_holder = -1;
     g.refereeSay(field_side_ == Side::Left ? "penalty_onfield_l" : "penalty_onfield_r");
     // nextKick() switches sides first, so this is the opposite of the first taker.
     taker_side_ = coin(rng) < 0.5 ? Side::Left : Side::Right;
     if (w.penalty_first != Side::Neutral) taker_side_ = opposite(w.penalty_first);
     // The keeper defending the penalty goal starts near it.
-    for (Player& p : w.players)
+    const core::Vec2 keeper_spot(-sign(field_side_) * (f::kHalfLength - 10.0), 10.0);
+    for (const Player& p : w.players)
         if (p.enabled && p.goalie && p.side == opposite(field_side_))
-            p.body.pos = core::Vec2(-sign(field_side_) * (f::kHalfLength - 10.0), 10.0);
+            g.movePlayer(World::index(p.side, p.unum), keeper_spot);
     nextKick(g);
     started_ = true;
 }
 
 void PenaltyRule::nextKick(GameControl& g) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     taker_side_ = opposite(taker_side_);
-    placeBall(w, Side::Neutral, core::Vec2(-sign(field_side_) * (f::kHalfLength - w.sp.pen_dist_x), 0.0));
+    // Out of any goalie's hands (the first kick included: the shoot-out starts with it loose).
+    g.placeLooseBall(Side::Neutral, core::Vec2(-sign(field_side_) * (f::kHalfLength - w.sp.pen_dist_x), 0.0));
     g.changePlayMode(sided(PlayMode::PenaltySetup_L, taker_side_));
 }
 
 void PenaltyRule::analyse(GameControl& g, RefereeMemory&) {
     start(g);
-    World& w = g.gameWorld();
+    const World& w = g.world();
     const PlayMode pm = w.mode;
     if (isPenaltyMode(pm)) {
         if (time_over_) {
@@ -88,8 +89,8 @@ void PenaltyRule::analyse(GameControl& g, RefereeMemory&) {
         } else {
             bool left_ok = playersPlaced(w, Side::Left), right_ok = playersPlaced(w, Side::Right);
             if (w.sp.pen_coach_moves_players && (isReady(pm) || isTaken(pm))) {
-                if (!left_ok) placePlayers(w, Side::Left);
-                if (!right_ok) placePlayers(w, Side::Right);
+                if (!left_ok) placePlayers(g, Side::Left);
+                if (!right_ok) placePlayers(g, Side::Right);
                 left_ok = right_ok = true;
             }
             if (timer_ == 0) handleTimeout(g, left_ok, right_ok);
@@ -100,11 +101,11 @@ void PenaltyRule::analyse(GameControl& g, RefereeMemory&) {
 }
 
 void PenaltyRule::handleTimeout(GameControl& g, bool left_ok, bool right_ok) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     const PlayMode pm = w.mode;
     if (w.sp.pen_coach_moves_players && isSetup(pm)) {
-        if (!left_ok) placePlayers(w, Side::Left);
-        if (!right_ok) placePlayers(w, Side::Right);
+        if (!left_ok) placePlayers(g, Side::Left);
+        if (!right_ok) placePlayers(g, Side::Right);
         left_ok = right_ok = true;
     }
     if (isResult(pm)) {
@@ -119,26 +120,26 @@ void PenaltyRule::handleTimeout(GameControl& g, bool left_ok, bool right_ok) {
 }
 
 void PenaltyRule::handleTimer(GameControl& g, bool left_ok, bool right_ok) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     const PlayMode pm = w.mode;
     --timer_;
     if (isResult(pm)) {
-        placeBall(w, taker_side_, w.ball.pos);  // the ball stays where it is
+        g.placeBall(taker_side_, w.ball.pos);  // the ball stays where it is
         return;
     }
     if (left_ok && right_ok) {
         if (crossedGoalLine(w, field_side_, prev_ball_)) {
             if (isTaken(pm)) score(g, taker_side_);
-            placeBall(w, field_side_, w.ball.pos);
+            g.placeBall(field_side_, w.ball.pos);
         } else if (std::abs(w.ball.pos.x()) > f::kHalfLength + w.sp.ball_size ||
                    std::abs(w.ball.pos.y()) > f::kHalfWidth + w.sp.ball_size) {
-            placeBall(w, field_side_, w.ball.pos);
+            g.placeBall(field_side_, w.ball.pos);
             if (isTaken(pm)) miss(g, taker_side_);
         }
     } else if (isReady(pm) || isTaken(pm)) {
         if (w.sp.pen_coach_moves_players) {
-            if (!left_ok) placePlayers(w, Side::Left);
-            if (!right_ok) placePlayers(w, Side::Right);
+            if (!left_ok) placePlayers(g, Side::Left);
+            if (!right_ok) placePlayers(g, Side::Right);
         } else {
             const bool taker_ok = taker_side_ == Side::Left ? left_ok : right_ok;
             foul(g, taker_ok ? opposite(taker_side_) : taker_side_);
@@ -160,7 +161,7 @@ void PenaltyRule::ballCaught(GameControl& g, RefereeMemory&, const Player& catch
 }
 
 void PenaltyRule::ballKicked(GameControl& g, RefereeMemory&, const Player& kicker) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     const PlayMode pm = w.mode;
     if (!isPenaltyMode(pm)) return;
     const int index = World::index(kicker.side, kicker.unum);
@@ -187,7 +188,7 @@ void PenaltyRule::ballKicked(GameControl& g, RefereeMemory&, const Player& kicke
         if (taken(side).size() == 11) taken(side).clear();
         g.changePlayMode(sided(PlayMode::PenaltyTaken_L, side));
     } else if (!isTaken(w.mode)) {
-        placeBall(w, field_side_, w.ball.pos);  // a kick that was not allowed does not count
+        g.placeBall(field_side_, w.ball.pos);  // a kick that was not allowed does not count
     }
 }
 
@@ -210,17 +211,15 @@ void PenaltyRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode pm) {
 }
 
 void PenaltyRule::score(GameControl& g, Side side) {
-    World& w = g.gameWorld();
     g.changePlayMode(sided(PlayMode::PenaltyScore_L, side));
-    ++w.team(side).pen_score;
+    g.recordPenaltyKick(side, true);
     ++kicks_;
     checkResult(g);
 }
 
 void PenaltyRule::miss(GameControl& g, Side side) {
-    World& w = g.gameWorld();
     g.changePlayMode(sided(PlayMode::PenaltyMiss_L, side));
-    ++w.team(side).pen_miss;
+    g.recordPenaltyKick(side, false);
     ++kicks_;
     checkResult(g);
 }
@@ -233,7 +232,7 @@ void PenaltyRule::foul(GameControl& g, Side side) {
 }
 
 void PenaltyRule::checkResult(GameControl& g) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     const core::ServerParams& sp = w.sp;
     const int l = w.teams[0].pen_score, r = w.teams[1].pen_score;
     if (kicks_ > 2 * (sp.pen_max_extra_kicks + sp.pen_nr_kicks)) {
@@ -241,7 +240,7 @@ void PenaltyRule::checkResult(GameControl& g) {
             physics::Rng rng = w.noise(Noise::Penalty, -1, 1);
             const bool left = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < 0.5;
             g.refereeSay(left ? "penalty_winner_l" : "penalty_winner_r");
-            w.teams[left ? 0 : 1].pen_won = true;
+            g.setPenaltyWinner(left ? Side::Left : Side::Right);
         } else {
             g.refereeSay("penalty_draw");
         }
@@ -310,9 +309,9 @@ bool PenaltyRule::playersPlaced(const World& w, Side side) const {
     return ok;
 }
 
-void PenaltyRule::placePlayers(World& w, Side side) {
-    if (side == taker_side_) placeTakerTeam(w);
-    else placeOtherTeam(w);
+void PenaltyRule::placePlayers(GameControl& g, Side side) {
+    if (side == taker_side_) placeTakerTeam(g);
+    else placeOtherTeam(g);
 }
 
 const Player* PenaltyRule::candidateTaker(const World& w) const {
@@ -334,39 +333,48 @@ const Player* PenaltyRule::candidateTaker(const World& w) const {
     return candidate ? candidate : goalie;
 }
 
-void PenaltyRule::placeTakerTeam(World& w) {
+void PenaltyRule::placeTakerTeam(GameControl& g) {
+    const World& w = g.world();
     const bool kicked = isTaken(w.mode);
     const Player* taker = last_taker_ >= 0 ? &w.players[last_taker_] : candidateTaker(w);
     const core::Vec2 wait_b(-sign(field_side_) * (f::kHalfLength + 2.0), 25.0);
     const core::Vec2 wait_t(-sign(field_side_) * (f::kHalfLength + 2.0), -25.0);
-    for (Player& p : w.players) {
+    for (const Player& p : w.players) {
         if (!p.enabled || p.side != taker_side_) continue;
-        core::Vec2& pos = p.body.pos;
+        const int index = World::index(p.side, p.unum);
+        const core::Vec2& pos = p.body.pos;
         if (&p == taker) {
-            if (!kicked && (pos - w.ball.pos).norm() > 2.0) pos = onCircle(w.ball.pos, 2.0, pos);
+            if (!kicked && (pos - w.ball.pos).norm() > 2.0)
+                g.movePlayer(index, onCircle(w.ball.pos, 2.0, pos));
         } else if (p.goalie) {
             const core::Vec2 c = pos.y() > 0.0 ? wait_b : wait_t;
-            if (!inCircle(c, 2.0, pos)) pos = onCircle(c, 2.0, pos);
+            if (!inCircle(c, 2.0, pos)) g.movePlayer(index, onCircle(c, 2.0, pos));
         } else {
             const double r = f::kCenterCircleRadius - p.body.type->player_size;
-            if (!inCircle(core::Vec2::Zero(), r, pos)) pos = onCircle(core::Vec2::Zero(), r, pos);
+            if (!inCircle(core::Vec2::Zero(), r, pos))
+                g.movePlayer(index, onCircle(core::Vec2::Zero(), r, pos));
         }
     }
 }
 
-void PenaltyRule::placeOtherTeam(World& w) {
+void PenaltyRule::placeOtherTeam(GameControl& g) {
+    const World& w = g.world();
     const bool kicked = isTaken(w.mode);
     const double line = -sign(field_side_) * (f::kHalfLength - w.sp.pen_max_goalie_dist_x);
-    for (Player& p : w.players) {
+    for (const Player& p : w.players) {
         if (!p.enabled || p.side == taker_side_) continue;
-        core::Vec2& pos = p.body.pos;
+        const int index = World::index(p.side, p.unum);
+        const core::Vec2& pos = p.body.pos;
         if (p.goalie) {
             if (kicked) continue;
-            if (field_side_ == Side::Left && pos.x() - line > 0.0) pos = core::Vec2(line - 1.5, 0.0);
-            if (field_side_ == Side::Right && pos.x() - line < 0.0) pos = core::Vec2(line + 1.5, 0.0);
+            if (field_side_ == Side::Left && pos.x() - line > 0.0)
+                g.movePlayer(index, core::Vec2(line - 1.5, 0.0));
+            if (field_side_ == Side::Right && pos.x() - line < 0.0)
+                g.movePlayer(index, core::Vec2(line + 1.5, 0.0));
         } else {
             const double r = f::kCenterCircleRadius - p.body.type->player_size;
-            if (!inCircle(core::Vec2::Zero(), r, pos)) pos = onCircle(core::Vec2::Zero(), r, pos);
+            if (!inCircle(core::Vec2::Zero(), r, pos))
+                g.movePlayer(index, onCircle(core::Vec2::Zero(), r, pos));
         }
     }
 }

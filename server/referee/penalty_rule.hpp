@@ -30,9 +30,9 @@ private:
     void foul(GameControl& g, Side side);
     void checkResult(GameControl& g);
     bool playersPlaced(const World& w, Side side) const;
-    void placePlayers(World& w, Side side);
-    void placeTakerTeam(World& w);
-    void placeOtherTeam(World& w);
+    void placePlayers(GameControl& g, Side side);
+    void placeTakerTeam(GameControl& g);
+    void placeOtherTeam(GameControl& g);
     const Player* candidateTaker(const World& w) const;
     void handleTimeout(GameControl& g, bool left_ok, bool right_ok);
     void handleTimer(GameControl& g, bool left_ok, bool right_ok);

@@ -27,27 +27,32 @@ core::Vec2 nearestOnCircle(const core::Vec2& center, double r, const core::Vec2&
 
 }  // namespace
 
-void placePlayersAfterOffside(World& w, Side offender, const core::Vec2& offside_pos) {
+void placePlayersAfterOffside(GameControl& g, Side offender, const core::Vec2& offside_pos) {
+    const World& w = g.world();
     constexpr double kSpotRadius = 2.5;  // fixed in rcssserver 19, not offside_active_area_size
     // The offenders' side of the offside line, the pitch's width (rcssserver's RArea with its
     // own rounding of centre and size).
     const double cx = -sign(offender) * f::kLength / 4.0 + offside_pos.x() / 2.0;
     const double sx = f::kHalfLength + sign(offender) * offside_pos.x();
     const double left = cx - sx * 0.5, right = cx + sx * 0.5;
-    for (Player& p : w.players) {
+    for (const Player& p : w.players) {
         if (!p.enabled || p.side != offender) continue;
-        core::Vec2& pos = p.body.pos;
-        if ((pos - offside_pos).norm() <= kSpotRadius) pos = nearestOnCircle(offside_pos, kSpotRadius, pos);
+        core::Vec2 pos = p.body.pos;
+        const bool near_spot = (pos - offside_pos).norm() <= kSpotRadius;
+        if (near_spot) pos = nearestOnCircle(offside_pos, kSpotRadius, pos);
         const bool inside = pos.x() >= left && pos.x() <= right && pos.y() >= -f::kHalfWidth &&
                             pos.y() <= f::kHalfWidth;
-        if (inside) continue;
-        const double edge = std::abs(pos.x() - left) < std::abs(pos.x() - right) ? left : right;
-        pos = core::Vec2(edge - sign(offender) * w.sp.offside_kick_margin,
-                         std::clamp(pos.y(), -f::kHalfWidth, f::kHalfWidth));
+        if (!inside) {
+            const double edge = std::abs(pos.x() - left) < std::abs(pos.x() - right) ? left : right;
+            pos = core::Vec2(edge - sign(offender) * w.sp.offside_kick_margin,
+                             std::clamp(pos.y(), -f::kHalfWidth, f::kHalfWidth));
+        }
+        if (near_spot || !inside) g.movePlayer(World::index(p.side, p.unum), pos);
     }
 }
 
-void clearPlayersFromBall(World& w, Side side) {
+void clearPlayersFromBall(GameControl& g, Side side) {
+    const World& w = g.world();
     const PlayMode pm = w.mode;
     const core::Vec2 ball = w.ball.pos;
     const bool back_pass = pm == PlayMode::BackPass_L || pm == PlayMode::BackPass_R;
@@ -66,7 +71,7 @@ void clearPlayersFromBall(World& w, Side side) {
 
     for (int loop = 0; loop < 10; ++loop) {
         bool moved = false;
-        for (Player& p : w.players) {
+        for (const Player& p : w.players) {
             if (!p.enabled || (side != Side::Neutral && p.side != side)) continue;
             if (indirect && std::abs(p.body.pos.x()) >= f::kHalfLength) continue;
             const double r = clear + p.body.type->player_size;
@@ -92,44 +97,39 @@ void clearPlayersFromBall(World& w, Side side) {
                 np.y() = np.y() < 0.0 ? -max_y : max_y;
             }
             if (std::abs(np.x()) > max_x || std::abs(np.y()) > max_y) np = mirror(np);
-            p.body.pos = np;  // placed: at rest
-            p.body.vel = p.body.accel = core::Vec2::Zero();
+            g.placePlayerAtRest(World::index(p.side, p.unum), np);
             moved = true;
         }
         if (!moved) break;
     }
 }
 
-void placePlayersInTheirField(World& w) {
+void placePlayersInTheirField(GameControl& g) {
+    const World& w = g.world();
     const bool kick_off = w.mode == PlayMode::KickOff_L || w.mode == PlayMode::KickOff_R;
     const bool kick_off_offside = w.sp.forbid_kick_off_offside && kick_off;
     std::uniform_real_distribution<double> half_x(0.0, f::kHalfLength);
     std::uniform_real_distribution<double> any_y(-f::kHalfWidth, f::kHalfWidth);
     physics::Rng rng = w.noise(Noise::Placement);
-    for (Player& p : w.players) {
+    for (const Player& p : w.players) {
         if (!p.enabled) continue;
         const double size = p.body.type->player_size;
-        if (sign(p.side) * p.body.pos.x() > 0.0) {
+        core::Vec2 pos = p.body.pos;
+        const bool in_opponent_half = sign(p.side) * pos.x() > 0.0;
+        if (in_opponent_half) {
             if (kick_off_offside) {
-                p.body.pos.x() = -sign(p.side) * size;
+                pos.x() = -sign(p.side) * size;
             } else {
                 const double x = half_x(rng);
                 const double y = any_y(rng);
-                p.body.pos = core::Vec2(-sign(p.side) * x, y);
+                pos = core::Vec2(-sign(p.side) * x, y);
             }
         }
-        if (p.side != w.kick_off_side) {
-            const double r = f::kCenterCircleRadius + size;
-            if (p.body.pos.norm() < r) p.body.pos = nearestOnCircle(core::Vec2::Zero(), r, p.body.pos);
-        }
+        const double r = f::kCenterCircleRadius + size;
+        const bool in_circle = p.side != w.kick_off_side && pos.norm() < r;
+        if (in_circle) pos = nearestOnCircle(core::Vec2::Zero(), r, pos);
+        if (in_opponent_half || in_circle) g.movePlayer(World::index(p.side, p.unum), pos);
     }
-}
-
-void placeBall(World& w, Side kick_off_side, const core::Vec2& pos) {
-    w.ball.pos = pos;
-    w.ball.vel = core::Vec2::Zero();
-    w.ball.accel = core::Vec2::Zero();
-    w.kick_off_side = kick_off_side;
 }
 
 bool inPenaltyArea(Side side, const core::Vec2& pos, double margin) {
@@ -163,12 +163,12 @@ core::Vec2 dropBallPosition(const core::Vec2& ball) {
     return moveOutOfPenaltyArea(Side::Neutral, truncateToPitch(ball));
 }
 
-void placePlayersInField(World& w) {
+void placePlayersInField(GameControl& g) {
     const double mx = f::kHalfLength + f::kMargin, my = f::kHalfWidth + f::kMargin;
-    for (Player& p : w.players) {
+    for (const Player& p : g.world().players) {
         if (!p.enabled) continue;
-        p.body.pos.x() = std::clamp(p.body.pos.x(), -mx, mx);
-        p.body.pos.y() = std::clamp(p.body.pos.y(), -my, my);
+        const core::Vec2 pos(std::clamp(p.body.pos.x(), -mx, mx), std::clamp(p.body.pos.y(), -my, my));
+        if (pos != p.body.pos) g.movePlayer(World::index(p.side, p.unum), pos);
     }
 }
 

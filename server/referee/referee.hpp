@@ -13,15 +13,31 @@
 namespace fuzzball::server {
 
 // What the referee may do to the game (implemented by the Simulation): rules read the world
-// and change it through these named operations; gameWorld() is left for the placements that
-// still move players themselves.
+// and change it only through these named operations, each saying what the rule does.
 class GameControl {
 public:
     virtual ~GameControl() = default;
     virtual const World& world() const = 0;
-    virtual World& gameWorld() = 0;
-    // Out of any goalie's hands and still at `pos`; `kicker` takes the next kick.
+    // ---- the ball. Both put it at rest at `pos`; `kicker` takes the next kick.
+    // Out of any goalie's hands.
     virtual void placeLooseBall(Side kicker, const core::Vec2& pos) = 0;
+    // A goalie holding it keeps it (rcssserver's referees move the ball alone there).
+    virtual void placeBall(Side kicker, const core::Vec2& pos) = 0;
+    // ---- players, by World::index. Moved to `pos`, keeping their velocity.
+    virtual void movePlayer(int index, const core::Vec2& pos) = 0;
+    // Moved to `pos` and stopped (velocity and acceleration zero).
+    virtual void placePlayerAtRest(int index, const core::Vec2& pos) = 0;
+    // Charged by an intentional tackle: no body command for foul_cycles (from this one on).
+    virtual void holdFouledPlayer(int index) = 0;
+    virtual void giveYellowCard(int index) = 0;
+    // A red card: the player leaves the game (disabled, parked, out of possession).
+    virtual void sendOff(int index) = 0;
+    // ---- the score
+    virtual void addGoal(Side scorer) = 0;
+    virtual void recordPenaltyKick(Side taker, bool scored) = 0;
+    // A drawn shoot-out decided by lot (pen_random_winner).
+    virtual void setPenaltyWinner(Side winner) = 0;
+    // ---- the game
     // Sets the mode, announces it to everyone and tells the rules.
     virtual void changePlayMode(core::PlayMode mode) = 0;
     virtual void refereeSay(std::string_view message) = 0;
@@ -84,27 +100,27 @@ private:
     std::vector<std::unique_ptr<Rule>> rules_;
 };
 
-// ---- placement helpers shared by the rules (referee/placement.cpp) ----
+// ---- placement helpers shared by the rules (referee/placement.cpp); they move the players
+// through GameControl, in rcssserver's order (which decides the random draws).
 // The ball where a drop ball puts it: out of both penalty areas.
 core::Vec2 dropBallPosition(const core::Vec2& ball);
 // In the penalty area of `side` (Neutral: either), widened by `margin`.
 bool inPenaltyArea(Side side, const core::Vec2& pos, double margin);
-void placePlayersInField(World& w);
+// Players beyond the pitch margin back onto it (velocities stay).
+void placePlayersInField(GameControl& g);
 // After half time, a goal and during kick-offs: players back into their own half (to a
 // random point, or to x = -size with forbid_kick_off_offside during a kick-off), the side
 // not kicking off out of the centre circle.
-void placePlayersInTheirField(World& w);
+void placePlayersInTheirField(GameControl& g);
 // rcssserver's clearPlayersFromBall: players of `side` (Neutral: both) closer than the mode's
 // clear distance (9.15 m, 5.5 m for back passes / fouls in the penalty area) to the ball are
 // moved onto that circle (at rest), kept inside the pitch margin, defenders may stay on the
 // goal line for indirect kicks. Also in the last 5 cycles of every infringement wait.
-void clearPlayersFromBall(World& w, Side side);
+void clearPlayersFromBall(GameControl& g, Side side);
 // rcssserver's placement in every cycle of an offside wait: players of the offending side
 // within 2.5 m of where the offender stood go onto that circle, those beyond the offside line
 // (or off the pitch's width) to offside_kick_margin behind it; velocities stay.
-void placePlayersAfterOffside(World& w, Side offender, const core::Vec2& offside_pos);
-// Sets the ball still at `pos` and remembers the side that takes the next kick.
-void placeBall(World& w, Side kick_off_side, const core::Vec2& pos);
+void placePlayersAfterOffside(GameControl& g, Side offender, const core::Vec2& offside_pos);
 core::Vec2 truncateToPitch(const core::Vec2& pos);
 // Out of the penalty area of `side` (Neutral: both) to its corner, as rcssserver moves free kicks.
 core::Vec2 moveOutOfPenaltyArea(Side side, const core::Vec2& pos);

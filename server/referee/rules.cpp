@@ -21,13 +21,9 @@ constexpr int kAfterGoalWait = 50;
 }  // namespace
 
 void dropBall(GameControl& g) {
-    World& w = g.gameWorld();
-    w.ball_holder = -1;
-    w.ball.pos = dropBallPosition(w.ball.pos);
-    w.ball.vel = core::Vec2::Zero();
-    w.ball.accel = core::Vec2::Zero();
+    g.placeLooseBall(Side::Neutral, dropBallPosition(g.world().ball.pos));
     g.changePlayMode(PlayMode::DropBall);
-    placePlayersInField(w);
+    placePlayersInField(g);
     g.changePlayMode(PlayMode::PlayOn);
 }
 
@@ -60,10 +56,10 @@ void BallStuckRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode) {
 // ---- KickOffRule --------------------------------------------------------------------
 
 void KickOffRule::analyse(GameControl& g, RefereeMemory&) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     if (!w.sp.use_offside || !w.sp.forbid_kick_off_offside) return;
     if (w.mode == PlayMode::BeforeKickOff || w.mode == PlayMode::KickOff_L || w.mode == PlayMode::KickOff_R)
-        placePlayersInTheirField(w);
+        placePlayersInTheirField(g);
 }
 
 // ---- OffsideRule ---------------------------------------------------------------------
@@ -159,18 +155,18 @@ void OffsideRule::playModeChanged(GameControl&, RefereeMemory&, PlayMode mode) {
 // ---- SetPlayRule ---------------------------------------------------------------------
 
 void SetPlayRule::analyse(GameControl& g, RefereeMemory& m) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     if (w.mode == PlayMode::BeforeKickOff || w.mode == PlayMode::AfterGoal_L ||
         w.mode == PlayMode::AfterGoal_R) {
         // Kick-off (or the kick-off after a goal) still to come: the other side stays away.
-        clearPlayersFromBall(w, opposite(w.kick_off_side));
+        clearPlayersFromBall(g, opposite(w.kick_off_side));
         return;
     }
     if (!isSetPlay(w.mode)) return;
     const Side side = modeSide(w.mode);
     const bool goal_kick = w.mode == PlayMode::GoalKick_L || w.mode == PlayMode::GoalKick_R;
     if (goal_kick) {
-        placePlayersForGoalKick(w, side);
+        placePlayersForGoalKick(g, side);
         if (!inPenaltyArea(Side::Neutral, w.ball.pos, w.sp.ball_size)) {
             g.changePlayMode(PlayMode::PlayOn);
             return;
@@ -183,7 +179,7 @@ void SetPlayRule::analyse(GameControl& g, RefereeMemory& m) {
         dropBall(g);
         return;
     }
-    if (!goal_kick) clearPlayersFromBall(w, opposite(side));
+    if (!goal_kick) clearPlayersFromBall(g, opposite(side));
 }
 
 void SetPlayRule::ballKicked(GameControl& g, RefereeMemory&, const Player&) {
@@ -193,27 +189,27 @@ void SetPlayRule::ballKicked(GameControl& g, RefereeMemory&, const Player&) {
 }
 
 void SetPlayRule::playModeChanged(GameControl& g, RefereeMemory&, PlayMode mode) {
-    World& w = g.gameWorld();
     if (mode == PlayMode::DropBall) {
-        clearPlayersFromBall(w, Side::Neutral);
+        clearPlayersFromBall(g, Side::Neutral);
         return;
     }
     if (!isSetPlay(mode)) return;
-    clearPlayersFromBall(w, opposite(modeSide(mode)));
+    clearPlayersFromBall(g, opposite(modeSide(mode)));
 }
 
 // Opponents of the side taking a goal kick leave its penalty area (reference 5.4).
-void placePlayersForGoalKick(World& w, Side side) {
+void placePlayersForGoalKick(GameControl& g, Side side) {
+    const World& w = g.world();
     const double x_in = f::kHalfLength - f::kPenaltyAreaLength;
     const double hw = f::kPenaltyAreaHalfWidth;
-    for (Player& p : w.players) {
+    for (const Player& p : w.players) {
         if (!p.enabled || p.side == side) continue;
         const double size = p.body.type->player_size;
         // The area in the defending side's half, expanded by the player's size.
         const double x_lo = side == Side::Left ? -f::kHalfLength - size : x_in - size;
         const double x_hi = side == Side::Left ? -x_in + size : f::kHalfLength + size;
         const double y_lo = -hw - size, y_hi = hw + size;
-        core::Vec2& pos = p.body.pos;
+        const core::Vec2& pos = p.body.pos;
         if (pos.x() <= x_lo || pos.x() >= x_hi || pos.y() <= y_lo || pos.y() >= y_hi) continue;
         // Nearest edge of the rectangle.
         const double dl = pos.x() - x_lo, dr = x_hi - pos.x(), dt = pos.y() - y_lo, db = y_hi - pos.y();
@@ -225,14 +221,14 @@ void placePlayersForGoalKick(World& w, Side side) {
         else np.y() = y_hi;
         // Pushed behind the goal line: out through the front of the area instead.
         if (np.x() * -sign(side) >= f::kHalfLength) np.x() = (f::kHalfLength - f::kPenaltyAreaLength - size) * -sign(side);
-        pos = np;
+        g.movePlayer(World::index(p.side, p.unum), np);
     }
 }
 
 // ---- InfringementRule ----------------------------------------------------------------
 
 void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     const PlayMode mode = w.mode;
     // After a goal the TouchRule restarts the game.
     if (!isStoppedMode(mode) || mode == PlayMode::AfterGoal_L || mode == PlayMode::AfterGoal_R) return;
@@ -243,8 +239,8 @@ void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
                               inPenaltyArea(offender, w.ball.pos, w.sp.ball_size);
     // rcssserver's order in every wait: clear the ball's surroundings in the last cycles,
     // place the offside offenders, then the free kick.
-    if (m.mode_cycles > kInfringementWait - 5) clearPlayersFromBall(w, offender);
-    if (mode == PlayMode::OffSide_L || mode == PlayMode::OffSide_R) placePlayersAfterOffside(w, offender, m.offside_pos);
+    if (m.mode_cycles > kInfringementWait - 5) clearPlayersFromBall(g, offender);
+    if (mode == PlayMode::OffSide_L || mode == PlayMode::OffSide_R) placePlayersAfterOffside(g, offender, m.offside_pos);
     if (m.mode_cycles > kInfringementWait)
         g.changePlayMode(sided(back_pass || foul_in_area ? PlayMode::IndFreeKick_L : PlayMode::FreeKick_L, opposite(offender)));
 }
@@ -252,16 +248,16 @@ void InfringementRule::analyse(GameControl& g, RefereeMemory& m) {
 // ---- TouchRule -----------------------------------------------------------------------
 
 void TouchRule::analyse(GameControl& g, RefereeMemory& m) {
-    World& w = g.gameWorld();
+    const World& w = g.world();
     const core::Vec2 b = w.ball.pos;
     const core::Vec2 prev = prev_ball_;
     prev_ball_ = b;
     if (w.mode == PlayMode::AfterGoal_L || w.mode == PlayMode::AfterGoal_R) {
         if (m.mode_cycles > kAfterGoalWait) {
             const Side conceding = opposite(modeSide(w.mode));
-            placeBall(w, conceding, core::Vec2::Zero());
+            g.placeBall(conceding, core::Vec2::Zero());
             g.changePlayMode(sided(PlayMode::KickOff_L, conceding));
-            placePlayersInTheirField(w);
+            placePlayersInTheirField(g);
         }
         return;
     }
@@ -277,38 +273,36 @@ void TouchRule::analyse(GameControl& g, RefereeMemory& m) {
         const Side defending = b.x() > 0 ? Side::Right : Side::Left;
         if (std::abs(cy) <= half_goal && std::abs(prev.x()) <= gx && !indirect_) {
             const Side scorer = opposite(defending);
-            Team& t = w.team(scorer);
-            ++t.score;
-            g.refereeSay(std::string(scorer == Side::Left ? "goal_l_" : "goal_r_") + std::to_string(t.score));
-            placeBall(w, defending, b);
+            g.addGoal(scorer);
+            g.refereeSay(std::string(scorer == Side::Left ? "goal_l_" : "goal_r_") +
+                         std::to_string(w.team(scorer).score));
+            g.placeBall(defending, b);
             const bool golden = w.sp.half_time >= 0 && w.sp.golden_goal &&
                                 w.time >= w.sp.halfTimeCycles() * w.sp.nr_normal_halfs;
             g.changePlayMode(golden ? PlayMode::TimeOver : sided(PlayMode::AfterGoal_L, scorer));
             return;
         }
-        w.ball.vel = core::Vec2::Zero();
         if (m.last_touch_side == defending) {
-            placeBall(w, opposite(defending),
+            g.placeBall(opposite(defending),
                       {(f::kHalfLength - w.sp.ckick_margin) * (b.x() > 0 ? 1 : -1),
                        (f::kHalfWidth - w.sp.ckick_margin) * (b.y() > 0 ? 1 : -1)});
             g.changePlayMode(sided(PlayMode::CornerKick_L, opposite(defending)));
         } else {
-            placeBall(w, defending,
-                      {(f::kHalfLength - f::kGoalAreaLength) * (b.x() > 0 ? 1 : -1),
-                       f::kGoalAreaHalfWidth * (b.y() > 0 ? 1 : -1)});
+            g.placeBall(defending,
+                        {(f::kHalfLength - f::kGoalAreaLength) * (b.x() > 0 ? 1 : -1),
+                         f::kGoalAreaHalfWidth * (b.y() > 0 ? 1 : -1)});
             g.changePlayMode(sided(PlayMode::GoalKick_L, defending));
         }
         return;
     }
     if (std::abs(b.y()) > f::kHalfWidth + w.sp.ball_size) {
-        // rcssserver puts the ball where it is, truncated to the pitch (on the touch line).
-        w.ball.pos = truncateToPitch(b);
-        w.ball.vel = core::Vec2::Zero();
+        // Nobody touched it: a drop ball (its spot is truncated to the pitch too).
         if (m.last_touch_side == Side::Neutral) {
             dropBall(g);
             return;
         }
-        placeBall(w, opposite(m.last_touch_side), w.ball.pos);
+        // rcssserver puts the ball where it is, truncated to the pitch (on the touch line).
+        g.placeBall(opposite(m.last_touch_side), truncateToPitch(b));
         g.changePlayMode(sided(PlayMode::KickIn_L, opposite(m.last_touch_side)));
     }
 }

@@ -11,7 +11,7 @@
 namespace fuzzball::server {
 
 void dropBall(GameControl& g);
-void placePlayersForGoalKick(World& w, Side side);
+void placePlayersForGoalKick(GameControl& g, Side side);
 
 class BallStuckRule : public Rule {
 public:
