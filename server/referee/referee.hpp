@@ -21,7 +21,7 @@ public:
     // ---- the ball. Both put it at rest at `pos`; `kicker` takes the next kick.
     // Out of any goalie's hands.
     virtual void placeLooseBall(Side kicker, const core::Vec2& pos) = 0;
-    // A goalie holding it keeps it (rcssserver's referees move the ball alone there).
+    // Leaves the holder alone: a goalie holding the ball still holds it.
     virtual void placeBall(Side kicker, const core::Vec2& pos) = 0;
     // ---- players, by World::index. Moved to `pos`, keeping their velocity.
     virtual void movePlayer(int index, const core::Vec2& pos) = 0;
