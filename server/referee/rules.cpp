@@ -31,6 +31,8 @@ void dropBall(GameControl& g) {
 
 void BallStuckRule::analyse(GameControl& g, RefereeMemory&) {
     const World& w = g.world();
+    // A non-positive area or time turns the stuck-ball drop off (rcssserver's BallStuckRef).
+    if (w.sp.ball_stuck_area <= 0.0 || w.sp.drop_ball_time <= 0) return;
     if (w.mode != PlayMode::PlayOn) {
         count_ = 0;
         anchor_ = w.ball.pos;
@@ -175,7 +177,8 @@ void SetPlayRule::analyse(GameControl& g, RefereeMemory& m) {
         g.changePlayMode(PlayMode::PlayOn);
         return;
     }
-    if (m.mode_cycles >= w.sp.drop_ball_time) {
+    // drop_ball_time <= 0: a set play is never dropped (rcssserver's timer then skips 0).
+    if (w.sp.drop_ball_time > 0 && m.mode_cycles >= w.sp.drop_ball_time) {
         dropBall(g);
         return;
     }

@@ -57,7 +57,7 @@ set(_scenarios dash_straight dash_variants goalie_catch kick_power noisy_long no
     free_kick_faults back_passes halves last_touch goalie_holding restart_spots
     proper_goal_kicks protocol_v15 protocol_v16 protocol_v17 extra_time_penalties penalty_fouls
     penalty_saves illegal_defense wind wind_calm keepaway trainer_say online_coach_say
-    second_yellow red_cards)
+    second_yellow red_cards drop_ball_off ball_stuck_off)
 set(_port 17100)
 foreach(scn ${_scenarios})
   add_test(NAME server_conformance_${scn}

@@ -1062,6 +1062,36 @@ def red_cards():
     return scn
 
 
+# ---- the drop-ball timers turned off -------------------------------------------------------
+
+def drop_ball_timers(name, params, what):
+    trials = [
+        # play_on with the ball at rest between the two players for 40 steps, then the
+        # left team's free kick that nobody takes, 40 steps more
+        (40, [bmove(10, 10), '(change_mode free_kick_l)'], {}),
+    ]
+    scn = scenario(
+        name,
+        'The drop-ball timers with %s, noise off: the ball at rest in play_on for 40 steps, '
+        'then a free kick that nobody takes for 40 steps.' % what,
+        [player('l1'), player('r1')], 80, trials,
+        [bmove(0, 0), pmove('l', 1, -10, 0, 0), pmove('r', 1, 10, 5, 180)])
+    scn['server_params'] = params
+    return scn
+
+
+def drop_ball_off():
+    return drop_ball_timers('drop_ball_off', {'server::drop_ball_time': 0},
+                            'server::drop_ball_time=0 (both timers off)')
+
+
+def ball_stuck_off():
+    return drop_ball_timers('ball_stuck_off',
+                            {'server::ball_stuck_area': 0, 'server::drop_ball_time': 20},
+                            'server::ball_stuck_area=0 (no stuck ball) and drop_ball_time=20 '
+                            '(the set play is dropped)')
+
+
 def main():
     for scn in (collisions(), posts(), referee(), offside(), fouls(), free_kick_faults(),
                 back_passes(), halves(),
@@ -1069,7 +1099,7 @@ def main():
                 proper_goal_kicks(), protocol(15), protocol(16), protocol(17),
                 extra_time_penalties(), penalty_fouls(), penalty_saves(), illegal_defense(),
                 wind(), wind_calm(), keepaway(), trainer_say(), online_coach_say(),
-                second_yellow(), red_cards()):
+                second_yellow(), red_cards(), drop_ball_off(), ball_stuck_off()):
         d = os.path.join(HERE, scn['name'])
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, 'scenario.json'), 'w') as f:
