@@ -82,82 +82,127 @@ private:
             return false;
         }
         socket_.non_blocking(true, ec);
+        return handshake();
+    }
+
+    // The outcome of one wait for the init reply.
+    enum class Wait { Connected, Failed, NoReply, ServerSpeaks };
+
+    // Sends the init until a reply comes. An unanswered attempt doubles the next wait and
+    // counts towards init_attempts; but when the server already sends us our cycle's messages
+    // (it took us, its reply was lost), the init goes again after init_first_wait_ms and that
+    // attempt does not count: only the whole schedule's time bounds it then.
+    bool handshake() {
         const std::string init = initCommand(opt_);
-        int wait_ms = std::max(1, opt_.init_first_wait_ms);
-        for (int attempt = 0; attempt < std::max(1, opt_.init_attempts); ++attempt) {
-            if (attempt > 0) {
+        const int first_ms = std::max(1, opt_.init_first_wait_ms);
+        const auto deadline = Clock::now() + std::chrono::milliseconds(scheduleMs(first_ms));
+        int wait_ms = first_ms;
+        int unanswered = 0;
+        for (bool first = true;; first = false) {
+            if (!first) {
                 log_->info("no init reply from {}:{} within {} ms; sending init again ({}/{})",
-                           opt_.host, opt_.port, wait_ms, attempt + 1, opt_.init_attempts);
-                wait_ms = std::min(2 * wait_ms, std::max(wait_ms, opt_.init_max_wait_ms));
+                           opt_.host, opt_.port, wait_ms, unanswered + 1, opt_.init_attempts);
             }
             sendTo(init, server_);
-            const auto until = Clock::now() + std::chrono::milliseconds(wait_ms);
-            while (Clock::now() < until) {
-                io_.poll();
-                if (interrupted_) return false;
-                udp::endpoint from;
-                const size_t n = socket_.receive_from(boost::asio::buffer(buf_), from, 0, ec);
-                if (ec == boost::asio::error::would_block || ec == boost::asio::error::try_again) {
-                    struct timespec ts{0, 2000000};
-                    nanosleep(&ts, nullptr);
-                    continue;
-                }
-                if (ec) continue;  // e.g. ICMP port unreachable: keep waiting until the timeout
-                std::string_view text(buf_.data(), n);
-                if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
-                    text = text.substr(0, nul);
-                auto parsed = core::parseServerMessage(text);
-                if (!parsed) continue;
-                const bool is_reply = std::holds_alternative<msg::InitReply>(*parsed) ||
-                                      std::holds_alternative<msg::ErrorReply>(*parsed);
-                if (!is_reply) {
-                    // Overtook the init reply (reordered on the way): kept for the brain.
-                    if (early_.size() < 64) early_.emplace_back(text);
-                    continue;
-                }
-                if (const auto* reply = std::get_if<msg::InitReply>(&*parsed)) {
-                    peer_ = from;  // the server answers from this client's own port
-                    brain_ = factory_(*reply);
-                    if (!brain_) {  // the factory said why; leave the game cleanly
-                        sendToPeer("(bye)");
-                        setup_failed_ = true;
-                        return false;
-                    }
-                    brain_->onMessage(*parsed);
-                    for (const std::string& e : early_) {
-                        if (auto m = core::parseServerMessage(e)) brain_->onMessage(*m);
-                    }
-                    early_.clear();
-                    log_->info("{} connected to {}:{} as {} {}{}", opt_.team, opt_.host, opt_.port,
-                               reply->side ? msg::sideText(*reply->side) : "?", reply->unum,
-                               opt_.goalie ? " (goalie)" : "");
-                    if (reply->play_mode == core::PlayMode::TimeOver) time_over_ = true;
-                    writeReadyFile(*reply);
-                    socket_.non_blocking(false, ec);
-                    if (opt_.version < 18) sendToPeer("(synch_see)");
-                    for (const std::string& command : opt_.after_init) sendToPeer(command);
-                    return true;
-                }
-                if (const auto* err = std::get_if<msg::ErrorReply>(&*parsed)) {
-                    if (err->reason == "only_init_allowed_on_init_port") {
-                        // A real rcssserver 19 does not repeat a lost init reply: the slot it
-                        // gave us is taken and we cannot learn its number. A new process (new
-                        // address) gets a new slot; scripts/start.sh retries.
-                        log_->error("the init reply from {}:{} was lost and this server does not "
-                                    "repeat it (only_init_allowed_on_init_port); start the "
-                                    "player again", opt_.host, opt_.port);
-                        return false;
-                    }
-                    log_->error("the server at {}:{} refused (init): {}", opt_.host, opt_.port,
-                                err->reason);
-                    return false;
-                }
+            const Wait w = awaitInitReply(wait_ms);
+            if (w == Wait::Connected) return true;
+            if (w == Wait::Failed || interrupted_) return false;
+            if (w == Wait::ServerSpeaks) {
+                wait_ms = first_ms;
+            } else {
+                ++unanswered;
+                wait_ms = std::min(2 * wait_ms, std::max(wait_ms, opt_.init_max_wait_ms));
             }
+            if (unanswered >= std::max(1, opt_.init_attempts) || Clock::now() >= deadline) break;
         }
         log_->error("no answer from a server at {}:{} (UDP) after {} attempts of init; is the "
                     "server running on that host and port?",
                     opt_.host, opt_.port, opt_.init_attempts);
         return false;
+    }
+
+    // The time init_attempts unanswered attempts take: first, doubled up to the maximum.
+    int scheduleMs(int first_ms) const {
+        int total = 0;
+        for (int a = 0, w = first_ms; a < std::max(1, opt_.init_attempts); ++a) {
+            total += w;
+            w = std::min(2 * w, std::max(w, opt_.init_max_wait_ms));
+        }
+        return total;
+    }
+
+    // Waits up to wait_ms for the init reply; other server messages (they overtook the reply,
+    // or the reply was lost) are kept for the brain.
+    Wait awaitInitReply(int wait_ms) {
+        bool spoke = false;
+        const auto until = Clock::now() + std::chrono::milliseconds(wait_ms);
+        while (Clock::now() < until) {
+            io_.poll();
+            if (interrupted_) return Wait::Failed;
+            boost::system::error_code ec;
+            udp::endpoint from;
+            const size_t n = socket_.receive_from(boost::asio::buffer(buf_), from, 0, ec);
+            if (ec == boost::asio::error::would_block || ec == boost::asio::error::try_again) {
+                struct timespec ts{0, 2000000};
+                nanosleep(&ts, nullptr);
+                continue;
+            }
+            if (ec) continue;  // e.g. ICMP port unreachable: keep waiting until the timeout
+            std::string_view text(buf_.data(), n);
+            if (const size_t nul = text.find('\0'); nul != std::string_view::npos)
+                text = text.substr(0, nul);
+            auto parsed = core::parseServerMessage(text);
+            if (!parsed) continue;
+            if (const auto* reply = std::get_if<msg::InitReply>(&*parsed))
+                return accept(*reply, *parsed, from) ? Wait::Connected : Wait::Failed;
+            if (const auto* err = std::get_if<msg::ErrorReply>(&*parsed)) {
+                refused(*err);
+                return Wait::Failed;
+            }
+            spoke = true;
+            if (early_.size() == 64) early_.erase(early_.begin());  // the newest matter
+            early_.emplace_back(text);
+        }
+        return spoke ? Wait::ServerSpeaks : Wait::NoReply;
+    }
+
+    bool accept(const msg::InitReply& reply, const core::ServerMessage& parsed,
+                const udp::endpoint& from) {
+        peer_ = from;  // the server answers from this client's own port
+        brain_ = factory_(reply);
+        if (!brain_) {  // the factory said why; leave the game cleanly
+            sendToPeer("(bye)");
+            setup_failed_ = true;
+            return false;
+        }
+        brain_->onMessage(parsed);
+        for (const std::string& e : early_) {
+            if (auto m = core::parseServerMessage(e)) brain_->onMessage(*m);
+        }
+        early_.clear();
+        log_->info("{} connected to {}:{} as {} {}{}", opt_.team, opt_.host, opt_.port,
+                   reply.side ? msg::sideText(*reply.side) : "?", reply.unum,
+                   opt_.goalie ? " (goalie)" : "");
+        if (reply.play_mode == core::PlayMode::TimeOver) time_over_ = true;
+        writeReadyFile(reply);
+        boost::system::error_code ec;
+        socket_.non_blocking(false, ec);
+        if (opt_.version < 18) sendToPeer("(synch_see)");
+        for (const std::string& command : opt_.after_init) sendToPeer(command);
+        return true;
+    }
+
+    void refused(const msg::ErrorReply& err) {
+        if (err.reason == "only_init_allowed_on_init_port") {
+            // A real rcssserver 19 does not repeat a lost init reply: the slot it gave us is
+            // taken and we cannot learn its number. A new process (new address) gets a new
+            // slot; scripts/start.sh retries.
+            log_->error("the init reply from {}:{} was lost and this server does not repeat it "
+                        "(only_init_allowed_on_init_port); start the player again",
+                        opt_.host, opt_.port);
+            return;
+        }
+        log_->error("the server at {}:{} refused (init): {}", opt_.host, opt_.port, err.reason);
     }
 
     void writeReadyFile(const msg::InitReply& reply) {
@@ -296,7 +341,7 @@ private:
     const BrainFactory& factory_;
     bool setup_failed_ = false;
     bool interrupted_ = false;
-    std::vector<std::string> early_;  // datagrams that arrived before the init reply  // a signal came before the init reply
+    std::vector<std::string> early_;  // datagrams that arrived before the init reply
     ClientStats* stats_;
     boost::asio::io_context io_;
     udp::socket socket_;

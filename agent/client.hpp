@@ -31,7 +31,9 @@ struct ClientOptions {
     int server_wait_seconds = 5;  // silence before leaving (librcsc's server_wait_seconds)
     // Init retries: the first wait for the reply, doubled after each unanswered attempt up to
     // init_max_wait_ms: 300, 600, 1200, then 2000 ms: 8 attempts = 12.1 s before giving up
-    // (at 30 % loss each way all 8 fail with probability 0.51^8 = 0.5 %).
+    // (at 30 % loss each way all 8 fail with probability 0.51^8 = 0.5 %). While the server
+    // already sends this client its messages (it took us; the reply was lost), the init goes
+    // again every init_first_wait_ms until those 12.1 s are over: about 40 attempts.
     int init_first_wait_ms = 300;
     int init_max_wait_ms = 2000;
     int init_attempts = 8;

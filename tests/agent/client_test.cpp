@@ -173,6 +173,50 @@ TEST(AgentClient, NoServerListeningEndsWithNoServer) {
     EXPECT_EQ(inits, 3);
 }
 
+// The server took the client but its init replies are lost: it sends the client's cycle
+// messages (here a referee hear) from its per-client port and answers only the 6th init. Three
+// unanswered attempts would end the client; since the server speaks to it, the init goes
+// again every init_first_wait_ms and does not count, and the client connects, with the
+// messages that came before the reply handed to the brain.
+TEST(AgentClient, AServerThatAlreadySpeaksToUsGetsTheInitUntilItsReplyComes) {
+    UdpSocket init_port, peer;
+    ASSERT_TRUE(init_port.ok() && peer.ok());
+    auto server = std::async(std::launch::async, [&]() {
+        sockaddr_in client{};
+        int inits = 0;
+        while (auto m = init_port.receive(&client)) {
+            if (m->rfind("(init ", 0) != 0) continue;
+            if (++inits == 6) break;
+            peer.send("(hear " + std::to_string(inits) + " referee before_kick_off)", client);
+        }
+        if (inits == 6) peer.send("(init l 4 before_kick_off)", client);
+        // The connected client's first datagram (its answer to the time_over below) ends it.
+        peer.send("(hear 7 referee time_over)", client);
+        return inits;
+    });
+    ClientOptions o;
+    o.port = init_port.port();
+    o.init_attempts = 3;
+    o.init_first_wait_ms = 50;
+    o.init_max_wait_ms = 1000;  // 3 unanswered attempts: 50 + 100 + 200 = 350 ms
+    int messages = 0, decisions = 0;
+    std::optional<ShutdownReason> reason;
+    int unum = 0;
+    const ClientExit exit = runClient(o, [&](const core::msg::InitReply& r) {
+        unum = r.unum;
+        auto b = std::make_unique<StubBrain>();
+        b->messages = &messages;
+        b->decisions = &decisions;
+        b->reason = &reason;
+        return b;
+    });
+    EXPECT_EQ(server.get(), 6);
+    EXPECT_EQ(exit, ClientExit::Finished);
+    EXPECT_EQ(unum, 4);
+    // The init reply, the five hears before it, the time_over.
+    EXPECT_EQ(messages, 7);
+}
+
 // The server answers the init, then falls silent: after server_wait_seconds the client
 // shuts the brain down (ServerSilent) and ends with ServerSilent (exit status 2).
 TEST(AgentClient, SilentServerEndsWithServerSilent) {
