@@ -76,10 +76,12 @@ void PlayerBrain::act(ActionEffector& out) {
     if (body) out.setBody(*body);
     if (!say_.empty()) out.say(say_);
     say_.clear();
-    out.setNeck(skills::neckScan(w, skills::bodyAfter(w, body)));
-    // Synch see: the normal view (a see every second cycle) unless something else is set.
-    if (std::abs(worldModel().viewHalfAngleRad() - core::deg2rad(60.0)) > 0.01)
-        out.setView(skills::viewFor(w));
+    const double view_half = worldModel().viewHalfAngleRad();
+    out.setNeck(skills::neckScan(w, skills::bodyAfter(w, body), 2, skills::seePeriodCycles(view_half)));
+    // Synch see: the normal view (a see every second cycle), wide with the ball far.
+    const core::cmd::ChangeView view = skills::viewFor(w, config().wide_view_beyond_m);
+    const double want_half = view.width == core::cmd::ViewWidth::Wide ? 90.0 : 60.0;
+    if (std::abs(view_half - core::deg2rad(want_half)) > 0.01) out.setView(view);
 }
 
 PlayerBrain::Claim PlayerBrain::heardClaim() const {

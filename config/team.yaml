@@ -30,6 +30,10 @@ client:
   # halves as it nears the focus point, so the ball and the players around it are measured
   # better. true | false.
   focus_on_ball: false
+  # Field players take the wide view (180 degrees, a see every third cycle instead of the
+  # normal view's 120 degrees every second) while the ball is further than this (m): more
+  # of the players around them, the ball a cycle staler. 0: always the normal view. 0..200.
+  wide_view_beyond_m: 0
 
 roles:
   # Who goes for the ball (thesis 3.5.1): score = intercept cycles - weight * position value,

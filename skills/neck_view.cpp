@@ -27,7 +27,8 @@ core::cmd::TurnNeck neckToPoint(const WorldView& w, double body_after, const Vec
     return neckCommand(neck - w.self.neck_rad);
 }
 
-core::cmd::TurnNeck neckScan(const WorldView& w, double body_after, int ball_max_age) {
+core::cmd::TurnNeck neckScan(const WorldView& w, double body_after, int ball_max_age,
+                             int see_period_cycles) {
     const core::ServerParams& sp = w.params();
     const bool near = w.ball.known && w.ballDist() < 15.0;
     if (!w.ball.known || w.ball.pos_age_cycles > ball_max_age || near) {
@@ -37,9 +38,9 @@ core::cmd::TurnNeck neckScan(const WorldView& w, double body_after, int ball_max
         }
     }
     // Sweep: with the 120 degree view, neck -90, 0, +90, 0 covers the whole half-plane ahead
-    // and beside in four sees.
+    // and beside in four sees (with the 180 degree view, all around).
     const double lo = core::deg2rad(sp.minneckang), hi = core::deg2rad(sp.maxneckang);
-    const int phase = (w.time / 2) % 4;  // a see every second cycle
+    const int phase = (w.time / std::max(1, see_period_cycles)) % 4;
     const double targets[4] = {lo, 0.0, hi, 0.0};
     const double neck = std::clamp(targets[phase], lo, hi);
     return neckCommand(neck - w.self.neck_rad);
@@ -65,10 +66,16 @@ std::optional<core::cmd::ChangeFocus> focusOn(const WorldView& w, double body_af
     return core::cmd::ChangeFocus{ddist, core::rad2deg(ddir)};
 }
 
-core::cmd::ChangeView viewFor(const WorldView&) {
+core::cmd::ChangeView viewFor(const WorldView& w, double wide_beyond_m) {
     core::cmd::ChangeView v;
-    v.width = core::cmd::ViewWidth::Normal;
+    const bool far = wide_beyond_m > 0.0 && w.ball.known && w.ballDist() > wide_beyond_m;
+    v.width = far ? core::cmd::ViewWidth::Wide : core::cmd::ViewWidth::Normal;
     return v;
+}
+
+int seePeriodCycles(double view_half_rad) {
+    if (view_half_rad < core::deg2rad(50.0)) return 1;
+    return view_half_rad < core::deg2rad(75.0) ? 2 : 3;
 }
 
 }  // namespace fuzzball::skills

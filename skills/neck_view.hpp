@@ -15,8 +15,9 @@ core::cmd::TurnNeck neckToPoint(const WorldView& w, double body_after_rad, const
 
 // Neck_ScanField / Neck_TurnToBallOrScan: look at the ball when its estimate is older than
 // `ball_max_age` cycles or it is near (within 15 m), otherwise sweep the neck between its
-// limits, one view width per see.
-core::cmd::TurnNeck neckScan(const WorldView& w, double body_after_rad, int ball_max_age = 2);
+// limits, one view width per see (a see every `see_period_cycles`).
+core::cmd::TurnNeck neckScan(const WorldView& w, double body_after_rad, int ball_max_age = 2,
+                             int see_period_cycles = 2);
 
 // Neck angle (relative to the body) after this cycle's turn_neck, within the neck's range.
 double neckAfter(const WorldView& w, const core::cmd::TurnNeck& neck);
@@ -30,7 +31,12 @@ std::optional<core::cmd::ChangeFocus> focusOn(const WorldView& w, double body_af
                                               const Vec2& point);
 
 // View_Normal: the 120 degree view in synch-see mode (see every second cycle); wide (180,
-// every third) when the ball is far and the field matters more than the ball's freshness.
-core::cmd::ChangeView viewFor(const WorldView& w);
+// every third) when the ball is known to be further than `wide_beyond_m` (0: never), where
+// the field matters more than the ball's freshness.
+core::cmd::ChangeView viewFor(const WorldView& w, double wide_beyond_m);
+
+// Cycles between two sees in synch-see mode for a view half angle: narrow (45 degrees) 1,
+// normal (60) 2, wide (90) 3.
+int seePeriodCycles(double view_half_rad);
 
 }  // namespace fuzzball::skills

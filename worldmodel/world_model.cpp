@@ -29,14 +29,15 @@ bool kickAllowed(PlayMode m) {
 }
 
 double viewHalfAngle(core::msg::ViewWidth w, const core::ServerParams& sp) {
-    // Synch see (v18+): narrow 60, normal 120, wide 180 degrees in total.
-    const double normal = sp.visible_angle * 4.0 / 3.0;
+    // Synch see (v18+): narrow 60, normal 120, wide 180 degrees in total (visible_angle
+    // x 2/3, 4/3, 2).
+    const double va = sp.visible_angle;
     switch (w) {
-        case core::msg::ViewWidth::Narrow: return core::deg2rad(normal / 4.0);
-        case core::msg::ViewWidth::Normal: return core::deg2rad(normal / 2.0);
-        case core::msg::ViewWidth::Wide: return core::deg2rad(normal);
+        case core::msg::ViewWidth::Narrow: return core::deg2rad(va / 3.0);
+        case core::msg::ViewWidth::Normal: return core::deg2rad(va * 2.0 / 3.0);
+        case core::msg::ViewWidth::Wide: return core::deg2rad(va);
     }
-    return core::deg2rad(normal / 2.0);
+    return core::deg2rad(va * 2.0 / 3.0);
 }
 
 }  // namespace

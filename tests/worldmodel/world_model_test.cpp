@@ -49,6 +49,21 @@ TEST(worldmodel_WorldModel, MoveInBeforeKickOffPlacesUsInOurFrame) {
     EXPECT_NEAR(wm.self().pos.y(), -5.0, 1e-9);
 }
 
+// The view width of sense_body sets the half angle that decides what a see can show: in
+// synch-see mode 30, 60 and 90 degrees (60, 120, 180 in all, as the server's visual sensor).
+TEST(worldmodel_WorldModel, TheViewWidthGivesTheSynchSeeHalfAngle) {
+    WorldModel wm;
+    ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
+    const std::string sb = kSenseBody0;
+    for (const auto& [width, half_deg] :
+         {std::pair{"narrow", 30.0}, std::pair{"normal", 60.0}, std::pair{"wide", 90.0}}) {
+        std::string m = sb;
+        m.replace(m.find("high normal"), 11, std::string("high ") + width);
+        ASSERT_TRUE(wm.onMessage(m).ok());
+        EXPECT_NEAR(core::rad2deg(wm.viewHalfAngleRad()), half_deg, 1e-9) << width;
+    }
+}
+
 TEST(worldmodel_WorldModel, FullstateIsTruth) {
     WorldModel wm;
     ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
