@@ -114,6 +114,12 @@ dribble:
   # instead of 9; vectors learned without it do not load with it). false: the thesis's two.
   field_position: false
   field_x_m: [-35, 35]
+  # true: one more variable (after the ball's x, if that is on), the distance from the ball
+  # to the nearest opponent the player knows, labels at 1 (pressed), 5 and 9 m (free), so a
+  # direction can be worth more when nobody is near (x3 states; vectors learned without it
+  # do not load with it). false: without it.
+  pressure: false
+  pressure_m: [1, 9]
 
 shoot:
   # Shooting is a candidate only within 40 m of the goal: a full-power shot from farther

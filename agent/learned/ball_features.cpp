@@ -117,9 +117,16 @@ Candidate dribbleCandidate(const skills::WorldView& w, const DribbleConfig& c, d
     k.action = static_cast<std::size_t>(index);
     k.target = me + core::polar(c.look_ahead_m, dir);
     k.dir_rad = dir;
-    // The ball's x is read only with field_position.
     k.crisp = {static_cast<double>(coneCount(w, me, k.target, core::deg2rad(c.cone_deg), 0.0)),
-               std::abs(core::rad2deg(core::normalizeAngle(dir - to_goal))), w.ball.pos.x()};
+               std::abs(core::rad2deg(core::normalizeAngle(dir - to_goal))), 0.0, 0.0};
+    // The optional variables follow in order; the state space reads as many as it has.
+    std::size_t next = 2;
+    if (c.field_position) k.crisp[next++] = w.ball.pos.x();
+    if (c.pressure) {
+        // No opponent known: as free as the variable's far label.
+        const wm::PlayerState* o = w.nearestOpponent(w.ball.pos);
+        k.crisp[next] = o ? (o->pos - w.ball.pos).norm() : c.pressure_m.max;
+    }
     return k;
 }
 

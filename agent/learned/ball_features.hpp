@@ -5,7 +5,8 @@
 //           cone to the target, distance to it, its x minus ours;
 //   dribble 8 directions 45 degrees apart starting with -y: opponents in a 45-degree cone
 //           to the point 10 m away, angle between the direction and the path to the goal
-//           (and, with dribble.field_position, the ball's x);
+//           (then, with dribble.field_position, the ball's x; with dribble.pressure, the
+//           distance from the ball to the nearest opponent);
 //   shoot   7 points on the back of the goal (y = 0, 2, -2, 4, -4, 6, -6): opponents in a
 //           15-degree cone to the point, |y of the point - y of their goalie|, distance.
 // Pure functions with no allocation once the output vectors have grown.
@@ -30,7 +31,7 @@ struct Candidate {
     core::Vec2 target{0.0, 0.0};
     double dir_rad = 0.0;   // direction from the ball to the target
     double end_speed = -1;  // pass: arrival speed the evaluator chose (< 0: the skill's)
-    std::array<double, 3> crisp{0.0, 0.0, 0.0};  // the state variables, in the order above
+    std::array<double, 4> crisp{0.0, 0.0, 0.0, 0.0};  // the state variables, in the order above
 };
 
 // Direction of dribble candidate i: -90 degrees (the -y direction) + i * 45 degrees.

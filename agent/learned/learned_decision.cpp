@@ -32,6 +32,8 @@ FuzzyStateSpace spaceOf(Activity a, const LearningConfig& c) {
                 FuzzyVariable("goal_angle_deg", c.dribble.goal_angle_deg.min, c.dribble.goal_angle_deg.max, l)};
             if (c.dribble.field_position)
                 v.emplace_back("field_x_m", c.dribble.field_x_m.min, c.dribble.field_x_m.max, l);
+            if (c.dribble.pressure)
+                v.emplace_back("pressure_m", c.dribble.pressure_m.min, c.dribble.pressure_m.max, l);
             return FuzzyStateSpace(std::move(v));
         }
         default:

@@ -105,7 +105,8 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
     const YAML::Node d = r.child(root, "", "dribble", false);
     r.onlyKeys(d, "dribble", {"cone_deg", "look_ahead_m", "off_pitch_check_m", "opponents",
                               "goal_angle_deg", "safe_margin_cycles", "max_goal_angle_deg",
-                              "unsafe_when_none_safe", "field_position", "field_x_m"});
+                              "unsafe_when_none_safe", "field_position", "field_x_m",
+                              "pressure", "pressure_m"});
     r.number(d, "dribble", "cone_deg", c.dribble.cone_deg, 1, 180);
     r.number(d, "dribble", "look_ahead_m", c.dribble.look_ahead_m, 1, 50);
     r.number(d, "dribble", "off_pitch_check_m", c.dribble.off_pitch_check_m, 0, 50);
@@ -116,6 +117,8 @@ core::Result<LearningConfig> loadLearningConfig(const std::string& path) {
     range(r, d, "dribble", "goal_angle_deg", c.dribble.goal_angle_deg, 0, 180);
     r.boolean(d, "dribble", "field_position", c.dribble.field_position);
     range(r, d, "dribble", "field_x_m", c.dribble.field_x_m, -52.5, 52.5);
+    r.boolean(d, "dribble", "pressure", c.dribble.pressure);
+    range(r, d, "dribble", "pressure_m", c.dribble.pressure_m, 0, 120);
 
     const YAML::Node s = r.child(root, "", "shoot", false);
     r.onlyKeys(s, "shoot", {"max_distance_m", "cone_deg", "goal_x_m", "point_spacing_m",

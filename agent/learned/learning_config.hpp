@@ -48,6 +48,8 @@ struct DribbleConfig {
     Range goal_angle_deg{0.0, 180.0};
     bool field_position = false;       // a third variable: the ball's x (27 states instead of 9)
     Range field_x_m{-35.0, 35.0};
+    bool pressure = false;             // one more variable: the nearest opponent's distance
+    Range pressure_m{1.0, 9.0};
 };
 
 struct ShootConfig {

@@ -214,6 +214,30 @@ TEST(LearnedDecision, FieldPositionKeepsWhatADribbleLearnsToItsPartOfThePitch) {
     expectVector(d->learner(Activity::Dribble).vectors().q, qAfter(mu, -30.0, 0.0));
 }
 
+// With pressure the dribble state has the nearest opponent's distance to the ball as a third
+// variable: a loss with an opponent 3 m away updates each state by memberships that weigh
+// that distance (1 m label 0.5, 5 m label 0.5, 9 m label 0), and Q still starts at the
+// initial return.
+TEST(LearnedDecision, PressureKeepsWhatADribbleLearnsToHowNearTheOpponentIs) {
+    LearningConfig c = qConfig();
+    c.dribble.pressure = true;
+    Scene s;
+    s.at(Vec2(0, 5));
+    s.opponent(Vec2(-3, 5));  // 3 m behind the dribbler: in the cone of direction 6 only
+    auto d = make(c);
+    const BallDecision b = play(*d, s, 300);
+    ASSERT_EQ(b.activity, Activity::Dribble);
+    EXPECT_NEAR(b.value, 20.0, 1e-9);
+    ASSERT_EQ(d->learner(Activity::Dribble).vectors().q.size(), 27u);
+    s.time(303);
+    s.owner(BallOwner::Opponent, 1);
+    d->observe(s.ctx());
+    double angle = std::abs(-90.0 + 45.0 * b.candidate - std::atan2(-5.0, 52.5) * 180.0 / M_PI);
+    if (angle > 180.0) angle = 360.0 - angle;
+    const double cone = b.candidate == 6 ? 1.0 : 0.0;
+    const std::vector<double> mu = muOf({labels3(cone, 0, 2), labels3(angle, 0, 180), labels3(3, 1, 9)});
+    expectVector(d->learner(Activity::Dribble).vectors().q, qAfter(mu, -30.0, 0.0));
+}
 
 TEST(LearnedDecision, AChoiceThatWasNotKickedStartsNoPossession) {
     Scene s;
