@@ -57,6 +57,7 @@ public:
             return setup_failed_ ? ClientExit::SetupFailed : ClientExit::NoServer;
         }
         io_.restart();
+        last_heard_ = Clock::now();
         armSilence();
         receive();
         io_.run();
@@ -229,10 +230,22 @@ private:
             });
     }
 
-    void armSilence() {
-        silence_.expires_after(std::chrono::seconds(std::max(1, opt_.server_wait_seconds)));
+    // The silence timer is armed once and, when it fires, re-armed for the rest of the wait
+    // after the last datagram: re-arming it for every datagram would cost a timerfd system
+    // call each (a player gets 5-6 datagrams a cycle).
+    void armSilence() { armSilenceUntil(Clock::now() + silenceWait()); }
+    Clock::duration silenceWait() const {
+        return std::chrono::seconds(std::max(1, opt_.server_wait_seconds));
+    }
+    void armSilenceUntil(Clock::time_point when) {
+        silence_.expires_at(when);
         silence_.async_wait([this](boost::system::error_code ec) {
             if (ec || done_) return;
+            const Clock::time_point quiet_until = last_heard_ + silenceWait();
+            if (Clock::now() < quiet_until) {
+                armSilenceUntil(quiet_until);
+                return;
+            }
             log_->error("the server at {}:{} has sent nothing for {} s (client.server_wait_seconds): "
                         "it has gone away; saving and leaving",
                         opt_.host, opt_.port, opt_.server_wait_seconds);
@@ -243,7 +256,7 @@ private:
 
     // ---- the cycle loop ----------------------------------------------------------------
     void handle(std::string_view datagram) {
-        armSilence();
+        last_heard_ = Clock::now();
         const size_t nul = datagram.find('\0');
         if (nul != std::string_view::npos) datagram = datagram.substr(0, nul);
         auto parsed = core::parseServerMessage(datagram);
@@ -299,9 +312,10 @@ private:
     void decideAndSend(bool with_done) {
         pending_time_.reset();
         effector_.clear();
-        const uint64_t t0 = threadCpuNs();
+        // The CPU clocks are system calls (no vDSO): read only when measuring.
+        const uint64_t t0 = stats_ ? threadCpuNs() : 0;
         if (!time_over_) brain_->decide(effector_);
-        const uint64_t t1 = threadCpuNs();
+        const uint64_t t1 = stats_ ? threadCpuNs() : 0;
         for (const std::string& alone : effector_.aloneDatagrams()) sendToPeer(alone);
         std::string out = effector_.datagram();
         if (with_done) out += "(done)";
@@ -358,6 +372,7 @@ private:
     bool done_ = false;
     std::optional<int> pending_time_;
     uint64_t last_cpu_ns_ = 0;
+    Clock::time_point last_heard_ = Clock::now();
     ClientExit exit_ = ClientExit::Finished;
 };
 
