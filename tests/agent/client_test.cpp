@@ -247,6 +247,45 @@ TEST(AgentClient, SilentServerEndsWithServerSilent) {
     EXPECT_EQ(decisions, 0);
 }
 
+// A server that keeps talking is not silent, however long the game: with
+// server_wait_seconds 1 it sends a hear every 200 ms for 2.4 s, then time_over. The client
+// stays (its silence timer, armed once, finds the last datagram recent each time it fires)
+// and ends with the time over, having handed the brain every message.
+TEST(AgentClient, AServerThatKeepsTalkingIsNotSilent) {
+    UdpSocket init_port, peer;
+    ASSERT_TRUE(init_port.ok() && peer.ok());
+    auto server = std::async(std::launch::async, [&]() {
+        sockaddr_in client{};
+        const auto init = init_port.receive(&client);
+        if (!init || init->rfind("(init ", 0) != 0) return;
+        peer.send("(init l 3 before_kick_off)", client);
+        for (int i = 1; i <= 12; ++i) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+            peer.send("(hear " + std::to_string(i) + " referee before_kick_off)", client);
+        }
+        peer.send("(hear 13 referee time_over)", client);
+    });
+    ClientOptions o;
+    o.port = init_port.port();
+    o.server_wait_seconds = 1;
+    int messages = 0, decisions = 0;
+    std::optional<ShutdownReason> reason;
+    const auto t0 = std::chrono::steady_clock::now();
+    const ClientExit exit = runClient(o, [&](const core::msg::InitReply&) {
+        auto b = std::make_unique<StubBrain>();
+        b->messages = &messages;
+        b->decisions = &decisions;
+        b->reason = &reason;
+        return b;
+    });
+    server.get();
+    EXPECT_EQ(exit, ClientExit::Finished);
+    ASSERT_TRUE(reason);
+    EXPECT_EQ(*reason, ShutdownReason::TimeOver);
+    EXPECT_EQ(messages, 14);  // the init reply, 12 hears, the time_over
+    EXPECT_GE(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(2400));
+}
+
 // A sense_body of cycle `time` (the fields the parser wants).
 std::string senseBody(int time) {
     return "(sense_body " + std::to_string(time) +
