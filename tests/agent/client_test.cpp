@@ -74,6 +74,24 @@ struct StubBrain : Brain {
     void shutdown(ShutdownReason r) override { *reason = r; }
 };
 
+// What the stub brains of one client counted, and the factory that makes them.
+struct Tally {
+    int messages = 0;
+    int decisions = 0;
+    int unum = 0;  // from the init reply
+    std::optional<ShutdownReason> reason;
+};
+BrainFactory stubs(Tally& t) {
+    return [&t](const core::msg::InitReply& init) {
+        t.unum = init.unum;
+        auto b = std::make_unique<StubBrain>();
+        b->messages = &t.messages;
+        b->decisions = &t.decisions;
+        b->reason = &t.reason;
+        return b;
+    };
+}
+
 bool endsWith(const std::string& s, const std::string& tail) {
     std::string t = s;
     while (!t.empty() && t.back() == '\0') t.pop_back();
@@ -116,18 +134,11 @@ TEST(AgentClient, ErrorAndWarningRepliesAreNotFatal) {
     ClientOptions o;
     o.port = init_port.port();
     o.server_wait_seconds = 3;
-    int messages = 0, decisions = 0;
-    std::optional<ShutdownReason> reason;
+    Tally t;
     ClientStats stats;
     const ClientExit exit = runClient(
         o,
-        [&](const core::msg::InitReply&) {
-            auto b = std::make_unique<StubBrain>();
-            b->messages = &messages;
-            b->decisions = &decisions;
-            b->reason = &reason;
-            return b;
-        },
+        stubs(t),
         &stats);
     const std::vector<std::string> got = server.get();
 
@@ -136,13 +147,13 @@ TEST(AgentClient, ErrorAndWarningRepliesAreNotFatal) {
     for (size_t i = 0; i < 4; ++i)
         EXPECT_TRUE(endsWith(got[i], "(turn 10)(done)")) << "answer to think " << i << ": " << got[i];
     EXPECT_TRUE(endsWith(got[4], "(bye)")) << got[4];
-    EXPECT_EQ(decisions, 4);
+    EXPECT_EQ(t.decisions, 4);
     EXPECT_EQ(stats.errors, 2);
     EXPECT_EQ(stats.warnings, 2);
     // Every message reached the brain: the init reply, 4 thinks, 4 replies, the hear.
-    EXPECT_EQ(messages, 10);
-    ASSERT_TRUE(reason);
-    EXPECT_EQ(*reason, ShutdownReason::TimeOver);
+    EXPECT_EQ(t.messages, 10);
+    ASSERT_TRUE(t.reason);
+    EXPECT_EQ(*t.reason, ShutdownReason::TimeOver);
 }
 
 // Nobody answers the init (a socket that reads and never replies): the client sends its
@@ -199,22 +210,13 @@ TEST(AgentClient, AServerThatAlreadySpeaksToUsGetsTheInitUntilItsReplyComes) {
     o.init_attempts = 3;
     o.init_first_wait_ms = 50;
     o.init_max_wait_ms = 1000;  // 3 unanswered attempts: 50 + 100 + 200 = 350 ms
-    int messages = 0, decisions = 0;
-    std::optional<ShutdownReason> reason;
-    int unum = 0;
-    const ClientExit exit = runClient(o, [&](const core::msg::InitReply& r) {
-        unum = r.unum;
-        auto b = std::make_unique<StubBrain>();
-        b->messages = &messages;
-        b->decisions = &decisions;
-        b->reason = &reason;
-        return b;
-    });
+    Tally t;
+    const ClientExit exit = runClient(o, stubs(t));
     EXPECT_EQ(server.get(), 6);
     EXPECT_EQ(exit, ClientExit::Finished);
-    EXPECT_EQ(unum, 4);
+    EXPECT_EQ(t.unum, 4);
     // The init reply, the five hears before it, the time_over.
-    EXPECT_EQ(messages, 7);
+    EXPECT_EQ(t.messages, 7);
 }
 
 // The server answers the init, then falls silent: after server_wait_seconds the client
@@ -230,21 +232,14 @@ TEST(AgentClient, SilentServerEndsWithServerSilent) {
     ClientOptions o;
     o.port = init_port.port();
     o.server_wait_seconds = 1;
-    int messages = 0, decisions = 0;
-    std::optional<ShutdownReason> reason;
-    const ClientExit exit = runClient(o, [&](const core::msg::InitReply&) {
-        auto b = std::make_unique<StubBrain>();
-        b->messages = &messages;
-        b->decisions = &decisions;
-        b->reason = &reason;
-        return b;
-    });
+    Tally t;
+    const ClientExit exit = runClient(o, stubs(t));
     server.get();
     EXPECT_EQ(exit, ClientExit::ServerSilent);
     EXPECT_EQ(static_cast<int>(exit), 2);
-    ASSERT_TRUE(reason);
-    EXPECT_EQ(*reason, ShutdownReason::ServerSilent);
-    EXPECT_EQ(decisions, 0);
+    ASSERT_TRUE(t.reason);
+    EXPECT_EQ(*t.reason, ShutdownReason::ServerSilent);
+    EXPECT_EQ(t.decisions, 0);
 }
 
 // A server that keeps talking is not silent, however long the game: with
@@ -268,21 +263,14 @@ TEST(AgentClient, AServerThatKeepsTalkingIsNotSilent) {
     ClientOptions o;
     o.port = init_port.port();
     o.server_wait_seconds = 1;
-    int messages = 0, decisions = 0;
-    std::optional<ShutdownReason> reason;
+    Tally t;
     const auto t0 = std::chrono::steady_clock::now();
-    const ClientExit exit = runClient(o, [&](const core::msg::InitReply&) {
-        auto b = std::make_unique<StubBrain>();
-        b->messages = &messages;
-        b->decisions = &decisions;
-        b->reason = &reason;
-        return b;
-    });
+    const ClientExit exit = runClient(o, stubs(t));
     server.get();
     EXPECT_EQ(exit, ClientExit::Finished);
-    ASSERT_TRUE(reason);
-    EXPECT_EQ(*reason, ShutdownReason::TimeOver);
-    EXPECT_EQ(messages, 14);  // the init reply, 12 hears, the time_over
+    ASSERT_TRUE(t.reason);
+    EXPECT_EQ(*t.reason, ShutdownReason::TimeOver);
+    EXPECT_EQ(t.messages, 14);  // the init reply, 12 hears, the time_over
     EXPECT_GE(std::chrono::steady_clock::now() - t0, std::chrono::milliseconds(2400));
 }
 

@@ -193,37 +193,11 @@ TEST(LearnedDecision, TerritoryRewardsGroundKeptAndLossesNearOurGoal) {
     }
 }
 
-// With field_position the dribble state has the ball's x as a third variable: a loss in our
-// third updates only the states of our third, and Q still starts at the initial return.
-TEST(LearnedDecision, FieldPositionKeepsWhatADribbleLearnsToItsPartOfThePitch) {
-    LearningConfig c = qConfig();
-    c.dribble.field_position = true;
-    Scene s;
-    s.at(Vec2(-35, 5));
-    auto d = make(c);
-    const BallDecision b = play(*d, s, 300);
-    ASSERT_EQ(b.activity, Activity::Dribble);
-    EXPECT_NEAR(b.value, 20.0, 1e-9);
-    ASSERT_EQ(d->learner(Activity::Dribble).vectors().q.size(), 27u);
-    s.time(303);
-    s.owner(BallOwner::Opponent, 9);
-    d->observe(s.ctx());
-    double angle = std::abs(-90.0 + 45.0 * b.candidate - std::atan2(-5.0, 87.5) * 180.0 / M_PI);
-    if (angle > 180.0) angle = 360.0 - angle;
-    const std::vector<double> mu = muOf({labels3(0, 0, 2), labels3(angle, 0, 180), labels3(-35, -35, 35)});
-    expectVector(d->learner(Activity::Dribble).vectors().q, qAfter(mu, -30.0, 0.0));
-}
-
-// With pressure the dribble state has the nearest opponent's distance to the ball as a third
-// variable: a loss with an opponent 3 m away updates each state by memberships that weigh
-// that distance (1 m label 0.5, 5 m label 0.5, 9 m label 0), and Q still starts at the
-// initial return.
-TEST(LearnedDecision, PressureKeepsWhatADribbleLearnsToHowNearTheOpponentIs) {
-    LearningConfig c = qConfig();
-    c.dribble.pressure = true;
-    Scene s;
-    s.at(Vec2(0, 5));
-    s.opponent(Vec2(-3, 5));  // 3 m behind the dribbler: in the cone of direction 6 only
+// A dribble from `at` (the scene's opponents placed) with a third dribble variable whose
+// memberships at that moment are `third`; the dribble is lost 3 cycles later. Q starts at the
+// initial return, and the loss updates the 27 states by the memberships of all three.
+void expectALostDribbleUpdatesByThreeVariables(const LearningConfig& c, Scene& s, const Vec2& at,
+                                               const std::array<double, 3>& third) {
     auto d = make(c);
     const BallDecision b = play(*d, s, 300);
     ASSERT_EQ(b.activity, Activity::Dribble);
@@ -232,11 +206,41 @@ TEST(LearnedDecision, PressureKeepsWhatADribbleLearnsToHowNearTheOpponentIs) {
     s.time(303);
     s.owner(BallOwner::Opponent, 1);
     d->observe(s.ctx());
-    double angle = std::abs(-90.0 + 45.0 * b.candidate - std::atan2(-5.0, 52.5) * 180.0 / M_PI);
+    const double to_goal = std::atan2(-at.y(), 52.5 - at.x()) * 180.0 / M_PI;
+    double angle = std::abs(-90.0 + 45.0 * b.candidate - to_goal);
     if (angle > 180.0) angle = 360.0 - angle;
-    const double cone = b.candidate == 6 ? 1.0 : 0.0;
-    const std::vector<double> mu = muOf({labels3(cone, 0, 2), labels3(angle, 0, 180), labels3(3, 1, 9)});
+    const double dir = -90.0 + 45.0 * b.candidate;
+    int cone = 0;  // opponents within 22.5 degrees of the direction, up to 10 m away
+    for (const auto& o : s.view.opponents) {
+        const Vec2 rel = o.pos - at;
+        double off = std::abs(std::atan2(rel.y(), rel.x()) * 180.0 / M_PI - dir);
+        if (off > 180.0) off = 360.0 - off;
+        if (off <= 22.5 && rel.norm() <= 10.0) ++cone;
+    }
+    const std::vector<double> mu = muOf({labels3(cone, 0, 2), labels3(angle, 0, 180), third});
     expectVector(d->learner(Activity::Dribble).vectors().q, qAfter(mu, -30.0, 0.0));
+}
+
+// With field_position the dribble state has the ball's x as a third variable: a loss in our
+// third updates only the states of our third, and Q still starts at the initial return.
+TEST(LearnedDecision, FieldPositionKeepsWhatADribbleLearnsToItsPartOfThePitch) {
+    LearningConfig c = qConfig();
+    c.dribble.field_position = true;
+    Scene s;
+    s.at(Vec2(-35, 5));
+    expectALostDribbleUpdatesByThreeVariables(c, s, Vec2(-35, 5), labels3(-35, -35, 35));
+}
+
+// With pressure the dribble state has the nearest opponent's distance to the ball as a third
+// variable: a loss with an opponent 3 m away updates each state by memberships that weigh
+// that distance (1 m label 0.5, 5 m label 0.5, 9 m label 0).
+TEST(LearnedDecision, PressureKeepsWhatADribbleLearnsToHowNearTheOpponentIs) {
+    LearningConfig c = qConfig();
+    c.dribble.pressure = true;
+    Scene s;
+    s.at(Vec2(0, 5));
+    s.opponent(Vec2(-3, 5));  // 3 m behind the dribbler
+    expectALostDribbleUpdatesByThreeVariables(c, s, Vec2(0, 5), labels3(3, 1, 9));
 }
 
 TEST(LearnedDecision, AChoiceThatWasNotKickedStartsNoPossession) {
