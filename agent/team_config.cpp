@@ -135,8 +135,10 @@ void readStaminaAndGoalie(YamlReader& r, const YAML::Node& root, TeamConfig& c) 
     const YAML::Node g = r.child(root, "", "goalie", false);
     r.onlyKeys(g, "goalie", {"line_depth_m", "guard_advance_share", "guard_max_depth_m",
                              "face_ball_within_m", "face_ball_tolerance_deg", "max_advance_m", "leave_goal_margin_cycles",
-                             "kick_out_wait_cycles", "watch_ball_within_m", "no_recatch_cycles"});
+                             "kick_out_wait_cycles", "watch_ball_within_m", "no_recatch_cycles",
+                             "rush_within_m"});
     r.integer(g, "goalie", "no_recatch_cycles", c.goalie.no_recatch_cycles, 0, 100);
+    r.number(g, "goalie", "rush_within_m", c.goalie.rush_within_m, 0, 20.0);
     r.number(g, "goalie", "line_depth_m", c.goalie.line_depth_m, 0, 5.5);
     r.number(g, "goalie", "guard_advance_share", c.goalie.guard_advance_share, 0, 1);
     r.number(g, "goalie", "guard_max_depth_m", c.goalie.guard_max_depth_m, 0, 16.0);

@@ -58,6 +58,7 @@ struct GoalieParams {
     int kick_out_wait_cycles = 20;    // after a catch: wait (teammates spread) before kicking
     double watch_ball_within_m = 35.0;  // narrow view on the ball this near our goal
     int no_recatch_cycles = 10;       // no catch this soon after our own kick
+    double rush_within_m = 0.0;       // go for an opponent's ball this near our goal (0: never)
 };
 
 // Stamina kept in reserve by each kind of run (the dash power falls below it): above the

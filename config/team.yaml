@@ -196,6 +196,10 @@ goalie:
   # No catch within this many cycles of the goalie's own kick while nobody else touched the
   # ball (a weak kick out would be caught again and again); it clears the ball instead.
   no_recatch_cycles: 10
+  # An opponent with the ball at his feet this near (m) our goal centre, inside our penalty
+  # area, with nobody of ours there before the goalie: the goalie runs at the ball (a shorter
+  # shot angle, and a catch when a dribble kick brings the ball within reach). 0: never. 0..20.
+  rush_within_m: 0
 
 coach:
   # fuzzball-coach (the online coach) gives every player a heterogeneous type before the

@@ -191,6 +191,10 @@ std::optional<skills::BodyCommand> GoalieBrain::playOn() {
     // (a teammate who gets there first plays it, and the goal is not left empty for it).
     const skills::InterceptPlan mine = skills::selfIntercept(w);
     const int opp_best = w.intercepts().opponentCycles();
+    if (rushes(mine)) {
+        setActivity("rush");
+        return skills::interceptCommand(w, 0.0);
+    }
     if (mine.reachable && field::inOurPenaltyArea(mine.point, 0.5) &&
         (mine.point - Vec2(-field::kHalfLength, 0.0)).norm() <= config().goalie.max_advance_m + 4.0 &&
         mine.cycles + config().goalie.leave_goal_margin_cycles < opp_best &&
@@ -199,6 +203,17 @@ std::optional<skills::BodyCommand> GoalieBrain::playOn() {
         return skills::interceptCommand(w, config().stamina.chase_reserve);
     }
     return guard();
+}
+
+// An opponent has the ball near our goal (at his feet: he plays it next cycle) and nobody of
+// ours gets there before the goalie: it runs at the ball, narrowing the shot and catching
+// the ball the moment a dribble kick brings it within reach.
+bool GoalieBrain::rushes(const skills::InterceptPlan& mine) const {
+    const skills::WorldView& w = view();
+    const double within = config().goalie.rush_within_m;
+    if (within <= 0.0 || !mine.reachable || w.intercepts().opponentCycles() > 1) return false;
+    if ((w.ball.pos - Vec2(-field::kHalfLength, 0.0)).norm() > within) return false;
+    return field::inOurPenaltyArea(w.ball.pos, 0.0) && mine.cycles <= w.intercepts().teammateCycles();
 }
 
 std::optional<skills::BodyCommand> GoalieBrain::guard() {

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "agent/agent_base.hpp"
+#include "skills/body_intercept.hpp"
 #include "skills/commands.hpp"
 
 namespace fuzzball::goalie {
@@ -36,6 +37,7 @@ private:
     std::optional<skills::BodyCommand> playOn();
     std::optional<skills::BodyCommand> kickOut(bool after_catch);
     std::optional<skills::BodyCommand> tryCatch();
+    bool rushes(const skills::InterceptPlan& mine) const;
     std::optional<skills::BodyCommand> guard();
     double catchReach() const;
     void lookAtBall(agent::ActionEffector& out, const std::optional<skills::BodyCommand>& body);

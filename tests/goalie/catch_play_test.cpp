@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "core/field.hpp"
@@ -28,8 +29,9 @@ constexpr int kGoalieIndex = 0;  // left 1 in the server's player table
 // trainer, after the kick-off wait; the referee is on, its drop_ball_time the default one.
 class GoalieCatchScene {
 public:
-    explicit GoalieCatchScene(unsigned seed)
+    explicit GoalieCatchScene(unsigned seed, double rush_within_m = -1.0)
         : game_(options(seed)), config_(test::shippedTeamConfig()) {
+        if (rush_within_m >= 0.0) config_.goalie.rush_within_m = rush_within_m;
         agent::AgentSetup setup;
         setup.config = config_;
         setup.team = kUs;
@@ -207,6 +209,63 @@ TEST(GoalieKickOut, AfterACatchTheBallGoesToTheFreeTeammate) {
     EXPECT_LT(kicked_at - caught_at, w.sp.drop_ball_time);
     EXPECT_LE(kicked_at - caught_at, s.config().goalie.kick_out_wait_cycles + 5);
     EXPECT_LT(closest, 2.5);
+}
+
+// An opponent dribbles at our goal from 16 m, the ball kept 0.6 m in front of him (the
+// trainer carries it: a dribble as tight as helios-base's), and shoots from 8 m. How near the
+// goal he got with the ball, and whether the goalie caught it first.
+struct DribbleOutcome {
+    bool caught = false;
+    double closest_to_goal_m = 1e9;  // the ball's nearest approach before the shot
+    double goalie_furthest_m = 0.0;  // the goalie's furthest point from the goal centre
+};
+
+DribbleOutcome dribbleAtGoal(GoalieCatchScene& s) {
+    s.trainer("(change_mode play_on)");
+    s.move(kUs, 1, Vec2(-50.0, 0.0), 0.0);
+    s.move(kUs, 2, Vec2(-10.0, -30.0), 0.0);
+    s.move(kThem, 1, Vec2(-36.0, 2.0), 180.0);
+    const server::World& w = s.world();
+    const Vec2 goal(-core::field::kHalfLength, 0.0);
+    const server::Player* opp = test::findPlayer(w, server::Side::Right, 1);
+    const server::Player& goalie = w.players[kGoalieIndex];
+    DribbleOutcome r;
+    bool shot = false;
+    for (int c = 0; c < 60 && !r.caught && w.mode == PlayMode::PlayOn; ++c) {
+        if (!shot) {
+            const Vec2 ball = opp->body.pos + Vec2(-0.6, 0.0);
+            r.closest_to_goal_m = std::min(r.closest_to_goal_m, (ball - goal).norm());
+            char m[96];
+            std::snprintf(m, sizeof m, "(move (ball) %.3f %.3f)", ball.x(), ball.y());
+            s.trainer(m);
+            shot = (ball - goal).norm() < 8.0;
+            const double dir = core::rad2deg(core::normalizeAngle(core::angleOf(goal - ball) - opp->body.body));
+            std::snprintf(m, sizeof m, shot ? "(kick 100 %.1f)" : "(dash 60)", dir);
+            s.scripted(kThem, m);
+        }
+        s.cycles(1);
+        r.goalie_furthest_m = std::max(r.goalie_furthest_m, (goalie.body.pos - goal).norm());
+        if (w.ball_holder == kGoalieIndex) r.caught = true;
+    }
+    return r;
+}
+
+// goalie.rush_within_m 12: the goalie runs at the dribbler once the ball is 12 m from the
+// goal and catches it before the shot; as shipped (0) he keeps his guard spot near the line
+// and the dribbler gets to shoot from 8 m.
+TEST(GoalieRush, TheGoalieTakesTheBallFromADribblerNearTheGoal) {
+    GoalieCatchScene rushing(3, 12.0);
+    const DribbleOutcome r = dribbleAtGoal(rushing);
+    std::printf("rushing: caught %d, the ball's nearest approach %.1f m, the goalie out to %.1f m\n",
+                r.caught, r.closest_to_goal_m, r.goalie_furthest_m);
+    EXPECT_TRUE(r.caught);
+    EXPECT_GT(r.closest_to_goal_m, 8.0) << "the dribbler got to shoot";
+    GoalieCatchScene guarding(3, 0.0);
+    const DribbleOutcome g = dribbleAtGoal(guarding);
+    std::printf("guarding: caught %d, the ball's nearest approach %.1f m, the goalie out to %.1f m\n",
+                g.caught, g.closest_to_goal_m, g.goalie_furthest_m);
+    EXPECT_LT(g.closest_to_goal_m, 8.0) << "the scripted dribbler did not reach his shot";
+    EXPECT_LT(g.goalie_furthest_m, r.goalie_furthest_m);
 }
 
 }  // namespace
