@@ -17,7 +17,9 @@ add_test(NAME scripts_compare_strength
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compare_strength_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME scripts_trace_passes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_passes_test.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(scripts_campaign_spec scripts_learning_samples scripts_reward_over_time scripts_compare_strength scripts_trace_passes PROPERTIES TIMEOUT 60)
+# The campaign check validates every shipped campaign file: 53 s on a loaded machine.
+set_tests_properties(scripts_campaign_spec PROPERTIES TIMEOUT 180)
+set_tests_properties(scripts_learning_samples scripts_reward_over_time scripts_compare_strength scripts_trace_passes PROPERTIES TIMEOUT 60)
 set_tests_properties(scripts_train_resume scripts_train_retry scripts_slurm_campaign PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 # Determinism (docs/training.md): a seeded game over UDP twice, against the scripted baseline
 # and against ourselves; a seeded campaign with --jobs 1 and --jobs 2.
