@@ -112,7 +112,7 @@ private:
                 wait_ms = first_ms;
             } else {
                 ++unanswered;
-                wait_ms = std::min(2 * wait_ms, std::max(wait_ms, opt_.init_max_wait_ms));
+                wait_ms = nextWaitMs(wait_ms);
             }
             if (unanswered >= std::max(1, opt_.init_attempts) || Clock::now() >= deadline) break;
         }
@@ -122,13 +122,15 @@ private:
         return false;
     }
 
-    // The time init_attempts unanswered attempts take: first, doubled up to the maximum.
+    // The wait after an unanswered one: doubled, up to init_max_wait_ms.
+    int nextWaitMs(int wait_ms) const {
+        return std::min(2 * wait_ms, std::max(wait_ms, opt_.init_max_wait_ms));
+    }
+    // The time init_attempts unanswered attempts take.
     int scheduleMs(int first_ms) const {
         int total = 0;
-        for (int a = 0, w = first_ms; a < std::max(1, opt_.init_attempts); ++a) {
+        for (int a = 0, w = first_ms; a < std::max(1, opt_.init_attempts); ++a, w = nextWaitMs(w))
             total += w;
-            w = std::min(2 * w, std::max(w, opt_.init_max_wait_ms));
-        }
         return total;
     }
 

@@ -76,12 +76,10 @@ void PlayerBrain::act(ActionEffector& out) {
     if (body) out.setBody(*body);
     if (!say_.empty()) out.say(say_);
     say_.clear();
-    const double view_half = worldModel().viewHalfAngleRad();
-    out.setNeck(skills::neckScan(w, skills::bodyAfter(w, body), 2, skills::seePeriodCycles(view_half)));
+    const core::msg::ViewWidth width = worldModel().viewWidth();
+    out.setNeck(skills::neckScan(w, skills::bodyAfter(w, body), 2, skills::seePeriodCycles(width)));
     // Synch see: the normal view (a see every second cycle), wide with the ball far.
-    const core::cmd::ChangeView view = skills::viewFor(w, config().wide_view_beyond_m);
-    const double want_half = view.width == core::cmd::ViewWidth::Wide ? 90.0 : 60.0;
-    if (std::abs(view_half - core::deg2rad(want_half)) > 0.01) out.setView(view);
+    if (auto v = skills::changeViewTo(skills::viewFor(w, config().wide_view_beyond_m), width)) out.setView(*v);
 }
 
 PlayerBrain::Claim PlayerBrain::heardClaim() const {

@@ -115,10 +115,8 @@ void GoalieBrain::lookAtBall(agent::ActionEffector& out, const std::optional<ski
     // so a shot's path is measured early; elsewhere the normal view sweeps the field.
     const bool near = w.ball.known && w.ball.pos_age_cycles <= 3 &&
                       (w.ball.pos - Vec2(-field::kHalfLength, 0.0)).norm() < config().goalie.watch_ball_within_m;
-    core::cmd::ChangeView v;
-    v.width = near ? core::cmd::ViewWidth::Narrow : core::cmd::ViewWidth::Normal;
-    const double want_half = core::deg2rad(near ? 30.0 : 60.0);
-    if (std::abs(worldModel().viewHalfAngleRad() - want_half) > 0.01) out.setView(v);
+    const auto want = near ? core::cmd::ViewWidth::Narrow : core::cmd::ViewWidth::Normal;
+    if (auto v = skills::changeViewTo(want, worldModel().viewWidth())) out.setView(*v);
     if (near) out.setNeck(skills::neckToPoint(w, body_after, w.ball.pos + w.ball.vel));
     else out.setNeck(skills::neckScan(w, body_after, 1));
 }

@@ -66,16 +66,27 @@ std::optional<core::cmd::ChangeFocus> focusOn(const WorldView& w, double body_af
     return core::cmd::ChangeFocus{ddist, core::rad2deg(ddir)};
 }
 
-core::cmd::ChangeView viewFor(const WorldView& w, double wide_beyond_m) {
-    core::cmd::ChangeView v;
+core::cmd::ViewWidth viewFor(const WorldView& w, double wide_beyond_m) {
     const bool far = wide_beyond_m > 0.0 && w.ball.known && w.ballDist() > wide_beyond_m;
-    v.width = far ? core::cmd::ViewWidth::Wide : core::cmd::ViewWidth::Normal;
+    return far ? core::cmd::ViewWidth::Wide : core::cmd::ViewWidth::Normal;
+}
+
+std::optional<core::cmd::ChangeView> changeViewTo(core::cmd::ViewWidth want, core::msg::ViewWidth now) {
+    const bool same = (want == core::cmd::ViewWidth::Narrow && now == core::msg::ViewWidth::Narrow) ||
+                      (want == core::cmd::ViewWidth::Normal && now == core::msg::ViewWidth::Normal) ||
+                      (want == core::cmd::ViewWidth::Wide && now == core::msg::ViewWidth::Wide);
+    if (same) return std::nullopt;
+    core::cmd::ChangeView v;
+    v.width = want;
     return v;
 }
 
-int seePeriodCycles(double view_half_rad) {
-    if (view_half_rad < core::deg2rad(50.0)) return 1;
-    return view_half_rad < core::deg2rad(75.0) ? 2 : 3;
+int seePeriodCycles(core::msg::ViewWidth width) {
+    switch (width) {
+        case core::msg::ViewWidth::Narrow: return 1;
+        case core::msg::ViewWidth::Wide: return 3;
+        default: return 2;
+    }
 }
 
 }  // namespace fuzzball::skills

@@ -2,6 +2,8 @@
 // the body, so the skill takes the body angle the cycle's body command will produce.
 #pragma once
 
+#include <optional>
+
 #include "skills/commands.hpp"
 #include "skills/world_view.hpp"
 
@@ -33,10 +35,12 @@ std::optional<core::cmd::ChangeFocus> focusOn(const WorldView& w, double body_af
 // View_Normal: the 120 degree view in synch-see mode (see every second cycle); wide (180,
 // every third) when the ball is known to be further than `wide_beyond_m` (0: never), where
 // the field matters more than the ball's freshness.
-core::cmd::ChangeView viewFor(const WorldView& w, double wide_beyond_m);
+core::cmd::ViewWidth viewFor(const WorldView& w, double wide_beyond_m);
 
-// Cycles between two sees in synch-see mode for a view half angle: narrow (45 degrees) 1,
-// normal (60) 2, wide (90) 3.
-int seePeriodCycles(double view_half_rad);
+// change_view to `want`, or nothing when the view (the last sense_body's) is that already.
+std::optional<core::cmd::ChangeView> changeViewTo(core::cmd::ViewWidth want, core::msg::ViewWidth now);
+
+// Cycles between two sees in synch-see mode: narrow 1, normal 2, wide 3.
+int seePeriodCycles(core::msg::ViewWidth width);
 
 }  // namespace fuzzball::skills

@@ -226,6 +226,7 @@ void WorldModel::onSenseBody(const core::msg::SenseBodyMessage& sb) {
     const bool moving = !frozenMode(cycle_closed_ ? commands_mode_ : play_mode_);
     if (new_step) step(moving);
     self_.onSenseBody(sb, new_step, commands_mode_, commands_, sp_, attackSign());
+    view_width_ = sb.view_width;
     view_half_angle_ = viewHalfAngle(sb.view_width, sp_);
     time_ = sb.time;
     if (new_step) {

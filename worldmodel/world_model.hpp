@@ -148,6 +148,7 @@ public:
     const ObservationModel& observationModel() const { return om_; }
     // Half of the current view angle (synch see: 30/60/90 degrees).
     double viewHalfAngleRad() const { return view_half_angle_; }
+    core::msg::ViewWidth viewWidth() const { return view_width_; }  // the last sense_body's
     // The latest see's localisation diagnostics.
     const PoseEstimate& lastPose() const { return last_pose_; }
 
@@ -189,6 +190,7 @@ private:
     int our_score_ = 0;
     int their_score_ = 0;
     double view_half_angle_ = core::deg2rad(60.0);
+    core::msg::ViewWidth view_width_ = core::msg::ViewWidth::Normal;
     int fullstate_time_ = -1;
     std::optional<HeardBall> heard_ball_;  // a teammate's kick, for the cycle it names
     FullstateParts fullstate_parts_;

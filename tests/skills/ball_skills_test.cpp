@@ -185,5 +185,25 @@ TEST(SkillsNeck, LooksAtANearBallWithinTheNeckRange) {
     EXPECT_NEAR(h.player().neck, core::kPi / 4, 1e-6);
 }
 
+// The view: normal unless wide_beyond_m is set and the ball is further; a change_view only
+// when the current width differs; the see period follows the width.
+TEST(SkillsView, WideWithTheBallFarAndAChangeOnlyWhenNeeded) {
+    PhysicsHarness h(false);
+    h.addPlayer(Vec2(0.0, 0.0), 0.0);
+    h.ball.pos = Vec2(30.0, 0.0);
+    auto w = h.view();
+    EXPECT_EQ(skills::viewFor(w, 0.0), core::cmd::ViewWidth::Normal);
+    EXPECT_EQ(skills::viewFor(w, 25.0), core::cmd::ViewWidth::Wide);
+    EXPECT_EQ(skills::viewFor(w, 35.0), core::cmd::ViewWidth::Normal);
+    EXPECT_FALSE(skills::changeViewTo(core::cmd::ViewWidth::Wide, core::msg::ViewWidth::Wide));
+    const auto v = skills::changeViewTo(core::cmd::ViewWidth::Wide, core::msg::ViewWidth::Normal);
+    ASSERT_TRUE(v);
+    EXPECT_EQ(v->width, core::cmd::ViewWidth::Wide);
+    EXPECT_TRUE(skills::changeViewTo(core::cmd::ViewWidth::Narrow, core::msg::ViewWidth::Normal));
+    EXPECT_EQ(skills::seePeriodCycles(core::msg::ViewWidth::Narrow), 1);
+    EXPECT_EQ(skills::seePeriodCycles(core::msg::ViewWidth::Normal), 2);
+    EXPECT_EQ(skills::seePeriodCycles(core::msg::ViewWidth::Wide), 3);
+}
+
 }  // namespace
 }  // namespace fuzzball
