@@ -38,6 +38,12 @@ void ActionEffector::say(const std::string& text) {
     other_.push_back(core::cmd::Say{text, true});
 }
 
+std::optional<std::string> ActionEffector::said() const {
+    for (const auto& c : other_)
+        if (const auto* s = std::get_if<core::cmd::Say>(&c)) return s->message;
+    return std::nullopt;
+}
+
 void ActionEffector::add(const core::PlayerCommand& c) {
     if (isBodyCommand(c)) {
         setBody(c);

@@ -25,6 +25,7 @@ public:
     bool hasView() const { return view_.has_value(); }
     // One say a cycle (the server's rule): a later one replaces the earlier.
     void say(const std::string& text);
+    std::optional<std::string> said() const;  // this cycle's say, if any
     // Any command, put in the right slot (body kinds through setBody).
     void add(const core::PlayerCommand& c);
     // A command outside the player's set (the online coach's change_player_type) sent in a

@@ -142,6 +142,7 @@ void AgentBase::decide(ActionEffector& out) {
     updateEvents();
     activity_ = "idle";
     act(out);
+    if (config().ball_in_claims) ballInClaim(out);
     if (config().announce_kicks) announceKick(out);
     if (config().focus_on_ball) focusOnBall(out);
     writeTrace();
@@ -167,6 +168,17 @@ void AgentBase::announceKick(ActionEffector& out) const {
     const auto* kick = std::get_if<core::cmd::Kick>(&*out.body());
     if (!kick) return;
     if (const auto ball = wm_.ballAfterKick(*kick)) out.say(core::msg::encodeBallSay(*ball));
+}
+
+// A claim is said every cycle by whoever goes for the ball, nearly always looking at it: the
+// ball it carries reaches the teammates who look elsewhere (one message a cycle gets through).
+void AgentBase::ballInClaim(ActionEffector& out) const {
+    const std::optional<std::string> said = out.said();
+    if (!said) return;
+    const std::optional<int> cycles = core::msg::decodeClaim(*said);
+    if (!cycles) return;
+    const auto* kick = out.body() ? std::get_if<core::cmd::Kick>(&*out.body()) : nullptr;
+    if (const auto ball = wm_.ballToSay(kick)) out.say(core::msg::encodeClaimWithBall(*cycles, *ball));
 }
 
 void AgentBase::writeTrace() {

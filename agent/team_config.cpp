@@ -24,13 +24,14 @@ void readTopAndClient(YamlReader& r, const YAML::Node& root, TeamConfig& c, std:
     r.text(root, "", "log_level", c.log_level, {"trace", "debug", "info", "warn", "error", "off"});
 
     const YAML::Node client = r.child(root, "", "client", false);
-    r.onlyKeys(client, "client", {"server_wait_seconds", "see_wait_ms", "announce_kicks", "focus_on_ball",
-                                  "wide_view_beyond_m", "silence_timeout_s"});
+    r.onlyKeys(client, "client", {"server_wait_seconds", "see_wait_ms", "announce_kicks", "ball_in_claims",
+                                  "focus_on_ball", "wide_view_beyond_m", "silence_timeout_s"});
     if (client.IsMap() && client["silence_timeout_s"])
         r.fail("client.silence_timeout_s", "renamed: use client.server_wait_seconds (whole seconds)");
     r.integer(client, "client", "server_wait_seconds", c.server_wait_seconds, 1, 3600);
     r.integer(client, "client", "see_wait_ms", c.see_wait_ms, 0, 90);
     r.boolean(client, "client", "announce_kicks", c.announce_kicks);
+    r.boolean(client, "client", "ball_in_claims", c.ball_in_claims);
     r.boolean(client, "client", "focus_on_ball", c.focus_on_ball);
     r.number(client, "client", "wide_view_beyond_m", c.wide_view_beyond_m, 0, 200);
 }

@@ -26,6 +26,11 @@ client:
   # teammates hear it the next cycle, before their own see could tell them. true | false.
   # (true: 0.3 goals a game more against helios-base, p = 0.78: docs/strength.md.)
   announce_kicks: false
+  # A chaser's claim ("the ball is mine in N cycles", said every cycle) also carries the ball
+  # as he expects it when the claim is heard, with its uncertainty, when he saw the ball this
+  # cycle or kicks it: a teammate looking elsewhere still knows the ball. (A kick said with
+  # announce_kicks replaces the claim.) true | false.
+  ball_in_claims: false
   # Keep the focus point (v18+, change_focus) on the ball: a see's distance noise on an object
   # halves as it nears the focus point, so the ball and the players around it are measured
   # better. true | false.

@@ -35,12 +35,14 @@ void BallTracker::predict(const core::ServerParams& sp, const Vec2& accel, doubl
     Q.bottomRightCorner<2, 2>() = Eigen::Matrix2d::Identity() * n2 * decay * decay;
     P_ = F * P_ * F.transpose() + Q;
     ++s_.pos_age_cycles;
+    ++s_.seen_age_cycles;
     ++s_.vel_age_cycles;
     publish();
 }
 
 void BallTracker::age() {
     ++s_.pos_age_cycles;
+    ++s_.seen_age_cycles;
     ++s_.vel_age_cycles;
 }
 
@@ -99,7 +101,7 @@ bool BallTracker::correct(const MovableObservation& obs) {
     return true;
 }
 
-void BallTracker::update(const MovableObservation& obs) {
+void BallTracker::update(const MovableObservation& obs, bool seen) {
     if (!s_.known) {
         reset(obs);
     } else {
@@ -108,8 +110,15 @@ void BallTracker::update(const MovableObservation& obs) {
     }
     s_.known = true;
     s_.pos_age_cycles = 0;
+    if (seen) s_.seen_age_cycles = 0;
     if (obs.has_vel) s_.vel_age_cycles = 0;
     publish();
+}
+
+bool BallTracker::fuse(const MovableObservation& obs) {
+    if (!s_.known || !correct<4>(obs)) return false;
+    publish();
+    return true;
 }
 
 void BallTracker::markMissing() {
@@ -123,6 +132,7 @@ void BallTracker::setExact(const Vec2& pos, const Vec2& vel) {
     P_ = Eigen::Matrix4d::Identity() * 1e-8;
     s_.known = true;
     s_.pos_age_cycles = 0;
+    s_.seen_age_cycles = 0;
     s_.vel_age_cycles = 0;
     publish();
 }

@@ -23,7 +23,11 @@ public:
                  double accel_var = 0.0);
     // Objects do not move in before_kick_off: only age the estimate.
     void age();
-    void update(const MovableObservation& obs);
+    // `seen`: our own see (a teammate's word refreshes the estimate, not what we saw).
+    void update(const MovableObservation& obs, bool seen = true);
+    // A measurement of another's: taken when the model (a kick allowed) explains it, else
+    // left out, never a reset. The ages stay: what we saw last cycle is fresher than a word.
+    bool fuse(const MovableObservation& obs);
     // The ball should have been in view but was not reported: our estimate is wrong.
     void markMissing();
     void setExact(const Vec2& pos, const Vec2& vel);

@@ -187,11 +187,31 @@ std::optional<WorldModel::KickPush> WorldModel::kickPush(const core::cmd::Kick& 
 std::optional<core::msg::BallSay> WorldModel::ballAfterKick(const core::cmd::Kick& k) const {
     const std::optional<KickPush> push = kickPush(k, play_mode_);
     if (!push) return std::nullopt;
-    Vec2 vel = ball_.state().vel + push->accel;
+    const BallState& ball = ball_.state();
+    Vec2 vel = ball.vel + push->accel;
     if (vel.norm() > sp_.ball_speed_max) vel *= sp_.ball_speed_max / vel.norm();
     core::msg::BallSay b;
-    b.pos = ball_.state().pos + vel;
+    b.pos = ball.pos + vel;
     b.vel = vel * sp_.ball_decay;
+    const double vel_var = ball.vel_sigma_m * ball.vel_sigma_m + push->var;
+    b.pos_sigma_m = std::sqrt(ball.pos_sigma_m * ball.pos_sigma_m + vel_var);
+    b.vel_sigma = std::sqrt(vel_var) * sp_.ball_decay;
+    return b;
+}
+
+std::optional<core::msg::BallSay> WorldModel::ballToSay(const core::cmd::Kick* kick) const {
+    if (kick) {
+        if (auto b = ballAfterKick(*kick)) return b;
+    }
+    const BallState& ball = ball_.state();
+    if (!ball.known || ball.seen_age_cycles > 0) return std::nullopt;
+    core::msg::BallSay b;
+    b.pos = ballPosAfter(1);
+    b.vel = ballVelAfter(1);
+    const double noise = sp_.ball_rand * ball.vel.norm();  // the step's own noise
+    const double vel_var = ball.vel_sigma_m * ball.vel_sigma_m + noise * noise;
+    b.pos_sigma_m = std::sqrt(ball.pos_sigma_m * ball.pos_sigma_m + vel_var);
+    b.vel_sigma = std::sqrt(vel_var) * sp_.ball_decay;
     return b;
 }
 
@@ -333,7 +353,9 @@ void WorldModel::onHear(const core::msg::HearMessage& hear) {
     if (hear.dir_deg) h.dir_rad = core::deg2rad(*hear.dir_deg);
     h.text = hear.message;
     if (h.sender == HearSender::Teammate) {
-        if (const auto ball = core::msg::decodeBallSay(h.text)) {
+        std::optional<core::msg::BallSay> ball = core::msg::decodeBallSay(h.text);
+        if (!ball) ball = core::msg::decodeClaimBall(h.text);
+        if (ball) {
             heard_ball_ = HeardBall{hear.time, *ball};
             applyHeardBall();  // now, or after the step to its time
         }
@@ -376,13 +398,20 @@ void WorldModel::applyHeardBall() {
         heard_ball_.reset();
         return;
     }
+    const core::msg::BallSay& heard = heard_ball_->ball;
     MovableObservation obs;
-    obs.pos = heard_ball_->ball.pos;
-    obs.vel = heard_ball_->ball.vel;
+    obs.pos = heard.pos;
+    obs.vel = heard.vel;
     obs.has_vel = true;
-    obs.pos_cov = Eigen::Matrix2d::Identity() * kHeardBallSigma * kHeardBallSigma;
-    obs.vel_cov = Eigen::Matrix2d::Identity() * kHeardBallSigma * kHeardBallSigma;
-    ball_.update(obs);
+    obs.pos_cov = Eigen::Matrix2d::Identity() * heard.pos_sigma_m * heard.pos_sigma_m;
+    obs.vel_cov = Eigen::Matrix2d::Identity() * heard.vel_sigma * heard.vel_sigma;
+    // A ball we saw last cycle that the message cannot explain is ours to keep: the speaker
+    // may not have seen the kick we saw.
+    if (ball_.state().known && ball_.state().seen_age_cycles <= 1) {
+        ball_.fuse(obs);
+    } else {
+        ball_.update(obs, false);
+    }
     heard_ball_.reset();
 }
 

@@ -120,6 +120,10 @@ public:
     // Where our kick this cycle sends the ball: its state one cycle later (global frame);
     // nothing when the ball is not kickable or the play mode forbids the kick.
     std::optional<core::msg::BallSay> ballAfterKick(const core::cmd::Kick& kick) const;
+    // The ball as we expect it next cycle, with its sigmas, for a teammate to hear then: after
+    // our kick when `kick` is one, else the estimate a step on. Nothing unless we saw the ball
+    // this cycle or kick it: a stale ball said could overwrite a listener's fresher one.
+    std::optional<core::msg::BallSay> ballToSay(const core::cmd::Kick* kick) const;
     // Every tracked player (identified first). See PlayerState::age_cycles / confidence.
     const std::vector<PlayerState>& players() const { return players_.players(); }
     const PlayerState* teammate(int unum) const;
@@ -162,7 +166,6 @@ private:
         int time = 0;
         core::msg::BallSay ball;
     };
-    static constexpr double kHeardBallSigma = 0.05;  // m, m/cycle: the kicker's own noise
     std::optional<KickPush> kickPush(const core::cmd::Kick& kick, core::PlayMode mode) const;
     void applyHeardBall();
     void step(bool moving);

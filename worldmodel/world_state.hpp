@@ -46,7 +46,8 @@ struct BallState {
     Vec2 vel = Vec2::Zero();
     double pos_sigma_m = 100.0;
     double vel_sigma_m = 10.0;
-    int pos_age_cycles = 1000;  // cycles since the ball was last seen
+    int pos_age_cycles = 1000;  // cycles since the ball was last seen or heard from a teammate
+    int seen_age_cycles = 1000;  // cycles since we saw it ourselves
     int vel_age_cycles = 1000;  // cycles since its velocity was last measured (dist/dir change)
     bool known = false;         // seen at least once and not declared lost
     double confidence() const { return known ? 1.0 / (1.0 + pos_sigma_m) : 0.0; }

@@ -25,6 +25,56 @@ struct Grid {
 constexpr Grid kX{-53.0, 0.05, 2121};
 constexpr Grid kY{-35.0, 0.05, 1401};
 constexpr Grid kV{-3.0, 0.01, 601};
+// The uncertainty classes of a claim's ball: position (m) and velocity (m/cycle) sigma.
+constexpr double kPosSigmas[] = {0.05, 0.1, 0.2, 0.4, 0.8, 1.6, 3.2, 6.4};
+constexpr double kVelSigmas[] = {0.02, 0.04, 0.08, 0.16, 0.32, 0.64, 1.28};
+constexpr int kPosClasses = 8, kVelClasses = 7;
+constexpr int kClaimBallSize = 3 + kBallDigits;
+
+template <int N>
+int classOf(const double (&sigmas)[N], double sigma) {
+    for (int i = 0; i < N; ++i)
+        if (sigma <= sigmas[i]) return i;
+    return N - 1;
+}
+
+int digitValue(char c) {
+    const size_t d = kDigits.find(c);
+    return d == std::string_view::npos ? -1 : static_cast<int>(d);
+}
+
+std::string packBall(const BallSay& ball) {
+    std::int64_t n = kX.index(ball.pos.x());
+    n = n * kY.count + kY.index(ball.pos.y());
+    n = n * kV.count + kV.index(ball.vel.x());
+    n = n * kV.count + kV.index(ball.vel.y());
+    std::string digits(kBallDigits, '0');
+    for (int i = kBallDigits - 1; i >= 0; --i) {
+        digits[static_cast<size_t>(i)] = kDigits[static_cast<size_t>(n % 62)];
+        n /= 62;
+    }
+    return digits;
+}
+
+std::optional<BallSay> unpackBall(std::string_view digits) {
+    if (digits.size() != kBallDigits) return std::nullopt;
+    std::int64_t n = 0;
+    for (const char c : digits) {
+        const int d = digitValue(c);
+        if (d < 0) return std::nullopt;
+        n = n * 62 + d;
+    }
+    if (n >= kX.count * kY.count * kV.count * kV.count) return std::nullopt;
+    BallSay b;
+    const double vy = kV.value(n % kV.count);
+    n /= kV.count;
+    const double vx = kV.value(n % kV.count);
+    n /= kV.count;
+    const double y = kY.value(n % kY.count);
+    b.pos = Vec2(kX.value(n / kY.count), y);
+    b.vel = Vec2(vx, vy);
+    return b;
+}
 
 // The number after a one-letter tag ("c12", "p7"): one or two digits and nothing else.
 std::optional<int> taggedNumber(std::string_view text, char tag) {
@@ -41,7 +91,13 @@ std::optional<int> taggedNumber(std::string_view text, char tag) {
 
 std::string encodeClaim(int cycles) { return "c" + std::to_string(std::clamp(cycles, 0, 99)); }
 
-std::optional<int> decodeClaim(std::string_view text) { return taggedNumber(text, 'c'); }
+std::optional<int> decodeClaim(std::string_view text) {
+    if (text.size() == kClaimBallSize) {
+        if (!decodeClaimBall(text)) return std::nullopt;
+        return digitValue(text[1]);
+    }
+    return taggedNumber(text, 'c');
+}
 
 std::string encodePass(int receiver_unum) {
     return "p" + std::to_string(std::clamp(receiver_unum, 1, 11));
@@ -53,36 +109,29 @@ std::optional<int> decodePass(std::string_view text) {
     return unum;
 }
 
-std::string encodeBallSay(const BallSay& ball) {
-    std::int64_t n = kX.index(ball.pos.x());
-    n = n * kY.count + kY.index(ball.pos.y());
-    n = n * kV.count + kV.index(ball.vel.x());
-    n = n * kV.count + kV.index(ball.vel.y());
-    std::string digits(kBallDigits, '0');
-    for (int i = kBallDigits - 1; i >= 0; --i) {
-        digits[static_cast<size_t>(i)] = kDigits[static_cast<size_t>(n % 62)];
-        n /= 62;
-    }
-    return "b" + digits;
-}
+std::string encodeBallSay(const BallSay& ball) { return "b" + packBall(ball); }
 
 std::optional<BallSay> decodeBallSay(std::string_view text) {
     if (text.size() != 1 + kBallDigits || text[0] != 'b') return std::nullopt;
-    std::int64_t n = 0;
-    for (const char c : text.substr(1)) {
-        const size_t d = kDigits.find(c);
-        if (d == std::string_view::npos) return std::nullopt;
-        n = n * 62 + static_cast<std::int64_t>(d);
-    }
-    if (n >= kX.count * kY.count * kV.count * kV.count) return std::nullopt;
-    BallSay b;
-    const double vy = kV.value(n % kV.count);
-    n /= kV.count;
-    const double vx = kV.value(n % kV.count);
-    n /= kV.count;
-    const double y = kY.value(n % kY.count);
-    b.pos = Vec2(kX.value(n / kY.count), y);
-    b.vel = Vec2(vx, vy);
+    return unpackBall(text.substr(1));
+}
+
+std::string encodeClaimWithBall(int cycles, const BallSay& ball) {
+    const int sigma = classOf(kPosSigmas, ball.pos_sigma_m) * kVelClasses + classOf(kVelSigmas, ball.vel_sigma);
+    std::string text = "c";
+    text += kDigits[static_cast<size_t>(std::clamp(cycles, 0, 61))];
+    text += kDigits[static_cast<size_t>(sigma)];
+    return text + packBall(ball);
+}
+
+std::optional<BallSay> decodeClaimBall(std::string_view text) {
+    if (text.size() != kClaimBallSize || text[0] != 'c' || digitValue(text[1]) < 0) return std::nullopt;
+    const int sigma = digitValue(text[2]);
+    if (sigma < 0 || sigma >= kPosClasses * kVelClasses) return std::nullopt;
+    std::optional<BallSay> b = unpackBall(text.substr(3));
+    if (!b) return std::nullopt;
+    b->pos_sigma_m = kPosSigmas[sigma / kVelClasses];
+    b->vel_sigma = kVelSigmas[sigma % kVelClasses];
     return b;
 }
 

@@ -16,8 +16,8 @@ if(TARGET fuzzball_server)
   # A passer's call: the named receiver goes for the ball.
   fuzzball_add_gtest(agent_pass_call_test SOURCES pass_call_test.cpp
     LIBS fuzzball_agent fuzzball_server)
-  # Kicks said to the teammates, heard where the server has the ball.
-  fuzzball_add_gtest(agent_kick_announce_test SOURCES kick_announce_test.cpp
+  # Kicks and claims that carry the ball, heard where the server has it.
+  fuzzball_add_gtest(agent_ball_words_test SOURCES ball_words_test.cpp
     LIBS fuzzball_agent fuzzball_server)
   # The focus point on the ball: the ball measured better.
   fuzzball_add_gtest(agent_focus_test SOURCES focus_test.cpp

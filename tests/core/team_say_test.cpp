@@ -67,5 +67,42 @@ TEST(TeamSay, AnythingElseIsNoBall) {
     EXPECT_FALSE(decodeBallSay(""));
 }
 
+TEST(TeamSay, AClaimCarriesTheBallAndHowWellItIsKnown) {
+    const BallSay b{Vec2(12.345, -7.891), Vec2(-1.234, 0.567), 0.15, 0.03};
+    const std::string text = encodeClaimWithBall(7, b);
+    EXPECT_EQ(text.size(), 10u);  // say_msg_size
+    EXPECT_EQ(decodeClaim(text), 7);
+    const auto back = decodeClaimBall(text);
+    ASSERT_TRUE(back) << text;
+    EXPECT_NEAR(back->pos.x(), b.pos.x(), 0.025 + 1e-9);
+    EXPECT_NEAR(back->pos.y(), b.pos.y(), 0.025 + 1e-9);
+    EXPECT_NEAR(back->vel.x(), b.vel.x(), 0.005 + 1e-9);
+    EXPECT_NEAR(back->vel.y(), b.vel.y(), 0.005 + 1e-9);
+    // The sigmas come back as their class, rounded up: never more sure than the speaker.
+    EXPECT_DOUBLE_EQ(back->pos_sigma_m, 0.2);
+    EXPECT_DOUBLE_EQ(back->vel_sigma, 0.04);
+    const auto vague = decodeClaimBall(encodeClaimWithBall(3, {b.pos, b.vel, 50.0, 9.0}));
+    ASSERT_TRUE(vague);
+    EXPECT_DOUBLE_EQ(vague->pos_sigma_m, 6.4);
+    EXPECT_DOUBLE_EQ(vague->vel_sigma, 1.28);
+    EXPECT_EQ(decodeClaim(encodeClaimWithBall(75, b)), 61);  // one base-62 digit
+    EXPECT_EQ(decodeClaim(encodeClaimWithBall(-2, b)), 0);
+}
+
+TEST(TeamSay, APlainClaimOrAMangledOneCarriesNoBall) {
+    const std::string text = encodeClaimWithBall(7, {Vec2(1.0, 2.0), Vec2(), 0.1, 0.1});
+    EXPECT_FALSE(decodeClaimBall("c12"));
+    EXPECT_FALSE(decodeClaimBall(encodeBallSay({Vec2(1.0, 2.0), Vec2()})));
+    std::string bad_sigma = text;
+    bad_sigma[2] = 'Z';  // 61: beyond the 8 x 7 classes
+    EXPECT_FALSE(decodeClaimBall(bad_sigma));
+    EXPECT_FALSE(decodeClaim(bad_sigma));
+    std::string bad_digit = text;
+    bad_digit[5] = '-';
+    EXPECT_FALSE(decodeClaimBall(bad_digit));
+    EXPECT_FALSE(decodeClaim(bad_digit));
+    EXPECT_FALSE(decodeClaimBall("p" + text.substr(1)));
+}
+
 }  // namespace
 }  // namespace fuzzball::core::msg

@@ -187,6 +187,68 @@ TEST(worldmodel_WorldModel, AHeardKickSetsTheBallForItsCycle) {
     EXPECT_NEAR(wm.ball().pos.x(), -20.0, 0.05);
 }
 
+std::string teammateClaims(int time, const core::msg::BallSay& b) {
+    return "(hear " + std::to_string(time) + " 30 our 5 \"" + core::msg::encodeClaimWithBall(2, b) + "\")";
+}
+
+// A claim's ball is a measurement with the sigmas it says; it refreshes the estimate but is
+// not a see of ours, so we do not say it on.
+TEST(worldmodel_WorldModel, AClaimsBallTellsAListenerWhoDidNotSeeIt) {
+    WorldModel wm;
+    ASSERT_TRUE(wm.onMessage("(init l 2 play_on)").ok());
+    ASSERT_TRUE(wm.onMessage(senseBodyAt(0)).ok());
+    ASSERT_TRUE(wm.onMessage(teammateClaims(0, {Vec2(10.0, 5.0), Vec2(1.0, 0.5), 0.4, 0.16})).ok());
+    ASSERT_TRUE(wm.ball().known);
+    EXPECT_NEAR(wm.ball().pos.x(), 10.0, 0.03);
+    EXPECT_NEAR(wm.ball().vel.y(), 0.5, 0.01);
+    EXPECT_NEAR(wm.ball().pos_sigma_m, 0.4, 1e-6);
+    EXPECT_EQ(wm.ball().pos_age_cycles, 0);
+    EXPECT_GT(wm.ball().seen_age_cycles, 100);
+    EXPECT_FALSE(wm.ballToSay(nullptr));
+}
+
+// A ball we saw last cycle is ours: a word the model cannot explain (the speaker missed the
+// kick we saw) is left out; one it explains is fused by the sigmas.
+TEST(worldmodel_WorldModel, AWordDoesNotOverwriteABallSeenLastCycle) {
+    WorldModel wm;
+    ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
+    ASSERT_TRUE(wm.onMessage(fullstateAt6("5 0 0 0")).ok());
+    ASSERT_TRUE(wm.onMessage("(hear 6 referee play_on)").ok());
+    wm.noteCommandsSent(std::vector<core::PlayerCommand>{});
+    ASSERT_TRUE(wm.onMessage(senseBodyAt(7)).ok());
+    EXPECT_EQ(wm.ball().seen_age_cycles, 1);
+    ASSERT_TRUE(wm.onMessage(teammateClaims(7, {Vec2(-20.0, 3.0), Vec2(), 0.1, 0.02})).ok());
+    EXPECT_NEAR(wm.ball().pos.x(), 5.0, 1e-6);
+    ASSERT_TRUE(wm.onMessage(teammateClaims(7, {Vec2(5.04, 0.0), Vec2(), 0.05, 0.02})).ok());
+    EXPECT_NEAR(wm.ball().pos.x(), 5.0, 0.03);
+    EXPECT_EQ(wm.ball().seen_age_cycles, 1);
+}
+
+// What a player says of a ball he saw this cycle: where it will be a cycle on, with the
+// sigmas of his estimate; nothing once the see is a cycle old; after his kick, the kick's.
+TEST(worldmodel_WorldModel, TheBallSaidIsTheSeenBallAStepOn) {
+    WorldModel wm;
+    ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
+    ASSERT_TRUE(wm.onMessage(fullstateAt6("4 1 1 0")).ok());
+    const auto said = wm.ballToSay(nullptr);
+    ASSERT_TRUE(said);
+    EXPECT_NEAR(said->pos.x(), 5.0, 1e-6);
+    EXPECT_NEAR(said->vel.x(), 0.94, 1e-6);
+    EXPECT_GT(said->pos_sigma_m, 0.0);
+    EXPECT_LT(said->pos_sigma_m, 0.1);
+    WorldModel kicker;
+    ASSERT_TRUE(kicker.onMessage("(init l 2 before_kick_off)").ok());
+    ASSERT_TRUE(kicker.onMessage(fullstateAt6("0 0 0 0")).ok());
+    const core::cmd::Kick kick{100.0, 0.0};
+    const auto kicked = kicker.ballToSay(&kick);
+    ASSERT_TRUE(kicked);
+    EXPECT_NEAR(kicked->pos.x(), kicker.ballAfterKick(kick)->pos.x(), 1e-9);
+    EXPECT_GT(kicked->vel.x(), 2.0);
+    wm.noteCommandsSent(std::vector<core::PlayerCommand>{});
+    ASSERT_TRUE(wm.onMessage(senseBodyAt(7)).ok());
+    EXPECT_FALSE(wm.ballToSay(nullptr));
+}
+
 // What the kicker says is what his own world model predicts of his kick a cycle later.
 TEST(worldmodel_WorldModel, TheKickSaidIsTheKickPredicted) {
     WorldModel wm;
