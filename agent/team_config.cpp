@@ -25,7 +25,8 @@ void readTopAndClient(YamlReader& r, const YAML::Node& root, TeamConfig& c, std:
 
     const YAML::Node client = r.child(root, "", "client", false);
     r.onlyKeys(client, "client", {"server_wait_seconds", "see_wait_ms", "announce_kicks", "ball_in_claims",
-                                  "focus_on_ball", "wide_view_beyond_m", "silence_timeout_s"});
+                                  "focus_on_ball", "wide_view_beyond_m", "look_at_ball_within_m",
+                                  "chaser_look_at_ball_within_m", "silence_timeout_s"});
     if (client.IsMap() && client["silence_timeout_s"])
         r.fail("client.silence_timeout_s", "renamed: use client.server_wait_seconds (whole seconds)");
     r.integer(client, "client", "server_wait_seconds", c.server_wait_seconds, 1, 3600);
@@ -34,6 +35,8 @@ void readTopAndClient(YamlReader& r, const YAML::Node& root, TeamConfig& c, std:
     r.boolean(client, "client", "ball_in_claims", c.ball_in_claims);
     r.boolean(client, "client", "focus_on_ball", c.focus_on_ball);
     r.number(client, "client", "wide_view_beyond_m", c.wide_view_beyond_m, 0, 200);
+    r.number(client, "client", "look_at_ball_within_m", c.look_at_ball_within_m, 0, 200);
+    r.number(client, "client", "chaser_look_at_ball_within_m", c.chaser_look_at_ball_within_m, 0, 200);
 }
 
 void readRoles(YamlReader& r, const YAML::Node& root, TeamConfig& c) {

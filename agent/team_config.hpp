@@ -93,6 +93,8 @@ struct TeamConfig {
     bool ball_in_claims = false;  // a claim carries the ball we saw this cycle (or kick)
     bool focus_on_ball = false;   // change_focus keeps the focus point on the ball
     double wide_view_beyond_m = 0.0;  // the wide view with the ball further (0: never)
+    double look_at_ball_within_m = 15.0;         // the neck keeps a nearer ball in view
+    double chaser_look_at_ball_within_m = 15.0;  // the same for whoever goes for the ball
     RoleParams roles;
     SetPlayParams set_plays;
     TackleParams tackle;

@@ -39,6 +39,11 @@ client:
   # normal view's 120 degrees every second) while the ball is further than this (m): more
   # of the players around them, the ball a cycle staler. 0: always the normal view. 0..200.
   wide_view_beyond_m: 0
+  # The neck keeps the ball in view while it is nearer than this (m), else it sweeps the field
+  # and looks at the ball when its estimate is more than 2 cycles old (a teammate's word
+  # refreshes it too): for players not going for the ball, and for the one who is. 0..200.
+  look_at_ball_within_m: 15
+  chaser_look_at_ball_within_m: 15
 
 roles:
   # Who goes for the ball (thesis 3.5.1): score = intercept cycles - weight * position value,

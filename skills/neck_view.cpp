@@ -28,9 +28,9 @@ core::cmd::TurnNeck neckToPoint(const WorldView& w, double body_after, const Vec
 }
 
 core::cmd::TurnNeck neckScan(const WorldView& w, double body_after, int ball_max_age,
-                             int see_period_cycles) {
+                             int see_period_cycles, double look_within_m) {
     const core::ServerParams& sp = w.params();
-    const bool near = w.ball.known && w.ballDist() < 15.0;
+    const bool near = w.ball.known && w.ballDist() < look_within_m;
     if (!w.ball.known || w.ball.pos_age_cycles > ball_max_age || near) {
         if (w.ball.known) {
             const Vec2 next_ball = w.ball.pos + w.ball.vel;

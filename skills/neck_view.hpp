@@ -16,10 +16,10 @@ double bodyAfter(const WorldView& w, const std::optional<BodyCommand>& body);
 core::cmd::TurnNeck neckToPoint(const WorldView& w, double body_after_rad, const Vec2& point);
 
 // Neck_ScanField / Neck_TurnToBallOrScan: look at the ball when its estimate is older than
-// `ball_max_age` cycles or it is near (within 15 m), otherwise sweep the neck between its
-// limits, one view width per see (a see every `see_period_cycles`).
+// `ball_max_age` cycles or it is nearer than `look_within_m`, otherwise sweep the neck
+// between its limits, one view width per see (a see every `see_period_cycles`).
 core::cmd::TurnNeck neckScan(const WorldView& w, double body_after_rad, int ball_max_age = 2,
-                             int see_period_cycles = 2);
+                             int see_period_cycles = 2, double look_within_m = 15.0);
 
 // Neck angle (relative to the body) after this cycle's turn_neck, within the neck's range.
 double neckAfter(const WorldView& w, const core::cmd::TurnNeck& neck);

@@ -185,6 +185,23 @@ TEST(SkillsNeck, LooksAtANearBallWithinTheNeckRange) {
     EXPECT_NEAR(h.player().neck, core::kPi / 4, 1e-6);
 }
 
+// Nearer than look_within_m the ball stays in view; further, a fresh ball leaves the neck to
+// sweep (its first target: the neck's lower limit), a stale one brings it back.
+TEST(SkillsNeck, ABallBeyondTheLookDistanceLeavesTheNeckToSweep) {
+    PhysicsHarness h(false);
+    h.addPlayer(Vec2(0.0, 0.0), 0.0);
+    h.ball.pos = Vec2(5.0, 5.0);
+    auto w = h.view();
+    w.time = 0;  // the sweep's phase 0: the lower limit
+    w.ball.pos_age_cycles = 0;
+    const double ball_neck = core::kPi / 4;
+    EXPECT_NEAR(skills::neckAfter(w, skills::neckScan(w, 0.0, 2, 2, 15.0)), ball_neck, 1e-6);
+    EXPECT_NEAR(skills::neckAfter(w, skills::neckScan(w, 0.0, 2, 2, 5.0)),
+                core::deg2rad(w.params().minneckang), 1e-6);
+    w.ball.pos_age_cycles = 3;
+    EXPECT_NEAR(skills::neckAfter(w, skills::neckScan(w, 0.0, 2, 2, 5.0)), ball_neck, 1e-6);
+}
+
 // The view: normal unless wide_beyond_m is set and the ball is further; a change_view only
 // when the current width differs; the see period follows the width.
 TEST(SkillsView, WideWithTheBallFarAndAChangeOnlyWhenNeeded) {
