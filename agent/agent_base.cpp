@@ -142,7 +142,7 @@ void AgentBase::decide(ActionEffector& out) {
     updateEvents();
     activity_ = "idle";
     act(out);
-    if (config().ball_in_claims) ballInClaim(out);
+    if (config().ball_in_claims || config().opponents_in_claims) wordsInClaim(out);
     if (config().announce_kicks) announceKick(out);
     if (config().focus_on_ball) focusOnBall(out);
     writeTrace();
@@ -172,13 +172,23 @@ void AgentBase::announceKick(ActionEffector& out) const {
 
 // A claim is said every cycle by whoever goes for the ball, nearly always looking at it: the
 // ball it carries reaches the teammates who look elsewhere (one message a cycle gets through).
-void AgentBase::ballInClaim(ActionEffector& out) const {
+// Between his sees the ball he knows is no news; the opponents around it he saw may be.
+void AgentBase::wordsInClaim(ActionEffector& out) const {
     const std::optional<std::string> said = out.said();
     if (!said) return;
     const std::optional<int> cycles = core::msg::decodeClaim(*said);
     if (!cycles) return;
     const auto* kick = out.body() ? std::get_if<core::cmd::Kick>(&*out.body()) : nullptr;
-    if (const auto ball = wm_.ballToSay(kick)) out.say(core::msg::encodeClaimWithBall(*cycles, *ball));
+    if (config().ball_in_claims) {
+        if (const auto ball = wm_.ballToSay(kick)) {
+            out.say(core::msg::encodeClaimWithBall(*cycles, *ball));
+            return;
+        }
+    }
+    if (config().opponents_in_claims) {
+        const std::vector<core::msg::PlayerSay> opponents = wm_.opponentsToSay();
+        if (!opponents.empty()) out.say(core::msg::encodeClaimWithOpponents(*cycles, opponents));
+    }
 }
 
 void AgentBase::writeTrace() {

@@ -59,7 +59,7 @@ private:
     void updateEvents();
     void writeTrace();
     void announceKick(ActionEffector& out) const;
-    void ballInClaim(ActionEffector& out) const;
+    void wordsInClaim(ActionEffector& out) const;
     void focusOnBall(ActionEffector& out) const;
 
     AgentSetup setup_;

@@ -24,7 +24,7 @@ void readTopAndClient(YamlReader& r, const YAML::Node& root, TeamConfig& c, std:
     r.text(root, "", "log_level", c.log_level, {"trace", "debug", "info", "warn", "error", "off"});
 
     const YAML::Node client = r.child(root, "", "client", false);
-    r.onlyKeys(client, "client", {"server_wait_seconds", "see_wait_ms", "announce_kicks", "ball_in_claims",
+    r.onlyKeys(client, "client", {"server_wait_seconds", "see_wait_ms", "announce_kicks", "ball_in_claims", "opponents_in_claims",
                                   "focus_on_ball", "wide_view_beyond_m", "look_at_ball_within_m",
                                   "chaser_look_at_ball_within_m", "silence_timeout_s"});
     if (client.IsMap() && client["silence_timeout_s"])
@@ -33,6 +33,7 @@ void readTopAndClient(YamlReader& r, const YAML::Node& root, TeamConfig& c, std:
     r.integer(client, "client", "see_wait_ms", c.see_wait_ms, 0, 90);
     r.boolean(client, "client", "announce_kicks", c.announce_kicks);
     r.boolean(client, "client", "ball_in_claims", c.ball_in_claims);
+    r.boolean(client, "client", "opponents_in_claims", c.opponents_in_claims);
     r.boolean(client, "client", "focus_on_ball", c.focus_on_ball);
     r.number(client, "client", "wide_view_beyond_m", c.wide_view_beyond_m, 0, 200);
     r.number(client, "client", "look_at_ball_within_m", c.look_at_ball_within_m, 0, 200);

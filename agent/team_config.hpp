@@ -90,7 +90,8 @@ struct TeamConfig {
     int server_wait_seconds = 5;  // silence before the player leaves (librcsc's name)
     int see_wait_ms = 30;
     bool announce_kicks = false;  // say where each kick sends the ball
-    bool ball_in_claims = false;  // a claim carries the ball we saw this cycle (or kick)
+    bool ball_in_claims = true;   // a claim carries the ball we saw this cycle (or kick)
+    bool opponents_in_claims = false;  // else the opponents nearest the ball we saw
     bool focus_on_ball = false;   // change_focus keeps the focus point on the ball
     double wide_view_beyond_m = 0.0;  // the wide view with the ball further (0: never)
     double look_at_ball_within_m = 15.0;         // the neck keeps a nearer ball in view

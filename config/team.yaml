@@ -30,7 +30,12 @@ client:
   # as he expects it when the claim is heard, with its uncertainty, when he saw the ball this
   # cycle or kicks it: a teammate looking elsewhere still knows the ball. (A kick said with
   # announce_kicks replaces the claim.) true | false.
-  ball_in_claims: false
+  # (true: 2.3 goals a game more against helios-base, p = 0.007: docs/strength.md.)
+  ball_in_claims: true
+  # In a claim without the ball (between the speaker's sees), the one or two opponents nearest
+  # the ball he saw in the last cycle within 20 m of him, where they will be when it is heard.
+  # A listener who has not seen such a player since takes the word. true | false.
+  opponents_in_claims: false
   # Keep the focus point (v18+, change_focus) on the ball: a see's distance noise on an object
   # halves as it nears the focus point, so the ball and the players around it are measured
   # better. true | false.

@@ -209,6 +209,30 @@ void PlayerTracker::setExact(Side side, int unum, bool goalie, int type, const V
     sortTracks();
 }
 
+void PlayerTracker::hear(Side side, int unum, const Vec2& pos, double sigma) {
+    if (const PlayerState* t = find(side, unum); t && t->age_cycles <= 1) return;
+    constexpr double kSamePlayerM = 2.0;
+    tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
+                                 [&](const PlayerState& t) {
+                                     return t.unum == 0 && (!t.side || *t.side == side) &&
+                                            (t.pos - pos).norm() < kSamePlayerM;
+                                 }),
+                  tracks_.end());
+    PlayerState* t = findMutable(side, unum);
+    if (!t) {
+        tracks_.emplace_back();
+        t = &tracks_.back();
+        t->side = side;
+        t->unum = unum;
+    }
+    t->pos = pos;
+    t->vel = Vec2::Zero();
+    t->vel_known = false;
+    t->pos_sigma_m = sigma;
+    t->age_cycles = 1;
+    sortTracks();
+}
+
 void PlayerTracker::setType(Side side, int unum, int type) {
     if (PlayerState* t = findMutable(side, unum)) {
         t->type_id = type;

@@ -49,6 +49,10 @@ public:
     // Players may teleport (move in before_kick_off / after a goal): every track not seen in
     // the latest see is lost.
     void markUnseenLost();
+    // A teammate's word on a player, `sigma` metres off: taken unless we saw him in the last
+    // cycle ourselves (an unnamed track where he is said to be is taken to be him), as one
+    // cycle old.
+    void hear(Side side, int unum, const Vec2& pos, double sigma);
     // Drops unnamed tracks (fullstate mode lists every player).
     void removeUnnamed();
 

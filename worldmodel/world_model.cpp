@@ -160,6 +160,20 @@ void WorldModel::setPlayMode(PlayMode m) {
     play_mode_ = m;
 }
 
+std::vector<core::msg::PlayerSay> WorldModel::opponentsToSay() const {
+    const Vec2 from = ball_.state().known ? ball_.state().pos : self().pos;
+    std::vector<const PlayerState*> near;
+    for (const PlayerState* p : opponents(1))
+        if (p->unum > 0 && (p->pos - self().pos).norm() <= kSayPlayersWithinM) near.push_back(p);
+    std::sort(near.begin(), near.end(), [&](const PlayerState* a, const PlayerState* b) {
+        return (a->pos - from).squaredNorm() < (b->pos - from).squaredNorm();
+    });
+    std::vector<core::msg::PlayerSay> out;
+    for (size_t i = 0; i < near.size() && i < 2; ++i)
+        out.push_back({near[i]->unum, near[i]->pos + near[i]->vel});
+    return out;
+}
+
 // ---- per-step update ---------------------------------------------------------------------
 
 std::optional<WorldModel::KickPush> WorldModel::kickPush(const core::cmd::Kick& k, PlayMode mode) const {
@@ -253,6 +267,7 @@ void WorldModel::onSenseBody(const core::msg::SenseBodyMessage& sb) {
         commands_.clear();
         cycle_closed_ = false;
         applyHeardBall();
+        applyHeardOpponents();
     }
 }
 
@@ -359,6 +374,11 @@ void WorldModel::onHear(const core::msg::HearMessage& hear) {
             heard_ball_ = HeardBall{hear.time, *ball};
             applyHeardBall();  // now, or after the step to its time
         }
+        std::vector<core::msg::PlayerSay> opponents = core::msg::decodeClaimOpponents(h.text);
+        if (!opponents.empty()) {
+            heard_opponents_ = HeardOpponents{hear.time, std::move(opponents)};
+            applyHeardOpponents();
+        }
     }
     heard_.push_back(std::move(h));
 }
@@ -413,6 +433,15 @@ void WorldModel::applyHeardBall() {
         ball_.update(obs, false);
     }
     heard_ball_.reset();
+}
+
+void WorldModel::applyHeardOpponents() {
+    if (!heard_opponents_ || heard_opponents_->time > time_) return;
+    if (heard_opponents_->time == time_ && side_) {
+        for (const auto& p : heard_opponents_->players)
+            players_.hear(core::msg::opposite(*side_), p.unum, p.pos, kHeardPlayerSigmaM);
+    }
+    heard_opponents_.reset();
 }
 
 bool WorldModel::ballKickable() const {

@@ -124,6 +124,9 @@ public:
     // our kick when `kick` is one, else the estimate a step on. Nothing unless we saw the ball
     // this cycle or kick it: a stale ball said could overwrite a listener's fresher one.
     std::optional<core::msg::BallSay> ballToSay(const core::cmd::Kick* kick) const;
+    // The (at most two) opponents nearest the ball that we saw in the last cycle within
+    // kSayPlayersWithinM of us, where they will be next cycle, for a teammate to hear then.
+    std::vector<core::msg::PlayerSay> opponentsToSay() const;
     // Every tracked player (identified first). See PlayerState::age_cycles / confidence.
     const std::vector<PlayerState>& players() const { return players_.players(); }
     const PlayerState* teammate(int unum) const;
@@ -166,8 +169,17 @@ private:
         int time = 0;
         core::msg::BallSay ball;
     };
+    struct HeardOpponents {
+        int time = 0;
+        std::vector<core::msg::PlayerSay> players;
+    };
+    // A player seen within this distance is known to about kHeardPlayerSigmaM (the see's 5 %
+    // distance steps and a cycle of running).
+    static constexpr double kSayPlayersWithinM = 20.0;
+    static constexpr double kHeardPlayerSigmaM = 0.8;
     std::optional<KickPush> kickPush(const core::cmd::Kick& kick, core::PlayMode mode) const;
     void applyHeardBall();
+    void applyHeardOpponents();
     void step(bool moving);
     void observeBall(const core::msg::SeeMessage& see, const ObserverView& view);
     void observePlayers(const core::msg::SeeMessage& see, const ObserverView& view);
@@ -196,6 +208,7 @@ private:
     core::msg::ViewWidth view_width_ = core::msg::ViewWidth::Normal;
     int fullstate_time_ = -1;
     std::optional<HeardBall> heard_ball_;  // a teammate's kick, for the cycle it names
+    std::optional<HeardOpponents> heard_opponents_;  // likewise
     FullstateParts fullstate_parts_;
     std::vector<HeardMessage> heard_;
 

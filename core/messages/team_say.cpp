@@ -30,6 +30,9 @@ constexpr double kPosSigmas[] = {0.05, 0.1, 0.2, 0.4, 0.8, 1.6, 3.2, 6.4};
 constexpr double kVelSigmas[] = {0.02, 0.04, 0.08, 0.16, 0.32, 0.64, 1.28};
 constexpr int kPosClasses = 8, kVelClasses = 7;
 constexpr int kClaimBallSize = 3 + kBallDigits;
+constexpr Grid kPX{-53.0, 0.2, 531};
+constexpr Grid kPY{-35.0, 0.2, 351};
+constexpr int kPlayerDigits = 4;  // the number, then 3 for the position (531 x 351 < 62^3)
 
 template <int N>
 int classOf(const double (&sigmas)[N], double sigma) {
@@ -92,8 +95,12 @@ std::optional<int> taggedNumber(std::string_view text, char tag) {
 std::string encodeClaim(int cycles) { return "c" + std::to_string(std::clamp(cycles, 0, 99)); }
 
 std::optional<int> decodeClaim(std::string_view text) {
-    if (text.size() == kClaimBallSize) {
+    if (text.size() == kClaimBallSize && text[0] == 'c') {
         if (!decodeClaimBall(text)) return std::nullopt;
+        return digitValue(text[1]);
+    }
+    if (!text.empty() && text[0] == 'C') {
+        if (decodeClaimOpponents(text).empty()) return std::nullopt;
         return digitValue(text[1]);
     }
     return taggedNumber(text, 'c');
@@ -133,6 +140,47 @@ std::optional<BallSay> decodeClaimBall(std::string_view text) {
     b->pos_sigma_m = kPosSigmas[sigma / kVelClasses];
     b->vel_sigma = kVelSigmas[sigma % kVelClasses];
     return b;
+}
+
+std::string encodeClaimWithOpponents(int cycles, const std::vector<PlayerSay>& opponents) {
+    std::string text = "C";
+    text += kDigits[static_cast<size_t>(std::clamp(cycles, 0, 61))];
+    for (size_t i = 0; i < opponents.size() && i < 2; ++i) {
+        const PlayerSay& p = opponents[i];
+        text += kDigits[static_cast<size_t>(std::clamp(p.unum, 1, 11))];
+        std::int64_t n = kPX.index(p.pos.x()) * kPY.count + kPY.index(p.pos.y());
+        std::string digits(kPlayerDigits - 1, '0');
+        for (int d = kPlayerDigits - 2; d >= 0; --d) {
+            digits[static_cast<size_t>(d)] = kDigits[static_cast<size_t>(n % 62)];
+            n /= 62;
+        }
+        text += digits;
+    }
+    return text;
+}
+
+std::vector<PlayerSay> decodeClaimOpponents(std::string_view text) {
+    const size_t n_players = text.size() < 2 ? 0 : (text.size() - 2) / kPlayerDigits;
+    if (text.size() < 2 || text[0] != 'C' || digitValue(text[1]) < 0 || n_players < 1 || n_players > 2 ||
+        text.size() != 2 + n_players * kPlayerDigits)
+        return {};
+    std::vector<PlayerSay> out;
+    for (size_t i = 0; i < n_players; ++i) {
+        const std::string_view f = text.substr(2 + i * kPlayerDigits, kPlayerDigits);
+        PlayerSay p;
+        p.unum = digitValue(f[0]);
+        if (p.unum < 1 || p.unum > 11) return {};
+        std::int64_t n = 0;
+        for (const char c : f.substr(1)) {
+            const int d = digitValue(c);
+            if (d < 0) return {};
+            n = n * 62 + d;
+        }
+        if (n >= kPX.count * kPY.count) return {};
+        p.pos = Vec2(kPX.value(n / kPY.count), kPY.value(n % kPY.count));
+        out.push_back(p);
+    }
+    return out;
 }
 
 }  // namespace fuzzball::core::msg

@@ -7,12 +7,16 @@
 // - a claim with the ball "c<cycles><sigma><7 characters>" (10 characters, the say limit):
 //   the claim's cycles as one base-62 digit (0..61), the ball's uncertainty as one digit (a
 //   class of position and one of velocity sigma, rounded up), and the ball as in a kick, as
-//   the speaker expects it in the cycle the message is heard (the next one).
+//   the speaker expects it in the cycle the message is heard (the next one);
+// - a claim with opponents "C<cycles>" and then, for one or two opponents, the number (one
+//   digit, 1..11) and the position (3 digits, 0.2 m steps), as the speaker expects them in
+//   the cycle the message is heard.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/geometry.hpp"
 
@@ -36,5 +40,13 @@ std::optional<BallSay> decodeBallSay(std::string_view text);
 // decodeClaim reads this one's cycles too; a sigma beyond the largest class says that class.
 std::string encodeClaimWithBall(int cycles, const BallSay& ball);
 std::optional<BallSay> decodeClaimBall(std::string_view text);
+
+struct PlayerSay {
+    int unum = 0;  // 1..11
+    Vec2 pos = Vec2::Zero();
+};
+// At most two players are written; decodeClaim reads this one's cycles too.
+std::string encodeClaimWithOpponents(int cycles, const std::vector<PlayerSay>& opponents);
+std::vector<PlayerSay> decodeClaimOpponents(std::string_view text);  // empty: not one
 
 }  // namespace fuzzball::core::msg

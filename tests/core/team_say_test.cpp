@@ -104,5 +104,39 @@ TEST(TeamSay, APlainClaimOrAMangledOneCarriesNoBall) {
     EXPECT_FALSE(decodeClaimBall("p" + text.substr(1)));
 }
 
+TEST(TeamSay, AClaimCarriesOneOrTwoOpponents) {
+    const std::vector<PlayerSay> two = {{11, Vec2(-52.9, 34.9)}, {3, Vec2(10.07, -4.33)}};
+    const std::string text = encodeClaimWithOpponents(4, two);
+    EXPECT_EQ(text.size(), 10u);  // say_msg_size
+    EXPECT_EQ(decodeClaim(text), 4);
+    const std::vector<PlayerSay> back = decodeClaimOpponents(text);
+    ASSERT_EQ(back.size(), 2u) << text;
+    for (size_t i = 0; i < 2; ++i) {
+        EXPECT_EQ(back[i].unum, two[i].unum);
+        EXPECT_NEAR(back[i].pos.x(), two[i].pos.x(), 0.1 + 1e-9);
+        EXPECT_NEAR(back[i].pos.y(), two[i].pos.y(), 0.1 + 1e-9);
+    }
+    const std::string one = encodeClaimWithOpponents(0, {{7, Vec2(0.0, 0.0)}});
+    EXPECT_EQ(one.size(), 6u);
+    ASSERT_EQ(decodeClaimOpponents(one).size(), 1u);
+    EXPECT_EQ(decodeClaimOpponents(one)[0].unum, 7);
+    // A third is not written: the message would be too long.
+    EXPECT_EQ(encodeClaimWithOpponents(0, {{1, Vec2::Zero()}, {2, Vec2::Zero()}, {3, Vec2::Zero()}}).size(), 10u);
+}
+
+TEST(TeamSay, AMangledOpponentClaimIsNoMessage) {
+    const std::string text = encodeClaimWithOpponents(4, {{9, Vec2(1.0, 2.0)}, {10, Vec2(-3.0, 4.0)}});
+    EXPECT_TRUE(decodeClaimOpponents("C4").empty());           // nobody in it
+    EXPECT_TRUE(decodeClaimOpponents(text.substr(0, 9)).empty());  // a digit short
+    std::string no_player = text;
+    no_player[2] = '0';  // number 0
+    EXPECT_TRUE(decodeClaimOpponents(no_player).empty());
+    EXPECT_FALSE(decodeClaim(no_player));
+    std::string off_grid = text;
+    off_grid.replace(3, 3, "ZZZ");  // beyond 531 x 351
+    EXPECT_TRUE(decodeClaimOpponents(off_grid).empty());
+    EXPECT_TRUE(decodeClaimOpponents("c" + text.substr(1)).empty());
+}
+
 }  // namespace
 }  // namespace fuzzball::core::msg

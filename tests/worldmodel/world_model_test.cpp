@@ -95,14 +95,14 @@ TEST(worldmodel_WorldModel, FullstateIsTruth) {
 
 // A play_on fullstate at cycle 6: the ball ("x y vx vy"), us as l2 at (-0.5, 0) facing +x,
 // and opponent 1 of `opponent_type` at (20, 0) unless it is negative.
-std::string fullstateAt6(const std::string& ball, int opponent_type = -1) {
+std::string fullstateAt6(const std::string& ball, int opponent_type = -1, const std::string& opponent_x = "20") {
     std::string s =
         "(fullstate 6 (pmode play_on) (vmode high normal) (count 1 0 0 0 1 1 1 0 1) (arm (movable 4) "
         "(expires 19) (target 10 0) (count 1)) (score 0 0) ((b) " + ball + ") "
         "((p l 2 0) -0.5 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600))";
     if (opponent_type >= 0)
         s += " ((p r 1 " + std::to_string(opponent_type) +
-             ") 20 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600))";
+             ") " + opponent_x + " 0 0 0 0 0 (focus_point 0 0) (stamina 8000 1 1 130600))";
     return s + ")";
 }
 
@@ -247,6 +247,55 @@ TEST(worldmodel_WorldModel, TheBallSaidIsTheSeenBallAStepOn) {
     wm.noteCommandsSent(std::vector<core::PlayerCommand>{});
     ASSERT_TRUE(wm.onMessage(senseBodyAt(7)).ok());
     EXPECT_FALSE(wm.ballToSay(nullptr));
+}
+
+// A word on an opponent is taken by a listener who has not seen him in the last cycle (an
+// unnamed track there is taken to be him), as a cycle old; one seen last cycle stays ours.
+TEST(worldmodel_WorldModel, AClaimsOpponentsTellAListenerWhoDidNotSeeThem) {
+    WorldModel wm;
+    ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
+    ASSERT_TRUE(wm.onMessage(fullstateAt6("0 0 0 0", 0)).ok());  // opponent 1 at (20, 0)
+    wm.noteCommandsSent(std::vector<core::PlayerCommand>{});
+    ASSERT_TRUE(wm.onMessage(senseBodyAt(7)).ok());
+    const std::string said = core::msg::encodeClaimWithOpponents(3, {{1, Vec2(25.0, 3.0)}, {9, Vec2(-10.0, 8.0)}});
+    ASSERT_TRUE(wm.onMessage("(hear 7 30 our 5 \"" + said + "\")").ok());
+    ASSERT_NE(wm.opponent(1), nullptr);
+    EXPECT_NEAR(wm.opponent(1)->pos.x(), 20.0, 1e-6);  // seen last cycle: ours
+    ASSERT_NE(wm.opponent(9), nullptr);
+    EXPECT_NEAR(wm.opponent(9)->pos.x(), -10.0, 0.1);
+    EXPECT_NEAR(wm.opponent(9)->pos.y(), 8.0, 0.1);
+    EXPECT_EQ(wm.opponent(9)->age_cycles, 1);
+    EXPECT_LT(wm.opponent(9)->pos_sigma_m, 1.0);
+    // Two cycles on, number 1 is no longer fresh: the word is taken.
+    for (int t = 8; t <= 9; ++t) {
+        wm.noteCommandsSent(std::vector<core::PlayerCommand>{});
+        ASSERT_TRUE(wm.onMessage(senseBodyAt(t)).ok());
+    }
+    const std::string again = core::msg::encodeClaimWithOpponents(3, {{1, Vec2(25.0, 3.0)}});
+    ASSERT_TRUE(wm.onMessage("(hear 9 30 our 5 \"" + again + "\")").ok());
+    EXPECT_NEAR(wm.opponent(1)->pos.x(), 25.0, 0.1);
+    EXPECT_EQ(wm.opponent(1)->age_cycles, 1);
+}
+
+// What a player says of the opponents: those he saw in the last cycle within 20 m of him, a
+// step on (fullstate: seen this cycle, standing).
+TEST(worldmodel_WorldModel, TheOpponentsSaidAreTheFreshOnesNearUs) {
+    WorldModel wm;
+    ASSERT_TRUE(wm.onMessage("(init l 2 before_kick_off)").ok());
+    ASSERT_TRUE(wm.onMessage(fullstateAt6("15 0 0 0", 0, "12")).ok());
+    const std::vector<core::msg::PlayerSay> said = wm.opponentsToSay();
+    ASSERT_EQ(said.size(), 1u);
+    EXPECT_EQ(said[0].unum, 1);
+    EXPECT_NEAR(said[0].pos.x(), 12.0, 1e-6);
+    for (int t = 7; t <= 8; ++t) {
+        wm.noteCommandsSent(std::vector<core::PlayerCommand>{});
+        ASSERT_TRUE(wm.onMessage(senseBodyAt(t)).ok());
+    }
+    EXPECT_TRUE(wm.opponentsToSay().empty());  // two cycles old
+    WorldModel far;
+    ASSERT_TRUE(far.onMessage("(init l 2 before_kick_off)").ok());
+    ASSERT_TRUE(far.onMessage(fullstateAt6("15 0 0 0", 0, "25")).ok());
+    EXPECT_TRUE(far.opponentsToSay().empty());  // 25.5 m from us: known too roughly
 }
 
 // What the kicker says is what his own world model predicts of his kick a cycle later.
