@@ -24,8 +24,9 @@ void readTopAndClient(YamlReader& r, const YAML::Node& root, TeamConfig& c, std:
     r.text(root, "", "log_level", c.log_level, {"trace", "debug", "info", "warn", "error", "off"});
 
     const YAML::Node client = r.child(root, "", "client", false);
-    r.onlyKeys(client, "client", {"server_wait_seconds", "see_wait_ms", "announce_kicks", "ball_in_claims", "opponents_in_claims",
-                                  "focus_on_ball", "wide_view_beyond_m", "look_at_ball_within_m",
+    r.onlyKeys(client, "client", {"server_wait_seconds", "see_wait_ms", "announce_kicks",
+                                  "ball_in_claims", "opponents_in_claims", "focus_on_ball",
+                                  "wide_view_beyond_m", "look_at_ball_within_m",
                                   "chaser_look_at_ball_within_m", "silence_timeout_s"});
     if (client.IsMap() && client["silence_timeout_s"])
         r.fail("client.silence_timeout_s", "renamed: use client.server_wait_seconds (whole seconds)");
