@@ -5,6 +5,12 @@ Mann-Whitney test of "both come from one distribution" (midranks for ties; every
 the pooled games enumerated up to 300,000 splits, else 200,000 seeded random ones).
 
     scripts/compare_strength.py A/games.csv B/games.csv [--labels NAME_A NAME_B] [--markdown]
+    scripts/compare_strength.py A1.csv B1.csv A2.csv B2.csv ...
+
+With more than one pair (each pair's two series played side by side, on the same seeds):
+each pair's difference of the means, their mean, and a two-sided permutation test of it that
+shuffles the games within each pair (50,000 seeded draws), so a pair's own conditions (the
+machine's load, the binaries, the seeds) cancel.
 
 Exit 0 with the comparison; 1 when a file is missing, empty or malformed (named by file and
 line)."""
@@ -75,13 +81,55 @@ def mann_whitney(a, b, exact_limit=300000, draws=200000):
     return u, far / total
 
 
+def pooled_difference(pairs):
+    return sum(sum(a) / len(a) - sum(b) / len(b) for a, b in pairs) / len(pairs)
+
+
+def paired_permutation(pairs, draws=50000):
+    """The mean of the pairs' differences (A - B), and its two-sided p with the games shuffled
+    within each pair."""
+    observed = pooled_difference(pairs)
+    rng = random.Random(1)
+    far = 0
+    for _ in range(draws):
+        shuffled = []
+        for a, b in pairs:
+            games = a + b
+            rng.shuffle(games)
+            shuffled.append((games[:len(a)], games[len(a):]))
+        if abs(pooled_difference(shuffled)) >= abs(observed) - 1e-9:
+            far += 1
+    return observed, far / draws
+
+
+def compare_pairs(paths):
+    if len(paths) % 2:
+        print("compare_strength.py: pairs need an even number of files", file=sys.stderr)
+        return 1
+    try:
+        pairs = [(read_gd(paths[i]), read_gd(paths[i + 1])) for i in range(0, len(paths), 2)]
+    except ValueError as e:
+        print(f"compare_strength.py: {e}", file=sys.stderr)
+        return 1
+    for (a, b), i in zip(pairs, range(0, len(paths), 2)):
+        print(f"{paths[i]} - {paths[i + 1]}: {sum(a) / len(a) - sum(b) / len(b):+.2f} "
+              f"({len(a)} and {len(b)} games)")
+    diff, pval = paired_permutation(pairs)
+    print(f"difference of the means over {len(pairs)} pairs {diff:+.2f}; permutation within "
+          f"each pair, two-sided p = {pval:.3f}")
+    return 0
+
+
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("a")
     p.add_argument("b")
+    p.add_argument("more", nargs="*", help="further pairs: A2 B2 ...")
     p.add_argument("--labels", nargs=2, default=None)
     p.add_argument("--markdown", action="store_true", help="one table row: A | B | difference | p")
     args = p.parse_args(argv)
+    if args.more:
+        return compare_pairs([args.a, args.b] + args.more)
     la, lb = args.labels or (args.a, args.b)
     try:
         a, b = read_gd(args.a), read_gd(args.b)
