@@ -30,7 +30,8 @@ client:
   # as he expects it when the claim is heard, with its uncertainty, when he saw the ball this
   # cycle or kicks it: a teammate looking elsewhere still knows the ball. (A kick said with
   # announce_kicks replaces the claim.) true | false.
-  # (true: 2.3 goals a game more against helios-base, p = 0.007: docs/strength.md.)
+  # (true: 2.0 goals a game more against helios-base, p = 0.003 over three seed-paired
+  # series: docs/strength.md.)
   ball_in_claims: true
   # In a claim without the ball (between the speaker's sees), the one or two opponents nearest
   # the ball he saw in the last cycle within 20 m of him, where they will be when it is heard.
