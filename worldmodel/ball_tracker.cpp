@@ -62,7 +62,7 @@ void BallTracker::reset(const MovableObservation& obs) {
 // Measures position (M = 2) or position and velocity (M = 4). False: not explainable even
 // with a kick, the caller resets.
 template <int M>
-bool BallTracker::correct(const MovableObservation& obs) {
+bool BallTracker::correct(const MovableObservation& obs, bool kick_possible) {
     using MatH = Eigen::Matrix<double, M, 4>;
     using VecZ = Eigen::Matrix<double, M, 1>;
     using MatR = Eigen::Matrix<double, M, M>;
@@ -82,6 +82,7 @@ bool BallTracker::correct(const MovableObservation& obs) {
     MatR S = H * P_ * H.transpose() + R;
     double m2 = y.dot(S.ldlt().solve(y));
     if (m2 > gate) {
+        if (!kick_possible) return false;
         // Someone kicked it in the last step: p and v both moved by the unknown push.
         Eigen::Matrix4d Pk = P_;
         const double k2 = kKickSigma * kKickSigma;
@@ -116,7 +117,7 @@ void BallTracker::update(const MovableObservation& obs, bool seen) {
 }
 
 bool BallTracker::fuse(const MovableObservation& obs) {
-    if (!s_.known || !correct<4>(obs)) return false;
+    if (!s_.known || !correct<4>(obs, false)) return false;
     publish();
     return true;
 }

@@ -25,8 +25,9 @@ public:
     void age();
     // `seen`: our own see (a teammate's word refreshes the estimate, not what we saw).
     void update(const MovableObservation& obs, bool seen = true);
-    // A measurement of another's: taken when the model (a kick allowed) explains it, else
-    // left out, never a reset. The ages stay: what we saw last cycle is fresher than a word.
+    // A measurement of another's: taken when the model explains it without a kick (our own
+    // see would have shown a kick), else left out, never a reset. The ages stay: what we saw
+    // last cycle is fresher than a word.
     bool fuse(const MovableObservation& obs);
     // The ball should have been in view but was not reported: our estimate is wrong.
     void markMissing();
@@ -39,7 +40,7 @@ public:
 private:
     void reset(const MovableObservation& obs);
     template <int M>
-    bool correct(const MovableObservation& obs);
+    bool correct(const MovableObservation& obs, bool kick_possible = true);
     void publish();
 
     BallState s_;

@@ -219,6 +219,10 @@ TEST(worldmodel_WorldModel, AWordDoesNotOverwriteABallSeenLastCycle) {
     EXPECT_EQ(wm.ball().seen_age_cycles, 1);
     ASSERT_TRUE(wm.onMessage(teammateClaims(7, {Vec2(-20.0, 3.0), Vec2(), 0.1, 0.02})).ok());
     EXPECT_NEAR(wm.ball().pos.x(), 5.0, 1e-6);
+    // 1.5 m off: a kick would explain it, but we would have seen that kick.
+    ASSERT_TRUE(wm.onMessage(teammateClaims(7, {Vec2(6.5, 0.0), Vec2(1.0, 0.0), 0.1, 0.02})).ok());
+    EXPECT_NEAR(wm.ball().pos.x(), 5.0, 1e-6);
+    EXPECT_NEAR(wm.ball().vel.x(), 0.0, 1e-6);
     ASSERT_TRUE(wm.onMessage(teammateClaims(7, {Vec2(5.04, 0.0), Vec2(), 0.05, 0.02})).ok());
     EXPECT_NEAR(wm.ball().pos.x(), 5.0, 0.03);
     EXPECT_EQ(wm.ball().seen_age_cycles, 1);
