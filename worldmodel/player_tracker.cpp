@@ -188,15 +188,17 @@ const PlayerState* PlayerTracker::find(Side side, int unum) const {
     return nullptr;
 }
 
+PlayerState& PlayerTracker::findOrAdd(Side side, int unum) {
+    if (PlayerState* t = findMutable(side, unum)) return *t;
+    PlayerState& t = tracks_.emplace_back();
+    t.side = side;
+    t.unum = unum;
+    return t;
+}
+
 void PlayerTracker::setExact(Side side, int unum, bool goalie, int type, const Vec2& pos,
                              const Vec2& vel, double body_rad, double face_rad) {
-    PlayerState* t = findMutable(side, unum);
-    if (!t) {
-        tracks_.emplace_back();
-        t = &tracks_.back();
-        t->side = side;
-        t->unum = unum;
-    }
+    PlayerState* t = &findOrAdd(side, unum);
     t->goalie = goalie;
     if (type >= 0) t->type_id = type;
     t->pos = pos;
@@ -218,13 +220,7 @@ void PlayerTracker::hear(Side side, int unum, const Vec2& pos, double sigma) {
                                             (t.pos - pos).norm() < kSamePlayerM;
                                  }),
                   tracks_.end());
-    PlayerState* t = findMutable(side, unum);
-    if (!t) {
-        tracks_.emplace_back();
-        t = &tracks_.back();
-        t->side = side;
-        t->unum = unum;
-    }
+    PlayerState* t = &findOrAdd(side, unum);
     t->pos = pos;
     t->vel = Vec2::Zero();
     t->vel_known = false;

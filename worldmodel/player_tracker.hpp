@@ -66,6 +66,7 @@ public:
 
 private:
     PlayerState* findMutable(Side side, int unum);
+    PlayerState& findOrAdd(Side side, int unum);  // a new identified track if none
     void apply(PlayerState& t, const PlayerObservation& o);
     void sortTracks();
 
