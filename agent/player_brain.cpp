@@ -77,8 +77,10 @@ void PlayerBrain::act(ActionEffector& out) {
     if (!say_.empty()) out.say(say_);
     say_.clear();
     const core::msg::ViewWidth width = worldModel().viewWidth();
-    const double look_within = chasing_ ? config().chaser_look_at_ball_within_m : config().look_at_ball_within_m;
-    out.setNeck(skills::neckScan(w, skills::bodyAfter(w, body), 2, skills::seePeriodCycles(width), look_within));
+    const double look_within =
+        chasing_ ? config().chaser_look_at_ball_within_m : config().look_at_ball_within_m;
+    out.setNeck(skills::neckScan(w, skills::bodyAfter(w, body), 2, skills::seePeriodCycles(width),
+                                 look_within));
     // Synch see: the normal view (a see every second cycle), wide with the ball far.
     if (auto v = skills::changeViewTo(skills::viewFor(w, config().wide_view_beyond_m), width)) out.setView(*v);
 }

@@ -46,28 +46,39 @@ int digitValue(char c) {
     return d == std::string_view::npos ? -1 : static_cast<int>(d);
 }
 
-std::string packBall(const BallSay& ball) {
-    std::int64_t n = kX.index(ball.pos.x());
-    n = n * kY.count + kY.index(ball.pos.y());
-    n = n * kV.count + kV.index(ball.vel.x());
-    n = n * kV.count + kV.index(ball.vel.y());
-    std::string digits(kBallDigits, '0');
-    for (int i = kBallDigits - 1; i >= 0; --i) {
+// n as `count` base-62 digits, most significant first; and back (nothing on a non-digit).
+std::string toDigits(std::int64_t n, int count) {
+    std::string digits(static_cast<size_t>(count), '0');
+    for (int i = count - 1; i >= 0; --i) {
         digits[static_cast<size_t>(i)] = kDigits[static_cast<size_t>(n % 62)];
         n /= 62;
     }
     return digits;
 }
 
-std::optional<BallSay> unpackBall(std::string_view digits) {
-    if (digits.size() != kBallDigits) return std::nullopt;
+std::optional<std::int64_t> fromDigits(std::string_view digits) {
     std::int64_t n = 0;
     for (const char c : digits) {
         const int d = digitValue(c);
         if (d < 0) return std::nullopt;
         n = n * 62 + d;
     }
-    if (n >= kX.count * kY.count * kV.count * kV.count) return std::nullopt;
+    return n;
+}
+
+std::string packBall(const BallSay& ball) {
+    std::int64_t n = kX.index(ball.pos.x());
+    n = n * kY.count + kY.index(ball.pos.y());
+    n = n * kV.count + kV.index(ball.vel.x());
+    n = n * kV.count + kV.index(ball.vel.y());
+    return toDigits(n, kBallDigits);
+}
+
+std::optional<BallSay> unpackBall(std::string_view digits) {
+    if (digits.size() != kBallDigits) return std::nullopt;
+    const std::optional<std::int64_t> packed = fromDigits(digits);
+    if (!packed || *packed >= kX.count * kY.count * kV.count * kV.count) return std::nullopt;
+    std::int64_t n = *packed;
     BallSay b;
     const double vy = kV.value(n % kV.count);
     n /= kV.count;
@@ -148,13 +159,7 @@ std::string encodeClaimWithOpponents(int cycles, const std::vector<PlayerSay>& o
     for (size_t i = 0; i < opponents.size() && i < 2; ++i) {
         const PlayerSay& p = opponents[i];
         text += kDigits[static_cast<size_t>(std::clamp(p.unum, 1, 11))];
-        std::int64_t n = kPX.index(p.pos.x()) * kPY.count + kPY.index(p.pos.y());
-        std::string digits(kPlayerDigits - 1, '0');
-        for (int d = kPlayerDigits - 2; d >= 0; --d) {
-            digits[static_cast<size_t>(d)] = kDigits[static_cast<size_t>(n % 62)];
-            n /= 62;
-        }
-        text += digits;
+        text += toDigits(kPX.index(p.pos.x()) * kPY.count + kPY.index(p.pos.y()), kPlayerDigits - 1);
     }
     return text;
 }
@@ -170,14 +175,9 @@ std::vector<PlayerSay> decodeClaimOpponents(std::string_view text) {
         PlayerSay p;
         p.unum = digitValue(f[0]);
         if (p.unum < 1 || p.unum > 11) return {};
-        std::int64_t n = 0;
-        for (const char c : f.substr(1)) {
-            const int d = digitValue(c);
-            if (d < 0) return {};
-            n = n * 62 + d;
-        }
-        if (n >= kPX.count * kPY.count) return {};
-        p.pos = Vec2(kPX.value(n / kPY.count), kPY.value(n % kPY.count));
+        const std::optional<std::int64_t> n = fromDigits(f.substr(1));
+        if (!n || *n >= kPX.count * kPY.count) return {};
+        p.pos = Vec2(kPX.value(*n / kPY.count), kPY.value(*n % kPY.count));
         out.push_back(p);
     }
     return out;
